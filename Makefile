@@ -1,0 +1,38 @@
+# The targets people type. `make demo` and `make test` set everything up on a fresh clone.
+PYTHON ?= python3
+VENV := .venv
+BIN := $(VENV)/bin
+STAMP := $(VENV)/.installed
+export PIP_DISABLE_PIP_VERSION_CHECK := 1
+
+.PHONY: setup test lint typecheck schemas demo clean
+
+setup: $(STAMP)
+
+# torch==2.13.0 first: it is the local CPU wheel; any other torch spec would download a CUDA build.
+$(STAMP): pyproject.toml plugins/rami_poc/pyproject.toml plugins/zeno_ros/pyproject.toml
+	test -d $(VENV) || $(PYTHON) -m venv $(VENV)
+	$(BIN)/pip install -q torch==2.13.0
+	$(BIN)/pip install -q -e '.[dev]' -e plugins/rami_poc -e plugins/zeno_ros
+	touch $(STAMP)
+
+lint: setup
+	$(BIN)/ruff check .
+	$(BIN)/ruff format --check .
+
+typecheck: setup
+	$(BIN)/mypy mmframework plugins/rami_poc/src plugins/zeno_ros/src
+
+schemas: setup
+	$(BIN)/mmf schema
+
+test: setup lint typecheck
+	$(BIN)/mmf schema --check
+	$(BIN)/pytest
+
+demo: setup
+	$(BIN)/mmf validate rami_poc
+	$(BIN)/mmf validate zeno_ros
+
+clean:
+	rm -rf $(VENV) .mypy_cache .ruff_cache .pytest_cache

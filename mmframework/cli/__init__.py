@@ -1,0 +1,56 @@
+"""The `mmf` command line: a thin layer over the library. Command modules stay light; heavy imports
+happen inside the command functions, so `mmf --help` never loads torch."""
+
+from __future__ import annotations
+
+import sys
+
+import click
+
+from mmframework.errors import MmfError
+
+from . import basics  # noqa: F401  - registers commands
+from .app import OPTIONS, app
+
+_EXTRA_COMMANDS = ("dataset", "model", "runtime", "logs", "experiment", "suggest")
+
+
+def _register_optional() -> None:
+    # Modules written by other work streams; each registers its commands when imported.
+    import importlib
+
+    for name in _EXTRA_COMMANDS:
+        try:
+            importlib.import_module(f"mmframework.cli.{name}")
+        except ModuleNotFoundError as exc:
+            if exc.name != f"mmframework.cli.{name}":
+                raise
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run `mmf`; MmfError becomes one line on stderr and exit code 1 (``--traceback`` shows the trace)."""
+    _register_optional()
+    args = sys.argv[1:] if argv is None else argv
+    try:
+        app(args=args, prog_name="mmf", standalone_mode=False)
+    except MmfError as exc:
+        if OPTIONS.traceback or "--traceback" in args:
+            raise
+        print(f"error: {exc}", file=sys.stderr)
+        return 1
+    except click.exceptions.Abort:
+        print("aborted", file=sys.stderr)
+        return 130
+    except click.exceptions.Exit as exc:
+        return int(exc.exit_code)
+    except click.ClickException as exc:
+        exc.show()
+        return exc.exit_code
+    except KeyboardInterrupt:
+        print("interrupted", file=sys.stderr)
+        return 130
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

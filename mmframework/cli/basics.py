@@ -1,0 +1,80 @@
+"""Commands about plugins and specs: plugins, validate, schema, new-vehicle."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from mmframework.errors import MmfError
+
+from .app import app, echo, host
+
+
+@app.command("plugins")
+def plugins_command() -> None:
+    """List loaded plugins: name, version, vehicles and hooks implemented."""
+    h = host()
+    vehicles = h.vehicles()
+    echo(f"{'plugin':<16} {'version':<9} {'vehicles':<20} hooks")
+    for name in h.plugin_names():
+        own = [v for v, owner in vehicles.owners.items() if owner == name]
+        echo(f"{name:<16} {h.version_of(name):<9} {', '.join(own) or '-':<20} {', '.join(h.hooks_of(name))}")
+    for failure in h.failures:
+        echo(f"{failure.name:<16} {'FAILED':<9} {'-':<20} {failure.error}")
+
+
+@app.command("validate")
+def validate_command(
+    target: Annotated[str, typer.Argument(help="A spec YAML file, or a registered vehicle or plugin name.")],
+) -> None:
+    """Validate a vehicle spec: types, unknown keys, cross-references and templates."""
+    h = host()
+    names = [target]
+    if not Path(target).exists() and target not in h.vehicles().items:
+        owned = [v for v, owner in h.vehicles().owners.items() if owner == target]
+        if not owned:
+            known = ", ".join(sorted(h.vehicles().items)) or "none"
+            raise MmfError(f"{target!r} is neither a spec file nor a vehicle or plugin (vehicles: {known})")
+        names = owned
+    for name in names:
+        spec = h.load_vehicle(name)
+        echo(f"{h.spec_path(name)}: ok ({spec.vehicle.name}: {len(spec.operations)} operations, "
+             f"{len(spec.behavior_trees)} subtrees, {len(spec.memory)} memory fields, "
+             f"{len(spec.dataset.plans)} dataset plans)")
+
+
+@app.command("schema")
+def schema_command(
+    out: Annotated[Path, typer.Option(help="Where to write the JSON schema.")] = Path("schemas/vehicle.schema.json"),
+    check: Annotated[bool, typer.Option("--check", help="Fail if the file is stale instead of writing.")] = False,
+) -> None:
+    """Write the JSON schema of the vehicle spec (editors complete and check YAML with it)."""
+    from mmframework.spec.schema import schema_text
+
+    text = schema_text()
+    if check:
+        current = out.read_text(encoding="utf-8") if out.exists() else ""
+        if current != text:
+            raise MmfError(f"{out} is stale: run `make schemas`")
+        echo(f"{out}: up to date")
+        return
+    from mmframework.fileio import write_text_atomic
+
+    write_text_atomic(out, text)
+    echo(f"wrote {out}")
+
+
+@app.command("new-vehicle")
+def new_vehicle_command(
+    name: Annotated[str, typer.Argument(help="Vehicle name (lowercase letters, digits, _).")],
+    directory: Annotated[Path, typer.Option("--dir", help="Parent folder of the new plugin.")] = Path("."),
+    force: Annotated[bool, typer.Option(help="Overwrite an existing folder.")] = False,
+) -> None:
+    """Scaffold a ready vehicle plugin package: spec, behaviour leaf, pyproject and a passing test."""
+    from mmframework.scaffold import scaffold_vehicle
+
+    target = scaffold_vehicle(name, directory, force=force)
+    echo(f"created {target}")
+    echo(f"next: mmf --plugins-dir {directory} validate {name}")

@@ -1,0 +1,87 @@
+"""Every hook a plugin can implement. Plugins write ``@mmframework.hookimpl`` on functions of these names.
+
+Contribution hooks take a ``register`` callback built by the host; it rejects a name that another plugin
+already registered, naming both plugins. The host facade (``plugins.PluginHost``) has one typed method per
+hook, so callers never touch ``pm.hook``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+import pluggy
+
+if TYPE_CHECKING:
+    from mmframework.events import ManagerEvent
+    from mmframework.memory import MissionMemory
+    from mmframework.spec.models import Operation, VehicleSpec
+
+hookspec = pluggy.HookspecMarker("mmframework")
+
+RegisterVehicle = Callable[[str, Path], None]
+RegisterBehaviour = Callable[[str, Callable[..., Any]], None]
+RegisterBackend = Callable[[str, Callable[[], Any]], None]
+RegisterParaphraser = Callable[[str, Callable[..., Any]], None]
+
+
+@hookspec
+def register_vehicles(register: RegisterVehicle) -> None:
+    """Register vehicle specs: ``register(name, path_to_spec_yaml)``."""
+
+
+@hookspec
+def register_behaviours(register: RegisterBehaviour) -> None:
+    """Register behavior-tree leaves: ``register("rami.survey", factory)``.
+
+    Args:
+        register: takes a dotted behaviour name and a factory ``factory(name=..., context=..., **params)``
+            returning a ``py_trees.behaviour.Behaviour``. ``context`` is the executor's ``LeafContext``
+            (world, memory, event log).
+    """
+
+
+@hookspec
+def register_model_backends(register: RegisterBackend) -> None:
+    """Register planner model backends: ``register("minilm-seq2seq", backend_factory)``."""
+
+
+@hookspec
+def register_paraphrasers(register: RegisterParaphraser) -> None:
+    """Register command paraphrasers: ``register("lexical", factory)``; ``factory(spec, backend)``."""
+
+
+@hookspec(firstresult=True)
+def render_memory_context(spec: VehicleSpec, memory: MissionMemory, command: str) -> list[str] | None:
+    """Context sentences for ``command``, replacing the keyword filter; first non-None result wins."""
+
+
+@hookspec
+def extra_operations(spec: VehicleSpec) -> list[Operation] | None:
+    """Operations known only at call time (e.g. read from a missions file), added to the spec's."""
+
+
+@hookspec
+def build_extra_examples(spec: VehicleSpec, seed: int) -> list[dict[str, Any]] | None:
+    """Extra dataset cases, in the external test-file format, appended to the training batches."""
+
+
+@hookspec(firstresult=True)
+def make_world(spec: VehicleSpec, scenario: Path | None, seed: int) -> Any:
+    """The simulator or world the vehicle's behaviours act on; first non-None result wins."""
+
+
+@hookspec(firstresult=True)
+def ingest_logs(path: Path, vehicle: str | None) -> Any:
+    """Turn a log file (e.g. a ROS bag) into an ``IngestResult``; first non-None result wins."""
+
+
+@hookspec
+def observe_manager_event(event: ManagerEvent) -> None:
+    """Called for every manager step: prompts, plans, scores, dialogue, task results, events."""
+
+
+@hookspec(firstresult=True)
+def run_experiment(vehicle: str, out: Path, quick: bool) -> Path | None:
+    """Run the vehicle's experiment harness and return the report path; first non-None result wins."""

@@ -1,0 +1,7 @@
+"""Errors raised by the bag layer."""
+
+from __future__ import annotations
+
+
+class BagError(Exception):
+    """A bag could not be read or written; the message is one line naming the file."""

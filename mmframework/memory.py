@@ -1,0 +1,138 @@
+"""Mission memory: the spec's typed fields, their context sentences and the keyword filter."""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+import tempfile
+from collections.abc import Iterable, Mapping
+from functools import lru_cache
+from pathlib import Path
+from typing import Any
+
+from mmframework.errors import MmfError, SpecError
+from mmframework.spec.models import VehicleSpec
+from mmframework.spec.values import check_memory_value
+from mmframework.templating import render_string
+
+
+@lru_cache(maxsize=1024)
+def _keyword_pattern(keyword: str) -> re.Pattern[str]:
+    # Whole words only; a multi-word keyword matches across any run of whitespace.
+    words = [re.escape(w) for w in keyword.lower().split()]
+    return re.compile(r"(?<![\w])" + r"\s+".join(words) + r"(?![\w])")
+
+
+def keyword_in(command: str, keyword: str) -> bool:
+    """True when ``keyword`` appears in ``command`` as whole words, ignoring case."""
+    return _keyword_pattern(keyword).search(command.lower()) is not None
+
+
+def selected_fields(spec: VehicleSpec, command: str, *, filtering: bool | None = None) -> list[str]:
+    """Names of the memory fields the keyword filter puts in the context of ``command``, in spec order."""
+    enabled = spec.keyword_filters.enabled if filtering is None else filtering
+    chosen = []
+    for field in spec.memory:
+        keywords = spec.keyword_filters.fields.get(field.name)
+        if not enabled or keywords is None or any(keyword_in(command, k) for k in keywords):
+            chosen.append(field.name)
+    return chosen
+
+
+class MissionMemory:
+    """The current values of a vehicle's memory fields; mutable, validated on every write."""
+
+    def __init__(self, spec: VehicleSpec, values: Mapping[str, Any] | None = None) -> None:
+        self.spec = spec
+        self._values: dict[str, Any] = {f.name: _copy(f.default) for f in spec.memory}
+        if values:
+            self.update(values)
+
+    @classmethod
+    def defaults(cls, spec: VehicleSpec) -> MissionMemory:
+        """A memory holding every field's default."""
+        return cls(spec)
+
+    def __getitem__(self, name: str) -> Any:
+        return self._values[name]
+
+    def as_dict(self) -> dict[str, Any]:
+        """A copy of all values."""
+        return {k: _copy(v) for k, v in self._values.items()}
+
+    def update(self, values: Mapping[str, Any], *, source: str = "memory") -> None:
+        """Set several fields at once; unknown fields and wrong types raise MmfError, leaving memory unchanged."""
+        checked = {}
+        for name, value in values.items():
+            try:
+                field = self.spec.memory_field(name)
+            except KeyError:
+                known = ", ".join(f.name for f in self.spec.memory)
+                raise MmfError(f"{source}: unknown memory field {name!r} (known: {known})") from None
+            try:
+                check_memory_value(field, value, where=f"{source}.{name}")
+            except ValueError as exc:
+                raise MmfError(str(exc)) from None
+            checked[name] = _copy(value)
+        self._values.update(checked)
+
+    def reset(self) -> None:
+        """Every field back to its default."""
+        self._values = {f.name: _copy(f.default) for f in self.spec.memory}
+
+    def sentence(self, name: str) -> str:
+        """The field's context sentence, rendered from its template (may be empty)."""
+        field = self.spec.memory_field(name)
+        values = {**self._values, "value": self._values[name]}
+        text = render_string(field.render, values, where=f"memory.{name}.render")
+        return " ".join(text.split())
+
+    def context(self, command: str, *, filtering: bool | None = None) -> list[str]:
+        """The sentences of the fields the keyword filter selects for ``command`` (empty ones dropped)."""
+        sentences = (self.sentence(n) for n in selected_fields(self.spec, command, filtering=filtering))
+        return [s for s in sentences if s]
+
+    def save(self, path: Path) -> None:
+        """Write the memory as JSON atomically, so a kill mid-write never leaves a broken file."""
+        write_json_atomic(path, self._values)
+
+    @classmethod
+    def load(cls, spec: VehicleSpec, path: Path) -> MissionMemory:
+        """Read a memory JSON file (a mapping of field to value; missing fields keep defaults)."""
+        try:
+            data = json.loads(path.read_text(encoding="utf-8"))
+        except FileNotFoundError:
+            raise MmfError(f"{path}: memory file not found") from None
+        except json.JSONDecodeError as exc:
+            raise MmfError(f"{path}:{exc.lineno}: invalid JSON: {exc.msg}") from None
+        if not isinstance(data, dict):
+            raise MmfError(f"{path}: memory file must hold a JSON object of field to value")
+        return cls(spec, data)
+
+
+def join_context(sentences: Iterable[str]) -> str:
+    """Join context sentences into one line, each ending with a full stop."""
+    parts = [s if s.endswith((".", "!", "?")) else s + "." for s in sentences]
+    return " ".join(parts)
+
+
+def write_json_atomic(path: Path, data: Any) -> None:
+    """Write JSON through a temporary file and rename, so readers never see half a file."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as handle:
+            json.dump(data, handle, indent=2, sort_keys=True)
+            handle.write("\n")
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def _copy(value: Any) -> Any:
+    return list(value) if isinstance(value, list) else value
+
+
+__all__ = ["MissionMemory", "SpecError", "join_context", "keyword_in", "selected_fields", "write_json_atomic"]

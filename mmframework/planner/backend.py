@@ -1,0 +1,239 @@
+"""Backend-neutral planner types: constraints, settings, results and protocols.
+
+This module is deliberately torch-free so that the CLI and the spec adapter can
+import it cheaply.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Protocol, TypeAlias, runtime_checkable
+
+TAG_SEPARATOR = ", "
+"""Separator between tags in a plan string."""
+
+DEFAULT_ANSWER_OPTIONS: tuple[str, ...] = ("1.0", "0.5", "0.0")
+"""Answers of self-reflection prompts."""
+
+
+@dataclass(frozen=True)
+class TagSequence:
+    """Output must be one or more of ``tags`` joined by ``", "``.
+
+    Attributes:
+        tags: The declared task tags the planner may emit.
+    """
+
+    tags: tuple[str, ...]
+
+    def __init__(self, tags: Sequence[str]) -> None:
+        object.__setattr__(self, "tags", tuple(tags))
+
+
+@dataclass(frozen=True)
+class OneOf:
+    """Output must be exactly one of ``options`` (e.g. ``"1.0"``, ``"0.5"``, ``"0.0"``).
+
+    Attributes:
+        options: The allowed complete outputs.
+    """
+
+    options: tuple[str, ...]
+
+    def __init__(self, options: Sequence[str]) -> None:
+        object.__setattr__(self, "options", tuple(options))
+
+
+OutputConstraint: TypeAlias = TagSequence | OneOf
+"""A decoding constraint; ``None`` where a signature allows it means free decoding."""
+
+
+@dataclass(frozen=True)
+class TrainExample:
+    """One supervised prompt/target pair.
+
+    Attributes:
+        prompt: Full prompt text, one field per line.
+        target: Expected output: a plan (``"find yellow buoy, pass through"``) or an
+            answer (``"1.0"``).
+        batch_id: Identifier of the dataset batch (examples sharing one output).
+        prompt_type: ``"classic"``, ``"clarification"``, ``"failure"``, ``"repeat"``,
+            ``"reflection"``, ...; free text, used for reporting and sampling.
+    """
+
+    prompt: str
+    target: str
+    batch_id: str
+    prompt_type: str
+
+
+@dataclass(frozen=True)
+class TrainSettings:
+    """Training hyper-parameters shared by all backends.
+
+    Attributes:
+        base_model: Local folder or hub id of the base model; ``None`` means the
+            backend's default.
+        lora_r: LoRA rank.
+        lora_alpha: LoRA scaling numerator.
+        lora_dropout: Dropout on the LoRA branch.
+        target_modules: Module names LoRA adapts; empty means the backend's default.
+        epochs: Maximum number of epochs.
+        batch_size: Examples per forward pass.
+        gradient_accumulation: Forward passes per optimiser step.
+        learning_rate: Peak learning rate after warm-up.
+        warmup_steps: Optimiser steps of linear warm-up; then linear decay to zero.
+        early_stopping_patience: Consecutive flat epochs that stop training.
+        early_stopping_threshold: Absolute loss change below which an epoch is flat.
+        seed: Seed for shuffling, dropout and initialisation.
+        max_new_tokens: Generation length limit (output tokens).
+        constrained_decoding: Validate with constrained decoding; saved as the
+            model's default.
+        output_tags: Declared task tags (the vocabulary of plans).
+        answer_options: Allowed answers of self-reflection prompts.
+        frozen_encoder_epochs: Leading epochs trained on cached outputs of the frozen
+            encoder (only backends that support it; others ignore it).
+        context_oversampling: How many times examples of context-dependent batches
+            are repeated per epoch (1 = no oversampling).
+    """
+
+    base_model: str | None = None
+    lora_r: int = 8
+    lora_alpha: int = 16
+    lora_dropout: float = 0.1
+    target_modules: tuple[str, ...] = ()
+    epochs: int = 10
+    batch_size: int = 8
+    gradient_accumulation: int = 2
+    learning_rate: float = 3.5e-4
+    warmup_steps: int = 50
+    early_stopping_patience: int = 3
+    early_stopping_threshold: float = 0.05
+    seed: int = 42
+    max_new_tokens: int = 32
+    constrained_decoding: bool = True
+    output_tags: tuple[str, ...] = ()
+    answer_options: tuple[str, ...] = DEFAULT_ANSWER_OPTIONS
+    frozen_encoder_epochs: int = 0
+    context_oversampling: int = 1
+
+
+@dataclass(frozen=True)
+class EpochMetrics:
+    """Metrics of one finished epoch.
+
+    Attributes:
+        epoch: 1-based epoch number.
+        train_loss: Mean training loss over the epoch.
+        val_loss: Mean validation loss (teacher forcing).
+        token_accuracy: Mean per-example share of generated tokens matching the
+            target at the same position (greedy decoding).
+        sequence_accuracy: Share of validation examples generated exactly.
+        seconds: Wall time of the epoch including validation.
+        steps: Optimiser steps done so far (cumulative).
+    """
+
+    epoch: int
+    train_loss: float
+    val_loss: float
+    token_accuracy: float
+    sequence_accuracy: float
+    seconds: float
+    steps: int
+
+
+@dataclass(frozen=True)
+class TrainResult:
+    """Outcome of ``ModelBackend.train``.
+
+    Attributes:
+        output_dir: Folder holding the saved best model.
+        history: Metrics per finished epoch, in order.
+        best_epoch: Epoch whose weights were saved (highest sequence accuracy).
+        trainable_parameters: Parameters updated by training.
+        total_parameters: All parameters of the model.
+        seconds: Wall time of the whole call.
+        peak_rss_mb: Peak resident memory of the process in MiB.
+        stopped_early: Whether early stopping ended training.
+    """
+
+    output_dir: Path
+    history: tuple[EpochMetrics, ...]
+    best_epoch: int
+    trainable_parameters: int
+    total_parameters: int
+    seconds: float
+    peak_rss_mb: float
+    stopped_early: bool = False
+    extra: dict[str, float] = field(default_factory=dict)
+
+
+ProgressCallback: TypeAlias = Callable[[int, int, float, float], None]
+"""Called after each optimiser step with ``(step, total_steps, loss, eta_seconds)``."""
+
+
+@runtime_checkable
+class PlannerModel(Protocol):
+    """A loaded planner that turns prompts into plans or answers."""
+
+    def generate(
+        self,
+        prompts: Sequence[str],
+        *,
+        constraint: OutputConstraint | None,
+        temperature: float = 0.0,
+        seed: int | None = None,
+    ) -> list[str]:
+        """Generate one output per prompt in a single batch.
+
+        Args:
+            prompts: Prompts to answer together.
+            constraint: Allowed outputs, or ``None`` for free decoding.
+            temperature: 0 for greedy decoding, otherwise sampling temperature.
+            seed: Seed for sampling; ignored when greedy.
+
+        Returns:
+            One output string per prompt.
+        """
+        ...
+
+    def save(self, directory: Path) -> None:
+        """Write the model to ``directory`` (safetensors weights + JSON config)."""
+        ...
+
+
+@runtime_checkable
+class ModelBackend(Protocol):
+    """A way to fine-tune and load planner models."""
+
+    name: str
+
+    def train(
+        self,
+        train: Sequence[TrainExample],
+        val: Sequence[TrainExample],
+        settings: TrainSettings,
+        out_dir: Path,
+        progress: ProgressCallback | None = None,
+        resume: bool = False,
+    ) -> TrainResult:
+        """Fine-tune and save the best epoch to ``out_dir``.
+
+        Args:
+            train: Training examples.
+            val: Validation examples (per-epoch metrics, best-epoch choice).
+            settings: Hyper-parameters.
+            out_dir: Final model folder; written atomically at the end.
+            progress: Optional per-step callback.
+            resume: Continue from the last finished epoch of an interrupted run.
+
+        Returns:
+            The training history and statistics.
+        """
+        ...
+
+    def load(self, directory: Path) -> PlannerModel:
+        """Load a model saved by ``train`` or ``PlannerModel.save``."""
+        ...

@@ -1,0 +1,10 @@
+"""Errors raised by the planner package."""
+
+from __future__ import annotations
+
+
+class ModelNotFoundError(Exception):
+    """Base weights of a planner backend are not available offline.
+
+    The message is one readable line naming every place that was searched.
+    """

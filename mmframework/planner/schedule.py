@@ -1,0 +1,70 @@
+"""Pure training-control rules: learning-rate schedule, early stopping, best epoch.
+
+Kept free of torch so they can be unit-tested on scripted histories.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+
+def linear_warmup_decay(step: int, warmup_steps: int, total_steps: int) -> float:
+    """Learning-rate multiplier: linear warm-up to 1, then linear decay to 0.
+
+    Args:
+        step: Optimiser steps already taken (0-based).
+        warmup_steps: Length of the warm-up.
+        total_steps: Step at which the multiplier reaches zero.
+
+    Returns:
+        A factor in ``[0, 1]``.
+    """
+    if step < warmup_steps:
+        return (step + 1) / (warmup_steps + 1)
+    remaining = total_steps - step
+    span = max(1, total_steps - warmup_steps)
+    return max(0.0, remaining / span)
+
+
+def should_stop_early(losses: Sequence[float], patience: int, threshold: float) -> bool:
+    """Whether the loss has been flat for ``patience`` consecutive epochs.
+
+    An epoch is flat when ``|loss[i] - loss[i-1]| < threshold``. The rule follows the
+    thesis: a loss that stops moving means the model is no longer learning and
+    risks memorising the examples.
+
+    Args:
+        losses: One loss per finished epoch, oldest first.
+        patience: Consecutive flat epochs needed; ``<= 0`` disables stopping.
+        threshold: Absolute change below which an epoch counts as flat.
+
+    Returns:
+        True when training should stop after the last epoch.
+    """
+    if patience <= 0 or len(losses) <= patience:
+        return False
+    recent = losses[-(patience + 1) :]
+    return all(abs(b - a) < threshold for a, b in zip(recent, recent[1:], strict=False))
+
+
+def best_epoch_index(sequence_accuracies: Sequence[float], val_losses: Sequence[float]) -> int:
+    """Index of the epoch with the highest sequence accuracy.
+
+    Ties go to the lower validation loss, then to the earlier epoch.
+
+    Args:
+        sequence_accuracies: One value per epoch.
+        val_losses: One value per epoch, same length.
+
+    Returns:
+        0-based index of the best epoch.
+
+    Raises:
+        ValueError: If the history is empty.
+    """
+    if not sequence_accuracies:
+        raise ValueError("empty history")
+    return min(
+        range(len(sequence_accuracies)),
+        key=lambda i: (-sequence_accuracies[i], val_losses[i], i),
+    )

@@ -1,0 +1,342 @@
+"""The accelerate-based fine-tuning loop shared by the planner backends.
+
+Imported lazily (pulls in torch and accelerate). Each backend supplies a
+``TrainJob``; the loop owns scheduling, validation, best-epoch selection, early
+stopping, epoch checkpoints and the atomic write of the final model.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import random
+import resource
+import shutil
+import tempfile
+import time
+from collections.abc import Callable, Sequence
+from pathlib import Path
+from typing import Any, Protocol
+
+import torch
+from accelerate import Accelerator
+from safetensors.torch import load_file, save_file
+
+from mmframework.planner.backend import (
+    EpochMetrics,
+    OneOf,
+    OutputConstraint,
+    PlannerModel,
+    ProgressCallback,
+    TagSequence,
+    TrainExample,
+    TrainResult,
+    TrainSettings,
+)
+from mmframework.planner.schedule import best_epoch_index, linear_warmup_decay, should_stop_early
+from mmframework.planner.text_prep import context_dependent_batches, token_accuracy
+
+Batch = dict[str, torch.Tensor]
+
+
+class TrainJob(Protocol):
+    """What a backend provides to the loop."""
+
+    module: torch.nn.Module
+
+    def collate(self, examples: Sequence[TrainExample], *, cached: bool) -> Batch:
+        """Tensors for one batch; ``cached`` uses frozen-encoder outputs."""
+        ...
+
+    def cache_encoder(self, examples: Sequence[TrainExample]) -> bool:
+        """Precompute frozen-encoder outputs; False when unsupported."""
+        ...
+
+    def planner(self) -> PlannerModel:
+        """A planner view of the current weights (for validation)."""
+        ...
+
+    def save(self, directory: Path) -> None:
+        """Write the complete model for ``ModelBackend.load``."""
+        ...
+
+
+def peak_rss_mb() -> float:
+    """Peak resident set size of this process in MiB (Linux reports KiB)."""
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+
+
+def constraint_for(target: str, settings: TrainSettings) -> OutputConstraint | None:
+    """Validation constraint of an example: answers use ``OneOf``, plans the tags."""
+    if not settings.constrained_decoding:
+        return None
+    if target in settings.answer_options:
+        return OneOf(settings.answer_options)
+    return TagSequence(settings.output_tags) if settings.output_tags else None
+
+
+def atomic_write(directory: Path, write: Callable[[Path], None]) -> None:
+    """Run ``write`` into a sibling temp folder, then rename it to ``directory``.
+
+    A KeyboardInterrupt during ``write`` leaves ``directory`` untouched.
+    """
+    directory.parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=f".{directory.name}.tmp-", dir=directory.parent))
+    try:
+        write(tmp)
+        if directory.exists():
+            old = directory.with_name(f".{directory.name}.old-{os.getpid()}")
+            os.replace(directory, old)
+            os.replace(tmp, directory)
+            shutil.rmtree(old, ignore_errors=True)
+        else:
+            os.replace(tmp, directory)
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
+
+
+def _trainable_state(module: torch.nn.Module) -> dict[str, torch.Tensor]:
+    return {
+        n: p.detach().cpu().contiguous() for n, p in module.named_parameters() if p.requires_grad
+    }
+
+
+def _optimizer_tensors(opt: torch.optim.Optimizer) -> tuple[dict[str, torch.Tensor], Any]:
+    sd = opt.state_dict()
+    tensors = {
+        f"{idx}.{key}": (val if torch.is_tensor(val) else torch.tensor(val)).cpu().contiguous()
+        for idx, st in sd["state"].items()
+        for key, val in st.items()
+    }
+    return tensors, sd["param_groups"]
+
+
+def _load_optimizer(opt: torch.optim.Optimizer, tensors: dict[str, torch.Tensor], groups: Any) -> None:
+    state: dict[int, dict[str, torch.Tensor]] = {}
+    for name, val in tensors.items():
+        idx, key = name.split(".", 1)
+        state.setdefault(int(idx), {})[key] = val
+    opt.load_state_dict({"state": state, "param_groups": groups})
+
+
+def _epoch_order(
+    n: int, weights: Sequence[int], seed: int, epoch: int, rank: int, world: int
+) -> list[int]:
+    order = [i for i in range(n) for _ in range(weights[i])]
+    random.Random(seed * 1000 + epoch).shuffle(order)
+    return order[rank::world]
+
+
+def evaluate(
+    job: TrainJob,
+    accelerator: Accelerator,
+    val: Sequence[TrainExample],
+    settings: TrainSettings,
+    batch_size: int = 32,
+) -> tuple[float, float, float]:
+    """Validation loss (teacher forcing), token accuracy and sequence accuracy.
+
+    Args:
+        job: The backend job.
+        accelerator: Device placement.
+        val: Validation examples.
+        settings: Decides the constraint used for greedy generation.
+        batch_size: Examples per forward pass.
+
+    Returns:
+        ``(val_loss, token_accuracy, sequence_accuracy)``; zeros without examples.
+    """
+    if not val:
+        return 0.0, 0.0, 0.0
+    job.module.eval()
+    losses: list[float] = []
+    tok_acc = 0.0
+    exact = 0
+    planner = job.planner()
+    with torch.no_grad():
+        for start in range(0, len(val), batch_size):
+            chunk = val[start : start + batch_size]
+            batch = {k: v.to(accelerator.device) for k, v in job.collate(chunk, cached=False).items()}
+            losses.append(float(job.module(**batch)) * len(chunk))
+            groups: dict[OutputConstraint | None, list[int]] = {}
+            for i, ex in enumerate(chunk):
+                groups.setdefault(constraint_for(ex.target, settings), []).append(i)
+            for constraint, idxs in groups.items():
+                outs = planner.generate([chunk[i].prompt for i in idxs], constraint=constraint)
+                for i, out in zip(idxs, outs, strict=True):
+                    tok_acc += token_accuracy(out, chunk[i].target)
+                    exact += out == chunk[i].target
+    job.module.train()
+    return sum(losses) / len(val), tok_acc / len(val), exact / len(val)
+
+
+def run_training(
+    job: TrainJob,
+    train: Sequence[TrainExample],
+    val: Sequence[TrainExample],
+    settings: TrainSettings,
+    out_dir: Path,
+    progress: ProgressCallback | None,
+    resume: bool,
+) -> TrainResult:
+    """Fine-tune ``job.module`` and atomically save the best epoch to ``out_dir``.
+
+    Work in progress lives in ``<out_dir>.partial/`` (``last/``: the last finished
+    epoch with optimiser state; ``best/``: the best model so far). Both are
+    replaced atomically, so an interrupt never leaves a half-written folder.
+
+    Args:
+        job: Backend-specific model, collation and saving.
+        train: Training examples.
+        val: Validation examples.
+        settings: Hyper-parameters.
+        out_dir: Destination of the final model.
+        progress: Per-step callback ``(step, total, loss, eta_seconds)``.
+        resume: Continue from ``<out_dir>.partial/last`` when it exists.
+
+    Returns:
+        History and statistics of the run.
+    """
+    if not train:
+        raise ValueError("no training examples")
+    started = time.perf_counter()
+    out_dir = Path(out_dir)
+    work = out_dir.with_name(out_dir.name + ".partial")
+    accelerator = Accelerator(cpu=not torch.cuda.is_available())
+    torch.manual_seed(settings.seed)
+    module = job.module
+    params = [p for p in module.parameters() if p.requires_grad]
+    raw_opt = torch.optim.AdamW(params, lr=settings.learning_rate, weight_decay=0.01)
+    module, opt = accelerator.prepare(module, raw_opt)
+
+    boost = context_dependent_batches(train) if settings.context_oversampling > 1 else set()
+    weights = [settings.context_oversampling if ex.batch_id in boost else 1 for ex in train]
+    per_epoch = math.ceil(sum(weights) / accelerator.num_processes)
+    batches_per_epoch = math.ceil(per_epoch / settings.batch_size)
+    accum = max(1, settings.gradient_accumulation)
+    steps_per_epoch = math.ceil(batches_per_epoch / accum)
+    total_steps = steps_per_epoch * settings.epochs
+
+    history: list[EpochMetrics] = []
+    step = 0
+    first_epoch = 1
+    stopped = False
+    last_dir = work / "last"
+    if resume and (last_dir / "state.json").exists():
+        state = json.loads((last_dir / "state.json").read_text())
+        module.load_state_dict(load_file(str(last_dir / "trainable.safetensors")), strict=False)
+        _load_optimizer(raw_opt, load_file(str(last_dir / "optimizer.safetensors")), state["param_groups"])
+        history = [EpochMetrics(**h) for h in state["history"]]
+        step = int(state["step"])
+        first_epoch = len(history) + 1
+        stopped = bool(state.get("stopped", False))
+    elif work.exists():
+        shutil.rmtree(work)
+    start_step = step  # the scheduler counts from 0 at construction, also on resume
+    scheduler = torch.optim.lr_scheduler.LambdaLR(
+        raw_opt, lambda s: linear_warmup_decay(s + start_step, settings.warmup_steps, total_steps)
+    )
+
+    cached_ok = False
+    if settings.frozen_encoder_epochs >= first_epoch:
+        cached_ok = job.cache_encoder(train)
+    loop_start = time.perf_counter()
+    for epoch in range(first_epoch, settings.epochs + 1):
+        if stopped:
+            break
+        t0 = time.perf_counter()
+        torch.manual_seed(settings.seed + epoch)
+        cached = cached_ok and epoch <= settings.frozen_encoder_epochs
+        order = _epoch_order(
+            len(train), weights, settings.seed, epoch,
+            accelerator.process_index, accelerator.num_processes,
+        )
+        module.train()
+        loss_sum, loss_n = 0.0, 0
+        chunks = [order[i : i + settings.batch_size] for i in range(0, len(order), settings.batch_size)]
+        for i, idxs in enumerate(chunks):
+            batch = {
+                k: v.to(accelerator.device)
+                for k, v in job.collate([train[j] for j in idxs], cached=cached).items()
+            }
+            group = min(accum, len(chunks) - (i // accum) * accum)
+            loss = module(**batch)
+            accelerator.backward(loss / group)
+            loss_sum += float(loss.detach()) * len(idxs)
+            loss_n += len(idxs)
+            if (i + 1) % accum == 0 or i + 1 == len(chunks):
+                accelerator.clip_grad_norm_(params, 1.0)
+                opt.step()
+                scheduler.step()
+                opt.zero_grad()
+                step += 1
+                if progress is not None:
+                    per_step = (time.perf_counter() - loop_start) / (step - start_step)
+                    progress(step, total_steps, float(loss.detach()), per_step * (total_steps - step))
+        val_loss, tok_acc, seq_acc = evaluate(job, accelerator, val, settings)
+        metrics = EpochMetrics(
+            epoch=epoch,
+            train_loss=loss_sum / max(1, loss_n),
+            val_loss=val_loss,
+            token_accuracy=tok_acc,
+            sequence_accuracy=seq_acc,
+            seconds=time.perf_counter() - t0,
+            steps=step,
+        )
+        history.append(metrics)
+        best = best_epoch_index(
+            [h.sequence_accuracy for h in history], [h.val_loss for h in history]
+        )
+        if best == len(history) - 1:
+            atomic_write(work / "best", job.save)
+        stopped = should_stop_early(
+            [h.train_loss for h in history],
+            settings.early_stopping_patience,
+            settings.early_stopping_threshold,
+        )
+        _write_checkpoint(last_dir, module, raw_opt, history, step, stopped)
+
+    best = best_epoch_index([h.sequence_accuracy for h in history], [h.val_loss for h in history])
+    if not (work / "best").exists():
+        atomic_write(work / "best", job.save)
+    if out_dir.exists():
+        shutil.rmtree(out_dir)
+    os.replace(work / "best", out_dir)
+    shutil.rmtree(work, ignore_errors=True)
+    total = sum(p.numel() for p in job.module.parameters())
+    return TrainResult(
+        output_dir=out_dir,
+        history=tuple(history),
+        best_epoch=history[best].epoch,
+        trainable_parameters=sum(p.numel() for p in params),
+        total_parameters=total,
+        seconds=time.perf_counter() - started,
+        peak_rss_mb=peak_rss_mb(),
+        stopped_early=stopped and len(history) < settings.epochs,
+    )
+
+
+def _write_checkpoint(
+    directory: Path,
+    module: torch.nn.Module,
+    opt: torch.optim.Optimizer,
+    history: Sequence[EpochMetrics],
+    step: int,
+    stopped: bool,
+) -> None:
+    tensors, groups = _optimizer_tensors(opt)
+
+    def write(tmp: Path) -> None:
+        save_file(_trainable_state(module), str(tmp / "trainable.safetensors"))
+        save_file(tensors, str(tmp / "optimizer.safetensors"))
+        state = {
+            "history": [h.__dict__ for h in history],
+            "step": step,
+            "stopped": stopped,
+            "param_groups": groups,
+        }
+        (tmp / "state.json").write_text(json.dumps(state))
+
+    atomic_write(directory, write)

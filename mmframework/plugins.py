@@ -1,0 +1,260 @@
+"""The plugin host: discovery in a fixed order, and a typed facade with one method per hook.
+
+Discovery order: built-ins, entry points in group ``mmframework``, then a local plugins dir
+(``--plugins-dir`` / ``MMF_PLUGINS_DIR``), then ``check_pending()``. A plugin that fails to import is
+recorded by name in ``failures`` and does not stop the others. There is no global host: ``make_host``
+builds a fresh one, so tests never share state.
+"""
+
+from __future__ import annotations
+
+import importlib
+import importlib.metadata
+import importlib.util
+import os
+import sys
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from types import ModuleType
+from typing import TYPE_CHECKING, Any, TypeVar
+
+import pluggy
+
+from mmframework import hookspecs
+from mmframework.errors import MmfError, PluginError
+
+if TYPE_CHECKING:
+    from mmframework.events import ManagerEvent
+    from mmframework.memory import MissionMemory
+    from mmframework.spec.models import Operation, VehicleSpec
+
+ENTRY_POINT_GROUP = "mmframework"
+BUILTIN_MODULES = ("mmframework.builtins",)
+T = TypeVar("T")
+
+
+@dataclass(frozen=True)
+class PluginFailure:
+    """A plugin that could not be loaded."""
+
+    name: str
+    error: str
+
+
+@dataclass
+class Registry:
+    """Names contributed by plugins to one contribution hook, with the plugin that gave each."""
+
+    kind: str
+    items: dict[str, Any] = field(default_factory=dict)
+    owners: dict[str, str] = field(default_factory=dict)
+
+    def add(self, owner: str, name: str, value: Any) -> None:
+        if name in self.items:
+            msg = f"{self.kind} {name!r} is registered by both {self.owners[name]!r} and {owner!r}"
+            raise PluginError(msg)
+        self.items[name] = value
+        self.owners[name] = owner
+
+    def get(self, name: str) -> Any:
+        try:
+            return self.items[name]
+        except KeyError:
+            known = ", ".join(sorted(self.items)) or "none"
+            raise MmfError(f"unknown {self.kind} {name!r} (known: {known})") from None
+
+
+class PluginHost:
+    """A typed facade over a pluggy manager."""
+
+    def __init__(self) -> None:
+        self.pm = pluggy.PluginManager("mmframework")
+        self.pm.add_hookspecs(hookspecs)
+        self.failures: list[PluginFailure] = []
+        self._registries: dict[str, Registry] = {}
+
+    # ------------------------------------------------------------------ discovery
+
+    def load(self, plugins_dir: Path | None = None, *, entry_points: bool = True) -> PluginHost:
+        """Discover plugins in the documented order and check every hookimpl names a real hook."""
+        for module in BUILTIN_MODULES:
+            self.pm.register(importlib.import_module(module), name=module.rsplit(".", 1)[-1])
+        if entry_points:
+            self._load_entry_points()
+        folder = plugins_dir or (Path(os.environ["MMF_PLUGINS_DIR"]) if os.environ.get("MMF_PLUGINS_DIR") else None)
+        if folder is not None:
+            self._load_dir(folder)
+        try:
+            self.pm.check_pending()
+        except pluggy.PluginValidationError as exc:
+            raise PluginError(str(exc)) from None
+        return self
+
+    def _load_entry_points(self) -> None:
+        seen: set[str] = set()
+        for ep in importlib.metadata.entry_points(group=ENTRY_POINT_GROUP):
+            # The same distribution can appear twice through symlinked site-packages paths.
+            if ep.name in seen:
+                continue
+            seen.add(ep.name)
+            try:
+                plugin = ep.load()
+            except Exception as exc:  # noqa: BLE001 - a broken plugin must not take down the CLI
+                self.failures.append(PluginFailure(ep.name, f"{type(exc).__name__}: {exc}"))
+                continue
+            self._register(plugin, ep.name)
+
+    def _load_dir(self, folder: Path) -> None:
+        if not folder.is_dir():
+            raise PluginError(f"plugins dir not found: {folder}")
+        for path in sorted(folder.iterdir()):
+            if path.name.startswith((".", "_")):
+                continue
+            if path.suffix == ".py":
+                self._load_file(path.stem, path)
+            elif (path / "__init__.py").is_file():
+                self._load_file(path.name, path / "__init__.py", package_dir=path)
+            elif (path / "src").is_dir():
+                # A scaffolded plugin project: load its package from src/.
+                for pkg in sorted((path / "src").iterdir()):
+                    if (pkg / "__init__.py").is_file():
+                        self._load_file(pkg.name, pkg / "__init__.py", package_dir=pkg)
+
+    def _load_file(self, name: str, file: Path, package_dir: Path | None = None) -> None:
+        if self.pm.get_plugin(name) is not None or name in sys.modules and _same_file(sys.modules[name], file):
+            module = sys.modules.get(name)
+            if module is not None and self.pm.is_registered(module):
+                return
+        try:
+            spec = importlib.util.spec_from_file_location(
+                name, file, submodule_search_locations=[str(package_dir)] if package_dir else None)
+            if spec is None or spec.loader is None:
+                raise ImportError(f"cannot import {file}")
+            module = importlib.util.module_from_spec(spec)
+            sys.modules[name] = module
+            spec.loader.exec_module(module)
+        except Exception as exc:  # noqa: BLE001 - reported by name, the others still load
+            sys.modules.pop(name, None)
+            self.failures.append(PluginFailure(name, f"{type(exc).__name__}: {exc}"))
+            return
+        self._register(module, name)
+
+    def _register(self, plugin: object, name: str) -> None:
+        if self.pm.get_plugin(name) is not None or self.pm.is_registered(plugin):
+            return
+        try:
+            self.pm.register(plugin, name=name)
+        except ValueError as exc:
+            self.failures.append(PluginFailure(name, str(exc)))
+
+    # ------------------------------------------------------------------ introspection
+
+    def plugin_names(self) -> list[str]:
+        """Names of the registered plugins, built-ins first."""
+        return [name for name, _ in self.pm.list_name_plugin()]
+
+    def hooks_of(self, name: str) -> list[str]:
+        """Hook names a registered plugin implements."""
+        plugin = self.pm.get_plugin(name)
+        return sorted(h.name for h in self.pm.get_hookcallers(plugin) or [])
+
+    def version_of(self, name: str) -> str:
+        """The distribution version of a plugin, or '-' when it has none (built-ins, local files)."""
+        for dist, plugin in self.pm.list_plugin_distinfo():
+            if plugin is self.pm.get_plugin(name):
+                return str(dist.version)
+        return "-"
+
+    # ------------------------------------------------------------------ contribution hooks
+
+    def _collect(self, kind: str, hook: str) -> Registry:
+        if kind in self._registries:
+            return self._registries[kind]
+        registry = Registry(kind)
+        caller = getattr(self.pm.hook, hook)
+        for impl in caller.get_hookimpls():
+            owner = self.pm.get_name(impl.plugin) or "?"
+            impl.function(register=lambda n, v, _o=owner: registry.add(_o, n, v))
+        self._registries[kind] = registry
+        return registry
+
+    def vehicles(self) -> Registry:
+        """Vehicle name to spec path."""
+        return self._collect("vehicle", "register_vehicles")
+
+    def behaviours(self) -> Registry:
+        """Behaviour name to leaf factory."""
+        return self._collect("behaviour", "register_behaviours")
+
+    def model_backends(self) -> Registry:
+        """Backend name to backend factory."""
+        return self._collect("model backend", "register_model_backends")
+
+    def paraphrasers(self) -> Registry:
+        """Paraphraser name to factory."""
+        return self._collect("paraphraser", "register_paraphrasers")
+
+    # ------------------------------------------------------------------ other hooks
+
+    def render_memory_context(self, spec: VehicleSpec, memory: MissionMemory, command: str) -> list[str] | None:
+        """A plugin's context sentences for ``command``, or None to use the keyword filter."""
+        result: list[str] | None = self.pm.hook.render_memory_context(spec=spec, memory=memory, command=command)
+        return result
+
+    def extra_operations(self, spec: VehicleSpec) -> list[Operation]:
+        """Operations plugins supply at call time, in plugin order."""
+        results: list[list[Operation] | None] = self.pm.hook.extra_operations(spec=spec)
+        return [op for ops in reversed(results) if ops for op in ops]
+
+    def build_extra_examples(self, spec: VehicleSpec, seed: int) -> list[dict[str, Any]]:
+        """Extra dataset cases from every plugin."""
+        results: list[list[dict[str, Any]] | None] = self.pm.hook.build_extra_examples(spec=spec, seed=seed)
+        return [case for cases in reversed(results) if cases for case in cases]
+
+    def make_world(self, spec: VehicleSpec, scenario: Path | None, seed: int) -> Any:
+        """The vehicle's world or simulator, or None when no plugin makes one."""
+        return self.pm.hook.make_world(spec=spec, scenario=scenario, seed=seed)
+
+    def ingest_logs(self, path: Path, vehicle: str | None) -> Any:
+        """An ``IngestResult`` from the first plugin that reads ``path``."""
+        return self.pm.hook.ingest_logs(path=path, vehicle=vehicle)
+
+    def observe_manager_event(self, event: ManagerEvent) -> None:
+        """Tell every plugin about a manager step."""
+        self.pm.hook.observe_manager_event(event=event)
+
+    def run_experiment(self, vehicle: str, out: Path, quick: bool) -> Path | None:
+        """Run a vehicle's experiment harness; None when no plugin has one."""
+        result: Path | None = self.pm.hook.run_experiment(vehicle=vehicle, out=out, quick=quick)
+        return result
+
+    # ------------------------------------------------------------------ vehicles
+
+    def spec_path(self, name_or_path: str) -> Path:
+        """The spec file of a registered vehicle, or the path itself when it is a file."""
+        candidate = Path(name_or_path)
+        if candidate.suffix in {".yaml", ".yml"} or candidate.is_file():
+            return candidate
+        path: Path = self.vehicles().get(name_or_path)
+        return path
+
+    def load_vehicle(self, name_or_path: str) -> VehicleSpec:
+        """Load and validate a vehicle spec by vehicle name or file path."""
+        from mmframework.spec import load_spec
+
+        return load_spec(self.spec_path(name_or_path))
+
+
+def _same_file(module: ModuleType, file: Path) -> bool:
+    return getattr(module, "__file__", None) == str(file)
+
+
+def make_host(plugins_dir: Path | None = None, *, entry_points: bool = True) -> PluginHost:
+    """A fresh, loaded plugin host."""
+    return PluginHost().load(plugins_dir, entry_points=entry_points)
+
+
+
+
+__all__ = ["ENTRY_POINT_GROUP", "PluginFailure", "PluginHost", "Registry", "make_host"]

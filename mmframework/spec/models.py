@@ -1,0 +1,331 @@
+"""Pydantic models of the YAML vehicle spec: the boundary between a vehicle's files and the framework.
+
+Every field carries a description so that ``schemas/vehicle.schema.json`` documents itself.
+Cross-references are checked after the sections load, with messages naming both ends.
+"""
+
+from __future__ import annotations
+
+from typing import Annotated, Any, Literal, Union
+
+from pydantic import BaseModel, ConfigDict, Field, model_validator
+
+PromptType = Literal["classic", "clarification", "failure", "repeat"]
+
+
+class StrictModel(BaseModel):
+    """Base of every spec model: unknown keys are errors, objects are frozen once loaded."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+# --------------------------------------------------------------------------- vehicle
+
+
+class VehicleInfo(StrictModel):
+    name: str = Field(description="Vehicle name, also the plugin's vehicle id (letters, digits, _).",
+                      pattern=r"^[a-z][a-z0-9_]*$")
+    description: str = Field(description="One or two sentences on what the vehicle does.")
+
+
+# --------------------------------------------------------------------------- model
+
+
+class LoraSettings(StrictModel):
+    r: int = Field(8, ge=1, description="LoRA rank (thesis 4.3.2: 8).")
+    alpha: int = Field(16, ge=1, description="LoRA alpha; alpha/r scales the adapter update.")
+    dropout: float = Field(0.1, ge=0.0, lt=1.0, description="Dropout on the LoRA path.")
+    target_modules: list[str] | None = Field(
+        None, description="Module names LoRA wraps; null lets the backend choose all its linear layers.")
+
+
+class TrainingSettings(StrictModel):
+    epochs: int = Field(10, ge=1, description="Maximum number of epochs.")
+    batch_size: int = Field(8, ge=1, description="Examples per optimiser micro-batch.")
+    gradient_accumulation: int = Field(2, ge=1, description="Micro-batches per optimiser step.")
+    learning_rate: float = Field(5e-4, gt=0, description="Peak learning rate after warm-up.")
+    warmup_steps: int = Field(50, ge=0, description="Linear warm-up steps, then linear decay to zero.")
+    early_stopping_patience: int = Field(3, ge=1, description="Epochs the loss may stay flat before stopping.")
+    early_stopping_threshold: float = Field(
+        0.05, ge=0, description="A loss change below this counts as flat for early stopping.")
+    seed: int = Field(13, description="Seed for initialisation and shuffling.")
+
+
+class GenerationSettings(StrictModel):
+    max_new_tokens: int = Field(32, ge=1, description="Longest plan, in output tokens.")
+    num_beams: int = Field(1, ge=1, description="Beam width; 1 is greedy.")
+
+
+class ModelSpec(StrictModel):
+    backend: str = Field("minilm-seq2seq", description="Registered model backend name.")
+    base_model: str | None = Field(
+        None, description="Local folder or Hugging Face id of the base model; null uses the backend default.")
+    lora: LoraSettings = Field(default_factory=LoraSettings, description="LoRA adapter settings.")
+    training: TrainingSettings = Field(default_factory=TrainingSettings, description="Training schedule.")
+    generation: GenerationSettings = Field(default_factory=GenerationSettings, description="Decoding settings.")
+    constrained_decoding: bool = Field(
+        True, description="Only declared tags separated by ', ' can be generated.")
+
+
+# --------------------------------------------------------------------------- operations
+
+
+class OperationParameter(StrictModel):
+    name: str = Field(description="Parameter name passed to the subtree's behaviours.")
+    type: Literal["str", "int", "float", "bool"] = Field("str", description="Parameter type.")
+    default: Any = Field(None, description="Value used when nothing else sets it.")
+    description: str = Field("", description="What the parameter means.")
+
+
+class Operation(StrictModel):
+    tag: str = Field(description="Name tag the planner outputs, e.g. 'find yellow buoy'.",
+                     pattern=r"^[a-z0-9][a-z0-9 _\-]*$")
+    description: str = Field(description="What the operation does, for operators and docs.")
+    subtree: str | None = Field(
+        None, description="Behavior tree run for this tag; null for tags handled by the manager (skip).")
+    parameters: list[OperationParameter] = Field(default_factory=list, description="Optional parameters.")
+
+
+# --------------------------------------------------------------------------- behavior trees
+
+
+class BehaviourNode(StrictModel):
+    type: Literal["behaviour"] = Field(description="A leaf that names a registered behaviour.")
+    behaviour: str = Field(description="Registered behaviour name, e.g. 'rami.survey'.")
+    name: str | None = Field(None, description="Node name shown in trees and events.")
+    params: dict[str, Any] = Field(default_factory=dict, description="Keyword arguments for the behaviour.")
+
+
+class SubtreeRef(StrictModel):
+    type: Literal["subtree"] = Field(description="Inline another named subtree.")
+    subtree: str = Field(description="Name of a subtree in behavior_trees.")
+    name: str | None = Field(None, description="Node name shown in trees.")
+
+
+class CompositeNode(StrictModel):
+    type: Literal["sequence", "selector", "parallel"] = Field(
+        description="Sequence (all succeed), selector (first success) or parallel.")
+    name: str | None = Field(None, description="Node name shown in trees and events.")
+    memory: bool = Field(True, description="Sequence/selector: resume from the running child.")
+    policy: Literal["success_on_all", "success_on_one"] = Field(
+        "success_on_all", description="Parallel only: when the parallel succeeds.")
+    children: list[TreeNode] = Field(min_length=1, description="Child nodes, ticked in order.")
+
+
+class DecoratorNode(StrictModel):
+    type: Literal["retry", "timeout", "inverter", "success_is_failure", "failure_is_success",
+                  "running_is_failure", "one_shot", "repeat"] = Field(description="Decorator kind.")
+    name: str | None = Field(None, description="Node name shown in trees.")
+    attempts: int = Field(3, ge=1, description="retry: failures allowed; repeat: successes required.")
+    duration: float = Field(10.0, gt=0, description="timeout: seconds of mission time before failure.")
+    child: TreeNode = Field(description="The decorated node.")
+
+
+TreeNode = Annotated[Union[BehaviourNode, SubtreeRef, CompositeNode, DecoratorNode],
+                     Field(discriminator="type")]
+CompositeNode.model_rebuild()
+DecoratorNode.model_rebuild()
+
+
+# --------------------------------------------------------------------------- memory
+
+
+class MemoryField(StrictModel):
+    name: str = Field(description="Field name; also its blackboard key and its name in test files.",
+                      pattern=r"^[a-z][a-z0-9_]*$")
+    type: Literal["bool", "int", "str", "list"] = Field(description="Value type.")
+    default: Any = Field(description="Value at mission start.")
+    minimum: int | None = Field(None, description="int only: smallest value.")
+    maximum: int | None = Field(None, description="int only: largest value.")
+    choices: list[str] | None = Field(None, description="str: allowed values; list: allowed items.")
+    render: str = Field(description="jinja2 template of the context sentence; 'value' is this field, "
+                        "every other field is available by name. Renders empty to add nothing.")
+    description: str = Field("", description="What the field records.")
+
+    @model_validator(mode="after")
+    def _check_default(self) -> MemoryField:
+        from .values import check_memory_value
+
+        check_memory_value(self, self.default, where="default")
+        return self
+
+
+class KeywordFilters(StrictModel):
+    enabled: bool = Field(True, description="False puts the whole memory in every prompt (thesis 7.1).")
+    fields: dict[str, list[str]] = Field(
+        default_factory=dict,
+        description="Memory field to the keywords that select it (whole words, case-insensitive). "
+        "Fields with no entry are always in the context.")
+
+
+# --------------------------------------------------------------------------- prompts
+
+
+class PromptTemplates(StrictModel):
+    classic: str | None = Field(None, description="Template file for the classic prompt (eq. 4).")
+    clarification: str | None = Field(None, description="Template file for the clarification prompt (eq. 5).")
+    failure: str | None = Field(None, description="Template file for the failure prompt (eq. 6, 7).")
+    repeat: str | None = Field(None, description="Template file for the repeat-mission prompt (6.5).")
+    self_reflection: str | None = Field(None, description="Template file for the self-reflection prompt (4.4).")
+    paraphrase: str | None = Field(None, description="Template file for the paraphrase prompt.")
+
+
+class PromptLabels(StrictModel):
+    operations: str = Field("Available operations", description="Label of the operations field.")
+    context: str = Field("Current knowledge", description="Label of the context field.")
+    command: str = Field("Command", description="Label of the command field.")
+    instruction: str = Field("Instruction", description="Label of the instruction field.")
+    previous_response: str = Field("Previous response", description="Label of the previous-response field.")
+    clarification: str = Field("Clarification", description="Label of the clarification field.")
+    failure: str = Field("Failure context", description="Label of the failure-context field.")
+    repeat: str = Field("Repeat mission", description="Label of the repeat-mission field.")
+
+
+class PromptSpec(StrictModel):
+    instruction: str = Field(
+        "Generate a comma separated tasks sequence from the available operations to satisfy the command",
+        description="Instruction of the classic, failure and repeat prompts.")
+    clarification_instruction: str = Field(
+        "Generate a comma separated tasks sequence from the available operations to satisfy the command, "
+        "paying attention to the clarification",
+        description="Instruction of the clarification prompt.")
+    empty_context: str = Field("nothing relevant", description="Context text when no field is selected.")
+    labels: PromptLabels = Field(default_factory=PromptLabels, description="Field labels.")
+    templates: PromptTemplates = Field(
+        default_factory=PromptTemplates,
+        description="Template overrides, paths relative to the spec file; null uses templates/prompts/.")
+
+
+# --------------------------------------------------------------------------- dataset
+
+
+class Correction(StrictModel):
+    previous: list[str] = Field(description="A plausible wrong previous response (tags).")
+    clarifications: list[str] = Field(min_length=1, description="Operator texts that correct it.")
+
+
+class FailureCase(StrictModel):
+    task: str = Field(description="The failed task tag.")
+    events: list[str] = Field(min_length=1, description="Mission events, in time order.")
+    remaining: list[str] = Field(default_factory=list, description="Tags left in the queue.")
+    previous_response: list[str] = Field(default_factory=list, description="The plan that failed.")
+
+
+class DatasetPlan(StrictModel):
+    id: str = Field(description="Batch id, unique in the dataset.", pattern=r"^[a-z0-9_]+$")
+    request: str = Field(description="Name of the request group whose variations command this plan.")
+    plan: list[str] = Field(min_length=1, description="Expected output tags, in order.")
+    memory: list[dict[str, Any]] = Field(
+        default_factory=lambda: [{}],
+        description="Memory states under which this plan is expected: each a partial assignment; a list "
+        "value means any of those values. Unnamed fields take any valid value.")
+    prompt_type: Literal["classic", "failure", "repeat"] = Field(
+        "classic", description="Main prompt type of the batch; clarification examples are added by ratio.")
+    failure: FailureCase | None = Field(None, description="failure batches: the failure context.")
+    repeat: list[str] = Field(default_factory=list, description="repeat batches: operator answers.")
+    repeat_previous: list[str] = Field(default_factory=list, description="repeat batches: the repeated plan.")
+    corrections: list[Correction] = Field(
+        default_factory=list, description="Wrong previous responses and texts correcting them.")
+    context_dependent: bool | None = Field(
+        None, description="Whether the plan depends on memory; null derives it from the request group.")
+    examples: int | None = Field(None, ge=1, description="Examples in this batch; null uses examples_per_batch.")
+    clarification_ratio: float | None = Field(None, ge=0, le=1, description="Override of the batch ratio.")
+
+
+class RequestVariations(StrictModel):
+    train: list[str] = Field(min_length=1, description="Training command variations.")
+    test: list[str] = Field(min_length=1, description="Harder test command variations.")
+
+
+class DatasetSpec(StrictModel):
+    examples_per_batch: int = Field(100, ge=1, description="Examples per output plan (thesis: 100).")
+    clarification_ratio: float = Field(0.3, ge=0, le=1, description="Share of clarification examples (70/30).")
+    validation_fraction: float = Field(0.2, gt=0, lt=1, description="Share of the shuffled set for validation.")
+    test_fraction: float = Field(0.1, gt=0, le=1, description="Test set size relative to the training set.")
+    self_reflection_per_batch: int = Field(
+        20, ge=0, description="Self-reflection examples per batch (not counted in the batch).")
+    seed: int = Field(13, description="Seed of the dataset builder.")
+    confirmations: list[str] = Field(
+        default_factory=lambda: ["yes, that is correct", "confirmed", "yes, go ahead"],
+        description="Operator texts that confirm a correct previous response.")
+    constraints: list[str] = Field(
+        default_factory=list,
+        description="jinja2 expressions over memory fields that every generated memory state satisfies.")
+    requests: dict[str, RequestVariations] = Field(description="Request group name to command variations.")
+    plans: list[DatasetPlan] = Field(min_length=1, description="One entry per expected output plan.")
+
+
+# --------------------------------------------------------------------------- confidence
+
+
+class ConfidenceSpec(StrictModel):
+    n_oc: int = Field(7, ge=1, description="Command variants for Observed Consistency.")
+    oc_temperature: float = Field(0.9, ge=0, description="Paraphrase temperature for OC variants.")
+    n_src: int = Field(5, ge=1, description="Command variants for Self-reflection Certainty.")
+    src_temperature: float = Field(0.3, ge=0, description="Paraphrase temperature for SRC variants.")
+    beta: float = Field(0.8, ge=0, le=1, description="CS = beta*OC + (1-beta)*SRC.")
+    threshold: float = Field(50.0, ge=0, le=100, description="CS below this (percent) asks for clarification.")
+    paraphraser: str = Field("lexical", description="Registered paraphraser name.")
+    synonyms: dict[str, list[str]] = Field(default_factory=dict, description="Word or phrase to alternatives.")
+    fillers: list[str] = Field(default_factory=lambda: ["please", "now", "could you"],
+                               description="Words the lexical paraphraser may add or drop.")
+
+
+# --------------------------------------------------------------------------- manager
+
+
+class ManagerSpec(StrictModel):
+    max_clarification_rounds: int = Field(3, ge=1, description="Dialogue rounds before asking to rephrase.")
+    max_replans: int = Field(2, ge=0, description="Automatic re-plans after failures per command.")
+    skip_tag: str = Field("skip", description="Tag that does nothing.")
+    repeat_check: bool = Field(True, description="Ask before repeating a completed task.")
+    completed_field: str | None = Field(
+        None, description="Memory field (list) that records completed tasks; null keeps them outside memory.")
+
+
+# --------------------------------------------------------------------------- the spec
+
+
+class VehicleSpec(StrictModel):
+    """The whole vehicle spec, one YAML file."""
+
+    vehicle: VehicleInfo = Field(description="Name and description.")
+    model: ModelSpec = Field(default_factory=ModelSpec, description="Planner model and training.")
+    operations: list[Operation] = Field(min_length=1, description="Operations the planner may choose.")
+    operations_source: str | None = Field(
+        None, description="Plugin hook that supplies extra operations at every call (e.g. a missions file).")
+    behavior_trees: dict[str, TreeNode] = Field(default_factory=dict, description="Named subtrees.")
+    memory: list[MemoryField] = Field(default_factory=list, description="Mission memory fields.")
+    keyword_filters: KeywordFilters = Field(default_factory=KeywordFilters, description="Context filter.")
+    prompts: PromptSpec = Field(default_factory=PromptSpec, description="Prompt texts and templates.")
+    dataset: DatasetSpec = Field(description="Dataset templates.")
+    confidence: ConfidenceSpec = Field(default_factory=ConfidenceSpec, description="Confidence scoring.")
+    manager: ManagerSpec = Field(default_factory=ManagerSpec, description="Manager behaviour.")
+
+    @model_validator(mode="after")
+    def _check_references(self) -> VehicleSpec:
+        from .references import check_references
+
+        check_references(self)
+        return self
+
+    @property
+    def tags(self) -> list[str]:
+        """Declared operation tags, in spec order."""
+        return [op.tag for op in self.operations]
+
+    def operation(self, tag: str) -> Operation:
+        """The operation with this tag."""
+        for op in self.operations:
+            if op.tag == tag:
+                return op
+        msg = f"unknown operation tag {tag!r}"
+        raise KeyError(msg)
+
+    def memory_field(self, name: str) -> MemoryField:
+        """The memory field with this name."""
+        for field in self.memory:
+            if field.name == name:
+                return field
+        msg = f"unknown memory field {name!r}"
+        raise KeyError(msg)

@@ -1,0 +1,1 @@
+"""mmframework vehicle plugin rami_poc."""

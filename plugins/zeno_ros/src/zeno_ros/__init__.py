@@ -1,0 +1,1 @@
+"""mmframework vehicle plugin zeno_ros."""
