@@ -35,9 +35,7 @@ def events_to_sentences(events: Iterable[MissionEvent], min_level: str = "INFO")
     return sentences
 
 
-def format_events(
-    events: Iterable[MissionEvent], sep: str = " | ", min_level: str = "INFO"
-) -> str:
+def format_events(events: Iterable[MissionEvent], sep: str = " | ", min_level: str = "INFO") -> str:
     """Join the event sentences with ``sep``, as in ``Mission 1 started. | ...``."""
     return sep.join(events_to_sentences(events, min_level=min_level))
 

@@ -11,26 +11,23 @@ from typing import TYPE_CHECKING, get_args
 import numpy as np
 from rosbags.rosbag1 import Writer as Writer1
 from rosbags.rosbag1 import WriterError as WriterError1
-from rosbags.rosbag2 import StoragePlugin, WriterError as WriterError2
+from rosbags.rosbag2 import StoragePlugin
 from rosbags.rosbag2 import Writer as Writer2
-from rosbags.typesys.stores.ros1_noetic import (
-    builtin_interfaces__msg__Time as Time1,
-    rosgraph_msgs__msg__Log as Log1,
-    std_msgs__msg__Header as Header1,
-)
-from rosbags.typesys.stores.ros2_humble import (
-    builtin_interfaces__msg__Time as Time2,
-    geometry_msgs__msg__Point as Point,
-    geometry_msgs__msg__Pose as Pose,
-    geometry_msgs__msg__PoseWithCovariance as PoseWithCovariance,
-    geometry_msgs__msg__Quaternion as Quaternion,
-    geometry_msgs__msg__Twist as Twist,
-    geometry_msgs__msg__TwistWithCovariance as TwistWithCovariance,
-    geometry_msgs__msg__Vector3 as Vector3,
-    nav_msgs__msg__Odometry as Odometry,
-    rcl_interfaces__msg__Log as Log2,
-    std_msgs__msg__Header as Header2,
-)
+from rosbags.rosbag2 import WriterError as WriterError2
+from rosbags.typesys.stores.ros1_noetic import builtin_interfaces__msg__Time as Time1
+from rosbags.typesys.stores.ros1_noetic import rosgraph_msgs__msg__Log as Log1
+from rosbags.typesys.stores.ros1_noetic import std_msgs__msg__Header as Header1
+from rosbags.typesys.stores.ros2_humble import builtin_interfaces__msg__Time as Time2
+from rosbags.typesys.stores.ros2_humble import geometry_msgs__msg__Point as Point
+from rosbags.typesys.stores.ros2_humble import geometry_msgs__msg__Pose as Pose
+from rosbags.typesys.stores.ros2_humble import geometry_msgs__msg__PoseWithCovariance as PoseWithCovariance
+from rosbags.typesys.stores.ros2_humble import geometry_msgs__msg__Quaternion as Quaternion
+from rosbags.typesys.stores.ros2_humble import geometry_msgs__msg__Twist as Twist
+from rosbags.typesys.stores.ros2_humble import geometry_msgs__msg__TwistWithCovariance as TwistWithCovariance
+from rosbags.typesys.stores.ros2_humble import geometry_msgs__msg__Vector3 as Vector3
+from rosbags.typesys.stores.ros2_humble import nav_msgs__msg__Odometry as Odometry
+from rosbags.typesys.stores.ros2_humble import rcl_interfaces__msg__Log as Log2
+from rosbags.typesys.stores.ros2_humble import std_msgs__msg__Header as Header2
 
 from mmframework.logs.errors import BagError
 from mmframework.logs.events import BagFormat
@@ -74,7 +71,7 @@ class BagWriter:
         ...     bag.log(1_000, "INFO", "/manager", "Mission 1 started.")
     """
 
-    def __init__(self, path: str | PathLike[str], format: BagFormat = "ros2-mcap") -> None:  # noqa: A002
+    def __init__(self, path: str | PathLike[str], format: BagFormat = "ros2-mcap") -> None:
         """Prepare a writer; nothing is created until :meth:`open`.
 
         Args:
@@ -134,9 +131,7 @@ class BagWriter:
         self._check_target_free()
         try:
             self.path.parent.mkdir(parents=True, exist_ok=True)
-            self._tmpdir = Path(
-                tempfile.mkdtemp(prefix=f".{self.path.name}.", suffix=".partial", dir=self.path.parent)
-            )
+            self._tmpdir = Path(tempfile.mkdtemp(prefix=f".{self.path.name}.", suffix=".partial", dir=self.path.parent))
             inner = self._inner_path()
             if self._ros_version == 1:
                 self._writer = Writer1(inner)
@@ -292,7 +287,7 @@ class BagWriter:
             )
             self._write(ROSOUT_TOPIC, "rcl_interfaces/msg/Log", time_ns, message)
 
-    def odometry(  # noqa: PLR0913 - mirrors the vehicle state fields
+    def odometry(
         self,
         time_ns: int,
         x: float,
@@ -346,7 +341,7 @@ class BagWriter:
         )
         self._write(ODOM_TOPIC, "nav_msgs/msg/Odometry", time_ns, message)
 
-    def mission_status(  # noqa: PLR0913 - one argument per message field
+    def mission_status(
         self,
         time_ns: int,
         tag: str,
