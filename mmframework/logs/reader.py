@@ -304,8 +304,8 @@ def ingest_bag(path: str | PathLike[str]) -> IngestResult:
             unsupported extension.
     """
     given = Path(path)
-    source = _resolve(given)
     try:
+        source = _resolve(given)
         acc = _collect(source, source.paths)
         if source.storage_files and acc.read_count < acc.declared_count:
             # rosbags drops messages whose QoS in metadata.yaml differs from the

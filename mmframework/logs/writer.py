@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 import shutil
 import tempfile
+from contextlib import suppress
 from pathlib import Path
 from typing import TYPE_CHECKING, get_args
 
@@ -176,7 +177,9 @@ class BagWriter:
     def _discard(self) -> None:
         writer, self._writer = self._writer, None
         if writer is not None:
-            writer.abort()
+            # Cleanup runs while another error propagates; it must not replace it.
+            with suppress(Exception):
+                writer.abort()
         tmpdir, self._tmpdir = self._tmpdir, None
         if tmpdir is not None:
             shutil.rmtree(tmpdir, ignore_errors=True)
