@@ -1,3 +1,57 @@
-"""Built-in features, loaded as a plugin exactly like third-party ones."""
+"""Built-in features, loaded as a plugin exactly like third-party ones.
+
+Factories import their modules only when called, so loading the plugin never imports torch.
+"""
 
 from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+import mmframework
+from mmframework.hookspecs import RegisterBackend, RegisterParaphraser
+
+if TYPE_CHECKING:
+    from mmframework.confidence.paraphrase import Paraphraser
+    from mmframework.planner.backend import ModelBackend, PlannerModel
+    from mmframework.spec.models import VehicleSpec
+
+
+def _minilm_seq2seq() -> ModelBackend:
+    from mmframework.planner.minilm_seq2seq import MiniLMSeq2SeqBackend
+
+    return MiniLMSeq2SeqBackend()
+
+
+def _hf_seq2seq() -> ModelBackend:
+    from mmframework.planner import hf_seq2seq
+
+    backend: ModelBackend = hf_seq2seq.HfSeq2SeqBackend()
+    return backend
+
+
+def _lexical(spec: VehicleSpec, planner: PlannerModel | None = None) -> Paraphraser:
+    from mmframework.confidence.paraphrase import LexicalParaphraser
+
+    return LexicalParaphraser(spec)
+
+
+def _model(spec: VehicleSpec, planner: PlannerModel | None = None) -> Paraphraser:
+    from mmframework.confidence.paraphrase import ModelParaphraser
+    from mmframework.errors import MmfError
+
+    if planner is None:
+        raise MmfError("the 'model' paraphraser needs a loaded planner")
+    return ModelParaphraser(spec, planner)
+
+
+@mmframework.hookimpl
+def register_model_backends(register: RegisterBackend) -> None:
+    register("minilm-seq2seq", _minilm_seq2seq)
+    register("hf-seq2seq", _hf_seq2seq)
+
+
+@mmframework.hookimpl
+def register_paraphrasers(register: RegisterParaphraser) -> None:
+    register("lexical", _lexical)
+    register("model", _model)
+

@@ -13,8 +13,15 @@ class SpecError(MmfError):
     The message reads like ``vehicle.yaml:42: operations.2.subtree: unknown subtree``.
     """
 
-    def __init__(self, message: str, *, file: str | None = None, line: int | None = None,
-                 field: str | None = None, hint: str | None = None) -> None:
+    def __init__(
+        self,
+        message: str,
+        *,
+        file: str | None = None,
+        line: int | None = None,
+        field: str | None = None,
+        hint: str | None = None,
+    ) -> None:
         self.file = file
         self.line = line
         self.field = field

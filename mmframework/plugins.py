@@ -13,7 +13,6 @@ import importlib.metadata
 import importlib.util
 import os
 import sys
-from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 from types import ModuleType
@@ -73,6 +72,7 @@ class PluginHost:
         self.pm.add_hookspecs(hookspecs)
         self.failures: list[PluginFailure] = []
         self._registries: dict[str, Registry] = {}
+        self._versions: dict[str, str] = {}
 
     # ------------------------------------------------------------------ discovery
 
@@ -104,6 +104,8 @@ class PluginHost:
                 self.failures.append(PluginFailure(ep.name, f"{type(exc).__name__}: {exc}"))
                 continue
             self._register(plugin, ep.name)
+            if ep.dist is not None:
+                self._versions[ep.name] = ep.dist.version
 
     def _load_dir(self, folder: Path) -> None:
         if not folder.is_dir():
@@ -122,13 +124,14 @@ class PluginHost:
                         self._load_file(pkg.name, pkg / "__init__.py", package_dir=pkg)
 
     def _load_file(self, name: str, file: Path, package_dir: Path | None = None) -> None:
-        if self.pm.get_plugin(name) is not None or name in sys.modules and _same_file(sys.modules[name], file):
+        if self.pm.get_plugin(name) is not None or (name in sys.modules and _same_file(sys.modules[name], file)):
             module = sys.modules.get(name)
             if module is not None and self.pm.is_registered(module):
                 return
         try:
             spec = importlib.util.spec_from_file_location(
-                name, file, submodule_search_locations=[str(package_dir)] if package_dir else None)
+                name, file, submodule_search_locations=[str(package_dir)] if package_dir else None
+            )
             if spec is None or spec.loader is None:
                 raise ImportError(f"cannot import {file}")
             module = importlib.util.module_from_spec(spec)
@@ -161,10 +164,11 @@ class PluginHost:
 
     def version_of(self, name: str) -> str:
         """The distribution version of a plugin, or '-' when it has none (built-ins, local files)."""
-        for dist, plugin in self.pm.list_plugin_distinfo():
-            if plugin is self.pm.get_plugin(name):
-                return str(dist.version)
-        return "-"
+        if name == "builtins":
+            from mmframework import __version__
+
+            return __version__
+        return self._versions.get(name, "-")
 
     # ------------------------------------------------------------------ contribution hooks
 
@@ -253,8 +257,6 @@ def _same_file(module: ModuleType, file: Path) -> bool:
 def make_host(plugins_dir: Path | None = None, *, entry_points: bool = True) -> PluginHost:
     """A fresh, loaded plugin host."""
     return PluginHost().load(plugins_dir, entry_points=entry_points)
-
-
 
 
 __all__ = ["ENTRY_POINT_GROUP", "PluginFailure", "PluginHost", "Registry", "make_host"]

@@ -15,8 +15,13 @@ from mmframework.errors import SpecError
 @lru_cache(maxsize=1)
 def environment() -> SandboxedEnvironment:
     """A sandboxed environment for user-written templates (spec sentences, prompts, scaffold)."""
-    env = SandboxedEnvironment(undefined=jinja2.StrictUndefined, keep_trailing_newline=False,
-                               trim_blocks=True, lstrip_blocks=True, autoescape=False)
+    env = SandboxedEnvironment(
+        undefined=jinja2.StrictUndefined,
+        keep_trailing_newline=False,
+        trim_blocks=True,
+        lstrip_blocks=True,
+        autoescape=False,
+    )
     return env
 
 

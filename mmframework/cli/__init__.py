@@ -5,7 +5,9 @@ from __future__ import annotations
 
 import sys
 
-import click
+# typer vendors its own click: catch typer's Abort/Exit and its ClickException, not the click package's.
+from typer import Abort, Exit
+from typer._click import ClickException
 
 from mmframework.errors import MmfError
 
@@ -38,12 +40,12 @@ def main(argv: list[str] | None = None) -> int:
             raise
         print(f"error: {exc}", file=sys.stderr)
         return 1
-    except click.exceptions.Abort:
+    except Abort:
         print("aborted", file=sys.stderr)
         return 130
-    except click.exceptions.Exit as exc:
+    except Exit as exc:
         return int(exc.exit_code)
-    except click.ClickException as exc:
+    except ClickException as exc:
         exc.show()
         return exc.exit_code
     except KeyboardInterrupt:

@@ -4,9 +4,12 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
 import typer
+
+if TYPE_CHECKING:
+    from mmframework.plugins import PluginHost
 
 app = typer.Typer(
     name="mmf",
@@ -41,7 +44,7 @@ def _global(
     OPTIONS.traceback = traceback
 
 
-def host():  # type: ignore[no-untyped-def]
+def host() -> PluginHost:
     """A fresh plugin host honouring --plugins-dir."""
     from mmframework.plugins import make_host
 

@@ -40,9 +40,11 @@ def validate_command(
         names = owned
     for name in names:
         spec = h.load_vehicle(name)
-        echo(f"{h.spec_path(name)}: ok ({spec.vehicle.name}: {len(spec.operations)} operations, "
-             f"{len(spec.behavior_trees)} subtrees, {len(spec.memory)} memory fields, "
-             f"{len(spec.dataset.plans)} dataset plans)")
+        echo(
+            f"{h.spec_path(name)}: ok ({spec.vehicle.name}: {len(spec.operations)} operations, "
+            f"{len(spec.behavior_trees)} subtrees, {len(spec.memory)} memory fields, "
+            f"{len(spec.dataset.plans)} dataset plans)"
+        )
 
 
 @app.command("schema")

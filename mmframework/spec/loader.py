@@ -54,16 +54,32 @@ def _clean_loc(raw: tuple[Any, ...]) -> tuple[str, ...]:
     i = 0
     while i < len(loc):
         out.append(loc[i])
-        at_node = (len(out) == 2 and out[0] == "behavior_trees") or out[-1] == "child" or (
-            len(out) >= 2 and out[-2] == "children")
+        at_node = (
+            (len(out) == 2 and out[0] == "behavior_trees")
+            or out[-1] == "child"
+            or (len(out) >= 2 and out[-2] == "children")
+        )
         if at_node and i + 1 < len(loc) and loc[i + 1] in _NODE_TAGS:
             i += 1
         i += 1
     return tuple(out)
 
 
-_NODE_TAGS = {"behaviour", "subtree", "sequence", "selector", "parallel", "retry", "timeout", "inverter",
-              "success_is_failure", "failure_is_success", "running_is_failure", "one_shot", "repeat"}
+_NODE_TAGS = {
+    "behaviour",
+    "subtree",
+    "sequence",
+    "selector",
+    "parallel",
+    "retry",
+    "timeout",
+    "inverter",
+    "success_is_failure",
+    "failure_is_success",
+    "running_is_failure",
+    "one_shot",
+    "repeat",
+}
 
 
 def _first_error(exc: ValidationError) -> tuple[tuple[str, ...], str, str | None]:
@@ -102,8 +118,7 @@ def load_spec(path: Path | str) -> VehicleSpec:
         spec = VehicleSpec.model_validate(data, context={"spec_dir": path.parent})
     except ValidationError as exc:
         loc, msg, hint = _first_error(exc)
-        raise SpecError(msg, file=where, line=line_of(lines, loc), field=".".join(loc) or None,
-                        hint=hint) from None
+        raise SpecError(msg, file=where, line=line_of(lines, loc), field=".".join(loc) or None, hint=hint) from None
     except SpecError as exc:
         loc = tuple(exc.field.split(".")) if exc.field else ()
         raise SpecError(exc.reason, file=where, line=line_of(lines, loc), field=exc.field, hint=exc.hint) from None

@@ -6,9 +6,10 @@ Cross-references are checked after the sections load, with messages naming both 
 
 from __future__ import annotations
 
-from typing import Annotated, Any, Literal, Union
+from pathlib import Path
+from typing import Annotated, Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import BaseModel, ConfigDict, Field, PrivateAttr, ValidationInfo, model_validator
 
 PromptType = Literal["classic", "clarification", "failure", "repeat"]
 
@@ -23,8 +24,9 @@ class StrictModel(BaseModel):
 
 
 class VehicleInfo(StrictModel):
-    name: str = Field(description="Vehicle name, also the plugin's vehicle id (letters, digits, _).",
-                      pattern=r"^[a-z][a-z0-9_]*$")
+    name: str = Field(
+        description="Vehicle name, also the plugin's vehicle id (letters, digits, _).", pattern=r"^[a-z][a-z0-9_]*$"
+    )
     description: str = Field(description="One or two sentences on what the vehicle does.")
 
 
@@ -36,7 +38,8 @@ class LoraSettings(StrictModel):
     alpha: int = Field(16, ge=1, description="LoRA alpha; alpha/r scales the adapter update.")
     dropout: float = Field(0.1, ge=0.0, lt=1.0, description="Dropout on the LoRA path.")
     target_modules: list[str] | None = Field(
-        None, description="Module names LoRA wraps; null lets the backend choose all its linear layers.")
+        None, description="Module names LoRA wraps; null lets the backend choose all its linear layers."
+    )
 
 
 class TrainingSettings(StrictModel):
@@ -47,7 +50,8 @@ class TrainingSettings(StrictModel):
     warmup_steps: int = Field(50, ge=0, description="Linear warm-up steps, then linear decay to zero.")
     early_stopping_patience: int = Field(3, ge=1, description="Epochs the loss may stay flat before stopping.")
     early_stopping_threshold: float = Field(
-        0.05, ge=0, description="A loss change below this counts as flat for early stopping.")
+        0.05, ge=0, description="A loss change below this counts as flat for early stopping."
+    )
     seed: int = Field(13, description="Seed for initialisation and shuffling.")
 
 
@@ -59,12 +63,12 @@ class GenerationSettings(StrictModel):
 class ModelSpec(StrictModel):
     backend: str = Field("minilm-seq2seq", description="Registered model backend name.")
     base_model: str | None = Field(
-        None, description="Local folder or Hugging Face id of the base model; null uses the backend default.")
+        None, description="Local folder or Hugging Face id of the base model; null uses the backend default."
+    )
     lora: LoraSettings = Field(default_factory=LoraSettings, description="LoRA adapter settings.")
     training: TrainingSettings = Field(default_factory=TrainingSettings, description="Training schedule.")
     generation: GenerationSettings = Field(default_factory=GenerationSettings, description="Decoding settings.")
-    constrained_decoding: bool = Field(
-        True, description="Only declared tags separated by ', ' can be generated.")
+    constrained_decoding: bool = Field(True, description="Only declared tags separated by ', ' can be generated.")
 
 
 # --------------------------------------------------------------------------- operations
@@ -78,11 +82,13 @@ class OperationParameter(StrictModel):
 
 
 class Operation(StrictModel):
-    tag: str = Field(description="Name tag the planner outputs, e.g. 'find yellow buoy'.",
-                     pattern=r"^[a-z0-9][a-z0-9 _\-]*$")
+    tag: str = Field(
+        description="Name tag the planner outputs, e.g. 'find yellow buoy'.", pattern=r"^[a-z0-9][a-z0-9 _\-]*$"
+    )
     description: str = Field(description="What the operation does, for operators and docs.")
     subtree: str | None = Field(
-        None, description="Behavior tree run for this tag; null for tags handled by the manager (skip).")
+        None, description="Behavior tree run for this tag; null for tags handled by the manager (skip)."
+    )
     parameters: list[OperationParameter] = Field(default_factory=list, description="Optional parameters.")
 
 
@@ -104,25 +110,34 @@ class SubtreeRef(StrictModel):
 
 class CompositeNode(StrictModel):
     type: Literal["sequence", "selector", "parallel"] = Field(
-        description="Sequence (all succeed), selector (first success) or parallel.")
+        description="Sequence (all succeed), selector (first success) or parallel."
+    )
     name: str | None = Field(None, description="Node name shown in trees and events.")
     memory: bool = Field(True, description="Sequence/selector: resume from the running child.")
     policy: Literal["success_on_all", "success_on_one"] = Field(
-        "success_on_all", description="Parallel only: when the parallel succeeds.")
+        "success_on_all", description="Parallel only: when the parallel succeeds."
+    )
     children: list[TreeNode] = Field(min_length=1, description="Child nodes, ticked in order.")
 
 
 class DecoratorNode(StrictModel):
-    type: Literal["retry", "timeout", "inverter", "success_is_failure", "failure_is_success",
-                  "running_is_failure", "one_shot", "repeat"] = Field(description="Decorator kind.")
+    type: Literal[
+        "retry",
+        "timeout",
+        "inverter",
+        "success_is_failure",
+        "failure_is_success",
+        "running_is_failure",
+        "one_shot",
+        "repeat",
+    ] = Field(description="Decorator kind.")
     name: str | None = Field(None, description="Node name shown in trees.")
     attempts: int = Field(3, ge=1, description="retry: failures allowed; repeat: successes required.")
     duration: float = Field(10.0, gt=0, description="timeout: seconds of mission time before failure.")
     child: TreeNode = Field(description="The decorated node.")
 
 
-TreeNode = Annotated[Union[BehaviourNode, SubtreeRef, CompositeNode, DecoratorNode],
-                     Field(discriminator="type")]
+TreeNode = Annotated[BehaviourNode | SubtreeRef | CompositeNode | DecoratorNode, Field(discriminator="type")]
 CompositeNode.model_rebuild()
 DecoratorNode.model_rebuild()
 
@@ -131,15 +146,18 @@ DecoratorNode.model_rebuild()
 
 
 class MemoryField(StrictModel):
-    name: str = Field(description="Field name; also its blackboard key and its name in test files.",
-                      pattern=r"^[a-z][a-z0-9_]*$")
+    name: str = Field(
+        description="Field name; also its blackboard key and its name in test files.", pattern=r"^[a-z][a-z0-9_]*$"
+    )
     type: Literal["bool", "int", "str", "list"] = Field(description="Value type.")
     default: Any = Field(description="Value at mission start.")
     minimum: int | None = Field(None, description="int only: smallest value.")
     maximum: int | None = Field(None, description="int only: largest value.")
     choices: list[str] | None = Field(None, description="str: allowed values; list: allowed items.")
-    render: str = Field(description="jinja2 template of the context sentence; 'value' is this field, "
-                        "every other field is available by name. Renders empty to add nothing.")
+    render: str = Field(
+        description="jinja2 template of the context sentence; 'value' is this field, "
+        "every other field is available by name. Renders empty to add nothing."
+    )
     description: str = Field("", description="What the field records.")
 
     @model_validator(mode="after")
@@ -155,7 +173,8 @@ class KeywordFilters(StrictModel):
     fields: dict[str, list[str]] = Field(
         default_factory=dict,
         description="Memory field to the keywords that select it (whole words, case-insensitive). "
-        "Fields with no entry are always in the context.")
+        "Fields with no entry are always in the context.",
+    )
 
 
 # --------------------------------------------------------------------------- prompts
@@ -168,6 +187,22 @@ class PromptTemplates(StrictModel):
     repeat: str | None = Field(None, description="Template file for the repeat-mission prompt (6.5).")
     self_reflection: str | None = Field(None, description="Template file for the self-reflection prompt (4.4).")
     paraphrase: str | None = Field(None, description="Template file for the paraphrase prompt.")
+    _spec_dir: Path | None = PrivateAttr(None)
+
+    @model_validator(mode="after")
+    def _remember_spec_dir(self, info: ValidationInfo) -> PromptTemplates:
+        # Overrides are relative to the spec file; the loader passes its folder as validation context.
+        context = info.context if isinstance(info.context, dict) else {}
+        if context.get("spec_dir") is not None:
+            self._spec_dir = Path(context["spec_dir"])
+        return self
+
+    def override(self, kind: str) -> Path | None:
+        """The override file of a prompt kind, resolved against the spec's folder; None when not overridden."""
+        rel: str | None = getattr(self, kind)
+        if rel is None:
+            return None
+        return self._spec_dir / rel if self._spec_dir is not None else Path(rel)
 
 
 class PromptLabels(StrictModel):
@@ -179,21 +214,26 @@ class PromptLabels(StrictModel):
     clarification: str = Field("Clarification", description="Label of the clarification field.")
     failure: str = Field("Failure context", description="Label of the failure-context field.")
     repeat: str = Field("Repeat mission", description="Label of the repeat-mission field.")
+    task: str = Field("Task", description="Failure context: word before the failed tag, as in \"Task 'x' failed.\"")
+    remaining: str = Field("Remaining tasks were", description="Failure context: label of the queued tags.")
 
 
 class PromptSpec(StrictModel):
     instruction: str = Field(
         "Generate a comma separated tasks sequence from the available operations to satisfy the command",
-        description="Instruction of the classic, failure and repeat prompts.")
+        description="Instruction of the classic, failure and repeat prompts.",
+    )
     clarification_instruction: str = Field(
         "Generate a comma separated tasks sequence from the available operations to satisfy the command, "
         "paying attention to the clarification",
-        description="Instruction of the clarification prompt.")
+        description="Instruction of the clarification prompt.",
+    )
     empty_context: str = Field("nothing relevant", description="Context text when no field is selected.")
     labels: PromptLabels = Field(default_factory=PromptLabels, description="Field labels.")
     templates: PromptTemplates = Field(
         default_factory=PromptTemplates,
-        description="Template overrides, paths relative to the spec file; null uses templates/prompts/.")
+        description="Template overrides, paths relative to the spec file; null uses templates/prompts/.",
+    )
 
 
 # --------------------------------------------------------------------------- dataset
@@ -211,23 +251,31 @@ class FailureCase(StrictModel):
     previous_response: list[str] = Field(default_factory=list, description="The plan that failed.")
 
 
+def _one_empty_state() -> list[dict[str, Any]]:
+    return [{}]
+
+
 class DatasetPlan(StrictModel):
     id: str = Field(description="Batch id, unique in the dataset.", pattern=r"^[a-z0-9_]+$")
     request: str = Field(description="Name of the request group whose variations command this plan.")
     plan: list[str] = Field(min_length=1, description="Expected output tags, in order.")
     memory: list[dict[str, Any]] = Field(
-        default_factory=lambda: [{}],
+        default_factory=_one_empty_state,
         description="Memory states under which this plan is expected: each a partial assignment; a list "
-        "value means any of those values. Unnamed fields take any valid value.")
+        "value means any of those values. Unnamed fields take any valid value.",
+    )
     prompt_type: Literal["classic", "failure", "repeat"] = Field(
-        "classic", description="Main prompt type of the batch; clarification examples are added by ratio.")
+        "classic", description="Main prompt type of the batch; clarification examples are added by ratio."
+    )
     failure: FailureCase | None = Field(None, description="failure batches: the failure context.")
     repeat: list[str] = Field(default_factory=list, description="repeat batches: operator answers.")
     repeat_previous: list[str] = Field(default_factory=list, description="repeat batches: the repeated plan.")
     corrections: list[Correction] = Field(
-        default_factory=list, description="Wrong previous responses and texts correcting them.")
+        default_factory=list, description="Wrong previous responses and texts correcting them."
+    )
     context_dependent: bool | None = Field(
-        None, description="Whether the plan depends on memory; null derives it from the request group.")
+        None, description="Whether the plan depends on memory; null derives it from the request group."
+    )
     examples: int | None = Field(None, ge=1, description="Examples in this batch; null uses examples_per_batch.")
     clarification_ratio: float | None = Field(None, ge=0, le=1, description="Override of the batch ratio.")
 
@@ -243,14 +291,37 @@ class DatasetSpec(StrictModel):
     validation_fraction: float = Field(0.2, gt=0, lt=1, description="Share of the shuffled set for validation.")
     test_fraction: float = Field(0.1, gt=0, le=1, description="Test set size relative to the training set.")
     self_reflection_per_batch: int = Field(
-        20, ge=0, description="Self-reflection examples per batch (not counted in the batch).")
+        20, ge=0, description="Self-reflection examples per batch (not counted in the batch)."
+    )
     seed: int = Field(13, description="Seed of the dataset builder.")
     confirmations: list[str] = Field(
         default_factory=lambda: ["yes, that is correct", "confirmed", "yes, go ahead"],
-        description="Operator texts that confirm a correct previous response.")
+        description="Operator texts that confirm a correct previous response.",
+    )
+    context_corrections: list[str] = Field(
+        default_factory=lambda: [
+            "no, remember: {{ knowledge }}",
+            "that is wrong. {{ knowledge }}",
+            "not quite, check the knowledge: {{ knowledge }}",
+        ],
+        min_length=1,
+        description="jinja2 texts correcting a wrong previous response that has no explicit correction, when "
+        "the plan depends on memory; 'knowledge' is the deciding context sentences.",
+    )
+    command_corrections: list[str] = Field(
+        default_factory=lambda: [
+            "no, I meant: {{ command }}",
+            "wrong, my request was: {{ command }}",
+            "that is not what I asked. {{ command }}",
+        ],
+        min_length=1,
+        description="jinja2 texts correcting a wrong previous response that has no explicit correction, when "
+        "the plan does not depend on memory; 'command' is another wording of the request.",
+    )
     constraints: list[str] = Field(
         default_factory=list,
-        description="jinja2 expressions over memory fields that every generated memory state satisfies.")
+        description="jinja2 expressions over memory fields that every generated memory state satisfies.",
+    )
     requests: dict[str, RequestVariations] = Field(description="Request group name to command variations.")
     plans: list[DatasetPlan] = Field(min_length=1, description="One entry per expected output plan.")
 
@@ -267,8 +338,10 @@ class ConfidenceSpec(StrictModel):
     threshold: float = Field(50.0, ge=0, le=100, description="CS below this (percent) asks for clarification.")
     paraphraser: str = Field("lexical", description="Registered paraphraser name.")
     synonyms: dict[str, list[str]] = Field(default_factory=dict, description="Word or phrase to alternatives.")
-    fillers: list[str] = Field(default_factory=lambda: ["please", "now", "could you"],
-                               description="Words the lexical paraphraser may add or drop.")
+    fillers: list[str] = Field(
+        default_factory=lambda: ["please", "now", "could you"],
+        description="Words the lexical paraphraser may add or drop.",
+    )
 
 
 # --------------------------------------------------------------------------- manager
@@ -280,7 +353,8 @@ class ManagerSpec(StrictModel):
     skip_tag: str = Field("skip", description="Tag that does nothing.")
     repeat_check: bool = Field(True, description="Ask before repeating a completed task.")
     completed_field: str | None = Field(
-        None, description="Memory field (list) that records completed tasks; null keeps them outside memory.")
+        None, description="Memory field (list) that records completed tasks; null keeps them outside memory."
+    )
 
 
 # --------------------------------------------------------------------------- the spec
@@ -293,7 +367,8 @@ class VehicleSpec(StrictModel):
     model: ModelSpec = Field(default_factory=ModelSpec, description="Planner model and training.")
     operations: list[Operation] = Field(min_length=1, description="Operations the planner may choose.")
     operations_source: str | None = Field(
-        None, description="Plugin hook that supplies extra operations at every call (e.g. a missions file).")
+        None, description="Plugin hook that supplies extra operations at every call (e.g. a missions file)."
+    )
     behavior_trees: dict[str, TreeNode] = Field(default_factory=dict, description="Named subtrees.")
     memory: list[MemoryField] = Field(default_factory=list, description="Mission memory fields.")
     keyword_filters: KeywordFilters = Field(default_factory=KeywordFilters, description="Context filter.")

@@ -22,22 +22,31 @@ def check_references(spec: VehicleSpec) -> None:
     trees = sorted(spec.behavior_trees)
     for i, op in enumerate(spec.operations):
         if op.subtree is not None and op.subtree not in spec.behavior_trees:
-            raise SpecError(f"unknown subtree {op.subtree!r} (known: {_known(trees)})",
-                            field=f"operations.{i}.subtree", hint="add it under behavior_trees")
+            raise SpecError(
+                f"unknown subtree {op.subtree!r} (known: {_known(trees)})",
+                field=f"operations.{i}.subtree",
+                hint="add it under behavior_trees",
+            )
     for name, node in spec.behavior_trees.items():
         _check_tree(spec, node, f"behavior_trees.{name}", trail=[name])
     fields = [f.name for f in spec.memory]
     for name in spec.keyword_filters.fields:
         if name not in fields:
-            raise SpecError(f"unknown memory field {name!r} (known: {_known(fields)})",
-                            field=f"keyword_filters.fields.{name}")
+            raise SpecError(
+                f"unknown memory field {name!r} (known: {_known(fields)})", field=f"keyword_filters.fields.{name}"
+            )
     for name, words in spec.keyword_filters.fields.items():
         if not words:
-            raise SpecError("empty keyword list", field=f"keyword_filters.fields.{name}",
-                            hint="remove the entry to always include the field")
+            raise SpecError(
+                "empty keyword list",
+                field=f"keyword_filters.fields.{name}",
+                hint="remove the entry to always include the field",
+            )
     if spec.manager.completed_field is not None and spec.manager.completed_field not in fields:
-        raise SpecError(f"unknown memory field {spec.manager.completed_field!r} (known: {_known(fields)})",
-                        field="manager.completed_field")
+        raise SpecError(
+            f"unknown memory field {spec.manager.completed_field!r} (known: {_known(fields)})",
+            field="manager.completed_field",
+        )
     _check_dataset(spec, fields)
 
 
@@ -45,20 +54,21 @@ def _check_unique(spec: VehicleSpec) -> None:
     seen: dict[str, int] = {}
     for i, op in enumerate(spec.operations):
         if op.tag in seen:
-            raise SpecError(f"duplicate tag {op.tag!r} (also operations.{seen[op.tag]})",
-                            field=f"operations.{i}.tag")
+            raise SpecError(f"duplicate tag {op.tag!r} (also operations.{seen[op.tag]})", field=f"operations.{i}.tag")
         seen[op.tag] = i
     names: dict[str, int] = {}
     for i, mf in enumerate(spec.memory):
         if mf.name in names:
-            raise SpecError(f"duplicate memory field {mf.name!r} (also memory.{names[mf.name]})",
-                            field=f"memory.{i}.name")
+            raise SpecError(
+                f"duplicate memory field {mf.name!r} (also memory.{names[mf.name]})", field=f"memory.{i}.name"
+            )
         names[mf.name] = i
     ids: dict[str, int] = {}
     for i, plan in enumerate(spec.dataset.plans):
         if plan.id in ids:
-            raise SpecError(f"duplicate plan id {plan.id!r} (also dataset.plans.{ids[plan.id]})",
-                            field=f"dataset.plans.{i}.id")
+            raise SpecError(
+                f"duplicate plan id {plan.id!r} (also dataset.plans.{ids[plan.id]})", field=f"dataset.plans.{i}.id"
+            )
         ids[plan.id] = i
 
 
@@ -67,8 +77,10 @@ def _check_tree(spec: VehicleSpec, node: TreeNode, path: str, trail: list[str]) 
 
     if isinstance(node, SubtreeRef):
         if node.subtree not in spec.behavior_trees:
-            raise SpecError(f"unknown subtree {node.subtree!r} (known: {_known(sorted(spec.behavior_trees))})",
-                            field=f"{path}.subtree")
+            raise SpecError(
+                f"unknown subtree {node.subtree!r} (known: {_known(sorted(spec.behavior_trees))})",
+                field=f"{path}.subtree",
+            )
         if node.subtree in trail:
             raise SpecError(f"subtree cycle {' -> '.join([*trail, node.subtree])}", field=f"{path}.subtree")
         _check_tree(spec, spec.behavior_trees[node.subtree], path, [*trail, node.subtree])
@@ -95,8 +107,10 @@ def _check_dataset(spec: VehicleSpec, fields: list[str]) -> None:
     for i, plan in enumerate(spec.dataset.plans):
         path = f"dataset.plans.{i}"
         if plan.request not in spec.dataset.requests:
-            raise SpecError(f"unknown request {plan.request!r} (known: {_known(sorted(spec.dataset.requests))})",
-                            field=f"{path}.request")
+            raise SpecError(
+                f"unknown request {plan.request!r} (known: {_known(sorted(spec.dataset.requests))})",
+                field=f"{path}.request",
+            )
         if known_tags:
             _check_tags(plan.plan, known_tags, f"{path}.plan")
             for k, corr in enumerate(plan.corrections):
@@ -112,8 +126,9 @@ def _check_dataset(spec: VehicleSpec, fields: list[str]) -> None:
         for k, state in enumerate(plan.memory):
             for name, value in state.items():
                 if name not in fields:
-                    raise SpecError(f"unknown memory field {name!r} (known: {_known(fields)})",
-                                    field=f"{path}.memory.{k}.{name}")
+                    raise SpecError(
+                        f"unknown memory field {name!r} (known: {_known(fields)})", field=f"{path}.memory.{k}.{name}"
+                    )
                 field = spec.memory_field(name)
                 options = value if isinstance(value, list) and field.type != "list" else [value]
                 for option in options:

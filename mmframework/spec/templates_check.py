@@ -23,16 +23,22 @@ def check_templates(spec: VehicleSpec, spec_path: Path, lines: dict[tuple[str, .
         try:
             memory.sentence(field.name)
         except SpecError as exc:
-            raise SpecError(exc.reason, file=where, line=line_of(lines, path), field=".".join(path),
-                            hint="names available: value and every memory field") from None
+            raise SpecError(
+                exc.reason,
+                file=where,
+                line=line_of(lines, path),
+                field=".".join(path),
+                hint="names available: value and every memory field",
+            ) from None
     for kind, rel in spec.prompts.templates.model_dump().items():
         if rel is None:
             continue
         path = ("prompts", "templates", kind)
-        file = (spec_path.parent / rel)
+        file = spec_path.parent / rel
         if not file.is_file():
-            raise SpecError(f"template file not found: {file}", file=where, line=line_of(lines, path),
-                            field=".".join(path))
+            raise SpecError(
+                f"template file not found: {file}", file=where, line=line_of(lines, path), field=".".join(path)
+            )
         try:
             jinja2.sandbox.SandboxedEnvironment().parse(file.read_text(encoding="utf-8"))
         except jinja2.TemplateSyntaxError as exc:

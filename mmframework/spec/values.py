@@ -19,19 +19,20 @@ def check_memory_value(field: MemoryField, value: Any, *, where: str = "value") 
         where: what the value is, for the message ("default", "memory.yellow_buoys").
     """
     expected = _PYTHON_TYPES[field.type]
+    value_any: Any = value
     # bool is an int subclass in Python; a YAML 'true' must not pass as a count.
     if not isinstance(value, expected) or (field.type == "int" and isinstance(value, bool)):
         msg = f"{where} of {field.name!r} must be {field.type}, got {type(value).__name__} {value!r}"
         raise ValueError(msg)
     if field.type == "int":
-        if field.minimum is not None and value < field.minimum:
+        if field.minimum is not None and value_any < field.minimum:
             msg = f"{where} of {field.name!r} is {value}, below minimum {field.minimum}"
             raise ValueError(msg)
-        if field.maximum is not None and value > field.maximum:
+        if field.maximum is not None and value_any > field.maximum:
             msg = f"{where} of {field.name!r} is {value}, above maximum {field.maximum}"
             raise ValueError(msg)
     if field.choices is not None:
-        items = value if field.type == "list" else [value]
+        items: list[Any] = list(value_any) if field.type == "list" else [value_any]
         for item in items:
             if item not in field.choices:
                 msg = f"{where} of {field.name!r} has {item!r}, not one of {', '.join(map(str, field.choices))}"

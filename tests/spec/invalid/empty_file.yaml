@@ -1,0 +1,2 @@
+# expect: empty spec file
+# nothing here
