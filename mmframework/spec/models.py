@@ -352,6 +352,8 @@ class ManagerSpec(StrictModel):
     max_replans: int = Field(2, ge=0, description="Automatic re-plans after failures per command.")
     skip_tag: str = Field("skip", description="Tag that does nothing.")
     repeat_check: bool = Field(True, description="Ask before repeating a completed task.")
+    repeat_check_tags: list[str] | None = Field(
+        None, description="Tags the repeat check watches; null watches every tag.")
     completed_field: str | None = Field(
         None, description="Memory field (list) that records completed tasks; null keeps them outside memory."
     )

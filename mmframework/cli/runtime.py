@@ -1,0 +1,75 @@
+"""`mmf run VEHICLE`: the interactive chat or a scripted session over the vehicle's world."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from .app import app, echo, host
+
+
+def _default_session_dir(vehicle: str) -> Path:
+    return Path("sessions") / vehicle
+
+
+@app.command("run")
+def run_command(
+    vehicle: Annotated[str, typer.Argument(help="Vehicle name or spec path.")],
+    script: Annotated[Path | None, typer.Option(help="Scripted session YAML; without it, an interactive chat.")] = None,
+    session_dir: Annotated[
+        Path | None, typer.Option(help="Session log and saved state (default sessions/VEHICLE).")
+    ] = None,
+    resume: Annotated[
+        bool, typer.Option(help="Restore memory, completed tasks and the queue of the last run.")
+    ] = False,
+    scenario: Annotated[Path | None, typer.Option(help="World scenario file.")] = None,
+    confidence: Annotated[bool, typer.Option(help="Score plans (OC, SRC, CS) and clarify low ones.")] = True,
+    seed: Annotated[int, typer.Option(help="World and paraphrase seed.")] = 0,
+    report: Annotated[Path | None, typer.Option(help="Where to write the session report JSON.")] = None,
+    plot: Annotated[Path | None, typer.Option(help="Draw the mission map to this PNG (vehicles with a map).")] = None,
+    realtime: Annotated[bool, typer.Option(help="Pace the simulation in wall-clock time.")] = False,
+) -> None:
+    """Run the mission manager: plan requests, ask when unsure, execute behavior trees, re-plan failures."""
+    from mmframework.manager.script import load_script, run_script
+    from mmframework.manager.session import SessionPaths, open_manager
+
+    h = host()
+    loaded = load_script(script) if script is not None else None
+    if loaded is not None and scenario is None and loaded.scenario is not None:
+        scenario = (script.parent / loaded.scenario) if script is not None else None
+    folder = session_dir or _default_session_dir(Path(vehicle).stem if vehicle.endswith(".yaml") else vehicle)
+    manager = open_manager(
+        h, vehicle, session_dir=folder, scenario=scenario, seed=seed, resume=resume, score=confidence, realtime=realtime
+    )
+    try:
+        if loaded is None:
+            from mmframework.manager.chat import run_chat
+
+            run_chat(manager)
+        else:
+            if manager.pending:
+                manager.run_pending()
+            result = run_script(manager, loaded)
+            echo(result.render())
+            from mmframework.fileio import write_text_atomic
+
+            out = report or SessionPaths(folder).report
+            write_text_atomic(out, json.dumps(result.to_dict(), indent=2, sort_keys=True) + "\n")
+            echo(f"\nreport written to {out}; session log {SessionPaths(folder).log}")
+    finally:
+        if manager.log is not None:
+            manager.log.close()
+    if plot is not None:
+        _plot(manager.executor.world, plot)
+
+
+def _plot(world: object, path: Path) -> None:
+    draw = getattr(world, "plot", None)
+    if draw is None:
+        echo(f"this vehicle's world has no map to plot; {path} not written")
+        return
+    draw(path)
+    echo(f"map written to {path}")

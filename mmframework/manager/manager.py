@@ -1,0 +1,316 @@
+"""The manager loop of thesis figure 3.
+
+A command is planned with the filtered context; the plan is checked (only declared tags reach the executor);
+a low confidence starts the clarification dialogue; a plan that repeats a completed task asks first; ``skip``
+does nothing; queued tasks run on the behavior-tree executor, and a failed task re-plans automatically with
+the failure context. Every step goes to the session log and to the plugins' ``observe_manager_event`` hook.
+"""
+
+from __future__ import annotations
+
+import threading
+from collections import deque
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+from mmframework.events import ManagerEvent
+from mmframework.prompts.inputs import Clarification, FailureContext, RepeatAnswer
+
+from .operator import Operator, Question, is_affirmative
+from .planning import Planner, PlanOutcome, PlanRequest
+from .state import ManagerState, PendingTask
+
+if TYPE_CHECKING:
+    from mmframework.bt.executor import Executor, TaskResult
+    from mmframework.plugins import PluginHost
+    from mmframework.spec.models import VehicleSpec
+
+    from .session_log import SessionLog
+
+STOP_WORDS = frozenset({"stop", "abort"})
+
+
+@dataclass
+class CommandOutcome:
+    """What one operator command led to.
+
+    Attributes:
+        command: the command as typed.
+        status: ``done`` (every task succeeded or was skipped), ``failed`` (a task failed after the allowed
+            re-plans), ``stopped``, ``rephrase`` (dialogue rounds used up) or ``skipped`` (plan was ``skip``).
+        plan: the accepted plan (tags), empty when none was accepted.
+        confidence: CS of the accepted plan, in percent.
+        clarifications: dialogue rounds asked.
+        repeat_asked: whether the repeat-mission question was asked.
+        replans: automatic re-plans after failures.
+        tasks: results of the tasks run, in order.
+    """
+
+    command: str
+    status: str = "done"
+    plan: tuple[str, ...] = ()
+    confidence: float | None = None
+    clarifications: int = 0
+    repeat_asked: bool = False
+    replans: int = 0
+    tasks: list[TaskResult] = field(default_factory=list)
+    plans: list[PlanOutcome] = field(default_factory=list)
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "command": self.command,
+            "status": self.status,
+            "plan": list(self.plan),
+            "confidence": self.confidence,
+            "clarifications": self.clarifications,
+            "repeat_asked": self.repeat_asked,
+            "replans": self.replans,
+            "tasks": [{"tag": t.tag, "status": t.status, "reason": t.reason} for t in self.tasks],
+        }
+
+
+class MissionManager:
+    """A library object; the CLI chat and scripted sessions are thin layers over it.
+
+    Args:
+        spec: the vehicle spec (its ``manager`` and ``confidence`` sections).
+        planner: plans prompt requests and scores them.
+        executor: runs tasks on the world; its memory is the mission memory.
+        operator: answers clarification and repeat questions.
+        host: plugin host, for ``observe_manager_event``; None observes nothing.
+        log: the session log; None keeps no log.
+        state_path: where memory, completed tasks and the queue are saved after every task.
+        on_event: also called with every event (the terminal chat prints from it).
+        score: compute confidence (OC, SRC, CS); off treats every declared plan as confident.
+    """
+
+    def __init__(
+        self,
+        spec: VehicleSpec,
+        planner: Planner,
+        executor: Executor,
+        operator: Operator,
+        *,
+        host: PluginHost | None = None,
+        log: SessionLog | None = None,
+        state_path: Path | None = None,
+        on_event: Callable[[ManagerEvent], None] | None = None,
+        score: bool = True,
+    ) -> None:
+        self.spec = spec
+        self.planner = planner
+        self.executor = executor
+        self.operator = operator
+        self.host = host
+        self.log = log
+        self.state_path = state_path
+        self.on_event = on_event
+        self.score = score
+        self.memory = executor.memory
+        self.completed: list[str] = []
+        self.pending: deque[PendingTask] = deque()
+        self._stop = threading.Event()
+        self.stop_after_ticks: int | None = None
+
+    # ------------------------------------------------------------------ events and state
+
+    def emit(self, event_kind: str, /, **data: Any) -> None:
+        """Record one manager step."""
+        event = ManagerEvent(event_kind, data)
+        if self.log is not None:
+            self.log.write(event)
+        if self.host is not None:
+            self.host.observe_manager_event(event)
+        if self.on_event is not None:
+            self.on_event(event)
+
+    def save_state(self) -> None:
+        """Persist memory, completed tasks and the queue (atomic)."""
+        if self.state_path is not None:
+            state = ManagerState(self.memory.as_dict(), list(self.completed), list(self.pending))
+            state.save(self.state_path)
+
+    def restore(self, state: ManagerState) -> None:
+        """Take memory, completed tasks and the queue from a saved state."""
+        self.memory.reset()
+        self.memory.update(state.memory, source="saved state")
+        self.completed = list(state.completed)
+        self.pending = deque(state.pending)
+        self.emit("resume", memory=state.memory, completed=state.completed, pending=[p.tag for p in state.pending])
+
+    def request_stop(self) -> None:
+        """Interrupt the running subtree at its next tick and drop the queue."""
+        self._stop.set()
+
+    # ------------------------------------------------------------------ the loop
+
+    def handle(self, command: str) -> CommandOutcome:
+        """Serve one operator command to the end (dialogue, execution, re-plans)."""
+        outcome = CommandOutcome(command)
+        self.emit("command", text=command)
+        if command.strip().lower() in STOP_WORDS:
+            self.request_stop()
+            self.pending.clear()
+            self.save_state()
+            outcome.status = "stopped"
+            self.emit("stop", text=command)
+            return outcome
+        self._stop.clear()
+        accepted = self._plan_with_dialogue(command, outcome)
+        if accepted is None:
+            outcome.status = "rephrase"
+            return outcome
+        accepted = self._check_repeat(command, accepted, outcome)
+        outcome.plan = accepted.tags
+        outcome.confidence = accepted.cs
+        executable = [t for t in accepted.tags if t != self.spec.manager.skip_tag]
+        if not executable:
+            outcome.status = "skipped"
+            self.emit("skip", command=command, plan=list(accepted.tags))
+            return outcome
+        for tag in accepted.tags:
+            if tag == self.spec.manager.skip_tag:
+                self.emit("skip", command=command, plan=list(accepted.tags))
+            else:
+                self.pending.append(PendingTask(tag, command))
+        self.save_state()
+        outcome.status = self.run_pending(outcome)
+        return outcome
+
+    def run_pending(self, outcome: CommandOutcome | None = None) -> str:
+        """Run the queued tasks; a failure re-plans with the failure context (no operator), within limits."""
+        outcome = outcome if outcome is not None else CommandOutcome(self.pending[0].command if self.pending else "")
+        while self.pending:
+            task = self.pending[0]
+            result = self._run(task)
+            outcome.tasks.append(result)
+            self.pending.popleft()
+            if result.status == "SUCCESS":
+                self._completed(task.tag)
+                self.save_state()
+                continue
+            if result.status == "ABORTED":
+                self.pending.clear()
+                self.save_state()
+                return "stopped"
+            self.save_state()
+            if outcome.replans >= self.spec.manager.max_replans:
+                self.pending.clear()
+                self.save_state()
+                self.emit("give_up", task=task.tag, replans=outcome.replans)
+                return "failed"
+            outcome.replans += 1
+            self._replan_after_failure(task, result, outcome)
+        return "done"
+
+    # ------------------------------------------------------------------ steps
+
+    def _plan(self, request: PlanRequest, outcome: CommandOutcome) -> PlanOutcome:
+        planned = self.planner.plan(self.memory, request, score=self.score)
+        outcome.plans.append(planned)
+        self.emit("plan", prompt_kind=request.kind, command=request.command, **planned.to_dict())
+        return planned
+
+    def _is_confident(self, planned: PlanOutcome) -> bool:
+        if planned.unknown_tags or not planned.tags:
+            return False
+        return planned.cs is None or planned.cs >= self.spec.confidence.threshold
+
+    def _plan_with_dialogue(self, command: str, outcome: CommandOutcome) -> PlanOutcome | None:
+        request = PlanRequest(command)
+        rounds = self.spec.manager.max_clarification_rounds
+        previous: PlanOutcome | None = None
+        confirmed = False
+        for asked in range(rounds + 1):
+            planned = self._plan(request, outcome)
+            # A plan the operator just confirmed, re-planned unchanged, is accepted whatever its score.
+            if self._is_confident(planned) or (
+                confirmed and previous is not None and planned.tags == previous.tags and not planned.unknown_tags
+            ):
+                return planned
+            if asked == rounds:
+                break
+            why = (
+                f"unknown tags {', '.join(planned.unknown_tags)}"
+                if planned.unknown_tags
+                else f"confidence {planned.cs:.0f}%"
+                if planned.cs is not None
+                else "empty plan"
+            )
+            question = Question(
+                "clarify",
+                f"I would run: {planned.text or '(nothing)'} ({why}). Confirm, or tell me more.",
+                planned.tags,
+                planned.cs,
+            )
+            answer = self.operator.answer(question)
+            outcome.clarifications += 1
+            self.emit("clarify", question=question.text, answer=answer, plan=list(planned.tags), cs=planned.cs)
+            confirmed = is_affirmative(answer)
+            previous = planned
+            request = PlanRequest(
+                command, kind="clarification", clarification=Clarification([t for t in planned.tags], answer)
+            )
+        question = Question("rephrase", "I am still not sure what you want. Please rephrase the request.")
+        self.emit("rephrase", question=question.text)
+        self.operator.answer(question)
+        return None
+
+    def _repeat_candidates(self, tags: tuple[str, ...]) -> list[str]:
+        if not self.spec.manager.repeat_check:
+            return []
+        watched = self.spec.manager.repeat_check_tags
+        return [t for t in tags if t in self.completed and (watched is None or t in watched)]
+
+    def _check_repeat(self, command: str, planned: PlanOutcome, outcome: CommandOutcome) -> PlanOutcome:
+        repeated = self._repeat_candidates(planned.tags)
+        if not repeated:
+            return planned
+        question = Question("repeat", f"'{', '.join(repeated)}' already completed. Repeat the mission?", planned.tags)
+        answer = self.operator.answer(question)
+        outcome.repeat_asked = True
+        self.emit("repeat", question=question.text, answer=answer, plan=list(planned.tags))
+        if is_affirmative(answer):
+            return planned
+        request = PlanRequest(command, kind="repeat", repeat=RepeatAnswer(list(planned.tags), answer))
+        replanned = self._plan(request, outcome)
+        if replanned.unknown_tags:
+            return PlanOutcome(replanned.prompt, "skip", (self.spec.manager.skip_tag,))
+        return replanned
+
+    def _run(self, task: PendingTask) -> TaskResult:
+        self.emit("task_start", tag=task.tag, command=task.command)
+        ticks = 0
+
+        def should_stop() -> bool:
+            nonlocal ticks
+            ticks += 1
+            limit = self.stop_after_ticks
+            return self._stop.is_set() or (limit is not None and ticks > limit)
+
+        result = self.executor.run_task(task.tag, task.params, should_stop=should_stop)
+        self.stop_after_ticks = None
+        self.emit("task_result", **result.to_dict())
+        return result
+
+    def _completed(self, tag: str) -> None:
+        self.completed.append(tag)
+        field_name = self.spec.manager.completed_field
+        if field_name is not None:
+            done = list(self.memory[field_name])
+            if tag not in done:
+                self.memory.update({field_name: [*done, tag]}, source="manager")
+
+    def _replan_after_failure(self, task: PendingTask, result: TaskResult, outcome: CommandOutcome) -> None:
+        from mmframework.bt.events import events_as_sentences
+
+        remaining = [p.tag for p in self.pending]
+        failure = FailureContext(task.tag, events_as_sentences(result), remaining)
+        self.emit("failure", task=task.tag, events=list(failure.events), remaining=remaining)
+        planned = self._plan(PlanRequest(task.command, kind="failure", failure=failure), outcome)
+        tags = [t for t in planned.tags if t not in planned.unknown_tags and t != self.spec.manager.skip_tag]
+        self.pending = deque(PendingTask(t, task.command) for t in tags)
+        self.emit("replan", task=task.tag, plan=list(planned.tags), attempt=outcome.replans)
+        self.save_state()

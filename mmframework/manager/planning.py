@@ -1,0 +1,177 @@
+"""The planner as the manager sees it: a prompt request in, tags and a confidence score out."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any, Protocol
+
+from mmframework.prompts import build_prompt
+from mmframework.prompts.inputs import Clarification, FailureContext, PromptKind, RepeatAnswer
+
+if TYPE_CHECKING:
+    from mmframework.confidence.paraphrase import Paraphraser
+    from mmframework.memory import MissionMemory
+    from mmframework.planner.backend import PlannerModel
+    from mmframework.plugins import PluginHost
+    from mmframework.spec.models import VehicleSpec
+
+
+@dataclass(frozen=True)
+class PlanRequest:
+    """Everything a prompt is built from, besides the memory."""
+
+    command: str
+    kind: PromptKind = "classic"
+    clarification: Clarification | None = None
+    failure: FailureContext | None = None
+    repeat: RepeatAnswer | None = None
+
+
+@dataclass(frozen=True)
+class PlanOutcome:
+    """A plan and what is known of its quality.
+
+    Attributes:
+        prompt: the prompt the planner saw.
+        text: the raw output.
+        tags: the output split on ", ".
+        unknown_tags: tags that no operation declares (never executed).
+        oc: Observed Consistency in percent (None when not scored).
+        src: Self-reflection Certainty in percent.
+        cs: confidence score in percent.
+        seconds: planning plus scoring time.
+    """
+
+    prompt: str
+    text: str
+    tags: tuple[str, ...]
+    unknown_tags: tuple[str, ...] = ()
+    oc: float | None = None
+    src: float | None = None
+    cs: float | None = None
+    seconds: float = 0.0
+    details: dict[str, Any] = field(default_factory=dict)
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON form for the session log."""
+        return {
+            "prompt": self.prompt,
+            "text": self.text,
+            "tags": list(self.tags),
+            "unknown_tags": list(self.unknown_tags),
+            "oc": self.oc,
+            "src": self.src,
+            "cs": self.cs,
+            "seconds": round(self.seconds, 4),
+        }
+
+
+class Planner(Protocol):
+    """What the manager needs from a planner."""
+
+    def plan(self, memory: MissionMemory, request: PlanRequest, *, score: bool) -> PlanOutcome:
+        """Plan ``request`` over ``memory``; with ``score`` also compute OC, SRC and CS."""
+        ...
+
+    def known_tags(self) -> Sequence[str]:
+        """Tags that may reach the executor."""
+        ...
+
+
+def split_plan(text: str) -> tuple[str, ...]:
+    """Tags of a plan string, whitespace-trimmed, empty pieces dropped."""
+    return tuple(t.strip() for t in text.split(",") if t.strip())
+
+
+class ModelPlanner:
+    """A trained ``PlannerModel`` behind the manager: prompt building, decoding constraint, confidence.
+
+    Args:
+        spec: the vehicle spec.
+        host: the plugin host (extra operations, context hook, paraphrasers).
+        model: the loaded planner model.
+        paraphraser: command variants for confidence; default the spec's paraphraser.
+        seed: paraphrase seed; each call advances it so repeated commands get fresh variants.
+    """
+
+    def __init__(
+        self,
+        spec: VehicleSpec,
+        host: PluginHost,
+        model: PlannerModel,
+        *,
+        paraphraser: Paraphraser | None = None,
+        seed: int = 0,
+    ) -> None:
+        from mmframework.confidence.paraphrase import make_paraphraser
+
+        self.spec = spec
+        self.host = host
+        self.model = model
+        self.paraphraser = paraphraser or make_paraphraser(spec, host, model)
+        self.seed = seed
+
+    def known_tags(self) -> Sequence[str]:
+        from mmframework.confidence.scorer import output_tags
+
+        # Re-read at every call: a plugin's missions file may have gained a mission.
+        return output_tags(self.spec, self.host)
+
+    def _prompt(self, memory: MissionMemory, request: PlanRequest, command: str) -> str:
+        return build_prompt(
+            self.spec,
+            memory,
+            command,
+            kind=request.kind,
+            clarification=request.clarification,
+            failure=request.failure,
+            repeat=request.repeat,
+            host=self.host,
+        )
+
+    def plan(self, memory: MissionMemory, request: PlanRequest, *, score: bool) -> PlanOutcome:
+        import time
+
+        from mmframework.confidence.scorer import ConfidenceRequest, plan_constraint, score_confidence_batch
+
+        started = time.perf_counter()
+        prompt = self._prompt(memory, request, request.command)
+        constraint = plan_constraint(self.spec, self.host)
+        text = self.model.generate([prompt], constraint=constraint, temperature=0.0)[0].strip()
+        tags = split_plan(text)
+        known = set(self.known_tags())
+        unknown = tuple(t for t in tags if t not in known)
+        if not score:
+            return PlanOutcome(prompt, text, tags, unknown, seconds=time.perf_counter() - started)
+        self.seed += 1
+        snapshot = memory.as_dict()
+
+        def prompt_for(command: str) -> str:
+            from mmframework.memory import MissionMemory
+
+            return self._prompt(MissionMemory(self.spec, snapshot), request, command)
+
+        (conf,) = score_confidence_batch(
+            self.spec,
+            self.model,
+            [ConfidenceRequest(request.command, text, prompt_for)],
+            paraphraser=self.paraphraser,
+            constraint=constraint,
+            seed=self.seed,
+        )
+        return PlanOutcome(
+            prompt,
+            text,
+            tags,
+            unknown,
+            oc=conf.oc,
+            src=conf.src,
+            cs=conf.cs,
+            seconds=time.perf_counter() - started,
+            details={
+                "oc_variants": list(conf.oc_variants),
+                "oc_plans": list(conf.oc_plans),
+                "src_answers": list(conf.src_answers),
+            },
+        )

@@ -1,0 +1,40 @@
+"""The append-only session log: one JSON object per line, flushed and synced after every step."""
+
+from __future__ import annotations
+
+import json
+import os
+from pathlib import Path
+from typing import Any
+
+from mmframework.events import ManagerEvent
+
+
+class SessionLog:
+    """Appends manager events to a JSONL file; a kill loses at most the line being written."""
+
+    def __init__(self, path: Path) -> None:
+        self.path = path
+        path.parent.mkdir(parents=True, exist_ok=True)
+        self._handle = path.open("a", encoding="utf-8")
+
+    def write(self, event: ManagerEvent) -> None:
+        """Append one event."""
+        self._handle.write(json.dumps(event.to_dict(), sort_keys=True, default=str) + "\n")
+        self._handle.flush()
+        os.fsync(self._handle.fileno())
+
+    def close(self) -> None:
+        """Close the file."""
+        self._handle.close()
+
+
+def read_session_log(path: Path) -> list[dict[str, Any]]:
+    """Every complete line of a session log (a torn last line from a kill is skipped)."""
+    events = []
+    for line in path.read_text(encoding="utf-8").splitlines():
+        try:
+            events.append(json.loads(line))
+        except json.JSONDecodeError:
+            continue
+    return events
