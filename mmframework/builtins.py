@@ -8,7 +8,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 import mmframework
-from mmframework.hookspecs import RegisterBackend, RegisterParaphraser
+from mmframework.hookspecs import RegisterBackend, RegisterBehaviour, RegisterParaphraser
 
 if TYPE_CHECKING:
     from mmframework.confidence.paraphrase import Paraphraser
@@ -55,3 +55,9 @@ def register_paraphrasers(register: RegisterParaphraser) -> None:
     register("lexical", _lexical)
     register("model", _model)
 
+
+@mmframework.hookimpl
+def register_behaviours(register: RegisterBehaviour) -> None:
+    from mmframework.bt.leaves import register_core_behaviours
+
+    register_core_behaviours(register)

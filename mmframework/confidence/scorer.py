@@ -1,0 +1,296 @@
+"""Confidence of a plan (thesis 4.4): paraphrase, re-plan, self-reflect, combine.
+
+Every variant of a request is generated in one batch: one ``generate`` call for the original
+plan, one for all Observed Consistency plans and one for all Self-reflection answers, so a plan
+with full confidence costs three calls (plus one per variant set with the ``model`` paraphraser).
+``score_confidence_batch`` goes further and scores many requests in the same two calls.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import asdict, dataclass, field
+from typing import TYPE_CHECKING, Any
+
+from mmframework.confidence.paraphrase import Paraphraser, make_paraphraser, normalise_command
+from mmframework.confidence.scores import (
+    confidence_score,
+    needs_clarification,
+    observed_consistency,
+    parse_reflection,
+    self_reflection_certainty,
+)
+from mmframework.planner.backend import DEFAULT_ANSWER_OPTIONS, OneOf, OutputConstraint, TagSequence
+
+if TYPE_CHECKING:
+    from mmframework.memory import MissionMemory
+    from mmframework.planner.backend import PlannerModel
+    from mmframework.plugins import PluginHost
+    from mmframework.spec.models import VehicleSpec
+
+PromptForCommand = Callable[[str], str]
+"""Builds the full planning prompt for a (variant) command, with the context refiltered for it."""
+
+
+@dataclass(frozen=True)
+class Confidence:
+    """How much to trust one plan.
+
+    Attributes:
+        oc: Observed Consistency, percent of variant plans equal to the plan.
+        src: Self-reflection Certainty, mean answer in percent.
+        cs: Confidence score ``beta*oc + (1-beta)*src``.
+        beta: Weight of OC in CS.
+        threshold: CS below this asks for clarification.
+        needs_clarification: ``cs < threshold``.
+        plan: The plan that was scored.
+        oc_variants: Commands re-planned for OC.
+        oc_plans: The plan of each OC variant.
+        src_variants: Commands of the self-reflection prompts.
+        src_answers: The model's raw self-reflection answers.
+        src_certainties: Each answer read as 1.0, 0.5 or 0.0 (unparseable: 0.5).
+        seconds: Wall time of the scoring (shared evenly in a batch).
+    """
+
+    oc: float
+    src: float
+    cs: float
+    beta: float
+    threshold: float
+    needs_clarification: bool
+    plan: str
+    oc_variants: tuple[str, ...] = ()
+    oc_plans: tuple[str, ...] = ()
+    src_variants: tuple[str, ...] = ()
+    src_answers: tuple[str, ...] = ()
+    src_certainties: tuple[float, ...] = ()
+    seconds: float = 0.0
+
+    def as_dict(self) -> dict[str, Any]:
+        """A JSON-ready dictionary."""
+        return asdict(self)
+
+
+@dataclass(frozen=True)
+class ConfidenceRequest:
+    """One plan to score.
+
+    Attributes:
+        command: The operator's command.
+        plan: The plan generated for it.
+        prompt_for: Builds the planning prompt of a variant command (same memory, same prompt kind).
+    """
+
+    command: str
+    plan: str
+    prompt_for: PromptForCommand
+
+
+@dataclass(frozen=True)
+class ScoredPlan:
+    """A plan, the prompt that produced it, and its confidence (None when not scored)."""
+
+    command: str
+    prompt: str
+    plan: str
+    confidence: Confidence | None = None
+    generate_calls: int = field(default=1)
+
+
+def plan_constraint(spec: VehicleSpec, host: PluginHost, constrained: bool | None = None) -> OutputConstraint | None:
+    """``TagSequence`` of the spec's tags plus plugins' extra operations, or None for free decoding."""
+    if not (spec.model.constrained_decoding if constrained is None else constrained):
+        return None
+    return TagSequence(output_tags(spec, host))
+
+
+def output_tags(spec: VehicleSpec, host: PluginHost) -> tuple[str, ...]:
+    """Tags the planner may emit: the spec's operations, then plugins' extra operations, no repeats."""
+    tags = dict.fromkeys(spec.tags)
+    for op in host.extra_operations(spec):
+        tags.setdefault(op.tag, None)
+    return tuple(tags)
+
+
+def classic_prompt_for(spec: VehicleSpec, memory: MissionMemory, host: PluginHost) -> PromptForCommand:
+    """A ``PromptForCommand`` building classic prompts over ``memory`` with ``build_prompt``."""
+    from mmframework.prompts import build_prompt
+
+    def prompt_for(command: str) -> str:
+        return build_prompt(spec, memory, command, kind="classic", host=host)
+
+    return prompt_for
+
+
+def reflection_prompt(spec: VehicleSpec, base_prompt: str, plan: str) -> str:
+    """The self-reflection request of thesis 4.4 appended to ``base_prompt``."""
+    from mmframework.prompts import self_reflection_prompt
+
+    return self_reflection_prompt(base_prompt, plan, spec=spec)
+
+
+def score_confidence_batch(
+    spec: VehicleSpec,
+    planner: PlannerModel,
+    requests: Sequence[ConfidenceRequest],
+    *,
+    paraphraser: Paraphraser,
+    constraint: OutputConstraint | None,
+    seed: int = 0,
+    answer_options: Sequence[str] = DEFAULT_ANSWER_OPTIONS,
+) -> list[Confidence]:
+    """Score many plans with two ``generate`` calls in all (OC plans, then SRC answers).
+
+    Args:
+        spec: Vehicle spec; its ``confidence`` section sets counts, temperatures, beta, threshold.
+        planner: The loaded planner.
+        requests: Plans to score.
+        paraphraser: Makes the command variants.
+        constraint: Decoding constraint of the OC plans (that of the original plan); when it is
+            None the SRC answers are decoded freely too.
+        seed: Seed of the paraphraser (OC uses ``seed``, SRC ``seed + 1``).
+        answer_options: Allowed self-reflection answers under constrained decoding.
+
+    Returns:
+        One ``Confidence`` per request, in order.
+    """
+    if not requests:
+        return []
+    started = time.perf_counter()
+    conf = spec.confidence
+    oc_variants = [
+        paraphraser.paraphrase(r.command, conf.n_oc, temperature=conf.oc_temperature, seed=seed) for r in requests
+    ]
+    src_variants = [
+        paraphraser.paraphrase(r.command, conf.n_src, temperature=conf.src_temperature, seed=seed + 1) for r in requests
+    ]
+    oc_prompts = [r.prompt_for(v) for r, vs in zip(requests, oc_variants, strict=True) for v in vs]
+    oc_plans = planner.generate(oc_prompts, constraint=constraint, temperature=0.0) if oc_prompts else []
+    src_prompts = [
+        reflection_prompt(spec, r.prompt_for(v), r.plan)
+        for r, vs in zip(requests, src_variants, strict=True)
+        for v in vs
+    ]
+    answer_constraint = OneOf(answer_options) if constraint is not None else None
+    answers = planner.generate(src_prompts, constraint=answer_constraint, temperature=0.0) if src_prompts else []
+    each = (time.perf_counter() - started) / len(requests)
+    results = []
+    oc_at = src_at = 0
+    for request, ocv, srcv in zip(requests, oc_variants, src_variants, strict=True):
+        plans = tuple(oc_plans[oc_at : oc_at + len(ocv)])
+        replies = tuple(answers[src_at : src_at + len(srcv)])
+        oc_at += len(ocv)
+        src_at += len(srcv)
+        oc = observed_consistency(request.plan, plans)
+        src = self_reflection_certainty(replies)
+        cs = confidence_score(oc, src, conf.beta)
+        results.append(
+            Confidence(
+                oc=oc,
+                src=src,
+                cs=cs,
+                beta=conf.beta,
+                threshold=conf.threshold,
+                needs_clarification=needs_clarification(cs, conf.threshold),
+                plan=request.plan,
+                oc_variants=tuple(ocv),
+                oc_plans=plans,
+                src_variants=tuple(srcv),
+                src_answers=replies,
+                src_certainties=tuple(parse_reflection(a) for a in replies),
+                seconds=each,
+            )
+        )
+    return results
+
+
+def score_confidence(
+    spec: VehicleSpec,
+    planner: PlannerModel,
+    memory: MissionMemory,
+    command: str,
+    plan: str,
+    *,
+    host: PluginHost,
+    seed: int = 0,
+    paraphraser: Paraphraser | None = None,
+    constrained: bool | None = None,
+    prompt_for: PromptForCommand | None = None,
+) -> Confidence:
+    """OC, SRC and CS of ``plan`` for ``command`` under ``memory``; two ``generate`` calls.
+
+    Args:
+        spec: Vehicle spec.
+        planner: Loaded planner.
+        memory: Mission memory the plan was made with; every variant's context is refiltered from it.
+        command: The operator's command.
+        plan: The plan to score (tags joined by ``", "``).
+        host: Plugin host (paraphrasers, extra operations, context plugins).
+        seed: Paraphraser seed; same seed, same variants.
+        paraphraser: Overrides the spec's ``confidence.paraphraser``.
+        constrained: Overrides ``model.constrained_decoding``.
+        prompt_for: Overrides how a variant's prompt is built (default: classic ``build_prompt``).
+
+    Returns:
+        The scores, the variants and the model's answers.
+    """
+    chosen = paraphraser or make_paraphraser(spec, host, planner)
+    request = ConfidenceRequest(command, plan, prompt_for or classic_prompt_for(spec, memory, host))
+    return score_confidence_batch(
+        spec, planner, [request], paraphraser=chosen, constraint=plan_constraint(spec, host, constrained), seed=seed
+    )[0]
+
+
+def plan_command(
+    spec: VehicleSpec,
+    planner: PlannerModel,
+    memory: MissionMemory,
+    command: str,
+    *,
+    host: PluginHost,
+    confidence: bool = True,
+    seed: int = 0,
+    paraphraser: Paraphraser | None = None,
+    constrained: bool | None = None,
+) -> ScoredPlan:
+    """Plan ``command`` (one ``generate`` call) and, with ``confidence``, score the plan (two more).
+
+    Args:
+        spec: Vehicle spec.
+        planner: Loaded planner.
+        memory: Current mission memory.
+        command: The operator's command.
+        host: Plugin host.
+        confidence: Also compute OC, SRC and CS.
+        seed: Paraphraser seed.
+        paraphraser: Overrides the spec's paraphraser.
+        constrained: Overrides ``model.constrained_decoding``.
+    """
+    text = normalise_command(command)
+    prompt_for = classic_prompt_for(spec, memory, host)
+    prompt = prompt_for(text)
+    constraint = plan_constraint(spec, host, constrained)
+    plan = planner.generate([prompt], constraint=constraint, temperature=0.0)[0]
+    if not confidence:
+        return ScoredPlan(text, prompt, plan)
+    chosen = paraphraser or make_paraphraser(spec, host, planner)
+    scored = score_confidence_batch(
+        spec, planner, [ConfidenceRequest(text, plan, prompt_for)], paraphraser=chosen, constraint=constraint, seed=seed
+    )[0]
+    return ScoredPlan(text, prompt, plan, scored, generate_calls=3)
+
+
+__all__ = [
+    "Confidence",
+    "ConfidenceRequest",
+    "PromptForCommand",
+    "ScoredPlan",
+    "classic_prompt_for",
+    "output_tags",
+    "plan_command",
+    "plan_constraint",
+    "reflection_prompt",
+    "score_confidence",
+    "score_confidence_batch",
+]

@@ -1,0 +1,86 @@
+"""The lexical paraphraser: deterministic, keyword-preserving when cool, more distant when hot."""
+
+from __future__ import annotations
+
+import statistics
+
+import pytest
+
+from mmframework.confidence.paraphrase import LexicalParaphraser, filter_keywords, keywords_present
+from mmframework.spec.models import VehicleSpec
+
+COMMANDS = ["cross the gate", "pass through the gate", "catch the ring", "go up to the surface", "surface"]
+
+
+def _distance(a: str, b: str) -> int:
+    """Word-level edit distance."""
+    x, y = a.lower().split(), b.lower().split()
+    row = list(range(len(y) + 1))
+    for i, wx in enumerate(x, 1):
+        prev, row[0] = row[0], i
+        for j, wy in enumerate(y, 1):
+            prev, row[j] = row[j], min(row[j] + 1, row[j - 1] + 1, prev + (wx != wy))
+    return row[-1]
+
+
+def test_same_seed_same_variants(toy_spec: VehicleSpec) -> None:
+    para = LexicalParaphraser(toy_spec)
+    first = para.paraphrase("pass through the gate", 7, temperature=0.9, seed=5)
+    assert first == LexicalParaphraser(toy_spec).paraphrase("pass through the gate", 7, temperature=0.9, seed=5)
+    assert len(first) == 7
+    assert first != para.paraphrase("pass through the gate", 7, temperature=0.9, seed=6)
+
+
+def test_zero_temperature_returns_the_command(toy_spec: VehicleSpec) -> None:
+    assert (
+        LexicalParaphraser(toy_spec).paraphrase(" cross  the gate", 3, temperature=0, seed=1) == ["cross the gate"] * 3
+    )
+
+
+@pytest.mark.parametrize("command", COMMANDS)
+@pytest.mark.parametrize("temperature", [0.3, 0.9, 1.0])
+def test_keywords_kept_at_low_temperature(toy_spec: VehicleSpec, command: str, temperature: float) -> None:
+    keywords = filter_keywords(toy_spec)
+    want = keywords_present(command, keywords)
+    for seed in range(20):
+        for variant in LexicalParaphraser(toy_spec).paraphrase(command, 7, temperature=temperature, seed=seed):
+            assert keywords_present(variant, keywords) == want, variant
+
+
+def test_high_temperature_may_change_keywords_and_requests(toy_spec: VehicleSpec) -> None:
+    keywords = filter_keywords(toy_spec)
+    para = LexicalParaphraser(toy_spec)
+    variants = [v for seed in range(20) for v in para.paraphrase("cross the gate", 7, temperature=1.8, seed=seed)]
+    assert any(keywords_present(v, keywords) != {"gate"} for v in variants)
+
+
+def test_only_high_temperature_swaps_in_other_request_variations(toy_spec: VehicleSpec) -> None:
+    bare = toy_spec.model_copy(
+        update={"confidence": toy_spec.confidence.model_copy(update={"synonyms": {}, "fillers": []})}
+    )
+    para = LexicalParaphraser(bare)
+    others = {"go through the gate", "pass through the gate"}
+    cool = {v for seed in range(20) for v in para.paraphrase("cross the gate", 7, temperature=0.9, seed=seed)}
+    hot = {v for seed in range(20) for v in para.paraphrase("cross the gate", 7, temperature=1.5, seed=seed)}
+    assert cool == {"cross the gate"}
+    assert others <= hot
+
+
+def test_variants_stray_further_when_hotter(toy_spec: VehicleSpec) -> None:
+    para = LexicalParaphraser(toy_spec)
+
+    def mean_distance(t: float) -> float:
+        return statistics.mean(
+            _distance(c, v)
+            for c in COMMANDS
+            for seed in range(10)
+            for v in para.paraphrase(c, 7, temperature=t, seed=seed)
+        )
+
+    cool, warm, hot = mean_distance(0.1), mean_distance(0.9), mean_distance(1.8)
+    assert cool < warm < hot
+
+
+def test_variants_differ_from_each_other_when_possible(toy_spec: VehicleSpec) -> None:
+    variants = LexicalParaphraser(toy_spec).paraphrase("pass through the gate", 7, temperature=0.9, seed=2)
+    assert len(set(variants)) >= 4

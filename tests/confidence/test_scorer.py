@@ -1,0 +1,135 @@
+"""OC/SRC/CS through a deterministic planner: exact values and the number of generate calls."""
+
+from __future__ import annotations
+
+import pytest
+
+from mmframework.confidence.paraphrase import LexicalParaphraser, ModelParaphraser
+from mmframework.confidence.scorer import ConfidenceRequest, plan_command, score_confidence, score_confidence_batch
+from mmframework.confidence.testing import LookupPlanner
+from mmframework.errors import MmfError
+from mmframework.memory import MissionMemory
+from mmframework.planner.backend import OneOf, TagSequence
+from mmframework.plugins import PluginHost
+from mmframework.prompts import build_prompt
+from mmframework.spec.models import VehicleSpec
+
+
+class FixedParaphraser:
+    """Returns the given variants, whatever the command."""
+
+    def __init__(self, oc: list[str], src: list[str]) -> None:
+        self.oc, self.src = oc, src
+
+    def paraphrase(self, command: str, n: int, *, temperature: float, seed: int) -> list[str]:
+        return list(self.oc if temperature > 0.5 else self.src)[:n]
+
+
+OC_VARIANTS = ["v1", "v2", "v3", "v4", "v5", "v6", "v7"]
+SRC_VARIANTS = ["s1", "s2", "s3", "s4", "s5"]
+
+
+def test_exact_scores(toy_spec: VehicleSpec, host: PluginHost) -> None:
+    # 5 of 7 variants give the original plan; answers 1.0, 1.0, 0.5, 0.0 and one unparseable (0.5).
+    plans = {v: "pass through" for v in OC_VARIANTS[:5]} | {"v6": "surface", "v7": "catch ring"}
+    reflections = {"s1": "1.0", "s2": "1.0", "s3": "0.5", "s4": "0.0", "s5": "maybe"}
+    planner = LookupPlanner(plans=plans, reflections=reflections)
+    memory = MissionMemory(toy_spec, {"buoys_found": 2})
+    conf = score_confidence(
+        toy_spec,
+        planner,
+        memory,
+        "cross the gate",
+        "pass through",
+        host=host,
+        paraphraser=FixedParaphraser(OC_VARIANTS, SRC_VARIANTS),
+        constrained=False,
+    )
+    assert conf.oc == pytest.approx(500 / 7)
+    assert conf.src == pytest.approx(60.0)  # (1 + 1 + 0.5 + 0 + 0.5) / 5
+    assert conf.cs == pytest.approx(0.8 * 500 / 7 + 0.2 * 60.0)
+    assert conf.needs_clarification is False
+    assert conf.src_certainties == (1.0, 1.0, 0.5, 0.0, 0.5)
+    assert conf.oc_plans[-2:] == ("surface", "catch ring")
+
+
+def test_low_cs_asks_for_clarification(toy_spec: VehicleSpec, host: PluginHost) -> None:
+    planner = LookupPlanner(default_plan="surface", default_reflection="0.0")
+    conf = score_confidence(
+        toy_spec,
+        planner,
+        MissionMemory(toy_spec),
+        "cross the gate",
+        "pass through",
+        host=host,
+        paraphraser=FixedParaphraser(OC_VARIANTS, SRC_VARIANTS),
+    )
+    assert (conf.oc, conf.src, conf.cs) == (0.0, 0.0, 0.0)
+    assert conf.needs_clarification
+
+
+def test_three_generate_calls_per_request(toy_spec: VehicleSpec, host: PluginHost) -> None:
+    planner = LookupPlanner(plans={"cross the gate": "pass through"})
+    result = plan_command(
+        toy_spec, planner, MissionMemory(toy_spec, {"buoys_found": 2}), "cross the gate", host=host, seed=3
+    )
+    assert len(planner.calls) == 3 == result.generate_calls
+    plan_call, oc_call, src_call = planner.calls
+    assert len(plan_call.prompts) == 1
+    assert len(oc_call.prompts) == toy_spec.confidence.n_oc
+    assert len(src_call.prompts) == toy_spec.confidence.n_src
+    assert isinstance(oc_call.constraint, TagSequence)
+    assert src_call.constraint == OneOf(("1.0", "0.5", "0.0"))
+    assert result.confidence is not None
+    assert result.plan == "pass through"
+
+
+def test_batch_scores_many_requests_in_two_calls(toy_spec: VehicleSpec, host: PluginHost) -> None:
+    planner = LookupPlanner()
+    memory = MissionMemory(toy_spec)
+
+    def prompt_for(command: str) -> str:
+        return build_prompt(toy_spec, memory, command, host=host)
+
+    requests = [ConfidenceRequest(c, "skip", prompt_for) for c in ("surface", "catch the ring", "cross the gate")]
+    results = score_confidence_batch(
+        toy_spec, planner, requests, paraphraser=LexicalParaphraser(toy_spec), constraint=None
+    )
+    assert len(planner.calls) == 2
+    assert len(planner.calls[0].prompts) == 3 * 7
+    assert [r.oc for r in results] == [100.0, 100.0, 100.0]
+    assert planner.calls[1].constraint is None
+
+
+def test_variant_prompts_refilter_the_context(toy_spec: VehicleSpec, host: PluginHost) -> None:
+    planner = LookupPlanner()
+    memory = MissionMemory(toy_spec, {"buoys_found": 1, "ring_caught": True})
+    para = FixedParaphraser(["cross the gate", "catch the ring"], ["surface"])
+    score_confidence(toy_spec, planner, memory, "cross the gate", "pass through", host=host, paraphraser=para)
+    gate_prompt, ring_prompt = planner.calls[0].prompts
+    assert "1 yellow buoys" in gate_prompt and "The ring" not in gate_prompt
+    assert "The ring is caught" in ring_prompt
+
+
+def test_spec_paraphraser_comes_from_the_registry(toy_spec: VehicleSpec, host: PluginHost) -> None:
+    spec = toy_spec.model_copy(update={"confidence": toy_spec.confidence.model_copy(update={"paraphraser": "nope"})})
+    with pytest.raises(MmfError, match=r"unknown paraphraser 'nope' \(known: lexical, model\)"):
+        score_confidence(spec, LookupPlanner(), MissionMemory(spec), "surface", "surface", host=host)
+
+
+def test_model_paraphraser_samples_the_planner(toy_spec: VehicleSpec, host: PluginHost) -> None:
+    planner = LookupPlanner(paraphrases={"cross the gate": "go through the gate"})
+    spec = toy_spec.model_copy(update={"confidence": toy_spec.confidence.model_copy(update={"paraphraser": "model"})})
+    result = plan_command(spec, planner, MissionMemory(spec), "cross the gate", host=host)
+    # one call per variant set, all variants in one batch: plan, OC variants, SRC variants, OC, SRC
+    assert len(planner.calls) == 5
+    sampled = planner.calls[1]
+    assert sampled.constraint is None and sampled.temperature == pytest.approx(0.9)
+    assert result.confidence is not None
+    assert set(result.confidence.oc_variants) == {"go through the gate"}
+
+
+def test_model_paraphraser_keeps_keywords_at_low_temperature(toy_spec: VehicleSpec) -> None:
+    planner = LookupPlanner(paraphrases={"cross the gate": "cross the portal"})
+    variants = ModelParaphraser(toy_spec, planner).paraphrase("cross the gate", 3, temperature=0.9, seed=1)
+    assert variants == ["cross the gate"] * 3
