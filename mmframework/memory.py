@@ -11,10 +11,13 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
+import jinja2
+import jinja2.meta
+
 from mmframework.errors import MmfError, SpecError
 from mmframework.spec.models import VehicleSpec
 from mmframework.spec.values import check_memory_value
-from mmframework.templating import render_string
+from mmframework.templating import environment, render_string
 
 
 @lru_cache(maxsize=1024)
@@ -29,13 +32,20 @@ def keyword_in(command: str, keyword: str) -> bool:
     return _keyword_pattern(keyword).search(command.lower()) is not None
 
 
+@lru_cache(maxsize=1024)
+def _any_keyword_pattern(keywords: tuple[str, ...]) -> re.Pattern[str]:
+    # One alternation per field: the dataset builder filters thousands of commands.
+    return re.compile("|".join(f"(?:{_keyword_pattern(k).pattern})" for k in keywords))
+
+
 def selected_fields(spec: VehicleSpec, command: str, *, filtering: bool | None = None) -> list[str]:
     """Names of the memory fields the keyword filter puts in the context of ``command``, in spec order."""
     enabled = spec.keyword_filters.enabled if filtering is None else filtering
+    text = command.lower()
     chosen = []
     for field in spec.memory:
         keywords = spec.keyword_filters.fields.get(field.name)
-        if not enabled or keywords is None or any(keyword_in(command, k) for k in keywords):
+        if not enabled or keywords is None or _any_keyword_pattern(tuple(keywords)).search(text) is not None:
             chosen.append(field.name)
     return chosen
 
@@ -85,8 +95,16 @@ class MissionMemory:
         """The field's context sentence, rendered from its template (may be empty)."""
         field = self.spec.memory_field(name)
         values = {**self._values, "value": self._values[name]}
-        text = render_string(field.render, values, where=f"memory.{name}.render")
-        return " ".join(text.split())
+        where = f"memory.{name}.render"
+        names = _template_names(field.render)
+        if names is not None and all(n in values for n in names):
+            # The type is part of the key: True == 1, but "{{ value }}" renders them differently.
+            key = tuple((n, type(values[n]).__name__, _frozen(values[n])) for n in names)
+            try:
+                return _render_sentence(field.render, where, key)
+            except TypeError:  # an unhashable value: render without the cache
+                pass
+        return " ".join(render_string(field.render, values, where=where).split())
 
     def context(self, command: str, *, filtering: bool | None = None) -> list[str]:
         """The sentences of the fields the keyword filter selects for ``command`` (empty ones dropped)."""
@@ -129,6 +147,27 @@ def write_json_atomic(path: Path, data: Any) -> None:
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
+
+
+@lru_cache(maxsize=512)
+def _template_names(source: str) -> tuple[str, ...] | None:
+    """The names a sentence template reads; None when it does not parse (rendering reports that)."""
+    try:
+        return tuple(sorted(jinja2.meta.find_undeclared_variables(environment().parse(source))))
+    except jinja2.TemplateSyntaxError:
+        return None
+
+
+# The dataset builder renders the same few sentences thousands of times; a sentence depends only on
+# the values its template reads, so it is cached on those.
+@lru_cache(maxsize=8192)
+def _render_sentence(source: str, where: str, key: tuple[tuple[str, str, Any], ...]) -> str:
+    values = {name: list(value) if kind == "list" else value for name, kind, value in key}
+    return " ".join(render_string(source, values, where=where).split())
+
+
+def _frozen(value: Any) -> Any:
+    return tuple(value) if isinstance(value, list) else value
 
 
 def _copy(value: Any) -> Any:
