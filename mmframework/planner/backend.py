@@ -104,10 +104,10 @@ class TrainSettings:
     lora_alpha: int = 16
     lora_dropout: float = 0.1
     target_modules: tuple[str, ...] = ()
-    epochs: int = 10
+    epochs: int = 8
     batch_size: int = 8
     gradient_accumulation: int = 2
-    learning_rate: float = 3.5e-4
+    learning_rate: float = 5e-4
     warmup_steps: int = 50
     early_stopping_patience: int = 3
     early_stopping_threshold: float = 0.05
@@ -116,8 +116,8 @@ class TrainSettings:
     constrained_decoding: bool = True
     output_tags: tuple[str, ...] = ()
     answer_options: tuple[str, ...] = DEFAULT_ANSWER_OPTIONS
-    frozen_encoder_epochs: int = 0
-    context_oversampling: int = 1
+    frozen_encoder_epochs: int = 4
+    context_oversampling: int = 2
 
 
 @dataclass(frozen=True)

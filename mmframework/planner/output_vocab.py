@@ -78,8 +78,6 @@ class OutputVocab:
                 usable += 1
         if usable == 0:
             raise ValueError(f"no entry of {spec!r} fits the output vocabulary")
-        made = TrieConstraint(
-            trie, self.eos_id, (self.sep_id,), repeat=not isinstance(spec, OneOf)
-        )
+        made = TrieConstraint(trie, self.eos_id, (self.sep_id,), repeat=not isinstance(spec, OneOf))
         self._constraints[spec] = made
         return made

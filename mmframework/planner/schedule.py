@@ -5,6 +5,7 @@ Kept free of torch so they can be unit-tested on scripted histories.
 
 from __future__ import annotations
 
+import itertools
 from collections.abc import Sequence
 
 
@@ -44,7 +45,7 @@ def should_stop_early(losses: Sequence[float], patience: int, threshold: float) 
     if patience <= 0 or len(losses) <= patience:
         return False
     recent = losses[-(patience + 1) :]
-    return all(abs(b - a) < threshold for a, b in zip(recent, recent[1:], strict=False))
+    return all(abs(b - a) < threshold for a, b in itertools.pairwise(recent))
 
 
 def best_epoch_index(sequence_accuracies: Sequence[float], val_losses: Sequence[float]) -> int:

@@ -98,9 +98,7 @@ def atomic_write(directory: Path, write: Callable[[Path], None]) -> None:
 
 
 def _trainable_state(module: torch.nn.Module) -> dict[str, torch.Tensor]:
-    return {
-        n: p.detach().cpu().contiguous() for n, p in module.named_parameters() if p.requires_grad
-    }
+    return {n: p.detach().cpu().contiguous() for n, p in module.named_parameters() if p.requires_grad}
 
 
 def _optimizer_tensors(opt: torch.optim.Optimizer) -> tuple[dict[str, torch.Tensor], Any]:
@@ -121,9 +119,7 @@ def _load_optimizer(opt: torch.optim.Optimizer, tensors: dict[str, torch.Tensor]
     opt.load_state_dict({"state": state, "param_groups": groups})
 
 
-def _epoch_order(
-    n: int, weights: Sequence[int], seed: int, epoch: int, rank: int, world: int
-) -> list[int]:
+def _epoch_order(n: int, weights: Sequence[int], seed: int, epoch: int, rank: int, world: int) -> list[int]:
     order = [i for i in range(n) for _ in range(weights[i])]
     random.Random(seed * 1000 + epoch).shuffle(order)
     return order[rank::world]
@@ -250,16 +246,19 @@ def run_training(
         torch.manual_seed(settings.seed + epoch)
         cached = cached_ok and epoch <= settings.frozen_encoder_epochs
         order = _epoch_order(
-            len(train), weights, settings.seed, epoch,
-            accelerator.process_index, accelerator.num_processes,
+            len(train),
+            weights,
+            settings.seed,
+            epoch,
+            accelerator.process_index,
+            accelerator.num_processes,
         )
         module.train()
         loss_sum, loss_n = 0.0, 0
         chunks = [order[i : i + settings.batch_size] for i in range(0, len(order), settings.batch_size)]
         for i, idxs in enumerate(chunks):
             batch = {
-                k: v.to(accelerator.device)
-                for k, v in job.collate([train[j] for j in idxs], cached=cached).items()
+                k: v.to(accelerator.device) for k, v in job.collate([train[j] for j in idxs], cached=cached).items()
             }
             group = min(accum, len(chunks) - (i // accum) * accum)
             loss = module(**batch)
@@ -286,9 +285,7 @@ def run_training(
             steps=step,
         )
         history.append(metrics)
-        best = best_epoch_index(
-            [h.sequence_accuracy for h in history], [h.val_loss for h in history]
-        )
+        best = best_epoch_index([h.sequence_accuracy for h in history], [h.val_loss for h in history])
         if best == len(history) - 1:
             atomic_write(work / "best", job.save)
         stopped = should_stop_early(

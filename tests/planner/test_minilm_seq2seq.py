@@ -1,0 +1,114 @@
+"""The embedded default backend, trained for a few steps on a tiny dataset."""
+
+from __future__ import annotations
+
+import dataclasses
+from pathlib import Path
+
+import pytest
+
+from mmframework.planner import synthetic as syn
+from mmframework.planner.backend import OneOf, PlannerModel, TagSequence, TrainResult, TrainSettings
+from mmframework.planner.errors import ModelNotFoundError
+
+torch = pytest.importorskip("torch")
+
+from mmframework.planner.minilm_seq2seq import MiniLMSeq2SeqBackend  # noqa: E402
+
+CASES = tuple(c for c in syn.CASES if c.request in {"gate", "surface", "survey"})
+TRAIN = syn.examples(8, hard=False, seed=1, cases=CASES)
+VAL = syn.examples(2, hard=False, seed=2, cases=CASES)
+SETTINGS = TrainSettings(
+    epochs=3,
+    frozen_encoder_epochs=2,
+    context_oversampling=1,
+    learning_rate=2e-3,
+    warmup_steps=2,
+    early_stopping_patience=0,
+    output_tags=syn.TAGS,
+)
+
+
+@pytest.fixture(scope="module")
+def trained(tmp_path_factory: pytest.TempPathFactory) -> tuple[TrainResult, Path, list[tuple[int, int]]]:
+    out = tmp_path_factory.mktemp("minilm") / "model"
+    calls: list[tuple[int, int]] = []
+    result = MiniLMSeq2SeqBackend().train(
+        TRAIN, VAL, SETTINGS, out, progress=lambda s, t, loss, eta: calls.append((s, t))
+    )
+    return result, out, calls
+
+
+def test_loss_falls_and_progress_is_reported(
+    trained: tuple[TrainResult, Path, list[tuple[int, int]]],
+) -> None:
+    result, out, calls = trained
+    losses = [h.train_loss for h in result.history]
+    assert len(losses) == 3 and losses[-1] < losses[0]
+    assert result.trainable_parameters < result.total_parameters
+    assert calls and calls[-1][0] == calls[-1][1] == result.history[-1].steps
+    assert (out / "adapter.safetensors").is_file() and (out / "decoder.safetensors").is_file()
+    assert not list(out.parent.glob("*.partial")) and not list(out.parent.glob(".*tmp*"))
+    assert not list(out.rglob("*.bin")) and not list(out.rglob("*.pt"))
+
+
+def test_constrained_decoding_emits_only_declared_tags(
+    trained: tuple[TrainResult, Path, list[tuple[int, int]]],
+) -> None:
+    model = MiniLMSeq2SeqBackend().load(trained[1])
+    assert isinstance(model, PlannerModel)
+    prompts = [ex.prompt for ex in VAL] + ["Command: blorp zork quux", ""]
+    tags = ("pass through", "surface", "find yellow buoy")
+    for temperature in (0.0, 1.5):
+        outs = model.generate(prompts, constraint=TagSequence(tags), temperature=temperature, seed=0)
+        assert len(outs) == len(prompts)
+        for out in outs:
+            assert out and all(tag in tags for tag in out.split(", ")), out
+    answers = model.generate(prompts[:3], constraint=OneOf(["1.0", "0.5", "0.0"]))
+    assert all(a in {"1.0", "0.5", "0.0"} for a in answers)
+    assert model.generate(prompts[:2], constraint=OneOf(["0.5"])) == ["0.5", "0.5"]
+    free = model.generate(prompts[:2], constraint=None)
+    assert all(isinstance(f, str) for f in free)
+
+
+def test_save_load_roundtrip_gives_identical_generations(
+    trained: tuple[TrainResult, Path, list[tuple[int, int]]], tmp_path: Path
+) -> None:
+    backend = MiniLMSeq2SeqBackend()
+    first = backend.load(trained[1])
+    first.save(tmp_path / "copy")
+    second = backend.load(tmp_path / "copy")
+    prompts = [ex.prompt for ex in VAL]
+    for constraint in (TagSequence(syn.TAGS), None):
+        assert first.generate(prompts, constraint=constraint) == second.generate(
+            prompts, constraint=constraint
+        )
+    sample = {"constraint": TagSequence(syn.TAGS), "temperature": 1.0, "seed": 7}
+    assert first.generate(prompts, **sample) == second.generate(prompts, **sample)  # type: ignore[arg-type]
+
+
+def test_interrupt_leaves_no_model_and_resume_finishes(tmp_path: Path) -> None:
+    out = tmp_path / "model"
+    settings = dataclasses.replace(SETTINGS, epochs=2, frozen_encoder_epochs=1)
+    first_epoch_steps = -(-(-(-len(TRAIN) // 8)) // 2)
+
+    def interrupt(step: int, total: int, loss: float, eta: float) -> None:
+        if step > first_epoch_steps:
+            raise KeyboardInterrupt
+
+    backend = MiniLMSeq2SeqBackend()
+    with pytest.raises(KeyboardInterrupt):
+        backend.train(TRAIN, VAL, settings, out, progress=interrupt)
+    assert not out.exists()
+    assert (tmp_path / "model.partial" / "last" / "state.json").is_file()
+    result = backend.train(TRAIN, VAL, settings, out, resume=True)
+    assert [h.epoch for h in result.history] == [1, 2]
+    assert out.is_dir() and not (tmp_path / "model.partial").exists()
+
+
+def test_missing_model_folder_is_a_clear_error(tmp_path: Path) -> None:
+    with pytest.raises(ModelNotFoundError, match="planner.json"):
+        MiniLMSeq2SeqBackend().load(tmp_path)
+    settings = dataclasses.replace(SETTINGS, base_model=str(tmp_path / "nope"))
+    with pytest.raises(ModelNotFoundError, match="nope"):
+        MiniLMSeq2SeqBackend().train(TRAIN, VAL, settings, tmp_path / "m")

@@ -1,0 +1,93 @@
+"""Pure rules: schedule, early stopping, best epoch, tries, vocab, prompt prep."""
+
+from __future__ import annotations
+
+import pytest
+
+from mmframework.planner.backend import OneOf, TagSequence, TrainExample
+from mmframework.planner.constraints import TokenTrie, TrieConstraint
+from mmframework.planner.output_vocab import OutputVocab
+from mmframework.planner.schedule import best_epoch_index, linear_warmup_decay, should_stop_early
+from mmframework.planner.text_prep import (
+    constant_lines,
+    context_dependent_batches,
+    encoder_text,
+    token_accuracy,
+)
+
+
+def test_warmup_then_linear_decay_to_zero() -> None:
+    values = [linear_warmup_decay(s, 4, 14) for s in range(15)]
+    assert values[:4] == pytest.approx([0.2, 0.4, 0.6, 0.8])
+    assert values[4] == pytest.approx(1.0)
+    assert values[9] == pytest.approx(0.5)
+    assert values[14] == 0.0
+    assert all(a >= b for a, b in zip(values[4:], values[5:], strict=False))
+
+
+def test_early_stopping_needs_patience_flat_epochs() -> None:
+    history = [3.0, 1.0, 0.5, 0.47, 0.45, 0.44]
+    stops = [should_stop_early(history[: i + 1], 3, 0.05) for i in range(len(history))]
+    # changes: 2.0, 0.5, 0.03, 0.02, 0.01 -> third flat change comes at epoch 6
+    assert stops == [False, False, False, False, False, True]
+    assert not should_stop_early([1.0, 0.99, 0.98, 0.97], 0, 0.05)
+    assert not should_stop_early([1.0, 0.99, 0.5, 0.49, 0.48], 3, 0.05)
+
+
+def test_best_epoch_is_highest_sequence_accuracy_then_lowest_loss() -> None:
+    assert best_epoch_index([0.3, 0.9, 0.8, 0.9], [1.0, 0.5, 0.1, 0.2]) == 3
+    assert best_epoch_index([0.5, 0.5], [0.2, 0.2]) == 0
+    with pytest.raises(ValueError):
+        best_epoch_index([], [])
+
+
+def test_trie_with_multi_token_separator() -> None:
+    trie = TokenTrie()
+    trie.add([5, 6], "a b")
+    trie.add([5], "a")
+    trie.add([7], "c")
+    con = TrieConstraint(trie, eos_id=0, separator_ids=[1, 2], repeat=True)
+    state = con.start()
+    assert sorted(con.allowed(state)) == [5, 7]
+    con.advance(state, 5)
+    assert sorted(con.allowed(state)) == [0, 1, 6]
+    for token in (6, 1):
+        con.advance(state, token)
+    assert con.allowed(state) == [2]
+    con.advance(state, 2)
+    con.advance(state, 7)
+    con.advance(state, 0)
+    assert state.done and con.text(state) == "a b, c"
+    with pytest.raises(ValueError):
+        con.advance(con.start(), 6)
+
+
+def test_vocab_roundtrip_and_constraints() -> None:
+    vocab = OutputVocab.build(["find yellow buoy", "pass through", "1.0", "0.0"])
+    ids = vocab.encode("find yellow buoy, pass through")
+    assert ids[-1] == vocab.eos_id and vocab.sep_id in ids
+    assert vocab.decode(ids) == "find yellow buoy, pass through"
+    one_of = vocab.constraint(OneOf(["1.0", "0.5", "0.0"]))  # "0.5" unknown: left out
+    state = one_of.start()
+    assert len(one_of.allowed(state)) == 2
+    assert vocab.constraint(TagSequence(["pass through"])).repeat
+    with pytest.raises(ValueError):
+        vocab.constraint(OneOf(["nothing known"]))
+
+
+def test_encoder_text_drops_operations_and_puts_context_first() -> None:
+    prompt = "Available operations: a, b\nCommand: go\nCurrent knowledge: x.\nInstruction: do"
+    assert encoder_text(prompt, {"Instruction: do"}) == "Current knowledge: x.\nCommand: go"
+    prompts = [f"Instruction: do\nCommand: c{i}" for i in range(20)]
+    assert constant_lines(prompts) == frozenset({"Instruction: do"})
+
+
+def test_context_dependent_batches_and_token_accuracy() -> None:
+    ex = [
+        TrainExample("Current knowledge: 0\nCommand: cross", "x, x, p", "g0", "classic"),
+        TrainExample("Current knowledge: 2\nCommand: cross", "p", "g2", "classic"),
+        TrainExample("Command: surface", "surface", "s", "classic"),
+    ]
+    assert context_dependent_batches(ex) == {"g0", "g2"}
+    assert token_accuracy("a b, c", "a b, c") == 1.0
+    assert token_accuracy("a", "a b") == 0.5
