@@ -1,0 +1,52 @@
+"""Behavior-tree execution: build py_trees trees from the spec, run one operation at a time, record events.
+
+The manager calls::
+
+    executor = Executor(spec, host, world=host.make_world(spec, None, seed), memory=memory)
+    result = executor.run_task("pass through", {}, should_stop=lambda: stop_requested)
+    if result.status == "FAILURE":
+        sentences = events_as_sentences(result)
+"""
+
+from __future__ import annotations
+
+from .blackboard import MemoryBlackboard, memory_client, memory_key
+from .builder import BehaviourFactory, BehaviourRegistry, behaviour_registry, build_tree, node_name
+from .clock import MissionClock, SimulatedClock, WallClock
+from .context import MEMORY_NAMESPACE, LeafContext
+from .decorators import MissionTimeout
+from .errors import TaskError, TreeBuildError
+from .events import events_as_sentences, is_status_change, log_lines, status_change
+from .executor import DEFAULT_MAX_TICKS, Executor, TaskResult, TaskStatus
+from .leaves import Step
+from .render import render_ascii, render_dot
+
+__all__ = [
+    "DEFAULT_MAX_TICKS",
+    "MEMORY_NAMESPACE",
+    "BehaviourFactory",
+    "BehaviourRegistry",
+    "Executor",
+    "LeafContext",
+    "MemoryBlackboard",
+    "MissionClock",
+    "MissionTimeout",
+    "SimulatedClock",
+    "Step",
+    "TaskError",
+    "TaskResult",
+    "TaskStatus",
+    "TreeBuildError",
+    "WallClock",
+    "behaviour_registry",
+    "build_tree",
+    "events_as_sentences",
+    "is_status_change",
+    "log_lines",
+    "memory_client",
+    "memory_key",
+    "node_name",
+    "render_ascii",
+    "render_dot",
+    "status_change",
+]

@@ -4,9 +4,15 @@ from __future__ import annotations
 
 from importlib.resources import as_file, files
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 import mmframework
-from mmframework.hookspecs import RegisterVehicle
+from mmframework.hookspecs import RegisterBehaviour, RegisterVehicle
+
+if TYPE_CHECKING:
+    from mmframework.spec.models import VehicleSpec
+
+VEHICLE = "rami_poc"
 
 
 def spec_path() -> Path:
@@ -17,4 +23,20 @@ def spec_path() -> Path:
 
 @mmframework.hookimpl
 def register_vehicles(register: RegisterVehicle) -> None:
-    register("rami_poc", spec_path())
+    register(VEHICLE, spec_path())
+
+
+@mmframework.hookimpl
+def register_behaviours(register: RegisterBehaviour) -> None:
+    from .behaviours import register as register_rami
+
+    register_rami(register)
+
+
+@mmframework.hookimpl
+def make_world(spec: VehicleSpec, scenario: Path | None, seed: int) -> Any:
+    if spec.vehicle.name != VEHICLE:
+        return None
+    from .world import make_world as make_rami_world
+
+    return make_rami_world(scenario, seed=seed)

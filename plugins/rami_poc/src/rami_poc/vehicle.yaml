@@ -7,32 +7,46 @@ vehicle:
 operations:
   - tag: acquire target
     description: activates the receiver and processes the received waypoint
+    subtree: acquire_target
   - tag: move to waypoint
     description: given the waypoint, computes the path and reaches it
+    subtree: move_to_waypoint
   - tag: find yellow buoy
     description: starts a survey to find a yellow buoy and verifies whether the whole gate is found at last
+    subtree: find_yellow_buoy
   - tag: pass through
     description: evaluates whether the gate position is known; if so, computes the crossing path and follows it
+    subtree: pass_through
   - tag: survey
     description: generic survey that acquires interesting points, more specifically potential buoys
+    subtree: survey
   - tag: map area
     description: parses the potential buoys to verify them and performs the corresponding move
+    subtree: map_area
   - tag: find given pipeline
     description: starts a survey to find the pipeline structure with the correct ID
+    subtree: find_given_pipeline
   - tag: check yellow pipe
     description: knowing the pipeline structure, checks both pipes for the red marker that shows the damage
+    subtree: check_yellow_pipe
   - tag: check main pipe
     description: finds the main pipe and follows it to check the coloured marker
+    subtree: check_main_pipe
   - tag: close valve
     description: grabs the valve of the damaged pipe and turns it off
+    subtree: close_valve
   - tag: catch ring
     description: catches the ring and removes it from its housing
+    subtree: catch_ring
   - tag: surface
     description: emerges to surface (with the ring)
+    subtree: surface
   - tag: clear memory
     description: resets the mission memory to its defaults
+    subtree: clear_memory
   - tag: skip
     description: does nothing; the request cannot be served
+    subtree: null
 
 # Mission memory of thesis 5.1.2, one field per fact. The sentences overlap as in the thesis: the
 # damaged-pipe sentence only appears once the pipeline is found, the valve and ring sentences only once the
@@ -685,3 +699,89 @@ confidence:
     map: [chart]
     clear: [reset, erase, wipe]
   fillers: [please, now, could you, right away]
+
+# One subtree per operation (thesis 5.1.1), built from the rami.* leaves of behaviours.py. Conditions
+# (check_*) answer in one tick and say why they fail; actions take a few ticks. Retries absorb the misses of
+# a survey sweep and lost receiver messages (scenarios/murky_water.yaml); surfacing has a mission-time limit.
+behavior_trees:
+  acquire_target:
+    type: retry
+    attempts: 3
+    child: {type: behaviour, behaviour: rami.acquire_target}
+
+  move_to_waypoint:
+    type: sequence
+    children:
+      - {type: behaviour, behaviour: rami.compute_path_to_waypoint}
+      - {type: behaviour, behaviour: rami.follow_path, name: reach waypoint, params: {report: Waypoint reached.}}
+
+  find_yellow_buoy:
+    type: sequence
+    children:
+      - {type: behaviour, behaviour: rami.check_gate_incomplete}
+      - type: retry
+        attempts: 3
+        child: {type: behaviour, behaviour: rami.search_yellow_buoy}
+      - {type: behaviour, behaviour: rami.report_gate}
+
+  pass_through:
+    type: sequence
+    children:
+      - {type: behaviour, behaviour: rami.check_gate_known}
+      - {type: behaviour, behaviour: rami.compute_crossing_path}
+      - {type: behaviour, behaviour: rami.follow_path, name: follow crossing path, params: {report: Gate crossed.}}
+
+  survey: {type: behaviour, behaviour: rami.survey}
+
+  map_area:
+    type: sequence
+    children:
+      - {type: behaviour, behaviour: rami.check_potential_buoys}
+      - {type: behaviour, behaviour: rami.map_area, name: verify and react to buoys}
+
+  find_given_pipeline:
+    type: retry
+    attempts: 2
+    child: {type: behaviour, behaviour: rami.find_given_pipeline}
+
+  check_yellow_pipe:
+    type: sequence
+    children:
+      - {type: behaviour, behaviour: rami.check_pipeline_known}
+      - {type: behaviour, behaviour: rami.inspect_pipes}
+
+  check_main_pipe:
+    type: sequence
+    children:
+      - type: retry
+        attempts: 2
+        child: {type: behaviour, behaviour: rami.find_main_pipe}
+      - {type: behaviour, behaviour: rami.follow_main_pipe}
+
+  # Shared by close valve and catch ring: both work on the damaged pipe of the given pipeline.
+  at_damaged_pipe:
+    type: sequence
+    children:
+      - {type: behaviour, behaviour: rami.check_pipeline_known}
+      - {type: behaviour, behaviour: rami.check_damaged_pipe_known}
+
+  close_valve:
+    type: sequence
+    children:
+      - {type: subtree, subtree: at_damaged_pipe}
+      - {type: behaviour, behaviour: rami.close_valve}
+
+  catch_ring:
+    type: sequence
+    children:
+      - {type: subtree, subtree: at_damaged_pipe}
+      - {type: behaviour, behaviour: rami.touch_ring}
+      - {type: behaviour, behaviour: rami.pull_ring}
+
+  surface:
+    type: timeout
+    name: surface within 5 minutes
+    duration: 300
+    child: {type: behaviour, behaviour: rami.surface}
+
+  clear_memory: {type: behaviour, behaviour: rami.clear_memory}
