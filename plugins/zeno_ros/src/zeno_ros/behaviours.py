@@ -64,8 +64,8 @@ class ZenoLeaf(py_trees.behaviour.Behaviour):
         """``begin`` on the first tick, then ``step``; a stop or a configuration error ends the leaf."""
         try:
             world = self.world
-            if world.stop_requested():
-                return Status.FAILURE
+            if world.stop_requested() and not isinstance(self, StartMission):
+                return Status.FAILURE  # aborted: the executor's should_stop ends the tree at the next tick
             if self._first:
                 self._first = False
                 early = self.begin()
@@ -126,8 +126,12 @@ class ZenoLeaf(py_trees.behaviour.Behaviour):
         return self.mission.simm.color if find == TARGET else find
 
     def terminate(self, new_status: Status) -> None:
-        """Stop the guidance when a parent interrupts the leaf (an abort)."""
-        if new_status == Status.INVALID and isinstance(self.context.world, ZenoWorld):
+        """Stop the guidance when a parent interrupts the leaf while it drives the vehicle (an abort).
+
+        ``self.status`` is still the old one here; a leaf that had already finished is reset to INVALID by
+        its parent too, and must not stop the plan a later leaf is following.
+        """
+        if new_status == Status.INVALID and self.status == Status.RUNNING and isinstance(self.context.world, ZenoWorld):
             self.world.sim.stop()
 
 

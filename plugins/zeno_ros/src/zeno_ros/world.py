@@ -146,6 +146,12 @@ class ZenoWorld:
         """Reload the missions file and expand aliases ("make move A" to its per-colour moves)."""
         return self.reload().expand(tags)
 
+    @property
+    def config_problem(self) -> str | None:
+        """The last invalid missions-file edit, ignored in favour of the last good file; None when fine."""
+        error = self.missions.last_error
+        return str(error) if error is not None else None
+
     def is_stop(self, tag: str) -> bool:
         """Whether ``tag`` is a stop message (it triggers no tree)."""
         return self.missions.current.is_stop(tag)
@@ -211,11 +217,12 @@ class ZenoWorld:
             Whether a mission was running (and is now ABORTED).
         """
         self.sim.stop()
-        self._stop_requested = True
         self.log("INFO", "Stop received - guidance stopped.", BT_NODE)
         mission = self.mission
         if mission is None or mission.status != "RUNNING":
+            # Nothing to abort; a flag left set would abort the next mission before its first tick.
             return False
+        self._stop_requested = True
         mission.status = "ABORTED"
         mission.reason = reason
         mission.finished = self.sim.time
@@ -224,7 +231,7 @@ class ZenoWorld:
         return True
 
     def stop_requested(self) -> bool:
-        """True after :meth:`stop` until the next mission begins (the executor's ``should_stop``)."""
+        """True after :meth:`stop` aborted a mission, until the next one begins (the executor's ``should_stop``)."""
         return self._stop_requested
 
     def _status(self, mission: ActiveMission) -> None:
@@ -307,6 +314,23 @@ class ZenoWorld:
             bag.abort()
             return None
         return bag.close()
+
+    # ------------------------------------------------------------------ pictures and pacing
+
+    @property
+    def realtime(self) -> bool:
+        """Whether the simulator is paced to wall time (for watching)."""
+        return self.sim.realtime
+
+    @realtime.setter
+    def realtime(self, value: bool) -> None:
+        self.sim.realtime = value
+
+    def plot(self, path: Path) -> Path:
+        """Draw the mission map to a PNG (see ``plot_mission``)."""
+        from .plot import plot_mission
+
+        return plot_mission(self, path)
 
 
 def make_zeno_world(

@@ -1,0 +1,262 @@
+"""Mission logs and the rule-based manager (thesis 6.4): `mmf ingest-bag`, `mmf send`, `mmf missions`.
+
+`send` and `missions` work for any vehicle: operations are the spec's plus those a plugin supplies at call
+time (``extra_operations``, e.g. a missions file), and the world is whatever ``make_world`` returns. A
+world may add, by duck typing: ``expand(tags)`` (aliases), ``is_stop(tag)`` and ``stop(reason)`` (stop
+messages that run no tree), ``stop_requested()`` (the executor's ``should_stop``), ``new_queue()``,
+``config_problem`` (an invalid config edit that was ignored), ``record(path, format)`` and
+``close_recording()`` (``--bag``), ``realtime`` (``--realtime``) and ``plot(path)`` (``--plot``).
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import TYPE_CHECKING, Annotated, Any
+
+import typer
+
+from mmframework.errors import MmfError
+
+from .app import app, echo, host
+
+if TYPE_CHECKING:
+    from mmframework.bt.executor import TaskResult
+    from mmframework.logs.events import BagFormat, IngestResult, MissionEvent
+    from mmframework.plugins import PluginHost
+    from mmframework.spec.models import Operation, VehicleSpec
+
+_BAG_FORMATS = ("ros1", "ros2-mcap", "ros2-sqlite3")
+_SAID = {"SUCCESS": "succeeded", "FAILURE": "failed", "ABORTED": "was aborted", "RUNNING": "started"}
+
+
+# --------------------------------------------------------------------------- ingest-bag
+
+
+@app.command("ingest-bag")
+def ingest_bag_command(
+    path: Annotated[Path, typer.Argument(help="A ROS 1 .bag, a ROS 2 bag folder, or a .mcap / .db3 file.")],
+    vehicle: Annotated[
+        str | None, typer.Option(help="Vehicle whose plugin maps the bag to its memory (e.g. zeno_ros).")
+    ] = None,
+    as_json: Annotated[bool, typer.Option("--json", help="Print the raw ingest result as JSON.")] = False,
+) -> None:
+    """Read a ROS bag and tell its mission events, mission results and the memory update."""
+    result = _ingest(path, vehicle)
+    if as_json:
+        echo(json.dumps(result.to_dict(), indent=2, sort_keys=True))
+        return
+    for line in describe_ingest(result):
+        echo(line)
+
+
+def _ingest(path: Path, vehicle: str | None) -> IngestResult:
+    from mmframework.logs.reader import ingest_bag
+
+    if vehicle is None:
+        return ingest_bag(path)
+    h = host()
+    h.vehicles().get(vehicle)  # an unknown vehicle is an error, not a silent generic read
+    result: IngestResult | None = h.ingest_logs(path, vehicle)
+    return result if result is not None else ingest_bag(path)
+
+
+def describe_ingest(result: IngestResult) -> list[str]:
+    """The ingest result in natural language, one line each."""
+    kind = "ROS 1 bag" if result.format == "ros1" else f"ROS 2 bag ({result.format})"
+    lines = [f"{result.path}: {kind}, {result.message_count} messages on {len(result.topics)} topics"]
+    lines += [f"  note: {note}" for note in result.notes]
+    lines.append("Mission events:" if result.events else "Mission events: none")
+    lines += [f"  {_event_line(event)}" for event in result.events]
+    lines.append("Mission results:" if result.results else "Mission results: none")
+    for r in result.results:
+        said = _SAID.get(r.status, f"reported {r.status}")
+        reason = f": {r.reason}" if r.reason else ""
+        lines.append(f"  Mission '{r.mission}' (id {r.mission_id}) {said} at {r.time_ns / 1e9:.2f} s{reason}.")
+    lines.append("Memory update:" if result.memory_update else "Memory update: none")
+    for name, value in result.memory_update.items():
+        shown = ", ".join(map(str, value)) if isinstance(value, list) else str(value)
+        lines.append(f"  {name}: {shown or 'none'}")
+    return lines
+
+
+def _event_line(event: MissionEvent) -> str:
+    return f"[{event.time_ns / 1e9:9.2f} s] {event.level:<5} {event.node}: {event.text}"
+
+
+# --------------------------------------------------------------------------- missions
+
+
+def effective_operations(h: PluginHost, spec: VehicleSpec) -> list[Operation]:
+    """The spec's operations followed by those plugins supply now; a spec tag wins over a plugin's."""
+    operations = list(spec.operations)
+    seen = {op.tag for op in operations}
+    for op in h.extra_operations(spec):
+        if op.tag not in seen:
+            seen.add(op.tag)
+            operations.append(op)
+    return operations
+
+
+@app.command("missions")
+def missions_command(
+    vehicle: Annotated[str, typer.Argument(help="Vehicle name or spec path.")],
+) -> None:
+    """List the mission tags a vehicle accepts now (its missions file is read at every call)."""
+    h = host()
+    spec = h.load_vehicle(vehicle)
+    operations = effective_operations(h, spec)
+    width = max(len(op.tag) for op in operations)
+    for op in operations:
+        runs = f" [{op.subtree}]" if op.subtree else ""
+        echo(f"{op.tag:<{width}}  {op.description}{runs}")
+
+
+# --------------------------------------------------------------------------- send
+
+
+def _bag_format(path: Path, given: str | None) -> BagFormat:
+    if given is not None:
+        if given not in _BAG_FORMATS:
+            raise MmfError(f"unknown bag format {given!r} (known: {', '.join(_BAG_FORMATS)})")
+        chosen: BagFormat = given  # type: ignore[assignment]
+        return chosen
+    suffix = path.suffix.lower()
+    return "ros1" if suffix == ".bag" else "ros2-sqlite3" if suffix == ".db3" else "ros2-mcap"
+
+
+@app.command("send")
+def send_command(
+    vehicle: Annotated[str, typer.Argument(help="Vehicle name or spec path.")],
+    tags: Annotated[list[str], typer.Argument(help="Mission tags, in order; aliases expand to their missions.")],
+    scenario: Annotated[Path | None, typer.Option(help="World scenario file (default: the plugin's).")] = None,
+    bag: Annotated[Path | None, typer.Option(help="Record the run to this new bag (.mcap, .db3 or .bag).")] = None,
+    bag_format: Annotated[
+        str | None, typer.Option(help="ros1, ros2-mcap or ros2-sqlite3 [default: from the bag's suffix].")
+    ] = None,
+    plot: Annotated[Path | None, typer.Option(help="Draw the mission map to this PNG.")] = None,
+    realtime: Annotated[bool, typer.Option(help="Pace the simulation to wall-clock time, for watching.")] = False,
+    seed: Annotated[int, typer.Option(help="World seed (fault injection, noise).")] = 0,
+    keep_going: Annotated[bool, typer.Option(help="Run the remaining missions after a failure.")] = False,
+    verbose: Annotated[bool, typer.Option(help="Also print DEBUG lines and tree status changes.")] = False,
+) -> None:
+    """Dispatch missions by name tag to the vehicle's behavior trees and print what each one did.
+
+    Exits with code 1 when a mission did not succeed (after printing every mission's events).
+    """
+    h = host()
+    spec = h.load_vehicle(vehicle)
+    world = h.make_world(spec, scenario, seed)
+    if world is None:
+        raise MmfError(f"vehicle {spec.vehicle.name!r} has no world to run missions on (no make_world for it)")
+    results = _dispatch(
+        h,
+        spec,
+        world,
+        tags,
+        bag=bag,
+        bag_format=bag_format,
+        plot=plot,
+        realtime=realtime,
+        keep_going=keep_going,
+        verbose=verbose,
+    )
+    failed = [f"{r.tag}: {r.status}" for r in results if not r.succeeded]
+    if failed:
+        raise MissionFailedError(f"{len(failed)} of {len(results)} missions did not succeed ({'; '.join(failed)})")
+
+
+class MissionFailedError(MmfError):
+    """A dispatched mission failed or was aborted: `mmf send` exits with code 1."""
+
+
+def _dispatch(
+    h: PluginHost,
+    spec: VehicleSpec,
+    world: Any,
+    tags: list[str],
+    *,
+    bag: Path | None,
+    bag_format: str | None,
+    plot: Path | None,
+    realtime: bool,
+    keep_going: bool,
+    verbose: bool,
+) -> list[TaskResult]:
+    from mmframework.bt.executor import Executor
+    from mmframework.memory import MissionMemory
+
+    run_spec = spec.model_copy(update={"operations": effective_operations(h, spec)})
+    queue = list(world.expand(tags)) if hasattr(world, "expand") else list(tags)
+    if problem := getattr(world, "config_problem", None):
+        echo(f"warning: {problem} (the last good configuration is used)")
+    known = {op.tag: op for op in run_spec.operations}
+    is_stop = getattr(world, "is_stop", lambda tag: False)
+    for tag in queue:
+        if tag not in known and not is_stop(tag):
+            raise MmfError(f"unknown mission {tag!r} (known: {', '.join(known)})")
+    fmt = _bag_format(bag, bag_format) if bag is not None else None
+    if realtime and hasattr(world, "realtime"):
+        world.realtime = True
+    memory = MissionMemory(run_spec)
+    executor = Executor(run_spec, h, world=world, memory=memory, realtime=realtime and not hasattr(world, "realtime"))
+    should_stop = getattr(world, "stop_requested", lambda: False)
+    completed_field = spec.manager.completed_field
+    if hasattr(world, "new_queue"):
+        world.new_queue()
+    if bag is not None:
+        if not hasattr(world, "record"):
+            raise MmfError(f"vehicle {spec.vehicle.name!r}'s world cannot record bags")
+        world.record(bag, fmt)
+    results: list[TaskResult] = []
+    try:
+        for i, tag in enumerate(queue):
+            echo(f"== {tag}")
+            if is_stop(tag):
+                aborted = world.stop(f"'{tag}' received")
+                echo("  guidance stopped" + (", running mission aborted" if aborted else ""))
+                continue
+            if known[tag].subtree is None:
+                echo(f"  nothing to run: {known[tag].description}")
+                continue
+            try:
+                result = executor.run_task(tag, should_stop=should_stop)
+            except KeyboardInterrupt:
+                if hasattr(world, "stop"):
+                    world.stop("interrupted by the operator")
+                echo("  interrupted: mission aborted")
+                break
+            results.append(result)
+            for event in result.events:
+                if verbose or (event.topic == "/rosout" and event.level != "DEBUG"):
+                    echo(f"  {_event_line(event)}")
+            reason = f" ({result.reason})" if result.reason else ""
+            echo(f"  -> {result.status} after {result.finished - result.started:.1f} s of mission time{reason}")
+            if result.succeeded and completed_field is not None:
+                done = [t for t in memory[completed_field] if t != tag]
+                memory.update({completed_field: [*done, tag]})
+            if not result.succeeded and not keep_going:
+                if rest := queue[i + 1 :]:
+                    echo(f"Remaining missions were: {', '.join(rest)}.")
+                break
+    finally:
+        if bag is not None:
+            # Kept even when a mission raised: the log of a run that went wrong is the one worth reading.
+            written = world.close_recording()
+            if written is not None:
+                echo(f"bag written to {written}")
+        if plot is not None:
+            _plot(world, plot)
+    for name, value in memory.as_dict().items():
+        shown = ", ".join(map(str, value)) if isinstance(value, list) else str(value)
+        echo(f"memory {name}: {shown or 'none'}")
+    return results
+
+
+def _plot(world: Any, path: Path) -> None:
+    draw = getattr(world, "plot", None)
+    if draw is None:
+        echo(f"this vehicle's world has no map to plot; {path} not written")
+        return
+    draw(path)
+    echo(f"map written to {path}")
