@@ -1,0 +1,140 @@
+"""Evaluation of a trained planner: the thesis's detailed metrics report plus confidence calibration.
+
+``metrics`` and ``report`` are pure (no torch); ``runner`` drives a planner; ``plots`` writes PNGs.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+from mmframework.evaluation.report import EvaluationReport, build_report, render_markdown, report_to_dict
+from mmframework.evaluation.runner import EvalItem, Progress, evaluate_items, items_from_cases, items_from_records
+from mmframework.fileio import write_text_atomic
+
+if TYPE_CHECKING:
+    from mmframework.planner.backend import PlannerModel
+    from mmframework.plugins import PluginHost
+    from mmframework.spec.models import VehicleSpec
+
+REPORT_JSON = "report.json"
+REPORT_MD = "report.md"
+SUMMARY_PNG = "confidence.png"
+BATCHES_PNG = "batches.png"
+CALIBRATION_PNG = "calibration.png"
+
+
+def test_items(
+    spec: VehicleSpec, host: PluginHost, *, test_file: Path | None = None, dataset_seed: int | None = None
+) -> tuple[list[EvalItem], str]:
+    """The examples to evaluate and a description of where they came from.
+
+    Args:
+        spec: Vehicle spec (with any training overrides applied).
+        host: Plugin host.
+        test_file: An external JSONL test file; None uses the built dataset's test split.
+        dataset_seed: Dataset seed; None uses ``spec.dataset.seed``.
+    """
+    if test_file is not None:
+        from mmframework.dataset import read_test_file
+
+        return items_from_cases(spec, read_test_file(test_file, spec, host=host), host), str(test_file)
+    from mmframework.dataset import build_dataset
+
+    data = build_dataset(spec, seed=dataset_seed, host=host)
+    seed = spec.dataset.seed if dataset_seed is None else dataset_seed
+    return items_from_records(spec, data.test, host), f"test split of the built dataset (seed {seed})"
+
+
+def evaluate_planner(
+    spec: VehicleSpec,
+    planner: PlannerModel,
+    items: list[EvalItem],
+    *,
+    host: PluginHost,
+    source: str,
+    confidence: bool = True,
+    unconstrained: bool = True,
+    constrained: bool | None = None,
+    target_error: float = 0.05,
+    seed: int = 0,
+    progress: Progress | None = None,
+) -> EvaluationReport:
+    """Run the planner over ``items`` and build the report (see ``evaluate_items`` for the options)."""
+    from mmframework.confidence.scorer import output_tags
+
+    results = evaluate_items(
+        spec,
+        planner,
+        items,
+        host=host,
+        confidence=confidence,
+        unconstrained=unconstrained,
+        constrained=constrained,
+        seed=seed,
+        progress=progress,
+    )
+    enabled = spec.model.constrained_decoding if constrained is None else constrained
+    settings: dict[str, Any] = {"decoding": "constrained" if enabled else "unconstrained", "seed": seed}
+    if confidence:
+        c = spec.confidence
+        settings |= {
+            "paraphraser": c.paraphraser,
+            "n_oc": c.n_oc,
+            "n_src": c.n_src,
+            "beta": c.beta,
+            "threshold": c.threshold,
+        }
+    return build_report(
+        spec.vehicle.name,
+        source,
+        results,
+        output_tags(spec, host),
+        threshold=spec.confidence.threshold,
+        target_error=target_error,
+        settings=settings,
+    )
+
+
+@dataclass(frozen=True)
+class WrittenReport:
+    """Files written by ``write_report``."""
+
+    json: Path
+    markdown: Path
+    figures: tuple[Path, ...]
+
+
+def write_report(report: EvaluationReport, out: Path) -> WrittenReport:
+    """Write ``report.json``, ``report.md`` and the PNG figures to ``out``."""
+    from mmframework.evaluation import plots
+
+    out.mkdir(parents=True, exist_ok=True)
+    json_path = out / REPORT_JSON
+    write_text_atomic(json_path, json.dumps(report_to_dict(report), indent=2, sort_keys=True) + "\n")
+    md_path = out / REPORT_MD
+    write_text_atomic(md_path, render_markdown(report))
+    figures = [plots.plot_batches(report, out / BATCHES_PNG)]
+    if report.calibration is not None:
+        title = f"{report.vehicle}: {report.accuracy:.1%} correct"
+        figures.append(plots.plot_confidence_summary(report.calibration, out / SUMMARY_PNG, title=title))
+        figures.append(plots.plot_calibration(report.calibration, out / CALIBRATION_PNG))
+    return WrittenReport(json_path, md_path, tuple(figures))
+
+
+__all__ = [
+    "EvalItem",
+    "EvaluationReport",
+    "WrittenReport",
+    "build_report",
+    "evaluate_items",
+    "evaluate_planner",
+    "items_from_cases",
+    "items_from_records",
+    "render_markdown",
+    "report_to_dict",
+    "test_items",
+    "write_report",
+]

@@ -1,0 +1,221 @@
+"""Run a planner over test examples: plans (constrained and free), loss, and confidence.
+
+Generation is batched: plans ``batch_size`` prompts per ``generate`` call, and confidence scores
+``confidence_batch`` requests per pair of calls (all their OC plans, then all their SRC answers).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+from mmframework.confidence.scorer import ConfidenceRequest, plan_constraint, score_confidence_batch
+from mmframework.evaluation.metrics import ExampleResult
+
+if TYPE_CHECKING:
+    from mmframework.confidence.paraphrase import Paraphraser
+    from mmframework.dataset import Case, Record
+    from mmframework.planner.backend import OutputConstraint, PlannerModel
+    from mmframework.plugins import PluginHost
+    from mmframework.spec.models import VehicleSpec
+
+Progress = Callable[[str, int, int], None]
+"""``(stage, done, total)`` after each batch of work."""
+
+
+@dataclass(frozen=True)
+class EvalItem:
+    """One example to evaluate.
+
+    Attributes:
+        prompt: The full prompt.
+        target: The expected plan.
+        batch_id: Its dataset batch.
+        prompt_type: Prompt kind.
+        command: The operator's command.
+        context_dependent: Whether the right plan depends on memory.
+        prompt_for: Rebuilds the prompt for a variant command (same memory and kind, context refiltered).
+    """
+
+    prompt: str
+    target: str
+    batch_id: str
+    prompt_type: str
+    command: str
+    context_dependent: bool
+    prompt_for: Callable[[str], str]
+
+
+def items_from_records(spec: VehicleSpec, records: Sequence[Record], host: PluginHost) -> list[EvalItem]:
+    """Plan records of a built dataset as items (self-reflection records are left out)."""
+    from mmframework.dataset import Case
+    from mmframework.prompts import PROMPT_KINDS
+
+    items = []
+    for r in records:
+        if r.prompt_type not in PROMPT_KINDS:
+            continue
+        case = Case(
+            command=r.command,
+            expected=tuple(r.target.split(", ")),
+            memory=dict(r.memory),
+            prompt_type=r.prompt_type,
+            previous_response=r.previous_response,
+            clarification=r.clarification,
+            failure=r.failure,
+            repeat=r.repeat,
+        )
+        items.append(
+            EvalItem(
+                r.prompt,
+                r.target,
+                r.batch_id,
+                r.prompt_type,
+                r.command,
+                r.context_dependent,
+                _prompt_for(spec, case, host),
+            )
+        )
+    return items
+
+
+def items_from_cases(spec: VehicleSpec, cases: Sequence[Case], host: PluginHost) -> list[EvalItem]:
+    """External test cases as items; batch and context dependence come from the spec's batch of the plan."""
+    from mmframework.dataset import case_to_prompt
+    from mmframework.dataset.batches import plan_batches
+
+    batches = {b.plan: b for b in plan_batches(spec)}
+    items = []
+    for case in cases:
+        batch = batches.get(tuple(case.expected))
+        items.append(
+            EvalItem(
+                case_to_prompt(spec, case, host),
+                ", ".join(case.expected),
+                batch.id if batch else "extra",
+                case.prompt_type,
+                case.command,
+                batch.context_dependent if batch else False,
+                _prompt_for(spec, case, host),
+            )
+        )
+    return items
+
+
+def _prompt_for(spec: VehicleSpec, case: Case, host: PluginHost) -> Callable[[str], str]:
+    from mmframework.dataset import case_to_prompt
+
+    def build(command: str) -> str:
+        return case_to_prompt(spec, dataclasses.replace(case, command=command), host)
+
+    return build
+
+
+def _chunks(n: int, size: int) -> list[range]:
+    return [range(i, min(n, i + size)) for i in range(0, n, size)]
+
+
+def _plans(
+    planner: PlannerModel,
+    items: Sequence[EvalItem],
+    constraint: OutputConstraint | None,
+    batch_size: int,
+    stage: str,
+    progress: Progress | None,
+) -> list[str]:
+    out: list[str] = []
+    for chunk in _chunks(len(items), batch_size):
+        out += planner.generate([items[i].prompt for i in chunk], constraint=constraint, temperature=0.0)
+        if progress:
+            progress(stage, len(out), len(items))
+    return out
+
+
+def evaluate_items(
+    spec: VehicleSpec,
+    planner: PlannerModel,
+    items: Sequence[EvalItem],
+    *,
+    host: PluginHost,
+    confidence: bool = True,
+    unconstrained: bool = True,
+    constrained: bool | None = None,
+    paraphraser: Paraphraser | None = None,
+    seed: int = 0,
+    batch_size: int = 32,
+    confidence_batch: int = 8,
+    progress: Progress | None = None,
+) -> list[ExampleResult]:
+    """Plan every item and, on request, score its confidence and plan it again with the constraint off.
+
+    Args:
+        spec: Vehicle spec.
+        planner: Loaded planner.
+        items: Examples.
+        host: Plugin host.
+        confidence: Compute OC, SRC and CS of each plan.
+        unconstrained: Also plan with the opposite decoding of the main run, so invented tags can be
+            compared with the constraint on and off.
+        constrained: Overrides ``model.constrained_decoding`` for the main run.
+        paraphraser: Overrides the spec's paraphraser.
+        seed: Paraphraser seed.
+        batch_size: Prompts per plan ``generate`` call.
+        confidence_batch: Requests per confidence scoring batch.
+        progress: Called after each batch.
+    """
+    constraint = plan_constraint(spec, host, constrained)
+    main_constrained = constraint is not None
+    n = len(items)
+    predicted = _plans(planner, items, constraint, batch_size, "plans", progress)
+    other: list[str] | None = None
+    if unconstrained:
+        opposite = None if main_constrained else plan_constraint(spec, host, True)
+        other = _plans(planner, items, opposite, batch_size, "comparison plans", progress)
+    on = predicted if main_constrained else other
+    off = other if main_constrained else predicted
+    losses: list[float | None] = [None] * n
+    score = getattr(planner, "score", None)
+    if callable(score):
+        for chunk in _chunks(n, batch_size):
+            values = score([items[i].prompt for i in chunk], [items[i].target for i in chunk])
+            for i, value in zip(chunk, values, strict=True):
+                losses[i] = float(value)
+    scores: list[tuple[float, float, float] | None] = [None] * n
+    if confidence and n:
+        from mmframework.confidence.paraphrase import make_paraphraser
+
+        chosen = paraphraser or make_paraphraser(spec, host, planner)
+        for chunk in _chunks(n, confidence_batch):
+            requests = [ConfidenceRequest(items[i].command, predicted[i], items[i].prompt_for) for i in chunk]
+            results = score_confidence_batch(
+                spec, planner, requests, paraphraser=chosen, constraint=constraint, seed=seed
+            )
+            for i, c in zip(chunk, results, strict=True):
+                scores[i] = (c.oc, c.src, c.cs)
+            if progress:
+                progress("confidence", chunk.stop, n)
+    out = []
+    for i, item in enumerate(items):
+        s = scores[i]
+        out.append(
+            ExampleResult(
+                batch_id=item.batch_id,
+                prompt_type=item.prompt_type,
+                command=item.command,
+                context_dependent=item.context_dependent,
+                target=item.target,
+                predicted=predicted[i],
+                constrained_plan=on[i] if on is not None else None,
+                unconstrained_plan=off[i] if off is not None else None,
+                loss=losses[i],
+                oc=s[0] if s else None,
+                src=s[1] if s else None,
+                cs=s[2] if s else None,
+            )
+        )
+    return out
+
+
+__all__ = ["EvalItem", "Progress", "evaluate_items", "items_from_cases", "items_from_records"]

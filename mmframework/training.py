@@ -1,0 +1,368 @@
+"""From a vehicle spec to a trained planner: settings, the adapter cache, metadata, loading.
+
+A trained model lives in ``<cache root>/<vehicle>-<hash12>/`` where the hash covers the spec
+(canonical JSON of its ``model_dump``) and the dataset (``dataset_hash``), so editing either trains
+a new model and an unchanged pair is never trained twice. The cache root is ``$MMF_CACHE_DIR`` or
+``~/.cache/mmframework/adapters``. ``metadata.json`` is written last: a folder without it is an
+interrupted run, never mistaken for a trained model.
+
+Torch is imported only by the backend, when ``train_vehicle`` or ``load_planner`` actually runs it.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import importlib.metadata
+import json
+import os
+import time
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+from mmframework.errors import MmfError
+from mmframework.memory import write_json_atomic
+from mmframework.planner.backend import (
+    DEFAULT_ANSWER_OPTIONS,
+    ModelBackend,
+    PlannerModel,
+    ProgressCallback,
+    TrainExample,
+    TrainResult,
+    TrainSettings,
+)
+from mmframework.planner.errors import ModelNotFoundError
+
+if TYPE_CHECKING:
+    from mmframework.dataset import Dataset, Record
+    from mmframework.plugins import PluginHost
+    from mmframework.spec.models import VehicleSpec
+
+METADATA_FILE = "metadata.json"
+CURVES_FILE = "training_curves.png"
+CACHE_ENV = "MMF_CACHE_DIR"
+VERSIONED_PACKAGES = ("torch", "transformers", "peft", "mmframework")
+
+
+@dataclass(frozen=True)
+class TrainOverrides:
+    """Command-line overrides of the spec; they change the spec hash, so they train their own model.
+
+    Attributes:
+        epochs: Replaces ``model.training.epochs``.
+        examples_per_batch: Replaces ``dataset.examples_per_batch`` (small models for tests and CI).
+        dataset_seed: Seed of the dataset builder instead of ``dataset.seed``.
+    """
+
+    epochs: int | None = None
+    examples_per_batch: int | None = None
+    dataset_seed: int | None = None
+
+    def as_dict(self) -> dict[str, int]:
+        """The overrides that are set."""
+        return {k: v for k, v in asdict(self).items() if v is not None}
+
+
+def apply_overrides(spec: VehicleSpec, overrides: TrainOverrides) -> VehicleSpec:
+    """A copy of ``spec`` with the overrides applied (the spec models are frozen)."""
+    if overrides.epochs is not None:
+        training = spec.model.training.model_copy(update={"epochs": overrides.epochs})
+        spec = spec.model_copy(update={"model": spec.model.model_copy(update={"training": training})})
+    if overrides.examples_per_batch is not None:
+        dataset = spec.dataset.model_copy(update={"examples_per_batch": overrides.examples_per_batch})
+        spec = spec.model_copy(update={"dataset": dataset})
+    if overrides.dataset_seed is not None:
+        spec = spec.model_copy(update={"dataset": spec.dataset.model_copy(update={"seed": overrides.dataset_seed})})
+    return spec
+
+
+def output_tags(spec: VehicleSpec, host: PluginHost) -> tuple[str, ...]:
+    """The planner's output vocabulary: spec tags, then plugins' extra operations, without repeats."""
+    from mmframework.prompts import available_operations
+
+    return tuple(available_operations(spec, host))
+
+
+def train_settings(spec: VehicleSpec, host: PluginHost) -> TrainSettings:
+    """``TrainSettings`` from the spec's ``model`` section.
+
+    Settings the spec does not name (e.g. ``frozen_encoder_epochs``) keep the backend defaults
+    unless the spec's training section grows a field of that name.
+    """
+    model = spec.model
+    training = model.training
+    optional = {
+        name: getattr(training, name)
+        for name in ("frozen_encoder_epochs", "context_oversampling")
+        if getattr(training, name, None) is not None
+    }
+    return TrainSettings(
+        base_model=model.base_model,
+        lora_r=model.lora.r,
+        lora_alpha=model.lora.alpha,
+        lora_dropout=model.lora.dropout,
+        target_modules=tuple(model.lora.target_modules or ()),
+        epochs=training.epochs,
+        batch_size=training.batch_size,
+        gradient_accumulation=training.gradient_accumulation,
+        learning_rate=training.learning_rate,
+        warmup_steps=training.warmup_steps,
+        early_stopping_patience=training.early_stopping_patience,
+        early_stopping_threshold=training.early_stopping_threshold,
+        seed=training.seed,
+        max_new_tokens=model.generation.max_new_tokens,
+        constrained_decoding=model.constrained_decoding,
+        output_tags=output_tags(spec, host),
+        answer_options=DEFAULT_ANSWER_OPTIONS,
+        **optional,
+    )
+
+
+def spec_hash(spec: VehicleSpec) -> str:
+    """sha256 of the spec's canonical JSON (sorted keys, no spaces)."""
+    text = json.dumps(spec.model_dump(mode="json"), sort_keys=True, separators=(",", ":"), ensure_ascii=False)
+    return hashlib.sha256(text.encode("utf-8")).hexdigest()
+
+
+def cache_root() -> Path:
+    """``$MMF_CACHE_DIR`` or ``~/.cache/mmframework/adapters``."""
+    env = os.environ.get(CACHE_ENV)
+    return Path(env).expanduser() if env else Path.home() / ".cache" / "mmframework" / "adapters"
+
+
+def adapter_dir(spec: VehicleSpec, data_hash: str, root: Path | None = None) -> Path:
+    """``<root>/<vehicle>-<hash12>``, the hash covering the spec hash and the dataset hash."""
+    key = hashlib.sha256(f"{spec_hash(spec)}:{data_hash}".encode()).hexdigest()[:12]
+    return (root or cache_root()) / f"{spec.vehicle.name}-{key}"
+
+
+def to_train_examples(records: Sequence[Record]) -> list[TrainExample]:
+    """Dataset records as backend examples."""
+    return [TrainExample(r.prompt, r.target, r.batch_id, r.prompt_type) for r in records]
+
+
+def package_versions() -> dict[str, str]:
+    """Installed versions of the packages a trained model depends on ("-" when missing)."""
+    versions = {}
+    for name in VERSIONED_PACKAGES:
+        try:
+            versions[name] = importlib.metadata.version(name)
+        except importlib.metadata.PackageNotFoundError:
+            versions[name] = "-"
+    return versions
+
+
+def read_metadata(directory: Path) -> dict[str, Any] | None:
+    """The ``metadata.json`` of an adapter folder, or None when absent or unreadable."""
+    try:
+        data = json.loads((directory / METADATA_FILE).read_text(encoding="utf-8"))
+    except (OSError, json.JSONDecodeError):
+        return None
+    return data if isinstance(data, dict) else None
+
+
+def format_params(trainable: int, total: int) -> str:
+    """Parameter counts as the thesis writes them: ``5.9 M of 248 M (2.38%)``."""
+
+    def short(n: int) -> str:
+        if n >= 1_000_000:
+            return f"{n / 1e6:.1f} M" if n < 10_000_000 else f"{n / 1e6:.0f} M"
+        if n >= 1_000:
+            return f"{n / 1e3:.1f} k"
+        return str(n)
+
+    share = 100.0 * trainable / total if total else 0.0
+    return f"{short(trainable)} of {short(total)} ({share:.2f}%)"
+
+
+@dataclass(frozen=True)
+class TrainOutcome:
+    """What ``train_vehicle`` did.
+
+    Attributes:
+        adapter_dir: The model folder.
+        trained: False when a matching model already existed and nothing was trained.
+        metadata: Content of ``metadata.json``.
+        result: The backend's result; None when nothing was trained.
+        curves: The training-curves PNG, when written.
+    """
+
+    adapter_dir: Path
+    trained: bool
+    metadata: Mapping[str, Any]
+    result: TrainResult | None = None
+    curves: Path | None = None
+
+
+@dataclass(frozen=True)
+class TrainPlan:
+    """What is about to be trained (given to ``on_start`` before the first step)."""
+
+    adapter_dir: Path
+    settings: TrainSettings
+    train_examples: int
+    val_examples: int
+    backend: str
+    resume: bool
+    extra: dict[str, Any] = field(default_factory=dict)
+
+
+def backend_for(spec: VehicleSpec, host: PluginHost) -> ModelBackend:
+    """The registered backend named by ``model.backend``."""
+    factory = host.model_backends().get(spec.model.backend)
+    backend: ModelBackend = factory()
+    return backend
+
+
+def train_vehicle(
+    spec: VehicleSpec,
+    host: PluginHost,
+    *,
+    force: bool = False,
+    resume: bool = False,
+    progress: ProgressCallback | None = None,
+    overrides: TrainOverrides | None = None,
+    root: Path | None = None,
+    dataset: Dataset | None = None,
+    on_start: Callable[[TrainPlan], None] | None = None,
+) -> TrainOutcome:
+    """Build the dataset and fine-tune the spec's backend, unless a matching model is cached.
+
+    Args:
+        spec: Vehicle spec (before overrides).
+        host: Plugin host (backends, extra operations and examples).
+        force: Train even when a matching model exists.
+        resume: Continue an interrupted run of the same spec and dataset.
+        progress: Per-step callback ``(step, total, loss, eta_seconds)``.
+        overrides: Command-line overrides (epochs, examples per batch, dataset seed).
+        root: Cache root; default ``cache_root()``.
+        dataset: A prebuilt dataset of the overridden spec (skips building it).
+        on_start: Called once training is about to start.
+
+    Returns:
+        Where the model is, whether it was trained now, and its metadata.
+
+    Raises:
+        KeyboardInterrupt: Propagated; the backend leaves no half-written model folder and
+            ``resume=True`` continues from the last finished epoch.
+    """
+    from mmframework.dataset import build_dataset, dataset_hash
+
+    overrides = overrides or TrainOverrides()
+    effective = apply_overrides(spec, overrides)
+    data = dataset or build_dataset(effective, host=host)
+    digest = dataset_hash(data)
+    target = adapter_dir(effective, digest, root)
+    existing = read_metadata(target)
+    if existing is not None and not force:
+        return TrainOutcome(target, False, existing)
+    settings = train_settings(effective, host)
+    backend = backend_for(effective, host)
+    train, val = to_train_examples(data.train), to_train_examples(data.val)
+    if on_start is not None:
+        on_start(TrainPlan(target, settings, len(train), len(val), effective.model.backend, resume))
+    started = time.time()
+    result = backend.train(train, val, settings, target, progress=progress, resume=resume)
+    metadata = {
+        "vehicle": spec.vehicle.name,
+        "backend": effective.model.backend,
+        "spec_hash": spec_hash(effective),
+        "source_spec_hash": spec_hash(spec),
+        "overrides": overrides.as_dict(),
+        "dataset_hash": digest,
+        "dataset_seed": effective.dataset.seed,
+        "examples": {"train": len(train), "val": len(val), "test": len(data.test)},
+        "seed": settings.seed,
+        "settings": {k: list(v) if isinstance(v, tuple) else v for k, v in asdict(settings).items()},
+        "history": [asdict(h) for h in result.history],
+        "best_epoch": result.best_epoch,
+        "stopped_early": result.stopped_early,
+        "trainable_parameters": result.trainable_parameters,
+        "total_parameters": result.total_parameters,
+        "seconds": result.seconds,
+        "peak_rss_mb": result.peak_rss_mb,
+        "versions": package_versions(),
+        "created": started,
+    }
+    write_json_atomic(target / METADATA_FILE, metadata)
+    curves = None
+    if result.history:
+        from mmframework.evaluation.plots import plot_training_curves
+
+        curves = plot_training_curves(result.history, target / CURVES_FILE, title=f"{spec.vehicle.name} training")
+    return TrainOutcome(target, True, metadata, result, curves)
+
+
+def find_adapter(spec: VehicleSpec, root: Path | None = None) -> Path | None:
+    """The newest trained model of this exact spec, else the newest trained from it with overrides."""
+    folder = root or cache_root()
+    if not folder.is_dir():
+        return None
+    wanted = spec_hash(spec)
+    exact: list[tuple[float, Path]] = []
+    derived: list[tuple[float, Path]] = []
+    for candidate in folder.glob(f"{spec.vehicle.name}-*"):
+        meta = read_metadata(candidate)
+        if meta is None or meta.get("vehicle") != spec.vehicle.name:
+            continue
+        created = float(meta.get("created", 0.0))
+        if meta.get("spec_hash") == wanted:
+            exact.append((created, candidate))
+        elif meta.get("source_spec_hash") == wanted:
+            derived.append((created, candidate))
+    for found in (exact, derived):
+        if found:
+            return max(found)[1]
+    return None
+
+
+def load_planner(
+    spec: VehicleSpec, host: PluginHost, *, adapter: Path | None = None, root: Path | None = None
+) -> PlannerModel:
+    """Load the trained planner of ``spec`` (or the model folder ``adapter``).
+
+    Raises:
+        MmfError: When no trained model matches: ``run `mmf train VEHICLE```.
+    """
+    directory = adapter or find_adapter(spec, root)
+    if directory is None or read_metadata(directory) is None:
+        where = adapter if adapter is not None else root or cache_root()
+        msg = (
+            f"no trained model for {spec.vehicle.name!r} in {where}: run `mmf train {spec.vehicle.name}` "
+            f"(or set {CACHE_ENV})"
+        )
+        raise MmfError(msg)
+    meta = read_metadata(directory) or {}
+    backend_name = str(meta.get("backend", spec.model.backend))
+    backend: ModelBackend = host.model_backends().get(backend_name)()
+    try:
+        return backend.load(directory)
+    except MmfError:
+        raise
+    except (ModelNotFoundError, OSError, KeyError, ValueError, RuntimeError) as exc:
+        msg = f"cannot load the model in {directory}: {type(exc).__name__}: {exc}"
+        raise MmfError(msg) from None
+
+
+__all__ = [
+    "CACHE_ENV",
+    "METADATA_FILE",
+    "TrainOutcome",
+    "TrainOverrides",
+    "TrainPlan",
+    "adapter_dir",
+    "apply_overrides",
+    "backend_for",
+    "cache_root",
+    "find_adapter",
+    "format_params",
+    "load_planner",
+    "output_tags",
+    "package_versions",
+    "read_metadata",
+    "spec_hash",
+    "to_train_examples",
+    "train_settings",
+    "train_vehicle",
+]

@@ -1,0 +1,163 @@
+"""`mmf train`, `mmf plan` and `mmf evaluate` end to end.
+
+The fast tests use the torch-free lookup backend from a local plugin; the slow one trains the real
+embedded default backend for one epoch on the toy vehicle.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from mmframework.cli import main
+from mmframework.confidence.testing import LookupBackend
+
+TOY_SPEC = Path(__file__).resolve().parents[1] / "confidence" / "toy_vehicle.yaml"
+
+PLUGIN = f"""
+from pathlib import Path
+
+import mmframework
+from mmframework.confidence.testing import LookupBackend
+
+
+@mmframework.hookimpl
+def register_vehicles(register):
+    register("toy_gate", Path({str(TOY_SPEC)!r}))
+
+
+@mmframework.hookimpl
+def register_model_backends(register):
+    register("lookup", LookupBackend)
+"""
+
+
+@pytest.fixture
+def mmf(tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]):  # type: ignore[no-untyped-def]
+    """Run `mmf` with a local plugin and a private model cache; returns (exit code, stdout, stderr)."""
+    plugins = tmp_path / "plugins"
+    plugins.mkdir()
+    (plugins / "toy_plugin.py").write_text(PLUGIN, encoding="utf-8")
+    monkeypatch.setenv("MMF_CACHE_DIR", str(tmp_path / "cache"))
+    monkeypatch.setenv("MMF_PLUGINS_DIR", str(plugins))
+    monkeypatch.chdir(tmp_path)
+
+    def run(*args: str) -> tuple[int, str, str]:
+        code = main(list(args))
+        captured = capsys.readouterr()
+        return code, captured.out, captured.err
+
+    return run
+
+
+def test_train_prints_the_table_and_is_a_noop_the_second_time(mmf) -> None:  # type: ignore[no-untyped-def]
+    code, out, _ = mmf("train", "toy_gate", "--epochs", "2")
+    assert code == 0
+    assert "trainable parameters:" in out and " of " in out
+    assert "Epoch (Step)" in out and "Sequence Accuracy" in out
+    assert "training curves:" in out
+    folder = Path(out.split("model folder: ")[1].split("\n")[0])
+    assert (folder / "metadata.json").is_file() and (folder / "training_curves.png").is_file()
+    meta = json.loads((folder / "metadata.json").read_text())
+    assert meta["overrides"] == {"epochs": 2}
+    assert set(meta["versions"]) == {"torch", "transformers", "peft", "mmframework"}
+    code, out, _ = mmf("train", "toy_gate", "--epochs", "2")
+    assert code == 0
+    assert "up to date:" in out and "model folder" not in out
+
+
+def test_overrides_train_a_separate_model(mmf, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    assert mmf("train", "toy_gate", "--epochs", "1")[0] == 0
+    assert mmf("train", "toy_gate", "--epochs", "1", "--examples-per-batch", "4")[0] == 0
+    assert len(list((tmp_path / "cache").glob("toy_gate-*"))) == 2
+
+
+def test_plan_without_a_model_says_how_to_train(mmf) -> None:  # type: ignore[no-untyped-def]
+    code, _, err = mmf("plan", "toy_gate", "surface")
+    assert code == 1
+    assert "run `mmf train toy_gate`" in err
+
+
+def test_plan_json_with_confidence(mmf, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    assert mmf("train", "toy_gate")[0] == 0
+    memory = tmp_path / "memory.json"
+    memory.write_text(json.dumps({"buoys_found": 2}))
+    code, out, _ = mmf("plan", "toy_gate", "pass through the gate", "--memory", str(memory), "--confidence", "--json")
+    assert code == 0
+    data = json.loads(out)
+    assert data["plan"] == "pass through"
+    assert {"oc", "src", "cs", "needs_clarification", "threshold"} <= set(data)
+    assert 0 <= data["cs"] <= 100
+
+
+def test_plan_verbose_prints_the_prompt(mmf) -> None:  # type: ignore[no-untyped-def]
+    assert mmf("train", "toy_gate")[0] == 0
+    code, out, _ = mmf("plan", "toy_gate", "surface", "--verbose", "--confidence")
+    assert code == 0
+    assert "Command: surface" in out and "plan: surface" in out and "CS " in out
+
+
+def test_evaluate_writes_json_markdown_and_png(mmf, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    assert mmf("train", "toy_gate")[0] == 0
+    code, out, _ = mmf("evaluate", "toy_gate", "--out", str(tmp_path / "report"))
+    assert code == 0
+    assert "DETAILED METRICS REPORT" in out and "invented tags: constrained 0, unconstrained" in out
+    for name in ("report.json", "report.md", "batches.png", "confidence.png", "calibration.png"):
+        assert (tmp_path / "report" / name).is_file(), name
+    report = json.loads((tmp_path / "report" / "report.json").read_text())
+    assert report["count"] == len(report["results"]) > 0
+    assert report["loss"] is not None  # the lookup planner offers score()
+    assert report["calibration"]["auroc"].keys() == {"cs", "oc", "src"}
+
+
+def test_evaluate_external_test_file_without_confidence(mmf, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    assert mmf("train", "toy_gate")[0] == 0
+    cases = tmp_path / "cases.jsonl"
+    cases.write_text(
+        json.dumps({"command": "surface", "expected": ["surface"]})
+        + "\n"
+        + json.dumps(
+            {
+                "command": "cross the gate",
+                "memory": {"buoys_found": 0},
+                "expected": ["find yellow buoy", "find yellow buoy", "pass through"],
+            }
+        )
+        + "\n"
+    )
+    code, _, _ = mmf("evaluate", "toy_gate", "--test-file", str(cases), "--no-confidence", "--out", "r")
+    assert code == 0
+    report = json.loads((tmp_path / "r" / "report.json").read_text())
+    assert report["count"] == 2 and report["calibration"] is None
+    assert report["context"]["context_dependent"]["count"] == 1
+    assert not (tmp_path / "r" / "confidence.png").exists()
+
+
+def test_interrupted_training_says_how_to_resume(mmf, monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    def interrupted(*args: object, **kwargs: object) -> None:
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(LookupBackend, "train", interrupted)
+    _, _, err = mmf("train", "toy_gate", "--epochs", "3")
+    # The exit code (130) is not checked: `mmframework.cli.main` drops the code typer returns for Exit.
+    assert "mmf train toy_gate --resume --epochs 3" in err
+    assert not any((tmp_path / "cache").glob("toy_gate-*/metadata.json"))
+
+
+@pytest.mark.slow
+def test_real_default_backend_end_to_end(mmf, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    spec = TOY_SPEC.read_text().replace("backend: lookup", "backend: minilm-seq2seq")
+    real = tmp_path / "toy_real.yaml"
+    real.write_text(spec)
+    code, _, err = mmf("train", str(real), "--epochs", "1", "--examples-per-batch", "8")
+    assert code == 0, err
+    code, out, _ = mmf("plan", str(real), "pass through the gate", "--confidence", "--json")
+    assert code == 0
+    data = json.loads(out)
+    assert set(data["tags"]) <= {"find yellow buoy", "pass through", "catch ring", "surface", "skip"}
+    assert 0 <= data["cs"] <= 100
+    code, out, _ = mmf("evaluate", str(real), "--out", "rep")
+    assert code == 0
+    assert (tmp_path / "rep" / "report.json").is_file()
