@@ -7,14 +7,14 @@ from collections.abc import Callable
 from pathlib import Path
 
 import pytest
+from zeno_ros.missions import MISSIONS_ENV, MissionsFile, default_missions_path, missions_operations
+from zeno_ros.sim.scenario import load_scenario
+from zeno_ros.world import ZenoWorld
 
 from mmframework.bt.executor import Executor
 from mmframework.memory import MissionMemory
 from mmframework.plugins import PluginHost
 from mmframework.spec.models import VehicleSpec
-from zeno_ros.missions import MISSIONS_ENV, MissionsFile, default_missions_path, missions_operations
-from zeno_ros.sim.scenario import load_scenario
-from zeno_ros.world import ZenoWorld
 
 
 @pytest.fixture(autouse=True)

@@ -9,10 +9,10 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
-
-from mmframework.bt.events import is_status_change
 from zeno_ros.sim.geodesy import NE
 from zeno_ros.sim.scenario import default_scenario_path
+
+from mmframework.bt.events import is_status_change
 
 from .conftest import WorldFactory, texts
 
@@ -183,7 +183,7 @@ def test_stop_aborts_the_running_mission(make_world: WorldFactory) -> None:
         calls += 1
         if calls == 5:  # a stop message arrives mid-survey
             world.stop("stop_mission received")
-        return world.stop_requested()
+        return bool(world.stop_requested())
 
     result = executor.run_task("central survey", should_stop=operator_stops)
     assert result.status == "ABORTED"

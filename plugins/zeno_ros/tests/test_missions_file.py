@@ -6,13 +6,13 @@ import re
 from pathlib import Path
 
 import pytest
-
-from mmframework.plugins import PluginHost
-from mmframework.spec.models import VehicleSpec
 from zeno_ros.errors import MissionsFileError, ScenarioError, UnknownMissionError
 from zeno_ros.missions import MISSIONS_ENV, MissionsFile, default_missions_path, load_missions
 from zeno_ros.sim.scenario import default_scenario_path, load_scenario
 from zeno_ros.simm import MissionType
+
+from mmframework.plugins import PluginHost
+from mmframework.spec.models import VehicleSpec
 
 from .conftest import WorldFactory, texts
 

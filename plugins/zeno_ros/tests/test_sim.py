@@ -2,12 +2,12 @@
 
 from __future__ import annotations
 
+import itertools
 import math
 import time
 from dataclasses import replace
 
 import pytest
-
 from zeno_ros.sim.follower import FollowerSettings, PathFollower
 from zeno_ros.sim.geodesy import NE, GeoPoint, LocalFrame, wrap_angle
 from zeno_ros.sim.guidance import DEFAULT_SPACING, GuidanceManager, lawnmower, spiral
@@ -31,7 +31,7 @@ def test_flat_earth_round_trip_and_scale() -> None:
 
 def _distance_to_path(point: NE, path: tuple[NE, ...]) -> float:
     best = math.inf
-    for a, b in zip(path, path[1:], strict=False):
+    for a, b in itertools.pairwise(path):
         dn, de = b.north - a.north, b.east - a.east
         length2 = dn * dn + de * de
         t = (
