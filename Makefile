@@ -30,9 +30,11 @@ test: setup lint typecheck
 	$(BIN)/mmf schema --check
 	$(BIN)/pytest
 
+# Trains the embedded default for rami_poc the first time (cached after that), then plays TBM-1.
 demo: setup
 	$(BIN)/mmf validate rami_poc
-	$(BIN)/mmf validate zeno_ros
+	$(BIN)/mmf train rami_poc
+	$(BIN)/mmf run rami_poc --script plugins/rami_poc/scenarios/tbm1.yaml
 
 clean:
 	rm -rf $(VENV) .mypy_cache .ruff_cache .pytest_cache

@@ -60,8 +60,7 @@ def run_command(
             write_text_atomic(out, json.dumps(result.to_dict(), indent=2, sort_keys=True) + "\n")
             echo(f"\nreport written to {out}; session log {SessionPaths(folder).log}")
     finally:
-        if manager.log is not None:
-            manager.log.close()
+        manager.close()
     if plot is not None:
         _plot(manager.executor.world, plot)
 

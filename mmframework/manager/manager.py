@@ -129,7 +129,11 @@ class MissionManager:
     def save_state(self) -> None:
         """Persist memory, completed tasks and the queue (atomic)."""
         if self.state_path is not None:
-            state = ManagerState(self.memory.as_dict(), list(self.completed), list(self.pending))
+            # A simulated world keeps knowledge outside the memory (where the buoys are); worlds that can
+            # snapshot themselves are saved too, so a resumed session finds the same world.
+            snapshot = getattr(self.executor.world, "snapshot", None)
+            world = snapshot() if callable(snapshot) else None
+            state = ManagerState(self.memory.as_dict(), list(self.completed), list(self.pending), world)
             state.save(self.state_path)
 
     def restore(self, state: ManagerState) -> None:
@@ -138,7 +142,21 @@ class MissionManager:
         self.memory.update(state.memory, source="saved state")
         self.completed = list(state.completed)
         self.pending = deque(state.pending)
+        restore = getattr(self.executor.world, "restore", None)
+        if state.world is not None and callable(restore):
+            restore(state.world)
         self.emit("resume", memory=state.memory, completed=state.completed, pending=[p.tag for p in state.pending])
+
+    def close(self) -> None:
+        """Close the session log."""
+        if self.log is not None:
+            self.log.close()
+
+    def __enter__(self) -> MissionManager:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
 
     def request_stop(self) -> None:
         """Interrupt the running subtree at its next tick and drop the queue."""

@@ -25,8 +25,9 @@ class SessionLog:
         os.fsync(self._handle.fileno())
 
     def close(self) -> None:
-        """Close the file."""
-        self._handle.close()
+        """Close the file (idempotent)."""
+        if not self._handle.closed:
+            self._handle.close()
 
 
 def read_session_log(path: Path) -> list[dict[str, Any]]:

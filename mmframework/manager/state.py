@@ -27,11 +27,13 @@ class ManagerState:
     memory: dict[str, Any] = field(default_factory=dict)
     completed: list[str] = field(default_factory=list)
     pending: list[PendingTask] = field(default_factory=list)
+    world: dict[str, Any] | None = None
 
     def to_dict(self) -> dict[str, Any]:
         return {
             "memory": self.memory,
             "completed": self.completed,
+            "world": self.world,
             "pending": [{"tag": p.tag, "command": p.command, "params": p.params} for p in self.pending],
         }
 
@@ -48,6 +50,7 @@ class ManagerState:
                 memory=dict(data["memory"]),
                 completed=list(data["completed"]),
                 pending=[PendingTask(p["tag"], p["command"], dict(p.get("params", {}))) for p in data["pending"]],
+                world=data.get("world"),
             )
         except FileNotFoundError:
             raise MmfError(f"{path}: no saved session to resume") from None
