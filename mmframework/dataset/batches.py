@@ -22,7 +22,7 @@ class PlanEntry:
     Attributes:
         index: position in ``dataset.plans``.
         plan: the spec entry.
-        siblings: other entries of the same request whose plan differs (they differ by memory).
+        siblings: entries of the same request and prompt type with another plan (they differ by memory).
         context_dependent: the entry's ``context_dependent``, or whether it has siblings.
     """
 
@@ -48,7 +48,6 @@ class Batch:
         size: examples in the training batch (``examples_per_batch``, or the largest ``examples`` override).
         test_size: examples in the test batch (``size * test_fraction``, at least 1).
         clarification_ratio: share of clarification examples.
-        context_dependent: whether any entry's plan depends on memory.
     """
 
     id: str
@@ -69,7 +68,13 @@ def plan_batches(spec: VehicleSpec) -> list[Batch]:
     settings = spec.dataset
     groups: dict[tuple[str, ...], list[PlanEntry]] = {}
     for index, plan in enumerate(settings.plans):
-        siblings = tuple(p for p in settings.plans if p.request == plan.request and p.plan != plan.plan)
+        # Plans of the same request and prompt type that differ can only differ by memory; a failure or
+        # repeat batch differs from the classic one by its failure context or answer instead.
+        siblings = tuple(
+            p
+            for p in settings.plans
+            if p.request == plan.request and p.prompt_type == plan.prompt_type and p.plan != plan.plan
+        )
         dependent = plan.context_dependent if plan.context_dependent is not None else bool(siblings)
         groups.setdefault(tuple(plan.plan), []).append(PlanEntry(index, plan, siblings, dependent))
     batches = []

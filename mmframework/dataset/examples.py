@@ -111,7 +111,13 @@ class ExampleMaker:
     def _situation(self, entry: PlanEntry, decks: dict[str, CommandDeck], rng: random.Random) -> _Situation:
         k = rng.randrange(len(entry.plan.memory))
         assignment = entry.plan.memory[k]
-        excluded = [a for sibling in entry.siblings for a in sibling.memory]
+        # A sibling's broader assignment does not take states from this, more special, one.
+        excluded = [
+            other
+            for sibling in entry.siblings
+            for other in sibling.memory
+            if not self.sampler.narrower(assignment, other)
+        ]
         state = self.sampler.sample(rng, assignment, excluded=excluded, where=f"{entry.where}.memory.{k}")
         return _Situation(entry, assignment, MissionMemory(self.spec, state), decks[entry.plan.request].draw())
 

@@ -3,7 +3,9 @@
 A plan's ``memory`` entry is a partial assignment; a list value (for a non-list field) means any of
 those values. Unnamed fields take any value of their domain (``spec.values.domain``), or their default
 when the domain is open. A state is kept only when every ``dataset.constraints`` expression is true and
-it matches no assignment of a sibling plan (same request, other plan), so the plan stays the right one.
+it matches no assignment of a sibling plan (same request, other plan) that is not broader than its own:
+a sibling's special case ("2 buoys: pass through") is taken out of a broader assignment ("any
+number: find buoys"), so the plan stays the right one; the same states in two plans are an error.
 """
 
 from __future__ import annotations
@@ -66,6 +68,20 @@ class StateSampler:
             if state[index] not in options(self.fields[index], value):
                 return False
         return True
+
+    def narrower(self, a: Assignment, b: Assignment) -> bool:
+        """True when every state fitting ``a`` fits ``b`` and ``b`` allows more: ``a`` is the special case."""
+        strict = False
+        for field in self.fields:
+            allowed_a = options(field, a[field.name]) if field.name in a else domain(field)
+            allowed_b = options(field, b[field.name]) if field.name in b else domain(field)
+            if allowed_b is None or allowed_a == allowed_b:  # b leaves an open field free, or the same values
+                strict = strict or (allowed_a is not None and allowed_b is None)
+                continue
+            if allowed_a is None or any(v not in allowed_b for v in allowed_a):
+                return False
+            strict = strict or len(allowed_a) < len(allowed_b)
+        return strict
 
     def sample(
         self, rng: random.Random, assignment: Assignment, *, excluded: Sequence[Assignment] = (), where: str
