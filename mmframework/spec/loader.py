@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
@@ -21,6 +22,10 @@ def _location(path: Path) -> str:
         return str(path)
 
 
+# The C loader when PyYAML has libyaml; both are the safe loader (no python/ tags).
+_SafeLoader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
 def read_yaml(path: Path) -> tuple[Any, dict[tuple[str, ...], int]]:
     """Parse a YAML file with ``safe_load`` and return its data and the line of every node path."""
     where = _location(path)
@@ -31,8 +36,14 @@ def read_yaml(path: Path) -> tuple[Any, dict[tuple[str, ...], int]]:
     except (OSError, UnicodeDecodeError) as exc:
         raise SpecError(f"cannot read file: {exc}", file=where) from None
     try:
-        data = yaml.safe_load(text)
-        lines = node_lines(yaml.compose(text, Loader=yaml.SafeLoader))
+        # One parse: compose the node tree (for line numbers), then construct plain data from it.
+        loader = _SafeLoader(text)
+        try:
+            node = loader.get_single_node()
+            data = loader.construct_document(node) if node is not None else None
+        finally:
+            loader.dispose()
+        lines = node_lines(node)
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         line = mark.line + 1 if mark is not None else None
@@ -102,12 +113,25 @@ def _first_error(exc: ValidationError) -> tuple[tuple[str, ...], str, str | None
 
 
 def load_spec(path: Path | str) -> VehicleSpec:
-    """Load and validate a vehicle spec file.
+    """Load and validate a vehicle spec file (cached while the file is unchanged; specs are frozen).
 
     Raises:
         SpecError: one line naming file, line, dotted field path and a hint.
     """
     path = Path(path)
+    try:
+        stat = path.stat()
+    except OSError:
+        return _load_spec(path)
+    return _load_cached(str(path.resolve()), str(path), stat.st_mtime_ns, stat.st_size)
+
+
+@lru_cache(maxsize=32)
+def _load_cached(resolved: str, given: str, mtime_ns: int, size: int) -> VehicleSpec:
+    return _load_spec(Path(given))
+
+
+def _load_spec(path: Path) -> VehicleSpec:
     where = _location(path)
     data, lines = read_yaml(path)
     if data is None:
