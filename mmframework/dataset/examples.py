@@ -29,7 +29,7 @@ from mmframework.templating import render_string
 
 from .batches import Batch, PlanEntry, share
 from .records import SELF_REFLECTION, Record
-from .states import StateSampler
+from .states import StateSampler, freeze_state
 
 if TYPE_CHECKING:
     from mmframework.plugins import PluginHost
@@ -83,6 +83,7 @@ class ExampleMaker:
         self.host = host
         self.filtering = filtering
         self.sampler = StateSampler(spec)
+        self._memories: dict[tuple[Any, ...], MissionMemory] = {}
         self._all_plans = {b.plan for b in self.batches}
         # One snapshot: a plugin may re-read its operations file at every call; the dataset uses one list.
         self.operations = available_operations(spec, host)
@@ -119,7 +120,12 @@ class ExampleMaker:
             if not self.sampler.narrower(assignment, other)
         ]
         state = self.sampler.sample(rng, assignment, excluded=excluded, where=f"{entry.where}.memory.{k}")
-        return _Situation(entry, assignment, MissionMemory(self.spec, state), decks[entry.plan.request].draw())
+        key = freeze_state(list(state.values()))
+        memory = self._memories.get(key)
+        if memory is None:
+            # Shared between records: nothing writes to these memories, and records keep copies of the values.
+            memory = self._memories[key] = MissionMemory(self.spec, state)
+        return _Situation(entry, assignment, memory, decks[entry.plan.request].draw())
 
     def _main(self, batch: Batch, s: _Situation, rng: random.Random) -> Record:
         plan = s.entry.plan
@@ -227,14 +233,16 @@ class ExampleMaker:
             if wrong is None and siblings:
                 wrong = rng.choice(siblings)
             if wrong is None:
-                # A spec with a single plan has nothing else to offer: a plan with a step repeated is wrong.
-                wrong = (*batch.plan, batch.plan[-1])
+                # A spec with a single plan: any other single operation is wrong (and shares no step, unlike
+                # the "not sure" plans); with a single operation, a repeated step is all there is.
+                others = [t for t in self.operations if t not in batch.plan]
+                wrong = (rng.choice(others),) if others else (*batch.plan, batch.plan[-1])
             return answer, wrong
         return answer, batch.plan
 
     def _overlapping_plan(self, plan: Plan, rng: random.Random) -> Plan | None:
         """A plan sharing steps with ``plan`` but not it, and not any batch's plan (those are just wrong)."""
-        tags = [t for t in self.spec.tags if t != self.spec.manager.skip_tag]
+        tags = [t for t in self.operations if t != self.spec.manager.skip_tag]
         kinds: list[list[Plan]] = [
             [plan[:i] + plan[i + 1 :] for i in range(len(plan))] if len(plan) > 1 else [],
             [(*plan[: i + 1], plan[i], *plan[i + 1 :]) for i in range(len(plan))],

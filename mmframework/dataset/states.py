@@ -47,17 +47,24 @@ class StateSampler:
         self.spec = spec
         self.fields = list(spec.memory)
         self.names = [f.name for f in self.fields]
-        self._constraints = [_compile(expr, i) for i, expr in enumerate(spec.dataset.constraints)]
+        expressions = spec.dataset.constraints
+        self._constraints = [_compile(expr, i) for i, expr in enumerate(expressions)]
+        # One call for all constraints: each jinja call costs a context; the single ones name a failing one.
+        self._all = _compile(" and ".join(f"({e})" for e in expressions), 0) if expressions else None
         self._valid: dict[State, bool] = {}
         # Keyed by the assignment's spec path: the path fixes the assignment and its siblings.
         self._pools: dict[str, list[State]] = {}
 
     def allowed(self, state: State) -> bool:
-        """True when ``state`` satisfies every constraint."""
+        """True when ``state`` (values in field order) satisfies every constraint."""
+        state = freeze_state(state)
         known = self._valid.get(state)
         if known is None:
-            values = dict(zip(self.names, state, strict=True))
-            known = all(_check(check, values, i) for i, check in enumerate(self._constraints))
+            values = self._thawed(state)
+            try:
+                known = self._all is None or bool(self._all(**values))
+            except (jinja2.UndefinedError, jinja2.exceptions.SecurityError):
+                known = all(_check(check, values, i) for i, check in enumerate(self._constraints))
             self._valid[state] = known
         return known
 
@@ -65,7 +72,7 @@ class StateSampler:
         """True when ``state`` fits the partial ``assignment``."""
         for name, value in assignment.items():
             index = self.names.index(name)
-            if state[index] not in options(self.fields[index], value):
+            if _freeze(state[index]) not in [_freeze(v) for v in options(self.fields[index], value)]:
                 return False
         return True
 
@@ -99,9 +106,10 @@ class StateSampler:
         """
         pool = self._pools.get(where)
         if pool is not None:
-            return dict(zip(self.names, rng.choice(pool), strict=True))
+            return self._thawed(rng.choice(pool))
         choices = [
-            options(f, assignment[f.name]) if f.name in assignment else _domain_or_default(f) for f in self.fields
+            [_freeze(v) for v in (options(f, assignment[f.name]) if f.name in assignment else _domain_or_default(f))]
+            for f in self.fields
         ]
         size = 1
         for values in choices:
@@ -114,18 +122,30 @@ class StateSampler:
                     "constraints and the sibling plans' assignments"
                 )
             self._pools[where] = pool
-            return dict(zip(self.names, rng.choice(pool), strict=True))
+            return self._thawed(rng.choice(pool))
         for _ in range(_REJECTION_TRIES):
             state = tuple(rng.choice(values) for values in choices)
             if self._keep(state, excluded):
-                return dict(zip(self.names, state, strict=True))
+                return self._thawed(state)
         raise DatasetError(
             f"{where}: no memory state found in {_REJECTION_TRIES} tries that satisfies this "
             "assignment, the dataset constraints and the sibling plans' assignments"
         )
 
+    def _thawed(self, state: State) -> dict[str, Any]:
+        return {f.name: list(v) if f.type == "list" else v for f, v in zip(self.fields, state, strict=True)}
+
     def _keep(self, state: State, excluded: Sequence[Assignment]) -> bool:
         return self.allowed(state) and not any(self.matches(state, other) for other in excluded)
+
+
+def freeze_state(values: Sequence[Any]) -> State:
+    """A state as a hashable tuple: list values become tuples."""
+    return tuple(_freeze(v) for v in values)
+
+
+def _freeze(value: Any) -> Any:
+    return tuple(value) if isinstance(value, list) else value
 
 
 def _domain_or_default(field: MemoryField) -> list[Any]:

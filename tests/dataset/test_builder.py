@@ -187,3 +187,24 @@ def test_keyword_filter_off_shows_the_whole_memory(rami_spec: VehicleSpec) -> No
     for record in dataset.test:
         knowledge = record.prompt.splitlines()[1]
         assert "Target " in knowledge and "yellow buoys" in knowledge and "Main pipe " in knowledge
+
+
+def test_zeno_builds_with_its_missions_file_operations() -> None:
+    from mmframework.plugins import make_host
+    from mmframework.prompts import available_operations
+
+    host = make_host()
+    spec = host.load_vehicle("zeno_ros")
+    dataset = build_dataset(spec, host=host)
+    tags = set(available_operations(spec, host))
+    for record in (*dataset.train, *dataset.val, *dataset.test):
+        plan = record.reflected_plan if record.prompt_type == "self_reflection" else tuple(record.target.split(", "))
+        assert plan is not None and set(plan) <= tags
+        assert isinstance(record.memory[spec.memory[0].name], list)
+    reflections = {
+        (r.reflected_plan, r.target) for r in dataset.train + dataset.val if r.prompt_type == "self_reflection"
+    }
+    plans_by_answer: dict[str, set[tuple[str, ...] | None]] = {}
+    for plan, answer in reflections:
+        plans_by_answer.setdefault(answer, set()).add(plan)
+    assert not plans_by_answer["0.0"] & plans_by_answer["0.5"]
