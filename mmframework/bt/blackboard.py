@@ -68,7 +68,7 @@ class MemoryBlackboard:
     def publish(self) -> None:
         """Write every memory field to the blackboard, dropping stray keys left under the namespace."""
         storage = py_trees.blackboard.Blackboard.storage
-        for key in [k for k in storage if k.startswith(_PREFIX) and k[len(_PREFIX):] not in self.fields]:
+        for key in [k for k in storage if k.startswith(_PREFIX) and k[len(_PREFIX) :] not in self.fields]:
             del storage[key]
         values = self.memory.as_dict()
         for field, value in values.items():
@@ -89,8 +89,10 @@ class MemoryBlackboard:
             MmfError: a value that does not fit its field, or a key under the namespace that is no field.
         """
         storage = py_trees.blackboard.Blackboard.storage
-        current = {k[len(_PREFIX):]: v for k, v in storage.items() if k.startswith(_PREFIX)}
-        changed = {f: v for f, v in current.items() if f not in self._published or v != self._published[f]}
+        current = {k[len(_PREFIX) :]: v for k, v in storage.items() if k.startswith(_PREFIX)}
+        # Spec fields first, in spec order, so events read the same whatever order the leaves wrote in.
+        order = [f for f in self.fields if f in current] + [f for f in current if f not in self.fields]
+        changed = {f: current[f] for f in order if f not in self._published or current[f] != self._published[f]}
         if not changed:
             return {}
         before = dict(self._published)

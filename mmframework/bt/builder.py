@@ -91,8 +91,12 @@ def build_tree(
         msg = f"unknown subtree {subtree_name!r} (known: {known})"
         raise TreeBuildError(msg)
     builder = _Builder(spec, behaviour_registry(registry), context)
-    return builder.build(spec.behavior_trees[subtree_name], f"behavior_trees.{subtree_name}", [subtree_name],
-                         name=node_name(spec.behavior_trees[subtree_name], root_of=subtree_name))
+    return builder.build(
+        spec.behavior_trees[subtree_name],
+        f"behavior_trees.{subtree_name}",
+        [subtree_name],
+        name=node_name(spec.behavior_trees[subtree_name], root_of=subtree_name),
+    )
 
 
 class _Builder:
@@ -132,8 +136,10 @@ class _Builder:
             msg = f"{self._where(path, trail)}: behaviour {node.behaviour!r}: {exc}"
             raise TreeBuildError(msg) from None
         if not isinstance(leaf, py_trees.behaviour.Behaviour):
-            msg = (f"{self._where(path, trail)}: behaviour {node.behaviour!r} made a {type(leaf).__name__}, "
-                   "not a py_trees Behaviour")
+            msg = (
+                f"{self._where(path, trail)}: behaviour {node.behaviour!r} made a {type(leaf).__name__}, "
+                "not a py_trees Behaviour"
+            )
             raise TreeBuildError(msg)
         return leaf
 
@@ -151,15 +157,19 @@ class _Builder:
         return self.build(target, f"behavior_trees.{node.subtree}", [*trail, node.subtree], name=inner)
 
     def _composite(self, node: CompositeNode, path: str, trail: list[str], name: str) -> py_trees.behaviour.Behaviour:
-        children = [self.build(child, f"{path}.children.{i}", trail, name=node_name(child))
-                    for i, child in enumerate(node.children)]
+        children = [
+            self.build(child, f"{path}.children.{i}", trail, name=node_name(child))
+            for i, child in enumerate(node.children)
+        ]
         if node.type == "sequence":
             return py_trees.composites.Sequence(name=name, memory=node.memory, children=children)
         if node.type == "selector":
             return py_trees.composites.Selector(name=name, memory=node.memory, children=children)
         policy: ParallelPolicy.Base = (
-            ParallelPolicy.SuccessOnAll(synchronise=True) if node.policy == "success_on_all"
-            else ParallelPolicy.SuccessOnOne())
+            ParallelPolicy.SuccessOnAll(synchronise=True)
+            if node.policy == "success_on_all"
+            else ParallelPolicy.SuccessOnOne()
+        )
         return py_trees.composites.Parallel(name=name, policy=policy, children=children)
 
     def _decorator(self, node: DecoratorNode, path: str, trail: list[str], name: str) -> py_trees.behaviour.Behaviour:
@@ -170,8 +180,9 @@ class _Builder:
         if node.type == "repeat":
             return d.Repeat(name=name, child=child, num_success=node.attempts)
         if node.type == "timeout":
-            return MissionTimeout(name=name, child=child, duration=node.duration,
-                                  clock=lambda: self.context.clock(), emit=self._emit)
+            return MissionTimeout(
+                name=name, child=child, duration=node.duration, clock=lambda: self.context.clock(), emit=self._emit
+            )
         if node.type == "one_shot":
             return d.OneShot(name=name, child=child, policy=OneShotPolicy.ON_SUCCESSFUL_COMPLETION)
         simple: dict[str, type[py_trees.decorators.Decorator]] = {
@@ -187,5 +198,11 @@ class _Builder:
         self.context.emit(level, text)
 
 
-__all__ = ["BehaviourFactory", "BehaviourRegistry", "behaviour_registry", "build_tree", "default_leaf_name",
-           "node_name"]
+__all__ = [
+    "BehaviourFactory",
+    "BehaviourRegistry",
+    "behaviour_registry",
+    "build_tree",
+    "default_leaf_name",
+    "node_name",
+]

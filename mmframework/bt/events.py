@@ -80,5 +80,16 @@ def events_as_sentences(result: TaskResult, *, min_level: str = "INFO") -> list[
     return sentences
 
 
-__all__ = ["LOG_TOPIC", "MEMORY_TOPIC", "STATUS_TOPIC", "events_as_sentences", "is_status_change", "log_event",
-           "log_lines", "memory_event", "seconds_to_ns", "status_change", "status_event"]
+__all__ = [
+    "LOG_TOPIC",
+    "MEMORY_TOPIC",
+    "STATUS_TOPIC",
+    "events_as_sentences",
+    "is_status_change",
+    "log_event",
+    "log_lines",
+    "memory_event",
+    "seconds_to_ns",
+    "status_change",
+    "status_event",
+]

@@ -114,7 +114,9 @@ class Executor:
         spec: the vehicle spec (operations and ``behavior_trees``).
         behaviours: a ``PluginHost``, its behaviour ``Registry`` or a mapping of name to leaf factory.
         world: what the leaves act on (``host.make_world(...)``); its ``clock`` attribute, when it is a
-            ``MissionClock``, is the mission clock.
+            ``MissionClock``, is the mission clock, and its ``adopt_memory(values)`` method, when it has
+            one, is called with the memory before every task, so a world can follow a memory that changed
+            outside the tasks (restored from a saved session, set by the operator).
         memory: the mission memory; leaves see it on the blackboard under ``/memory``. A fresh default
             memory when None.
         clock: mission clock; default the world's clock, else a ``SimulatedClock`` (or a ``WallClock``
@@ -196,8 +198,10 @@ class Executor:
         """
         op = self.operation(tag)
         if op.subtree is None:
-            msg = (f"operation {tag!r} has no subtree (subtree: null) and cannot be executed; "
-                   "the manager handles it itself")
+            msg = (
+                f"operation {tag!r} has no subtree (subtree: null) and cannot be executed; "
+                "the manager handles it itself"
+            )
             raise TaskError(msg)
         return op.subtree
 
@@ -281,6 +285,9 @@ class Executor:
         self._root_id, self._failed_leaf, self._failed_node = root.id, None, None
         bridge = MemoryBlackboard(self.memory)
         before = self.memory.as_dict()
+        adopt = getattr(self.world, "adopt_memory", None)
+        if callable(adopt):
+            adopt(before)
         started = self.clock.now()
         ticks = 0
         status: TaskStatus | None = None
@@ -326,9 +333,18 @@ class Executor:
         if status == "FAILURE" and not reason:
             reason = _last_complaint(self._events)
         failed_step = (self._failed_leaf or self._failed_node) if status == "FAILURE" else None
-        return TaskResult(tag=tag, status=status, events=tuple(self._events), ticks=ticks, started=started,
-                          finished=self.clock.now(), memory_changes=changes, params=resolved, reason=reason,
-                          failed_step=failed_step)
+        return TaskResult(
+            tag=tag,
+            status=status,
+            events=tuple(self._events),
+            ticks=ticks,
+            started=started,
+            finished=self.clock.now(),
+            memory_changes=changes,
+            params=resolved,
+            reason=reason,
+            failed_step=failed_step,
+        )
 
     def _wait(self, *, sleep: bool) -> None:
         if isinstance(self.clock, SimulatedClock):

@@ -161,13 +161,14 @@ class CheckMemory(py_trees.behaviour.Behaviour):
         message: said (WARN) when the condition does not hold.
     """
 
-    def __init__(self, name: str, context: LeafContext, *, field: str, message: str | None = None,
-                 **comparison: Any) -> None:
+    def __init__(
+        self, name: str, context: LeafContext, *, field: str, message: str | None = None, **comparison: Any
+    ) -> None:
         super().__init__(name=name)
         _check_field(context, field)
         unknown = set(comparison) - set(_COMPARISONS)
         if unknown or len(comparison) > 1:
-            msg = (f"expected at most one of {', '.join(_COMPARISONS)}, got {', '.join(sorted(comparison))}")
+            msg = f"expected at most one of {', '.join(_COMPARISONS)}, got {', '.join(sorted(comparison))}"
             raise ValueError(msg)
         self.context = context
         self.field = field
@@ -237,5 +238,15 @@ def register_core_behaviours(register: RegisterBehaviour) -> None:
         register(name, factory)
 
 
-__all__ = ["CORE_BEHAVIOURS", "CheckMemory", "Fail", "Log", "ResetMemory", "SetMemory", "Step", "Succeed", "Wait",
-           "register_core_behaviours"]
+__all__ = [
+    "CORE_BEHAVIOURS",
+    "CheckMemory",
+    "Fail",
+    "Log",
+    "ResetMemory",
+    "SetMemory",
+    "Step",
+    "Succeed",
+    "Wait",
+    "register_core_behaviours",
+]

@@ -14,7 +14,7 @@ from mmframework.errors import MmfError
 from . import basics  # noqa: F401  - registers commands
 from .app import OPTIONS, app
 
-_EXTRA_COMMANDS = ("dataset", "model", "runtime", "logs", "experiment", "suggest")
+_EXTRA_COMMANDS = ("dataset", "model", "runtime", "logs", "experiment", "suggest", "tree")
 
 
 def _register_optional() -> None:

@@ -20,8 +20,17 @@ from mmframework.hookspecs import RegisterBehaviour
 
 from .world import Buoy, Pipe, World, describe, path_length
 
-MEMORY_FIELDS = ("target_acquired", "yellow_buoys", "potential_buoys", "pipeline_found", "damaged_pipe_found",
-                 "valve_closed", "ring", "main_pipe_found", "main_pipe_markers_found")
+MEMORY_FIELDS = (
+    "target_acquired",
+    "yellow_buoys",
+    "potential_buoys",
+    "pipeline_found",
+    "damaged_pipe_found",
+    "valve_closed",
+    "ring",
+    "main_pipe_found",
+    "main_pipe_markers_found",
+)
 """The rami_poc memory fields the leaves write."""
 
 
@@ -101,8 +110,9 @@ class ComputePathToWaypoint(RamiStep):
 class FollowPath(RamiStep):
     """``rami.follow_path``: follow the planned path at cruise speed; ``report`` is said on arrival."""
 
-    def __init__(self, name: str, context: LeafContext, *, report: str = "Destination reached.",
-                 ticks: int = 2) -> None:
+    def __init__(
+        self, name: str, context: LeafContext, *, report: str = "Destination reached.", ticks: int = 2
+    ) -> None:
         super().__init__(name, context, ticks=ticks)
         self.report = report
         self.duration = 0.0
@@ -377,8 +387,7 @@ class InspectPipes(RamiStep):
             if damage is None:
                 self.log(f"No damage marker on the {pipe.side} pipe.")
             else:
-                self.log(f"Damage marker found on the {pipe.side} pipe: "
-                         f"{damage.width_cm:g} x {damage.height_cm:g} cm.")
+                self.log(f"Damage marker found on the {pipe.side} pipe: {damage.width_cm:g} x {damage.height_cm:g} cm.")
         return not self.queue
 
     def finish(self) -> Status:

@@ -126,7 +126,8 @@ class Scenario(_Model):
     vehicle: VehicleSettings = Field(default_factory=VehicleSettings, description="The vehicle.")
     sensor_noise: float = Field(0.2, ge=0, description="Standard deviation of position readings, m.")
     detection_probability: float = Field(
-        1.0, gt=0, le=1, description="Chance that a survey sweep detects an object that is there.")
+        1.0, gt=0, le=1, description="Chance that a survey sweep detects an object that is there."
+    )
     receiver: ReceiverSettings = Field(default_factory=ReceiverSettings, description="The CATL link.")
     gate: GateSettings = Field(default_factory=GateSettings, description="The gate.")
     buoy_area: BuoyAreaSettings = Field(default_factory=BuoyAreaSettings, description="The coloured buoy area.")
@@ -285,8 +286,11 @@ class World:
 
     def _measure(self, truth: Vector) -> Vector:
         sigma = self.scenario.sensor_noise
-        return (round(truth[0] + self.rng.gauss(0, sigma), 1), round(truth[1] + self.rng.gauss(0, sigma), 1),
-                round(max(0.0, truth[2] + self.rng.gauss(0, sigma)), 1))
+        return (
+            round(truth[0] + self.rng.gauss(0, sigma), 1),
+            round(truth[1] + self.rng.gauss(0, sigma), 1),
+            round(max(0.0, truth[2] + self.rng.gauss(0, sigma)), 1),
+        )
 
     def _detected(self) -> bool:
         return self.rng.random() < self.scenario.detection_probability
@@ -492,7 +496,11 @@ class World:
     # ------------------------------------------------------------------ memory
 
     def memory_view(self) -> dict[str, Any]:
-        """The knowledge as the PoC memory fields mean it (thesis 5.1.2)."""
+        """The knowledge as the PoC memory fields mean it (thesis 5.1.2).
+
+        The valve and the ring count only while the damaged pipe is known: the vehicle knows what it did to
+        the damaged pipe's valve and ring, and forgets it with the pipe (the memory constraints say so).
+        """
         damaged = self.damaged_pipe is not None
         return {
             "target_acquired": self.target_acquired,
@@ -500,11 +508,22 @@ class World:
             "potential_buoys": bool(self.interesting_points),
             "pipeline_found": self.target_pipeline is not None,
             "damaged_pipe_found": damaged,
-            "valve_closed": self.valve_closed,
-            "ring": self.ring,
+            "valve_closed": self.valve_closed and damaged,
+            "ring": self.ring if damaged else "untouched",
             "main_pipe_found": self.main_pipe is not None,
             "main_pipe_markers_found": bool(self.main_pipe and self.main_pipe.markers),
         }
+
+    def adopt_memory(self, memory: Mapping[str, Any]) -> None:
+        """Bring the knowledge into line with the memory when they disagree (the executor's world hook).
+
+        The executor calls this before every task. After a task they agree and nothing happens; they
+        disagree when the memory was restored from a saved session or set by hand, and then the knowledge
+        is rebuilt from it (``assume``).
+        """
+        view = self.memory_view()
+        if any(name in memory and memory[name] != value for name, value in view.items()):
+            self.assume({name: memory[name] for name in view if name in memory})
 
     def clear_knowledge(self) -> None:
         """Forget what was learned; what the vehicle changed in the world (valve, ring) stays changed."""
@@ -596,5 +615,21 @@ def _midpoint(a: Vector, b: Vector) -> Vector:
     return (round((a[0] + b[0]) / 2, 1), round((a[1] + b[1]) / 2, 1), round((a[2] + b[2]) / 2, 1))
 
 
-__all__ = ["SCENARIOS", "Buoy", "Gate", "MainPipe", "Pipe", "Pipeline", "Scenario", "ScenarioError", "Sensors",
-           "Vector", "World", "describe", "load_scenario", "make_world", "path_length", "scenario_path"]
+__all__ = [
+    "SCENARIOS",
+    "Buoy",
+    "Gate",
+    "MainPipe",
+    "Pipe",
+    "Pipeline",
+    "Scenario",
+    "ScenarioError",
+    "Sensors",
+    "Vector",
+    "World",
+    "describe",
+    "load_scenario",
+    "make_world",
+    "path_length",
+    "scenario_path",
+]
