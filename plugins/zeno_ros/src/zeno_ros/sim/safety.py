@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable
 from dataclasses import dataclass
 
 from .geodesy import NE
@@ -60,12 +60,4 @@ def _on_segment(p: NE, a: NE, b: NE, tol: float = 1e-9) -> bool:
         return False
     return (min(a.north, b.north) - tol <= p.north <= max(a.north, b.north) + tol) and (
         min(a.east, b.east) - tol <= p.east <= max(a.east, b.east) + tol
-    )
-
-
-def bounds(points: Sequence[NE]) -> tuple[NE, NE]:
-    """South-west and north-east corners of the bounding box of ``points``."""
-    return (
-        NE(min(p.north for p in points), min(p.east for p in points)),
-        NE(max(p.north for p in points), max(p.east for p in points)),
     )
