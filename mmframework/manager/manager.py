@@ -207,13 +207,15 @@ class MissionManager:
             self.pending.popleft()
             if result.status == "SUCCESS":
                 self._completed(task.tag)
-                self.save_state()
+            elif result.status == "ABORTED":
+                self.pending.clear()
+            # State first, log second: a kill between the two never leaves a logged result the state lacks.
+            self.save_state()
+            self.emit("task_result", **result.to_dict())
+            if result.status == "SUCCESS":
                 continue
             if result.status == "ABORTED":
-                self.pending.clear()
-                self.save_state()
                 return "stopped"
-            self.save_state()
             if outcome.replans >= self.spec.manager.max_replans:
                 self.pending.clear()
                 self.save_state()
@@ -310,7 +312,6 @@ class MissionManager:
 
         result = self.executor.run_task(task.tag, task.params, should_stop=should_stop)
         self.stop_after_ticks = None
-        self.emit("task_result", **result.to_dict())
         return result
 
     def _completed(self, tag: str) -> None:
