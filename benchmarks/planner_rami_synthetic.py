@@ -75,8 +75,14 @@ def main() -> None:
     parser.add_argument("--lr", type=float, default=TrainSettings.learning_rate)
     parser.add_argument("--layers", type=int, default=2)
     parser.add_argument("--out", default="/tmp/planner_bench_model")
+    parser.add_argument("--top-layers", type=int, default=3, help="LoRA on this many top layers; 0 = all")
+    parser.add_argument("--threads", type=int, default=0, help="torch threads (0 = torch default)")
     parser.add_argument("--show-errors", action="store_true")
     args = parser.parse_args()
+    if args.threads:
+        import torch
+
+        torch.set_num_threads(args.threads)
 
     data = syn.examples(args.per_case, hard=False, seed=0) + syn.reflection_examples(args.reflections, 1)
     random.Random(0).shuffle(data)
@@ -90,8 +96,13 @@ def main() -> None:
         learning_rate=args.lr,
         output_tags=syn.TAGS,
     )
-    backend = MiniLMSeq2SeqBackend(decoder_layers=args.layers)
-    result = backend.train(train, val, settings, Path(args.out))
+    backend = MiniLMSeq2SeqBackend(decoder_layers=args.layers, lora_top_layers=args.top_layers or None)
+
+    def progress(step: int, total: int, loss: float, eta: float) -> None:
+        if step % 50 == 0 or step == total:
+            print(f"step {step}/{total} loss {loss:.4f} eta {eta:.0f}s", file=sys.stderr, flush=True)
+
+    result = backend.train(train, val, settings, Path(args.out), progress=progress)
     print(f"{'epoch':>5} {'train':>7} {'val':>7} {'tok':>6} {'seq':>6} {'sec':>6}")
     for h in result.history:
         print(
@@ -107,7 +118,8 @@ def main() -> None:
     r_ok = sum(
         o == ex.target
         for ex, o in zip(
-            reflect, model.generate([e.prompt for e in reflect], constraint=OneOf(("1.0", "0.5", "0.0"))),
+            reflect,
+            model.generate([e.prompt for e in reflect], constraint=OneOf(("1.0", "0.5", "0.0"))),
             strict=True,
         )
     ) / max(1, len(reflect))

@@ -95,17 +95,83 @@ def load_encoder(path: Path) -> BertModel:
     return model
 
 
+KVCache = list[tuple[torch.Tensor, torch.Tensor]]
+
+
+def _heads(x: torch.Tensor, heads: int) -> torch.Tensor:
+    batch, length, width = x.shape
+    return x.view(batch, length, heads, width // heads).transpose(1, 2)
+
+
+def _merge(x: torch.Tensor) -> torch.Tensor:
+    batch, heads, length, dim = x.shape
+    return x.transpose(1, 2).reshape(batch, length, heads * dim)
+
+
+class DecoderLayer(nn.Module):
+    """Pre-norm decoder layer with an incremental self-attention cache.
+
+    Hand-written instead of ``nn.TransformerDecoderLayer`` so that generation reuses
+    the keys/values of earlier steps and projects the encoder memory only once.
+    """
+
+    def __init__(self, width: int, heads: int, ff: int, dropout: float) -> None:
+        super().__init__()
+        self.heads = heads
+        self.self_qkv = nn.Linear(width, 3 * width)
+        self.self_out = nn.Linear(width, width)
+        self.cross_q = nn.Linear(width, width)
+        self.cross_kv = nn.Linear(width, 2 * width)
+        self.cross_out = nn.Linear(width, width)
+        self.ff = nn.Sequential(nn.Linear(width, ff), nn.GELU(), nn.Dropout(dropout), nn.Linear(ff, width))
+        self.norms = nn.ModuleList(nn.LayerNorm(width) for _ in range(3))
+        self.drop = nn.Dropout(dropout)
+        self.p = dropout
+
+    def memory_kv(self, memory: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """Cross-attention keys and values of the encoder states."""
+        k, v = self.cross_kv(memory).chunk(2, dim=-1)
+        return _heads(k, self.heads), _heads(v, self.heads)
+
+    def forward(
+        self,
+        x: torch.Tensor,
+        memory_kv: tuple[torch.Tensor, torch.Tensor],
+        memory_mask: torch.Tensor,
+        cache: tuple[torch.Tensor, torch.Tensor] | None = None,
+    ) -> tuple[torch.Tensor, tuple[torch.Tensor, torch.Tensor]]:
+        """One layer; with ``cache`` ``x`` holds only the newest positions."""
+        p = self.p if self.training else 0.0
+        q, k, v = (_heads(t, self.heads) for t in self.self_qkv(self.norms[0](x)).chunk(3, -1))
+        if cache is not None:
+            k, v = torch.cat([cache[0], k], dim=2), torch.cat([cache[1], v], dim=2)
+        causal = cache is None and x.shape[1] > 1
+        att = F.scaled_dot_product_attention(q, k, v, dropout_p=p, is_causal=causal)
+        x = x + self.drop(self.self_out(_merge(att)))
+        q = _heads(self.cross_q(self.norms[1](x)), self.heads)
+        att = F.scaled_dot_product_attention(q, memory_kv[0], memory_kv[1], attn_mask=memory_mask, dropout_p=p)
+        x = x + self.drop(self.cross_out(_merge(att)))
+        x = x + self.drop(self.ff(self.norms[2](x)))
+        return x, (k, v)
+
+
 class PlannerNet(nn.Module):
     """LoRA MiniLM encoder + small cross-attention decoder.
 
+    The encoder is split at ``split``: layers below it are frozen (no LoRA), so
+    their outputs can be cached once per training run and only the adapted top
+    layers run forward and backward.
+
     Args:
-        encoder: The (peft-wrapped) BERT encoder.
+        encoder: The peft-wrapped BERT encoder.
         vocab_size: Output vocabulary size.
         layers: Decoder layers.
         heads: Attention heads per decoder layer.
         ff: Feed-forward width.
         dropout: Decoder dropout.
         max_len: Longest output (including BOS).
+        hidden: Encoder width (decoder width too).
+        split: Number of lower encoder layers without LoRA.
     """
 
     def __init__(
@@ -119,41 +185,86 @@ class PlannerNet(nn.Module):
         dropout: float,
         max_len: int,
         hidden: int,
+        split: int,
     ) -> None:
         super().__init__()
         self.encoder = encoder
+        self.split = split
         self.embed = nn.Embedding(vocab_size, hidden)
         self.pos = nn.Embedding(max_len, hidden)
-        layer = nn.TransformerDecoderLayer(hidden, heads, ff, dropout, batch_first=True, norm_first=True)
-        self.decoder = nn.TransformerDecoder(layer, layers)
+        self.layers = nn.ModuleList(DecoderLayer(hidden, heads, ff, dropout) for _ in range(layers))
         self.norm = nn.LayerNorm(hidden)
         self.max_len = max_len
         nn.init.normal_(self.embed.weight, std=hidden**-0.5)
         nn.init.normal_(self.pos.weight, std=0.02)
 
+    def _bert(self) -> Any:
+        return self.encoder.base_model.model  # type: ignore[union-attr]
+
+    @staticmethod
+    def _additive(attention_mask: torch.Tensor, dtype: torch.dtype) -> torch.Tensor:
+        return (1.0 - attention_mask[:, None, None, :].to(dtype)) * torch.finfo(dtype).min
+
+    def encode_lower(self, input_ids: torch.Tensor, attention_mask: torch.Tensor) -> torch.Tensor:
+        """Hidden states after the frozen lower layers."""
+        bert = self._bert()
+        h: torch.Tensor = bert.embeddings(input_ids=input_ids)
+        mask = self._additive(attention_mask, h.dtype)
+        for layer in bert.encoder.layer[: self.split]:
+            h = layer(h, attention_mask=mask)
+        return h
+
+    def encode_upper(self, lower: torch.Tensor, attention_mask: torch.Tensor) -> torch.Tensor:
+        """Final encoder states from the output of ``encode_lower``."""
+        mask = self._additive(attention_mask, lower.dtype)
+        h = lower
+        for layer in self._bert().encoder.layer[self.split :]:
+            h = layer(h, attention_mask=mask)
+        return h
+
     def encode(self, input_ids: torch.Tensor, attention_mask: torch.Tensor) -> torch.Tensor:
         """Token states of the encoder, ``(batch, length, hidden)``."""
-        out = self.encoder(input_ids=input_ids, attention_mask=attention_mask)
-        states: torch.Tensor = out.last_hidden_state
-        return states
+        return self.encode_upper(self.encode_lower(input_ids, attention_mask), attention_mask)
+
+    def _embed(self, ids: torch.Tensor, start: int) -> torch.Tensor:
+        positions = torch.arange(start, start + ids.shape[1], device=ids.device)
+        scale = math.sqrt(self.embed.embedding_dim)
+        out: torch.Tensor = self.embed(ids) * scale + self.pos(positions)
+        return out
+
+    def _logits(self, h: torch.Tensor) -> torch.Tensor:
+        logits: torch.Tensor = self.norm(h) @ self.embed.weight.T  # tied output layer
+        return logits
+
+    def memory_kv(self, memory: torch.Tensor) -> list[tuple[torch.Tensor, torch.Tensor]]:
+        """Per-layer cross-attention keys/values (computed once per generation)."""
+        return [layer.memory_kv(memory) for layer in self.layers]
 
     def decode(
         self, memory: torch.Tensor, attention_mask: torch.Tensor, decoder_input_ids: torch.Tensor
     ) -> torch.Tensor:
-        """Next-token logits for every decoder position (output layer tied to embeddings)."""
-        length = decoder_input_ids.shape[1]
-        positions = torch.arange(length, device=decoder_input_ids.device)
-        x = self.embed(decoder_input_ids) * math.sqrt(self.embed.embedding_dim) + self.pos(positions)
-        causal = nn.Transformer.generate_square_subsequent_mask(length, device=x.device)
-        h = self.decoder(
-            x,
-            memory,
-            tgt_mask=causal,
-            tgt_is_causal=True,
-            memory_key_padding_mask=attention_mask == 0,
-        )
-        logits: torch.Tensor = self.norm(h) @ self.embed.weight.T
-        return logits
+        """Next-token logits for every decoder position (teacher forcing)."""
+        mask = attention_mask[:, None, None, :].bool()
+        h = self._embed(decoder_input_ids, 0)
+        for layer, kv in zip(self.layers, self.memory_kv(memory), strict=True):
+            h, _ = layer(h, kv, mask)
+        return self._logits(h)
+
+    def step(
+        self,
+        token: torch.Tensor,
+        position: int,
+        memory_kv: list[tuple[torch.Tensor, torch.Tensor]],
+        memory_mask: torch.Tensor,
+        cache: KVCache | None,
+    ) -> tuple[torch.Tensor, KVCache]:
+        """Logits of the next token given the newest ``token`` ``(batch, 1)``."""
+        h = self._embed(token, position)
+        new: KVCache = []
+        for i, layer in enumerate(self.layers):
+            h, kv = layer(h, memory_kv[i], memory_mask, cache[i] if cache else None)
+            new.append(kv)
+        return self._logits(h)[:, -1, :], new
 
     def forward(
         self,
@@ -161,12 +272,19 @@ class PlannerNet(nn.Module):
         labels: torch.Tensor,
         attention_mask: torch.Tensor,
         input_ids: torch.Tensor | None = None,
+        lower: torch.Tensor | None = None,
         memory: torch.Tensor | None = None,
     ) -> torch.Tensor:
-        """Teacher-forced cross-entropy; ``memory`` replaces running the encoder."""
+        """Teacher-forced cross-entropy.
+
+        Exactly one of ``memory`` (cached encoder output), ``lower`` (cached output
+        of the frozen layers) or ``input_ids`` is used, in that order.
+        """
         if memory is None:
-            assert input_ids is not None
-            memory = self.encode(input_ids, attention_mask)
+            if lower is None:
+                assert input_ids is not None
+                lower = self.encode_lower(input_ids, attention_mask)
+            memory = self.encode_upper(lower, attention_mask)
         logits = self.decode(memory, attention_mask, decoder_input_ids)
         return F.cross_entropy(logits.reshape(-1, logits.shape[-1]), labels.reshape(-1))
 
@@ -187,7 +305,7 @@ class MiniLMPlanner:
         self.config = config
         self.drop_lines = frozenset(config["drop_lines"])
         self.max_new_tokens = int(config["max_new_tokens"])
-        self._device = next(net.decoder.parameters()).device
+        self._device = net.embed.weight.device
 
     def tokenize(self, prompts: Sequence[str]) -> dict[str, torch.Tensor]:
         """Encoder inputs of ``prompts`` (dynamic padding)."""
@@ -236,11 +354,15 @@ class MiniLMPlanner:
         if temperature > 0:
             generator = torch.Generator(device=self._device)
             generator.manual_seed(seed if seed is not None else torch.seed())
-        seq = torch.full((size, 1), vocab.bos_id, dtype=torch.long, device=self._device)
+        memory_kv = self.net.memory_kv(memory)
+        memory_mask = enc["attention_mask"][:, None, None, :].bool()
+        token = torch.full((size, 1), vocab.bos_id, dtype=torch.long, device=self._device)
+        cache: KVCache | None = None
         steps = min(self.max_new_tokens, self.net.max_len - 1)
-        for _ in range(steps):
-            logits = self.net.decode(memory, enc["attention_mask"], seq)[:, -1, :]
-            logits[:, [vocab.pad_id, vocab.bos_id, vocab.unk_id]] = -math.inf
+        banned = [vocab.pad_id, vocab.bos_id, vocab.unk_id]
+        for position in range(steps):
+            logits, cache = self.net.step(token, position, memory_kv, memory_mask, cache)
+            logits[:, banned] = -math.inf
             if trie is not None:
                 mask = torch.full_like(logits, -math.inf)
                 for b in range(size):
@@ -251,18 +373,18 @@ class MiniLMPlanner:
                 nxt = torch.multinomial(probs, 1, generator=generator).squeeze(1)
             else:
                 nxt = logits.argmax(dim=-1)
-            for b, token in enumerate(nxt.tolist()):
+            for b, tok in enumerate(nxt.tolist()):
                 if done[b]:
                     continue
                 if trie is not None:
-                    trie.advance(states[b], token)
-                if token == vocab.eos_id:
+                    trie.advance(states[b], tok)
+                if tok == vocab.eos_id:
                     done[b] = True
                 else:
-                    outputs[b].append(token)
+                    outputs[b].append(tok)
             if all(done):
                 break
-            seq = torch.cat([seq, nxt.unsqueeze(1)], dim=1)
+            token = nxt.unsqueeze(1)
         if trie is not None:
             return [trie.text(s) for s in states]
         return [vocab.decode(o) for o in outputs]
@@ -291,6 +413,9 @@ def build_net(config: dict[str, Any]) -> tuple[PlannerNet, PreTrainedTokenizerBa
     for p in encoder.parameters():
         p.requires_grad_(False)
     lora = config["lora"]
+    depth = encoder.config.num_hidden_layers
+    top = lora.get("top_layers")
+    split = depth - min(depth, int(top)) if top else 0
     peft_encoder = get_peft_model(
         encoder,
         LoraConfig(
@@ -298,6 +423,8 @@ def build_net(config: dict[str, Any]) -> tuple[PlannerNet, PreTrainedTokenizerBa
             lora_alpha=lora["alpha"],
             lora_dropout=lora["dropout"],
             target_modules=list(lora["target_modules"]),
+            layers_to_transform=list(range(split, depth)),
+            layers_pattern="layer",
             bias="none",
         ),
     )
@@ -312,6 +439,7 @@ def build_net(config: dict[str, Any]) -> tuple[PlannerNet, PreTrainedTokenizerBa
         dropout=dec["dropout"],
         max_len=int(config["max_new_tokens"]) + 1,
         hidden=encoder.config.hidden_size,
+        split=split,
     )
     tokenizer = AutoTokenizer.from_pretrained(str(path), local_files_only=True)
     return net, tokenizer
@@ -323,7 +451,8 @@ class _MiniLMJob:
     def __init__(self, planner: MiniLMPlanner) -> None:
         self._planner = planner
         self.module: nn.Module = planner.net
-        self._cache: dict[str, torch.Tensor] = {}
+        self._cache: dict[str, torch.Tensor] = {}  # full encoder output (frozen epochs)
+        self._lower: dict[str, torch.Tensor] = {}  # output of the LoRA-free lower layers
 
     def _targets(self, examples: Sequence[TrainExample]) -> tuple[torch.Tensor, torch.Tensor]:
         vocab = self._planner.vocab
@@ -339,33 +468,51 @@ class _MiniLMJob:
     def collate(self, examples: Sequence[TrainExample], *, cached: bool) -> Batch:
         dec_in, labels = self._targets(examples)
         batch: Batch = {"decoder_input_ids": dec_in, "labels": labels}
+        prompts = [ex.prompt for ex in examples]
         if cached:
-            states = [self._cache[ex.prompt] for ex in examples]
-            longest = max(s.shape[0] for s in states)
-            memory = torch.zeros(len(states), longest, states[0].shape[1])
-            mask = torch.zeros(len(states), longest, dtype=torch.long)
-            for i, s in enumerate(states):
-                memory[i, : s.shape[0]] = s
-                mask[i, : s.shape[0]] = 1
+            memory, mask = self._stack([self._cache[p] for p in prompts])
             batch.update(memory=memory, attention_mask=mask)
+        elif self._planner.net.split > 0:
+            self._fill(self._lower, prompts, lower=True)
+            lower, mask = self._stack([self._lower[p] for p in prompts])
+            batch.update(lower=lower, attention_mask=mask)
         else:
-            batch.update({k: v.cpu() for k, v in self._planner.tokenize([ex.prompt for ex in examples]).items()})
+            batch.update({k: v.cpu() for k, v in self._planner.tokenize(prompts).items()})
         return batch
 
-    def cache_encoder(self, examples: Sequence[TrainExample]) -> bool:
-        prompts = sorted({ex.prompt for ex in examples} - set(self._cache))
+    @staticmethod
+    def _stack(states: Sequence[torch.Tensor]) -> tuple[torch.Tensor, torch.Tensor]:
+        longest = max(s.shape[0] for s in states)
+        out = torch.zeros(len(states), longest, states[0].shape[1])
+        mask = torch.zeros(len(states), longest, dtype=torch.long)
+        for i, s in enumerate(states):
+            out[i, : s.shape[0]] = s
+            mask[i, : s.shape[0]] = 1
+        return out, mask
+
+    def _fill(self, cache: dict[str, torch.Tensor], prompts: Sequence[str], *, lower: bool) -> None:
+        """Compute missing cache entries without gradients (eval mode, no dropout)."""
+        todo = sorted(set(prompts) - set(cache))
+        if not todo:
+            return
         net = self._planner.net
         was_training = net.training
         net.eval()
         with torch.no_grad():
-            for start in range(0, len(prompts), 64):
-                chunk = prompts[start : start + 64]
+            for start in range(0, len(todo), 64):
+                chunk = todo[start : start + 64]
                 enc = self._planner.tokenize(chunk)
-                states = net.encode(enc["input_ids"], enc["attention_mask"]).cpu()
+                if lower:
+                    states = net.encode_lower(enc["input_ids"], enc["attention_mask"])
+                else:
+                    states = net.encode(enc["input_ids"], enc["attention_mask"])
                 lengths = enc["attention_mask"].sum(dim=1).tolist()
-                for prompt, s, n in zip(chunk, states, lengths, strict=True):
-                    self._cache[prompt] = s[:n].clone()
+                for prompt, s, n in zip(chunk, states.cpu(), lengths, strict=True):
+                    cache[prompt] = s[:n].clone()
         net.train(was_training)
+
+    def cache_encoder(self, examples: Sequence[TrainExample]) -> bool:
+        self._fill(self._cache, [ex.prompt for ex in examples], lower=False)
         return True
 
     def planner(self) -> MiniLMPlanner:
@@ -383,6 +530,9 @@ class MiniLMSeq2SeqBackend:
         decoder_heads: Attention heads (must divide the encoder width, 384).
         decoder_ff: Feed-forward width of the decoder.
         decoder_dropout: Dropout inside the decoder.
+        lora_top_layers: Adapt only this many top encoder layers (``None``: all).
+            The lower layers' outputs are then cached once, which roughly halves
+            the cost of a LoRA step on CPU.
     """
 
     name = NAME
@@ -394,7 +544,9 @@ class MiniLMSeq2SeqBackend:
         decoder_heads: int = 6,
         decoder_ff: int = 1024,
         decoder_dropout: float = 0.1,
+        lora_top_layers: int | None = 3,
     ) -> None:
+        self.lora_top_layers = lora_top_layers
         self.decoder = {
             "layers": decoder_layers,
             "heads": decoder_heads,
@@ -420,6 +572,7 @@ class MiniLMSeq2SeqBackend:
                 "alpha": settings.lora_alpha,
                 "dropout": settings.lora_dropout,
                 "target_modules": list(settings.target_modules or DEFAULT_TARGET_MODULES),
+                "top_layers": self.lora_top_layers,
             },
             "drop_lines": sorted(constant_lines([ex.prompt for ex in train])),
             "max_new_tokens": settings.max_new_tokens,
