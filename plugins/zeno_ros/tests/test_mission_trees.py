@@ -199,3 +199,14 @@ def test_stop_message_runs_no_tree(make_world: WorldFactory) -> None:
     with pytest.raises(Exception, match="has no subtree"):
         executor.run_task("stop_mission")
     assert world.stop("idle") is False  # nothing was running
+
+
+def test_world_follows_a_memory_cleared_between_tasks(make_world: WorldFactory) -> None:
+    world, executor = make_world()
+    assert executor.run_task("map buoy area B").succeeded
+    executor.memory.update({"buoys_found": ["red"]})  # the operator clears all but red
+    result = executor.run_task("make move black B")
+    assert result.succeeded
+    assert "Loaded 1 buoys from mission memory." in texts(result)
+    assert "Buoy not in memory - executing FindBuoy mission..." in texts(result)
+    assert set(world.objects.colors()) >= {"red", "black"}

@@ -7,9 +7,10 @@ dispatches missions on.
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING, Literal
+from typing import TYPE_CHECKING, Any, Literal
 
 from .errors import ZenoError
 from .missions import MissionsConfig, MissionsFile
@@ -238,6 +239,17 @@ class ZenoWorld:
         self.recorder.mission_status(
             self.sim.time, mission.tag, mission.simm.mission_id, mission.status, mission.reason, self.objects.colors()
         )
+
+    def adopt_memory(self, values: Mapping[str, Any]) -> None:
+        """Follow a memory changed outside the tasks (the executor calls this before every task).
+
+        Buoys whose colour the memory's ``buoys_found`` no longer lists are forgotten (e.g. the operator
+        cleared the memory); colours the memory lists but the world never saw stay unknown, since the
+        world has no position for them.
+        """
+        colors = values.get("buoys_found")
+        if isinstance(colors, list):
+            self.objects.keep_colors(set(map(str, colors)))
 
     # ------------------------------------------------------------------ geometry and guidance
 
