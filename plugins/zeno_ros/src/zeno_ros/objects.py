@@ -57,9 +57,12 @@ class MissionObjects:
         """Colours found, each once, in first-found order (the memory's ``buoys_found``)."""
         return list(dict.fromkeys(b.color for b in self._found.values()))
 
-    def keep_colors(self, colors: set[str]) -> None:
-        """Forget the buoys whose colour is not in ``colors``."""
-        self._found = {k: b for k, b in self._found.items() if b.color in colors}
+    def keep_colors(self, colors: set[str]) -> list[str]:
+        """Forget the buoys whose colour is not in ``colors``; returns the ids forgotten."""
+        dropped = [k for k, b in self._found.items() if b.color not in colors]
+        for key in dropped:
+            del self._found[key]
+        return dropped
 
     def clear(self) -> None:
         """Forget everything (a new session)."""

@@ -249,7 +249,8 @@ class ZenoWorld:
         """
         colors = values.get("buoys_found")
         if isinstance(colors, list):
-            self.objects.keep_colors(set(map(str, colors)))
+            # Perception must see them again, or a new search could never find them.
+            self.sim.perception.forget(self.objects.keep_colors(set(map(str, colors))))
 
     # ------------------------------------------------------------------ geometry and guidance
 

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import math
 import random
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
 from .geodesy import NE, wrap_angle
@@ -100,10 +100,15 @@ class Perception:
             found.append(Detection(buoy, self._perceived(buoy.position), time))
         return found
 
-    def forget(self) -> None:
-        """Let every buoy be recognised again (a mission reset does not call this; a new world does)."""
-        self._seen.clear()
-        self._in_view.clear()
+    def forget(self, buoy_ids: Iterable[str] | None = None) -> None:
+        """Let these buoys (all when None) be recognised again, e.g. after the mission objects dropped them."""
+        if buoy_ids is None:
+            self._seen.clear()
+            self._in_view.clear()
+            return
+        for buoy_id in buoy_ids:
+            self._seen.discard(buoy_id)
+            self._in_view.discard(buoy_id)
 
     def _perceived(self, position: NE) -> NE:
         sigma = self.settings.position_noise_m
