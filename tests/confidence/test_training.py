@@ -1,0 +1,89 @@
+"""The spec -> TrainSettings adapter, the adapter cache and loading (with the lookup backend)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from mmframework.confidence.testing import LookupPlanner
+from mmframework.errors import MmfError
+from mmframework.plugins import PluginHost
+from mmframework.spec.models import VehicleSpec
+from mmframework.training import (
+    TrainOverrides,
+    adapter_dir,
+    apply_overrides,
+    cache_root,
+    find_adapter,
+    format_params,
+    load_planner,
+    spec_hash,
+    train_settings,
+    train_vehicle,
+)
+
+
+def test_train_settings_follow_the_spec(toy_spec: VehicleSpec, host: PluginHost) -> None:
+    settings = train_settings(toy_spec, host)
+    training = toy_spec.model.training
+    assert (settings.epochs, settings.batch_size, settings.learning_rate) == (
+        training.epochs,
+        training.batch_size,
+        training.learning_rate,
+    )
+    assert settings.output_tags == tuple(toy_spec.tags)
+    assert settings.answer_options == ("1.0", "0.5", "0.0")
+    assert settings.lora_r == toy_spec.model.lora.r and settings.target_modules == ()
+    assert settings.max_new_tokens == toy_spec.model.generation.max_new_tokens
+
+
+def test_overrides_change_the_hash(toy_spec: VehicleSpec) -> None:
+    small = apply_overrides(toy_spec, TrainOverrides(epochs=1, examples_per_batch=4, dataset_seed=3))
+    assert (small.model.training.epochs, small.dataset.examples_per_batch, small.dataset.seed) == (1, 4, 3)
+    assert spec_hash(small) != spec_hash(toy_spec)
+    assert spec_hash(toy_spec) == spec_hash(toy_spec.model_copy())
+
+
+def test_cache_root_and_folder_name(toy_spec: VehicleSpec, monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:
+    monkeypatch.setenv("MMF_CACHE_DIR", str(tmp_path))
+    assert cache_root() == tmp_path
+    folder = adapter_dir(toy_spec, "abc")
+    assert folder.parent == tmp_path and folder.name.startswith("toy_gate-") and len(folder.name) == 9 + 12
+    assert adapter_dir(toy_spec, "abd") != folder
+    monkeypatch.delenv("MMF_CACHE_DIR")
+    assert cache_root() == Path.home() / ".cache" / "mmframework" / "adapters"
+
+
+def test_format_params() -> None:
+    assert format_params(5_900_000, 248_000_000) == "5.9 M of 248 M (2.38%)"
+    assert format_params(1_500, 0) == "1.5 k of 0 (0.00%)"
+
+
+def test_train_is_a_noop_when_the_model_exists(toy_spec: VehicleSpec, host: PluginHost, tmp_path: Path) -> None:
+    first = train_vehicle(toy_spec, host, root=tmp_path)
+    assert first.trained and (first.adapter_dir / "metadata.json").is_file()
+    assert first.metadata["dataset_hash"] and first.metadata["spec_hash"] == spec_hash(toy_spec)
+    again = train_vehicle(toy_spec, host, root=tmp_path)
+    assert not again.trained and again.adapter_dir == first.adapter_dir
+    forced = train_vehicle(toy_spec, host, root=tmp_path, force=True)
+    assert forced.trained
+
+
+def test_load_planner_finds_exact_then_overridden_models(
+    toy_spec: VehicleSpec, host: PluginHost, tmp_path: Path
+) -> None:
+    with pytest.raises(MmfError, match=r"no trained model for 'toy_gate'.*run `mmf train toy_gate`"):
+        load_planner(toy_spec, host, root=tmp_path)
+    small = train_vehicle(toy_spec, host, root=tmp_path, overrides=TrainOverrides(epochs=1))
+    assert find_adapter(toy_spec, tmp_path) == small.adapter_dir
+    exact = train_vehicle(toy_spec, host, root=tmp_path)
+    assert find_adapter(toy_spec, tmp_path) == exact.adapter_dir
+    assert isinstance(load_planner(toy_spec, host, root=tmp_path), LookupPlanner)
+
+
+def test_folder_without_metadata_is_not_a_model(toy_spec: VehicleSpec, host: PluginHost, tmp_path: Path) -> None:
+    outcome = train_vehicle(toy_spec, host, root=tmp_path)
+    (outcome.adapter_dir / "metadata.json").unlink()
+    assert find_adapter(toy_spec, tmp_path) is None
+    assert train_vehicle(toy_spec, host, root=tmp_path).trained
