@@ -19,10 +19,10 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from mmframework.planner import synthetic as syn  # noqa: E402
-from mmframework.planner.backend import OneOf, TagSequence, TrainExample, TrainSettings  # noqa: E402
-from mmframework.planner.minilm_seq2seq import MiniLMSeq2SeqBackend  # noqa: E402
-from mmframework.planner.training_loop import peak_rss_mb  # noqa: E402
+from mmframework.planner import synthetic as syn
+from mmframework.planner.backend import OneOf, TagSequence, TrainExample, TrainSettings
+from mmframework.planner.minilm_seq2seq import MiniLMSeq2SeqBackend
+from mmframework.planner.training_loop import peak_rss_mb
 
 
 def accuracy(model: object, data: list[TrainExample], constrained: bool) -> dict[str, float]:

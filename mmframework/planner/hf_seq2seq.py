@@ -55,14 +55,14 @@ def _quiet_transformers() -> Iterator[None]:
     """Silence transformers' load reports and progress bars (we print nothing)."""
     level = hf_logging.get_verbosity()
     bars = not hf_logging.is_progress_bar_enabled()
-    hf_logging.set_verbosity_error()
-    hf_logging.disable_progress_bar()
+    hf_logging.set_verbosity_error()  # type: ignore[no-untyped-call]
+    hf_logging.disable_progress_bar()  # type: ignore[no-untyped-call]
     try:
         yield
     finally:
         hf_logging.set_verbosity(level)
         if not bars:
-            hf_logging.enable_progress_bar()
+            hf_logging.enable_progress_bar()  # type: ignore[no-untyped-call]
 
 
 def load_base(name: str) -> tuple[PreTrainedModel, PreTrainedTokenizerBase]:
@@ -199,7 +199,8 @@ class HfPlanner:
             with torch.random.fork_rng(devices=[]):
                 if seed is not None:
                     torch.manual_seed(seed)
-                out = self.model.generate(**self.tokenize(prompts), **kwargs)
+                generate: Any = self.model.generate  # PeftModel forwards to the base model
+                out = generate(**self.tokenize(prompts), **kwargs)
         finally:
             self.model.train(was_training)
         rows = [row[1:] for row in out.tolist()]

@@ -238,7 +238,10 @@ class PlannerNet(nn.Module):
 
     def memory_kv(self, memory: torch.Tensor) -> list[tuple[torch.Tensor, torch.Tensor]]:
         """Per-layer cross-attention keys/values (computed once per generation)."""
-        return [layer.memory_kv(memory) for layer in self.layers]
+        return [layer.memory_kv(memory) for layer in self._decoder_layers()]
+
+    def _decoder_layers(self) -> list[DecoderLayer]:
+        return [layer for layer in self.layers if isinstance(layer, DecoderLayer)]
 
     def decode(
         self, memory: torch.Tensor, attention_mask: torch.Tensor, decoder_input_ids: torch.Tensor
@@ -246,7 +249,7 @@ class PlannerNet(nn.Module):
         """Next-token logits for every decoder position (teacher forcing)."""
         mask = attention_mask[:, None, None, :].bool()
         h = self._embed(decoder_input_ids, 0)
-        for layer, kv in zip(self.layers, self.memory_kv(memory), strict=True):
+        for layer, kv in zip(self._decoder_layers(), self.memory_kv(memory), strict=True):
             h, _ = layer(h, kv, mask)
         return self._logits(h)
 
@@ -261,7 +264,7 @@ class PlannerNet(nn.Module):
         """Logits of the next token given the newest ``token`` ``(batch, 1)``."""
         h = self._embed(token, position)
         new: KVCache = []
-        for i, layer in enumerate(self.layers):
+        for i, layer in enumerate(self._decoder_layers()):
             h, kv = layer(h, memory_kv[i], memory_mask, cache[i] if cache else None)
             new.append(kv)
         return self._logits(h)[:, -1, :], new

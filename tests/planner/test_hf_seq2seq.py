@@ -13,7 +13,7 @@ from mmframework.planner.errors import ModelNotFoundError
 
 pytest.importorskip("torch")
 
-from mmframework.planner.hf_seq2seq import HfSeq2SeqBackend  # noqa: E402
+from mmframework.planner.hf_seq2seq import HfSeq2SeqBackend
 
 CASES = tuple(c for c in syn.CASES if c.request in {"gate", "surface"})
 TRAIN = syn.examples(8, hard=False, seed=1, cases=CASES) + syn.reflection_examples(8, seed=3)
@@ -36,16 +36,12 @@ def _tiny_t5(folder: Path) -> Path:
     raw.pre_tokenizer = pre_tokenizers.Whitespace()
     raw.decoder = decoders.WordPiece()
     texts = [ex.prompt for ex in TRAIN] + list(syn.TAGS) + ["1.0 0.5 0.0"]
-    raw.train_from_iterator(
-        texts, trainers.WordPieceTrainer(vocab_size=400, special_tokens=["<pad>", "</s>", "<unk>"])
-    )
-    raw.post_processor = processors.TemplateProcessing(
-        single="$A </s>", special_tokens=[("</s>", 1)]
-    )
-    tokenizer = PreTrainedTokenizerFast(
+    raw.train_from_iterator(texts, trainers.WordPieceTrainer(vocab_size=400, special_tokens=["<pad>", "</s>", "<unk>"]))
+    raw.post_processor = processors.TemplateProcessing(single="$A </s>", special_tokens=[("</s>", 1)])
+    tokenizer = PreTrainedTokenizerFast(  # type: ignore[no-untyped-call]
         tokenizer_object=raw, pad_token="<pad>", eos_token="</s>", unk_token="<unk>"
     )
-    config = T5Config(
+    config = T5Config(  # type: ignore[call-arg]
         vocab_size=raw.get_vocab_size(),
         d_model=32,
         d_ff=64,
@@ -83,9 +79,7 @@ def test_tiny_t5_trains_and_generates_constrained(tmp_path: Path) -> None:
     assert len(model.generate(prompts[:2], constraint=None)) == 2
 
 
-def test_missing_weights_error_names_every_place(
-    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
-) -> None:
+def test_missing_weights_error_names_every_place(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setenv("HF_HUB_CACHE", str(tmp_path / "hub-cache"))
     monkeypatch.setenv("HF_HUB_OFFLINE", "1")
     settings = dataclasses.replace(SETTINGS, base_model="google/flan-t5-base")

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import math
 from pathlib import Path
 
 import pytest
@@ -80,9 +81,7 @@ def test_save_load_roundtrip_gives_identical_generations(
     second = backend.load(tmp_path / "copy")
     prompts = [ex.prompt for ex in VAL]
     for constraint in (TagSequence(syn.TAGS), None):
-        assert first.generate(prompts, constraint=constraint) == second.generate(
-            prompts, constraint=constraint
-        )
+        assert first.generate(prompts, constraint=constraint) == second.generate(prompts, constraint=constraint)
     sample = {"constraint": TagSequence(syn.TAGS), "temperature": 1.0, "seed": 7}
     assert first.generate(prompts, **sample) == second.generate(prompts, **sample)  # type: ignore[arg-type]
 
@@ -90,7 +89,7 @@ def test_save_load_roundtrip_gives_identical_generations(
 def test_interrupt_leaves_no_model_and_resume_finishes(tmp_path: Path) -> None:
     out = tmp_path / "model"
     settings = dataclasses.replace(SETTINGS, epochs=2, frozen_encoder_epochs=1)
-    first_epoch_steps = -(-(-(-len(TRAIN) // 8)) // 2)
+    first_epoch_steps = math.ceil(math.ceil(len(TRAIN) / 8) / 2)
 
     def interrupt(step: int, total: int, loss: float, eta: float) -> None:
         if step > first_epoch_steps:
@@ -107,7 +106,7 @@ def test_interrupt_leaves_no_model_and_resume_finishes(tmp_path: Path) -> None:
 
 
 def test_missing_model_folder_is_a_clear_error(tmp_path: Path) -> None:
-    with pytest.raises(ModelNotFoundError, match="planner.json"):
+    with pytest.raises(ModelNotFoundError, match=r"planner\.json"):
         MiniLMSeq2SeqBackend().load(tmp_path)
     settings = dataclasses.replace(SETTINGS, base_model=str(tmp_path / "nope"))
     with pytest.raises(ModelNotFoundError, match="nope"):

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import itertools
+
 import pytest
 
 from mmframework.planner.backend import OneOf, TagSequence, TrainExample
@@ -22,7 +24,7 @@ def test_warmup_then_linear_decay_to_zero() -> None:
     assert values[4] == pytest.approx(1.0)
     assert values[9] == pytest.approx(0.5)
     assert values[14] == 0.0
-    assert all(a >= b for a, b in zip(values[4:], values[5:], strict=False))
+    assert all(a >= b for a, b in itertools.pairwise(values[4:]))
 
 
 def test_early_stopping_needs_patience_flat_epochs() -> None:
