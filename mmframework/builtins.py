@@ -32,7 +32,7 @@ def _hf_seq2seq() -> ModelBackend:
 def _lexical(spec: VehicleSpec, planner: PlannerModel | None = None) -> Paraphraser:
     from mmframework.confidence.paraphrase import LexicalParaphraser
 
-    return LexicalParaphraser(spec)
+    return LexicalParaphraser.for_spec(spec)
 
 
 def _model(spec: VehicleSpec, planner: PlannerModel | None = None) -> Paraphraser:

@@ -20,7 +20,7 @@ import random
 import re
 from collections.abc import Callable, Sequence
 from functools import lru_cache
-from typing import TYPE_CHECKING, Protocol, runtime_checkable
+from typing import TYPE_CHECKING, ClassVar, Protocol, runtime_checkable
 
 from mmframework.memory import keyword_in
 
@@ -67,9 +67,26 @@ def filter_keywords(spec: VehicleSpec) -> tuple[str, ...]:
     return tuple(seen)
 
 
+_WORDS = re.compile(r"\w+")
+
+
+class KeywordSet:
+    """The keyword-filter keywords, indexed for fast "which occur in this command" checks."""
+
+    def __init__(self, keywords: Sequence[str]) -> None:
+        self.keywords = tuple(keywords)
+        self._words = [(k, frozenset(_WORDS.findall(k.lower()))) for k in self.keywords]
+
+    def present(self, command: str) -> frozenset[str]:
+        """The keywords that occur in ``command`` as whole words."""
+        # A cheap word-set test first: most keywords share no word with the command.
+        words = set(_WORDS.findall(command.lower()))
+        return frozenset(k for k, needed in self._words if needed <= words and keyword_in(command, k))
+
+
 def keywords_present(command: str, keywords: Sequence[str]) -> frozenset[str]:
     """The keywords that occur in ``command`` as whole words."""
-    return frozenset(k for k in keywords if keyword_in(command, k))
+    return KeywordSet(keywords).present(command)
 
 
 class LexicalParaphraser:
@@ -79,8 +96,10 @@ class LexicalParaphraser:
         spec: The vehicle spec (synonyms, fillers, keyword filter, dataset request variations).
     """
 
+    _cache: ClassVar[dict[int, tuple[VehicleSpec, LexicalParaphraser]]] = {}
+
     def __init__(self, spec: VehicleSpec) -> None:
-        self.keywords = filter_keywords(spec)
+        self.keywords = KeywordSet(filter_keywords(spec))
         self.fillers = tuple(normalise_command(f).lower() for f in spec.confidence.fillers if f.strip())
         groups: dict[str, set[str]] = {}
         for phrase, alternatives in spec.confidence.synonyms.items():
@@ -94,6 +113,18 @@ class LexicalParaphraser:
             train = tuple(normalise_command(v) for v in variations.train)
             for text in (*train, *(normalise_command(v) for v in variations.test)):
                 self.request_of.setdefault(text.lower(), train)
+
+    @classmethod
+    def for_spec(cls, spec: VehicleSpec) -> LexicalParaphraser:
+        """A paraphraser of ``spec``, reused while the same spec object is alive (building one costs ms)."""
+        hit = cls._cache.get(id(spec))
+        if hit is not None and hit[0] is spec:
+            return hit[1]
+        if len(cls._cache) >= 8:
+            cls._cache.pop(next(iter(cls._cache)))
+        made = cls(spec)
+        cls._cache[id(spec)] = (spec, made)
+        return made
 
     def paraphrase(self, command: str, n: int, *, temperature: float, seed: int) -> list[str]:
         """``n`` variants; see ``Paraphraser.paraphrase``."""
@@ -116,13 +147,13 @@ class LexicalParaphraser:
     # ------------------------------------------------------------------ edits
 
     def _variant(self, original: str, temperature: float, rng: random.Random) -> str:
-        keep = keywords_present(original, self.keywords) if temperature <= HIGH_TEMPERATURE else None
+        keep = self.keywords.present(original) if temperature <= HIGH_TEMPERATURE else None
         text = original
         if temperature > HIGH_TEMPERATURE:
             text = self._swap_request(text, temperature, rng)
         for edit in (self._synonyms, self._fillers, self._word_order):
             candidate = normalise_command(edit(text, temperature, rng))
-            if keep is not None and keywords_present(candidate, self.keywords) != keep:
+            if keep is not None and self.keywords.present(candidate) != keep:
                 continue  # undo: the variant would select a different context
             text = candidate
         return text
@@ -192,7 +223,7 @@ class ModelParaphraser:
     def __init__(
         self, spec: VehicleSpec, planner: PlannerModel, prompt_for: Callable[[str], str] | None = None
     ) -> None:
-        self.keywords = filter_keywords(spec)
+        self.keywords = KeywordSet(filter_keywords(spec))
         self.planner = planner
         self.prompt_for = prompt_for or paraphrase_prompt_for(spec)
 
@@ -203,11 +234,11 @@ class ModelParaphraser:
             return []
         prompt = self.prompt_for(original)
         outputs = self.planner.generate([prompt] * n, constraint=None, temperature=temperature, seed=seed)
-        keep = keywords_present(original, self.keywords)
+        keep = self.keywords.present(original)
         variants = []
         for out in outputs:
             text = normalise_command(out)
-            if not text or (temperature <= HIGH_TEMPERATURE and keywords_present(text, self.keywords) != keep):
+            if not text or (temperature <= HIGH_TEMPERATURE and self.keywords.present(text) != keep):
                 text = original
             variants.append(text)
         return variants
@@ -239,6 +270,7 @@ def make_paraphraser(spec: VehicleSpec, host: PluginHost, planner: PlannerModel 
 __all__ = [
     "DEFAULT_PARAPHRASE_PROMPT",
     "HIGH_TEMPERATURE",
+    "KeywordSet",
     "LexicalParaphraser",
     "ModelParaphraser",
     "Paraphraser",
