@@ -207,8 +207,16 @@ def run_training(
     raw_opt = torch.optim.AdamW(params, lr=settings.learning_rate, weight_decay=0.01)
     module, opt = accelerator.prepare(module, raw_opt)
 
-    boost = context_dependent_batches(train) if settings.context_oversampling > 1 else set()
-    weights = [settings.context_oversampling if ex.batch_id in boost else 1 for ex in train]
+    # Self-reflection examples share batch ids and commands with plan examples but have
+    # answer targets; they must neither mark a batch context-dependent nor be boosted.
+    plans = [ex for ex in train if ex.target not in settings.answer_options]
+    boost = context_dependent_batches(plans) if settings.context_oversampling > 1 else set()
+    weights = [
+        settings.context_oversampling
+        if ex.batch_id in boost and ex.target not in settings.answer_options
+        else 1
+        for ex in train
+    ]
     per_epoch = math.ceil(sum(weights) / accelerator.num_processes)
     batches_per_epoch = math.ceil(per_epoch / settings.batch_size)
     accum = max(1, settings.gradient_accumulation)
