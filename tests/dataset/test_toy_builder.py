@@ -177,3 +177,28 @@ def test_write_failure_leaves_nothing(toy_spec: VehicleSpec, tmp_path: Path, mon
     with pytest.raises(OSError, match="disk full"):
         write_dataset(dataset, tmp_path / "out")
     assert list(tmp_path.iterdir()) == [tmp_path / "toy.yaml"]
+
+
+def test_files_do_not_depend_on_the_hash_seed(tmp_path: Path) -> None:
+    # No set or dict-order dependence: another PYTHONHASHSEED gives the same bytes.
+    import os
+    import subprocess
+    import sys
+
+    spec = write_spec(tmp_path)
+    code = (
+        "import sys; from mmframework.dataset import build_dataset; from mmframework.spec import load_spec; "
+        "print(build_dataset(load_spec(sys.argv[1])).stats.sha256)"
+    )
+    digests = {
+        subprocess.run(
+            [sys.executable, "-c", code, str(spec)],
+            check=True,
+            capture_output=True,
+            text=True,
+            env={**os.environ, "PYTHONHASHSEED": seed},
+        ).stdout
+        for seed in ("1", "2")
+    }
+    assert len(digests) == 1
+    assert digests == {build_dataset(load_spec(spec)).stats.sha256 + "\n"}

@@ -597,7 +597,7 @@ dataset:
       memory: [{yellow_buoys: 0}]
       corrections:
         - previous: [pass through]
-          clarifications: [no buoy of the gate has been found yet, the gate is unknown, find both yellow buoys first]
+          clarifications: [no buoy of the gate has been found yet, "the gate is unknown, find both yellow buoys first"]
         - previous: [find yellow buoy, pass through]
           clarifications: [both yellow buoys are still missing, no yellow buoy is known yet and the gate needs two]
     - id: gate_find_one
