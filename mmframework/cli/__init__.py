@@ -34,7 +34,10 @@ def main(argv: list[str] | None = None) -> int:
     _register_optional()
     args = sys.argv[1:] if argv is None else argv
     try:
-        app(args=args, prog_name="mmf", standalone_mode=False)
+        # Outside standalone mode click returns the code of ctx.exit(code) / typer.Exit instead of raising.
+        code = app(args=args, prog_name="mmf", standalone_mode=False)
+        if isinstance(code, int):
+            return code
     except MmfError as exc:
         if OPTIONS.traceback or "--traceback" in args:
             raise

@@ -83,7 +83,7 @@ class OperationParameter(StrictModel):
 
 class Operation(StrictModel):
     tag: str = Field(
-        description="Name tag the planner outputs, e.g. 'find yellow buoy'.", pattern=r"^[a-z0-9][a-z0-9 _\-]*$"
+        description="Name tag the planner outputs, e.g. 'find yellow buoy'.", pattern=r"^[A-Za-z0-9][A-Za-z0-9 _\-]*$"
     )
     description: str = Field(description="What the operation does, for operators and docs.")
     subtree: str | None = Field(

@@ -27,15 +27,16 @@ from mmframework.manager.planning import ModelPlanner
 from mmframework.manager.session import open_manager
 from mmframework.plugins import make_host
 
-class SlowObserver:
-    # Slows the session down after each task so the parent can kill it between tasks.
+class HoldAfterFirstTask:
+    # Signals the parent after the first task's result, then waits to be killed: a deterministic kill point.
     @mmframework.hookimpl
     def observe_manager_event(self, event):
         if event.kind == "task_result":
-            time.sleep(0.4)
+            Path({session!r}, "first-task-done").touch()
+            time.sleep(120)
 
 host = make_host()
-host.pm.register(SlowObserver(), name="slow")
+host.pm.register(HoldAfterFirstTask(), name="hold")
 spec = host.load_vehicle("rami_poc")
 model = RuleModel([Rule("gate", "find yellow buoy, find yellow buoy, pass through")])
 manager = open_manager(host, "rami_poc", session_dir=Path({session!r}), planner=ModelPlanner(spec, host, model))
@@ -47,17 +48,13 @@ def test_sigkill_then_resume_keeps_completed_tasks_and_queue(tmp_path: Path) -> 
     session = tmp_path / "session"
     code = CHILD.format(tests=str(Path(__file__).parent), session=str(session))
     child = subprocess.Popen([sys.executable, "-c", code])
-    state_file = session / "state.json"
-    deadline = time.monotonic() + 60
-    state: dict[str, list[object]] = {}
-    while time.monotonic() < deadline:
-        if state_file.exists():
-            state = json.loads(state_file.read_text())
-            if state["completed"]:
-                break
+    marker = session / "first-task-done"
+    deadline = time.monotonic() + 120
+    while not marker.exists() and time.monotonic() < deadline and child.poll() is None:
         time.sleep(0.02)
     os.kill(child.pid, signal.SIGKILL)
     child.wait()
+    state = json.loads((session / "state.json").read_text())
     assert state.get("completed") == ["find yellow buoy"], state
 
     host = make_host()

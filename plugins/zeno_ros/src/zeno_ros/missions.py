@@ -199,6 +199,4 @@ def missions_operations(config: MissionsConfig, known_subtrees: set[str]) -> lis
 def _operation(tag: str, description: str, subtree: str | None) -> Operation:
     from mmframework.spec.models import Operation
 
-    # model_construct: the thesis's tags carry capitals ("go to NE goal") that Operation's tag pattern
-    # (lowercase only) refuses; the missions file has already validated them.
-    return Operation.model_construct(tag=tag, description=description, subtree=subtree, parameters=[])
+    return Operation(tag=tag, description=description, subtree=subtree)
