@@ -21,6 +21,7 @@ from mmframework.prompts.inputs import Clarification, FailureContext, RepeatAnsw
 from .operator import Operator, Question, is_affirmative
 from .planning import Planner, PlanOutcome, PlanRequest
 from .state import ManagerState, PendingTask
+from .world import WorldHooks
 
 if TYPE_CHECKING:
     from mmframework.bt.executor import Executor, TaskResult
@@ -109,6 +110,7 @@ class MissionManager:
         self.on_event = on_event
         self.score = score
         self.memory = executor.memory
+        self.world = WorldHooks(executor.world)
         self.completed: list[str] = []
         self.pending: deque[PendingTask] = deque()
         self._stop = threading.Event()
@@ -183,16 +185,28 @@ class MissionManager:
         accepted = self._check_repeat(command, accepted, outcome)
         outcome.plan = accepted.tags
         outcome.confidence = accepted.cs
-        executable = [t for t in accepted.tags if t != self.spec.manager.skip_tag]
-        if not executable:
+        skip = self.spec.manager.skip_tag
+        tags = self.world.expand(accepted.tags)
+        if not [t for t in tags if t != skip]:
             outcome.status = "skipped"
             self.emit("skip", command=command, plan=list(accepted.tags))
             return outcome
-        for tag in accepted.tags:
-            if tag == self.spec.manager.skip_tag:
-                self.emit("skip", command=command, plan=list(accepted.tags))
-            else:
-                self.pending.append(PendingTask(tag, command))
+        if skip in tags:
+            self.emit("skip", command=command, plan=list(accepted.tags))
+        self.world.new_queue()
+        for tag in tags:
+            if tag == skip:
+                continue
+            if self.world.is_stop(tag):
+                # A stop message runs no tree: it stops the guidance and ends the queue (thesis 6.2).
+                self.world.stop(f"'{tag}' received")
+                self.emit("stop", text=tag)
+                if not self.pending:
+                    outcome.status = "stopped"
+                    self.save_state()
+                    return outcome
+                break
+            self.pending.append(PendingTask(tag, command))
         self.save_state()
         outcome.status = self.run_pending(outcome)
         return outcome
@@ -308,7 +322,7 @@ class MissionManager:
             nonlocal ticks
             ticks += 1
             limit = self.stop_after_ticks
-            return self._stop.is_set() or (limit is not None and ticks > limit)
+            return self._stop.is_set() or self.world.stop_requested() or (limit is not None and ticks > limit)
 
         result = self.executor.run_task(task.tag, task.params, should_stop=should_stop)
         self.stop_after_ticks = None
@@ -329,7 +343,11 @@ class MissionManager:
         failure = FailureContext(task.tag, events_as_sentences(result), remaining)
         self.emit("failure", task=task.tag, events=list(failure.events), remaining=remaining)
         planned = self._plan(PlanRequest(task.command, kind="failure", failure=failure), outcome)
-        tags = [t for t in planned.tags if t not in planned.unknown_tags and t != self.spec.manager.skip_tag]
+        tags = [
+            t
+            for t in self.world.expand(planned.tags)
+            if t not in planned.unknown_tags and t != self.spec.manager.skip_tag and not self.world.is_stop(t)
+        ]
         self.pending = deque(PendingTask(t, task.command) for t in tags)
         self.emit("replan", task=task.tag, plan=list(planned.tags), attempt=outcome.replans)
         self.save_state()
