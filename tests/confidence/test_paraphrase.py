@@ -84,3 +84,18 @@ def test_variants_stray_further_when_hotter(toy_spec: VehicleSpec) -> None:
 def test_variants_differ_from_each_other_when_possible(toy_spec: VehicleSpec) -> None:
     variants = LexicalParaphraser(toy_spec).paraphrase("pass through the gate", 7, temperature=0.9, seed=2)
     assert len(set(variants)) >= 4
+
+
+def test_lexical_paraphraser_is_reused_per_spec_object(toy_spec: VehicleSpec) -> None:
+    same = LexicalParaphraser.for_spec(toy_spec)
+    assert LexicalParaphraser.for_spec(toy_spec) is same
+    assert LexicalParaphraser.for_spec(toy_spec.model_copy()) is not same
+
+
+def test_keyword_set_matches_whole_words_only(toy_spec: VehicleSpec) -> None:
+    from mmframework.confidence.paraphrase import KeywordSet
+
+    keywords = KeywordSet(["gate", "yellow buoy"])
+    assert keywords.present("cross the Gate now") == {"gate"}
+    assert keywords.present("gateway to the yellow  buoy") == {"yellow buoy"}
+    assert keywords.present("buoy yellow") == frozenset()
