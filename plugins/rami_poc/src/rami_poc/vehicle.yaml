@@ -26,6 +26,8 @@ operations:
   - tag: find given pipeline
     description: starts a survey to find the pipeline structure with the correct ID
     subtree: find_given_pipeline
+    parameters:
+      - {name: pipeline_id, type: int, description: "ID on the console marker; null uses the scenario's given ID"}
   - tag: check yellow pipe
     description: knowing the pipeline structure, checks both pipes for the red marker that shows the damage
     subtree: check_yellow_pipe
@@ -682,6 +684,39 @@ dataset:
     - id: skip
       request: out_of_domain
       plan: [skip]
+    # Failure re-planning (thesis eq. 6, 7). The PoC list has no failure prompts; these three recover from
+    # the failures the World really produces (events copied from `mmf send`-style runs of the trees) and
+    # share their batch with the classic examples of the same plan.
+    - id: gate_after_failed_pass
+      request: cross_gate
+      plan: [find yellow buoy, find yellow buoy, pass through]
+      prompt_type: failure
+      memory: [{yellow_buoys: 0}]
+      failure:
+        task: pass through
+        previous_response: [pass through]
+        events: ["Task 'pass through' started.", Task FAILED - gate position unknown,
+                 "Step 'check gate known' failed.", "Task 'pass through' failed."]
+    - id: pipes_after_failed_check
+      request: check_pipes
+      plan: [find given pipeline, check yellow pipe]
+      prompt_type: failure
+      memory: [{pipeline_found: false}]
+      failure:
+        task: check yellow pipe
+        previous_response: [check yellow pipe]
+        events: ["Task 'check yellow pipe' started.", Task FAILED - pipeline structure unknown,
+                 "Step 'check pipeline known' failed.", "Task 'check yellow pipe' failed."]
+    - id: skip_after_empty_area
+      request: map_buoy_area
+      plan: [skip]
+      prompt_type: failure
+      memory: [{potential_buoys: false}]
+      failure:
+        task: map area
+        previous_response: [survey, map area]
+        events: ["Task 'map area' started.", Task FAILED - no potential buoys to map,
+                 "Step 'check potential buoys' failed.", "Task 'map area' failed."]
 
 # Words the lexical paraphraser may swap. No keyword of the filter is ever replaced by a word outside its
 # field's keywords, or the paraphrased prompt would lose the context that decides the plan; the only
