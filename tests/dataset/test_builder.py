@@ -36,19 +36,20 @@ def test_every_batch_has_the_prompt_type_ratio(rami_dataset: Dataset) -> None:
     by_batch: dict[str, Counter[str]] = {}
     for record in _plan_records(rami_dataset):
         by_batch.setdefault(record.batch_id, Counter())[record.prompt_type] += 1
+    failure_batches = {"gate_find_two", "find_check_pipes", "skip"}
     for batch_id, counts in by_batch.items():
-        expected = (
-            {"classic": 10, "clarification": 5} if batch_id == "clear_memory" else {"classic": 70, "clarification": 30}
-        )
-        assert dict(counts) == expected, batch_id
+        main, clarification = (10, 5) if batch_id == "clear_memory" else (70, 30)
+        # A batch may mix classic and failure prompts (one plan reached both ways); together they are the 70.
+        assert counts["clarification"] == clarification, batch_id
+        assert counts["classic"] + counts["failure"] == main, batch_id
+        assert (counts["failure"] > 0) == (batch_id in failure_batches), batch_id
     test_counts: dict[str, Counter[str]] = {}
     for record in rami_dataset.test:
         test_counts.setdefault(record.batch_id, Counter())[record.prompt_type] += 1
     for batch_id, counts in test_counts.items():
-        expected = (
-            {"classic": 1, "clarification": 1} if batch_id == "clear_memory" else {"classic": 7, "clarification": 3}
-        )
-        assert dict(counts) == expected, batch_id
+        main, clarification = (1, 1) if batch_id == "clear_memory" else (7, 3)
+        assert counts["clarification"] == clarification, batch_id
+        assert counts["classic"] + counts["failure"] == main, batch_id
 
 
 def test_clarifications_both_confirm_and_correct(rami_dataset: Dataset) -> None:
