@@ -3,6 +3,7 @@
 Every variant of a request is generated in one batch: one ``generate`` call for the original
 plan, one for all Observed Consistency plans and one for all Self-reflection answers, so a plan
 with full confidence costs three calls (plus one per variant set with the ``model`` paraphraser).
+Repeated prompts in a batch are decoded once (decoding is greedy, so they give the same output).
 ``score_confidence_batch`` goes further and scores many requests in the same two calls.
 """
 
@@ -80,11 +81,14 @@ class ConfidenceRequest:
         command: The operator's command.
         plan: The plan generated for it.
         prompt_for: Builds the planning prompt of a variant command (same memory, same prompt kind).
+        prompt: The prompt that produced ``plan``, when known: a variant with the same prompt reuses
+            the plan instead of decoding it again.
     """
 
     command: str
     plan: str
     prompt_for: PromptForCommand
+    prompt: str | None = None
 
 
 @dataclass(frozen=True)
@@ -130,6 +134,21 @@ def reflection_prompt(spec: VehicleSpec, base_prompt: str, plan: str) -> str:
     return self_reflection_prompt(base_prompt, plan, spec=spec)
 
 
+def _generate_unique(
+    planner: PlannerModel, prompts: Sequence[str], constraint: OutputConstraint | None, known: dict[str, str]
+) -> list[str]:
+    """Greedy outputs of ``prompts`` in one call, decoding each distinct unknown prompt once.
+
+    Greedy decoding is deterministic, so a repeated variant (short commands have few paraphrases) or
+    a variant equal to the original command needs no second decoding.
+    """
+    todo = [p for p in dict.fromkeys(prompts) if p not in known]
+    outputs = dict(known)
+    if todo:
+        outputs.update(zip(todo, planner.generate(todo, constraint=constraint, temperature=0.0), strict=True))
+    return [outputs[p] for p in prompts]
+
+
 def score_confidence_batch(
     spec: VehicleSpec,
     planner: PlannerModel,
@@ -166,14 +185,15 @@ def score_confidence_batch(
         paraphraser.paraphrase(r.command, conf.n_src, temperature=conf.src_temperature, seed=seed + 1) for r in requests
     ]
     oc_prompts = [r.prompt_for(v) for r, vs in zip(requests, oc_variants, strict=True) for v in vs]
-    oc_plans = planner.generate(oc_prompts, constraint=constraint, temperature=0.0) if oc_prompts else []
+    known = {r.prompt: r.plan for r in requests if r.prompt is not None}
+    oc_plans = _generate_unique(planner, oc_prompts, constraint, known)
     src_prompts = [
         reflection_prompt(spec, r.prompt_for(v), r.plan)
         for r, vs in zip(requests, src_variants, strict=True)
         for v in vs
     ]
     answer_constraint = OneOf(answer_options) if constraint is not None else None
-    answers = planner.generate(src_prompts, constraint=answer_constraint, temperature=0.0) if src_prompts else []
+    answers = _generate_unique(planner, src_prompts, answer_constraint, {})
     each = (time.perf_counter() - started) / len(requests)
     results = []
     oc_at = src_at = 0
@@ -276,7 +296,12 @@ def plan_command(
         return ScoredPlan(text, prompt, plan)
     chosen = paraphraser or make_paraphraser(spec, host, planner)
     scored = score_confidence_batch(
-        spec, planner, [ConfidenceRequest(text, plan, prompt_for)], paraphraser=chosen, constraint=constraint, seed=seed
+        spec,
+        planner,
+        [ConfidenceRequest(text, plan, prompt_for, prompt)],
+        paraphraser=chosen,
+        constraint=constraint,
+        seed=seed,
     )[0]
     return ScoredPlan(text, prompt, plan, scored, generate_calls=3)
 

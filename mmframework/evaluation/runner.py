@@ -188,7 +188,9 @@ def evaluate_items(
 
         chosen = paraphraser or make_paraphraser(spec, host, planner)
         for chunk in _chunks(n, confidence_batch):
-            requests = [ConfidenceRequest(items[i].command, predicted[i], items[i].prompt_for) for i in chunk]
+            requests = [
+                ConfidenceRequest(items[i].command, predicted[i], items[i].prompt_for, items[i].prompt) for i in chunk
+            ]
             results = score_confidence_batch(
                 spec, planner, requests, paraphraser=chosen, constraint=constraint, seed=seed
             )

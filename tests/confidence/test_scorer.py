@@ -76,8 +76,10 @@ def test_three_generate_calls_per_request(toy_spec: VehicleSpec, host: PluginHos
     assert len(planner.calls) == 3 == result.generate_calls
     plan_call, oc_call, src_call = planner.calls
     assert len(plan_call.prompts) == 1
-    assert len(oc_call.prompts) == toy_spec.confidence.n_oc
-    assert len(src_call.prompts) == toy_spec.confidence.n_src
+    # at most one prompt per variant; repeats and the original prompt are not decoded again
+    assert 1 <= len(oc_call.prompts) <= toy_spec.confidence.n_oc
+    assert len(set(oc_call.prompts)) == len(oc_call.prompts) and plan_call.prompts[0] not in oc_call.prompts
+    assert 1 <= len(src_call.prompts) <= toy_spec.confidence.n_src
     assert isinstance(oc_call.constraint, TagSequence)
     assert src_call.constraint == OneOf(("1.0", "0.5", "0.0"))
     assert result.confidence is not None
@@ -96,7 +98,8 @@ def test_batch_scores_many_requests_in_two_calls(toy_spec: VehicleSpec, host: Pl
         toy_spec, planner, requests, paraphraser=LexicalParaphraser(toy_spec), constraint=None
     )
     assert len(planner.calls) == 2
-    assert len(planner.calls[0].prompts) == 3 * 7
+    assert len(planner.calls[0].prompts) <= 3 * 7
+    assert all(len(r.oc_plans) == 7 and len(r.src_answers) == 5 for r in results)
     assert [r.oc for r in results] == [100.0, 100.0, 100.0]
     assert planner.calls[1].constraint is None
 
@@ -133,3 +136,25 @@ def test_model_paraphraser_keeps_keywords_at_low_temperature(toy_spec: VehicleSp
     planner = LookupPlanner(paraphrases={"cross the gate": "cross the portal"})
     variants = ModelParaphraser(toy_spec, planner).paraphrase("cross the gate", 3, temperature=0.9, seed=1)
     assert variants == ["cross the gate"] * 3
+
+
+def test_repeated_variants_are_decoded_once(toy_spec: VehicleSpec, host: PluginHost) -> None:
+    planner = LookupPlanner(plans={"cross the gate": "pass through", "v1": "surface"})
+    para = FixedParaphraser(["cross the gate", "v1", "v1", "cross the gate", "v1", "v1", "v1"], ["s1"] * 5)
+    memory = MissionMemory(toy_spec, {"buoys_found": 2})
+    prompt = build_prompt(toy_spec, memory, "cross the gate", host=host)
+
+    def prompt_for(command: str) -> str:
+        return build_prompt(toy_spec, memory, command, host=host)
+
+    (conf,) = score_confidence_batch(
+        toy_spec,
+        planner,
+        [ConfidenceRequest("cross the gate", "pass through", prompt_for, prompt)],
+        paraphraser=para,
+        constraint=None,
+    )
+    assert [len(c.prompts) for c in planner.calls] == [1, 1]  # "v1" once; the original prompt reused
+    assert conf.oc_plans == ("pass through", "surface", "surface", "pass through", "surface", "surface", "surface")
+    assert conf.oc == pytest.approx(200 / 7)
+    assert len(conf.src_answers) == 5
