@@ -246,14 +246,15 @@ def _dispatch(
             if written is not None:
                 echo(f"bag written to {written}")
         if plot is not None:
-            _plot(world, plot)
+            plot_world(world, plot)
     for name, value in memory.as_dict().items():
         shown = ", ".join(map(str, value)) if isinstance(value, list) else str(value)
         echo(f"memory {name}: {shown or 'none'}")
     return results
 
 
-def _plot(world: Any, path: Path) -> None:
+def plot_world(world: Any, path: Path) -> None:
+    """Draw the world's mission map to ``path`` when the world can plot itself."""
     draw = getattr(world, "plot", None)
     if draw is None:
         echo(f"this vehicle's world has no map to plot; {path} not written")

@@ -62,13 +62,6 @@ def run_command(
     finally:
         manager.close()
     if plot is not None:
-        _plot(manager.executor.world, plot)
+        from .logs import plot_world
 
-
-def _plot(world: object, path: Path) -> None:
-    draw = getattr(world, "plot", None)
-    if draw is None:
-        echo(f"this vehicle's world has no map to plot; {path} not written")
-        return
-    draw(path)
-    echo(f"map written to {path}")
+        plot_world(manager.executor.world, plot)

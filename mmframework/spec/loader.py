@@ -76,21 +76,19 @@ def _clean_loc(raw: tuple[Any, ...]) -> tuple[str, ...]:
     return tuple(out)
 
 
-_NODE_TAGS = {
-    "behaviour",
-    "subtree",
-    "sequence",
-    "selector",
-    "parallel",
-    "retry",
-    "timeout",
-    "inverter",
-    "success_is_failure",
-    "failure_is_success",
-    "running_is_failure",
-    "one_shot",
-    "repeat",
-}
+def _node_tags() -> frozenset[str]:
+    from typing import get_args
+
+    from .models import BehaviourNode, CompositeNode, DecoratorNode, SubtreeRef
+
+    return frozenset(
+        t
+        for m in (BehaviourNode, SubtreeRef, CompositeNode, DecoratorNode)
+        for t in get_args(m.model_fields["type"].annotation)
+    )
+
+
+_NODE_TAGS = _node_tags()
 
 
 def _first_error(exc: ValidationError) -> tuple[tuple[str, ...], str, str | None]:
