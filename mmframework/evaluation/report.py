@@ -235,7 +235,8 @@ def _confusion_lines(table: Confusion) -> list[str]:
     ]
     for e in table.expected:
         cells = [str(table.count(e, p)) if table.count(e, p) else "." for p in table.predicted]
-        lines.append(f"| {codes.get(e, '?')} {e} | " + " | ".join(cells) + " |")
+        code = f"{codes[e]} " if e in codes else ""
+        lines.append(f"| {code}{e} | " + " | ".join(cells) + " |")
     lines += ["", "Columns: " + "; ".join(f"{c} = {p}" for p, c in codes.items())]
     return lines
 
