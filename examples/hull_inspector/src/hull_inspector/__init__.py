@@ -1,0 +1,8 @@
+"""mmframework vehicle plugin hull_inspector."""
+
+from __future__ import annotations
+
+# Re-exported so that `mmf --plugins-dir` can load the package directly as a plugin.
+from .plugin import register_behaviours, register_vehicles
+
+__all__ = ["register_behaviours", "register_vehicles"]
