@@ -278,7 +278,7 @@ class HfSeq2SeqBackend:
         Raises:
             ModelNotFoundError: If the base model is not available offline.
         """
-        from mmframework.planner.text_prep import constant_lines
+        from mmframework.planner.text_prep import droppable_lines
 
         base = settings.base_model or DEFAULT_BASE_MODEL
         model, tokenizer = load_base(base)
@@ -299,7 +299,7 @@ class HfSeq2SeqBackend:
             "answer_options": list(settings.answer_options),
             "max_new_tokens": settings.max_new_tokens,
             "constrained_decoding": settings.constrained_decoding,
-            "drop_lines": sorted(constant_lines([ex.prompt for ex in train])),
+            "drop_lines": sorted(droppable_lines(train)),
         }
         planner = HfPlanner(peft_model, tokenizer, config)
         return run_training(_HfJob(planner), train, val, settings, out_dir, progress, resume)

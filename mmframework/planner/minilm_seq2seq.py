@@ -31,7 +31,7 @@ from mmframework.planner.backend import (
 )
 from mmframework.planner.errors import ModelNotFoundError
 from mmframework.planner.output_vocab import OutputVocab
-from mmframework.planner.text_prep import constant_lines, encoder_text
+from mmframework.planner.text_prep import droppable_lines, encoder_text
 from mmframework.planner.training_loop import Batch, run_training
 
 NAME = "minilm-seq2seq"
@@ -577,7 +577,7 @@ class MiniLMSeq2SeqBackend:
                 "target_modules": list(settings.target_modules or DEFAULT_TARGET_MODULES),
                 "top_layers": self.lora_top_layers,
             },
-            "drop_lines": sorted(constant_lines([ex.prompt for ex in train])),
+            "drop_lines": sorted(droppable_lines(train)),
             "max_new_tokens": settings.max_new_tokens,
             "constrained_decoding": settings.constrained_decoding,
             "output_tags": list(settings.output_tags),
@@ -616,4 +616,8 @@ class MiniLMSeq2SeqBackend:
         net.load_state_dict(load_file(str(directory / "decoder.safetensors")), strict=False)
         tokenizer = AutoTokenizer.from_pretrained(str(directory / "tokenizer"), local_files_only=True)
         net.eval()
+        # Fold LoRA into the frozen weights: fewer matmuls per generation; the adapter
+        # tensors stay intact, so ``save`` still writes them unchanged.
+        merge: Any = net.encoder.merge_adapter  # a PeftModel method
+        merge()
         return MiniLMPlanner(net, tokenizer, OutputVocab(config["vocab"][5:]), config)

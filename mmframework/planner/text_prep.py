@@ -40,6 +40,45 @@ def constant_lines(prompts: Sequence[str], share: float = 0.99) -> frozenset[str
     return frozenset(line for line, n in counts.items() if n >= limit)
 
 
+def _prefix(line: str) -> str:
+    return line.split(":", 1)[0].strip().lower()
+
+
+def droppable_lines(examples: Sequence[TrainExample], min_type_count: int = 20) -> frozenset[str]:
+    """Lines the encoder can skip: constant overall, or constant within a prompt type.
+
+    A type's constant lines (e.g. the fixed answer scale of self-reflection prompts)
+    are dropped only if the type keeps a varying line whose field name no other
+    type uses, so the prompt type stays recognisable.
+
+    Args:
+        examples: Training examples.
+        min_type_count: Smallest type considered for type-constant lines.
+
+    Returns:
+        Exact stripped lines to remove before encoding.
+    """
+    drop = set(constant_lines([ex.prompt for ex in examples]))
+    by_type: defaultdict[str, list[str]] = defaultdict(list)
+    for ex in examples:
+        by_type[ex.prompt_type].append(ex.prompt)
+    prefixes = {
+        kind: {_prefix(line) for p in prompts for line in p.splitlines() if line.strip()}
+        for kind, prompts in by_type.items()
+    }
+    for kind, prompts in by_type.items():
+        if len(prompts) < min_type_count:
+            continue
+        constant = constant_lines(prompts)
+        varying = {
+            _prefix(line) for p in prompts for line in p.splitlines() if line.strip() and line.strip() not in constant
+        }
+        others = set().union(*(v for k, v in prefixes.items() if k != kind))
+        if varying - others:
+            drop |= constant
+    return frozenset(drop)
+
+
 def encoder_text(prompt: str, drop: Iterable[str] = ()) -> str:
     """The part of ``prompt`` the encoder reads.
 

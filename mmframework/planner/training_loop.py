@@ -212,9 +212,7 @@ def run_training(
     plans = [ex for ex in train if ex.target not in settings.answer_options]
     boost = context_dependent_batches(plans) if settings.context_oversampling > 1 else set()
     weights = [
-        settings.context_oversampling
-        if ex.batch_id in boost and ex.target not in settings.answer_options
-        else 1
+        settings.context_oversampling if ex.batch_id in boost and ex.target not in settings.answer_options else 1
         for ex in train
     ]
     per_epoch = math.ceil(sum(weights) / accelerator.num_processes)

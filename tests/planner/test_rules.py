@@ -93,3 +93,17 @@ def test_context_dependent_batches_and_token_accuracy() -> None:
     assert context_dependent_batches(ex) == {"g0", "g2"}
     assert token_accuracy("a b, c", "a b, c") == 1.0
     assert token_accuracy("a", "a b") == 0.5
+
+
+def test_droppable_lines_keep_prompt_types_recognisable() -> None:
+    from mmframework.planner.text_prep import droppable_lines
+
+    plan = [TrainExample(f"Command: c{i}\nInstruction: do", "x", "b", "classic") for i in range(30)]
+    reflect = [
+        TrainExample(f"Command: c{i}\nInstruction: do\nPlan step: p{i}\nAnswer with:", "1.0", "b", "reflection")
+        for i in range(30)
+    ]
+    repeat = [TrainExample(f"Command: c{i}\nRepeat mission: yes", "x", "b", "repeat") for i in range(30)]
+    dropped = droppable_lines(plan + reflect + repeat)
+    assert "Answer with:" in dropped and "Instruction: do" in dropped
+    assert "Repeat mission: yes" not in dropped  # the only marker of its type
