@@ -1,29 +1,58 @@
-"""Tests of the hull_inspector plugin: the spec validates and the leaf ticks to success."""
+"""Tests of the hull_inspector plugin: the spec validates, every tree builds, and the world behaves."""
 
 from __future__ import annotations
 
 from pathlib import Path
 
-import py_trees
+import pytest
 
-from mmframework.spec import load_spec
+from mmframework.bt.executor import Executor, TaskResult
+from mmframework.memory import MissionMemory
+from mmframework.plugins import PluginHost, make_host
 
-SPEC = Path(__file__).resolve().parents[1] / "src" / "hull_inspector" / "vehicle.yaml"
-
-
-def test_spec_validates() -> None:
-    spec = load_spec(SPEC)
-    assert spec.vehicle.name == "hull_inspector"
-    assert "skip" in spec.tags
+EXAMPLES = Path(__file__).resolve().parents[2]
+SCENARIOS = EXAMPLES / "hull_inspector" / "src" / "hull_inspector" / "scenarios"
 
 
-def test_hold_position_succeeds_after_its_ticks() -> None:
-    from hull_inspector.behaviours import HoldPosition
+@pytest.fixture
+def host() -> PluginHost:
+    return make_host(EXAMPLES)
 
-    leaf = HoldPosition(name="hold", ticks=3)
-    statuses = []
-    for _ in range(3):
-        leaf.tick_once()
-        statuses.append(leaf.status)
-    assert statuses == [py_trees.common.Status.RUNNING, py_trees.common.Status.RUNNING,
-                        py_trees.common.Status.SUCCESS]
+
+def run(host: PluginHost, tags: list[str], scenario: str = "default") -> tuple[Executor, list[TaskResult]]:
+    spec = host.load_vehicle("hull_inspector")
+    world = host.make_world(spec, SCENARIOS / f"{scenario}.yaml", 0)
+    executor = Executor(spec, host, world, MissionMemory(spec))
+    return executor, [executor.run_task(tag, {}) for tag in tags]
+
+
+def test_spec_validates(host: PluginHost) -> None:
+    spec = host.load_vehicle("hull_inspector")
+    assert "skip" in spec.tags and spec.memory_field("docked").default is True
+
+
+def test_a_full_inspection_writes_the_memory(host: PluginHost) -> None:
+    tags = ["dive to depth", "transect hull", "inspect anomaly", "photograph", "return to dock"]
+    executor, results = run(host, tags)
+    assert [r.status for r in results] == ["SUCCESS"] * 5
+    assert executor.memory.as_dict() == {"anomalies_found": 2, "battery": "high", "docked": True}
+
+
+@pytest.mark.parametrize(
+    ("tags", "scenario", "reason"),
+    [
+        (["transect hull"], "default", "vehicle is docked"),
+        (["dive to depth", "inspect anomaly"], "default", "no anomaly left"),
+        (["dive to depth", "transect hull", "transect hull"], "low_battery", "battery low"),
+    ],
+)
+def test_failures_say_why(host: PluginHost, tags: list[str], scenario: str, reason: str) -> None:
+    _, results = run(host, tags, scenario)
+    assert [r.status for r in results] == ["SUCCESS"] * (len(tags) - 1) + ["FAILURE"]
+    assert reason in results[-1].reason
+
+
+def test_another_vehicles_world_is_not_made_here(host: PluginHost) -> None:
+    from hull_inspector.plugin import make_world
+
+    assert make_world(host.load_vehicle("rami_poc"), None, 0) is None

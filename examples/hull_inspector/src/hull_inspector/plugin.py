@@ -3,18 +3,33 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 import mmframework
 from mmframework.hookspecs import RegisterBehaviour, RegisterVehicle
 
-from .behaviours import HoldPosition
+if TYPE_CHECKING:
+    from mmframework.spec.models import VehicleSpec
+
+VEHICLE = "hull_inspector"
 
 
 @mmframework.hookimpl
 def register_vehicles(register: RegisterVehicle) -> None:
-    register("hull_inspector", Path(__file__).with_name("vehicle.yaml"))
+    register(VEHICLE, Path(__file__).with_name("vehicle.yaml"))
 
 
 @mmframework.hookimpl
 def register_behaviours(register: RegisterBehaviour) -> None:
-    register("hull_inspector.hold_position", HoldPosition)
+    from .behaviours import register as register_hull
+
+    register_hull(register)
+
+
+@mmframework.hookimpl
+def make_world(spec: VehicleSpec, scenario: Path | None, seed: int) -> Any:
+    if spec.vehicle.name != VEHICLE:
+        return None  # another vehicle's world: let its plugin answer
+    from .world import make_world as make_hull_world
+
+    return make_hull_world(scenario, seed=seed)
