@@ -5,7 +5,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 export PIP_DISABLE_PIP_VERSION_CHECK := 1
 
-.PHONY: setup test lint typecheck schemas demo clean
+.PHONY: setup test lint typecheck schemas docs demo clean
 
 setup: $(STAMP)
 
@@ -25,6 +25,10 @@ typecheck: setup
 
 schemas: setup
 	$(BIN)/mmf schema
+
+# docs/spec-reference.md from the spec models; tests/docs/test_spec_reference.py fails when it is stale.
+docs: setup
+	$(BIN)/python -m mmframework.docgen
 
 test: setup lint typecheck
 	$(BIN)/mmf schema --check
