@@ -83,5 +83,12 @@ def observe_manager_event(event: ManagerEvent) -> None:
 
 
 @hookspec(firstresult=True)
-def run_experiment(vehicle: str, out: Path, quick: bool) -> Path | None:
-    """Run the vehicle's experiment harness and return the report path; first non-None result wins."""
+def run_experiment(vehicle: str, out: Path, quick: bool, sessions: int | None) -> Path | None:
+    """Run the vehicle's experiment harness and return the report path; first non-None result wins.
+
+    Args:
+        vehicle: the vehicle name.
+        out: the report folder.
+        quick: a small, fast run (CI).
+        sessions: sessions per set of experiments; None lets the plugin choose.
+    """

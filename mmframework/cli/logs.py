@@ -23,6 +23,7 @@ from .app import app, echo, host
 if TYPE_CHECKING:
     from mmframework.bt.executor import TaskResult
     from mmframework.logs.events import BagFormat, IngestResult, MissionEvent
+    from mmframework.memory import MissionMemory
     from mmframework.plugins import PluginHost
     from mmframework.spec.models import Operation, VehicleSpec
 
@@ -182,7 +183,9 @@ def _dispatch(
     realtime: bool,
     keep_going: bool,
     verbose: bool,
+    memory: MissionMemory | None = None,
 ) -> list[TaskResult]:
+    """Run ``tags`` on ``world``; ``memory`` carries the mission memory across calls (default: a fresh one)."""
     from mmframework.bt.executor import Executor
     from mmframework.memory import MissionMemory
 
@@ -198,7 +201,7 @@ def _dispatch(
     fmt = _bag_format(bag, bag_format) if bag is not None else None
     if realtime and hasattr(world, "realtime"):
         world.realtime = True
-    memory = MissionMemory(run_spec)
+    memory = memory if memory is not None else MissionMemory(run_spec)
     executor = Executor(run_spec, h, world=world, memory=memory, realtime=realtime and not hasattr(world, "realtime"))
     should_stop = getattr(world, "stop_requested", lambda: False)
     completed_field = spec.manager.completed_field

@@ -186,7 +186,7 @@ class MissionManager:
         outcome.plan = accepted.tags
         outcome.confidence = accepted.cs
         skip = self.spec.manager.skip_tag
-        tags = self.world.expand(accepted.tags)
+        tags = self._expand(accepted.tags)
         if not [t for t in tags if t != skip]:
             outcome.status = "skipped"
             self.emit("skip", command=command, plan=list(accepted.tags))
@@ -292,11 +292,24 @@ class MissionManager:
         self.operator.answer(question)
         return None
 
+    def _expand(self, tags: tuple[str, ...]) -> list[str]:
+        # Only the world's own tags go to world.expand: a world may reject the manager's skip tag.
+        skip = self.spec.manager.skip_tag
+        return [e for t in tags for e in ([t] if t == skip else self.world.expand([t]))]
+
     def _repeat_candidates(self, tags: tuple[str, ...]) -> list[str]:
         if not self.spec.manager.repeat_check:
             return []
         watched = self.spec.manager.repeat_check_tags
-        return [t for t in tags if t in self.completed and (watched is None or t in watched)]
+        skip = self.spec.manager.skip_tag
+        # An alias ("make move A") counts as completed when every mission it expands to is.
+        return [
+            t
+            for t in tags
+            if t != skip
+            and (watched is None or t in watched)
+            and (t in self.completed or all(e in self.completed for e in self.world.expand([t])))
+        ]
 
     def _check_repeat(self, command: str, planned: PlanOutcome, outcome: CommandOutcome) -> PlanOutcome:
         repeated = self._repeat_candidates(planned.tags)
@@ -343,11 +356,8 @@ class MissionManager:
         failure = FailureContext(task.tag, events_as_sentences(result), remaining)
         self.emit("failure", task=task.tag, events=list(failure.events), remaining=remaining)
         planned = self._plan(PlanRequest(task.command, kind="failure", failure=failure), outcome)
-        tags = [
-            t
-            for t in self.world.expand(planned.tags)
-            if t not in planned.unknown_tags and t != self.spec.manager.skip_tag and not self.world.is_stop(t)
-        ]
+        known = tuple(t for t in planned.tags if t not in planned.unknown_tags)
+        tags = [t for t in self._expand(known) if t != self.spec.manager.skip_tag and not self.world.is_stop(t)]
         self.pending = deque(PendingTask(t, task.command) for t in tags)
         self.emit("replan", task=task.tag, plan=list(planned.tags), attempt=outcome.replans)
         self.save_state()

@@ -1,0 +1,42 @@
+"""A planner that takes the operator's command as the plan: the rule-based operator behind the real manager.
+
+The manager, its queue numbering, the world and the failure context are the real ones; only the language
+model is replaced by "the command is the tag list". Used to record the failure contexts the Zeno trees
+really produce (``failures.py``) and by tests.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import TYPE_CHECKING
+
+from mmframework.manager.planning import PlanOutcome, PlanRequest, split_plan
+
+if TYPE_CHECKING:
+    from mmframework.memory import MissionMemory
+    from mmframework.plugins import PluginHost
+    from mmframework.spec.models import VehicleSpec
+
+
+class TagPlanner:
+    """Plans ``"a, b"`` as the tags ``a``, ``b``; failure and repeat prompts plan ``skip`` (nothing more).
+
+    Args:
+        spec: the vehicle spec.
+        host: the plugin host (for the missions file's tags).
+    """
+
+    def __init__(self, spec: VehicleSpec, host: PluginHost) -> None:
+        self.spec = spec
+        self.host = host
+
+    def known_tags(self) -> Sequence[str]:
+        from mmframework.training import output_tags
+
+        return output_tags(self.spec, self.host)
+
+    def plan(self, memory: MissionMemory, request: PlanRequest, *, score: bool) -> PlanOutcome:
+        text = self.spec.manager.skip_tag if request.kind in {"failure", "repeat"} else request.command
+        tags = split_plan(text)
+        known = set(self.known_tags())
+        return PlanOutcome(request.command, text, tags, tuple(t for t in tags if t not in known), cs=100.0)
