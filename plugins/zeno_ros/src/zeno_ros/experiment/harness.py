@@ -10,11 +10,10 @@ cache) and uses a small model with one session per set, for CI; the full run use
 from __future__ import annotations
 
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from .errors import ExperimentError
 from .report import ExperimentInputs, build_report, write_report
 from .runner import VEHICLE, SessionResult, run_rule_based_session, run_slm_session
 from .sessions import experiment_sessions, load_operators, load_tasks
@@ -25,8 +24,11 @@ if TYPE_CHECKING:
     from mmframework.spec.models import VehicleSpec
     from mmframework.training import TrainOverrides
 
-QUICK_EPOCHS = 3
-QUICK_EXAMPLES_PER_BATCH = 12
+    from .sessions import Session, TaskList
+
+QUICK_EPOCHS = 2
+QUICK_EXAMPLES_PER_BATCH = 8
+QUICK_SELF_REFLECTION_PER_BATCH = 2
 DEFAULT_SESSIONS = 4
 SESSIONS_FOLDER = "zeno_ros-sessions"
 
@@ -40,13 +42,21 @@ def quick_overrides() -> TrainOverrides:
     return TrainOverrides(epochs=QUICK_EPOCHS, examples_per_batch=QUICK_EXAMPLES_PER_BATCH)
 
 
+def quick_spec(spec: VehicleSpec) -> VehicleSpec:
+    """``spec`` with few self-reflection examples per pattern (the bulk of a small dataset otherwise)."""
+    dataset = spec.dataset.model_copy(update={"self_reflection_per_batch": QUICK_SELF_REFLECTION_PER_BATCH})
+    return spec.model_copy(update={"dataset": dataset})
+
+
 def prepare_planner(
     spec: VehicleSpec, host: PluginHost, *, quick: bool, progress: Progress
-) -> tuple[PlannerModel, dict[str, Any], TrainOverrides]:
-    """The trained planner (trained now when the cache has none) and what the report says about it."""
+) -> tuple[PlannerModel, dict[str, Any], VehicleSpec, TrainOverrides]:
+    """The trained planner (trained now when the cache has none), what the report says about it, and the
+    spec and overrides it was trained with."""
     from mmframework.training import TrainOverrides, load_planner, train_vehicle
 
     overrides = quick_overrides() if quick else TrainOverrides()
+    spec = quick_spec(spec) if quick else spec
 
     def started(plan: Any) -> None:
         progress(f"training {VEHICLE} ({plan.train_examples} examples) into {plan.adapter_dir}")
@@ -61,8 +71,9 @@ def prepare_planner(
         "best_epoch": meta.get("best_epoch"),
         "train_seconds": meta.get("seconds"),
         "trained_now": outcome.trained,
+        "self_reflection_per_batch": spec.dataset.self_reflection_per_batch,
     }
-    return load_planner(spec, host, adapter=outcome.adapter_dir), info, overrides
+    return load_planner(spec, host, adapter=outcome.adapter_dir), info, spec, overrides
 
 
 def test_accuracy(
@@ -82,6 +93,31 @@ def test_accuracy(
         "invented_tags": report.invented.constrained,
         "source": source,
     }
+
+
+def run_sessions(
+    host: PluginHost,
+    spec: VehicleSpec,
+    model: PlannerModel,
+    sessions: Sequence[Session],
+    tasks: TaskList,
+    logs: Path,
+    progress: Progress = print,
+) -> list[SessionResult]:
+    """Every session through the SLM manager, then the rule-based one, on worlds seeded by session number."""
+    results: list[SessionResult] = []
+    for seed, session in enumerate(sessions):
+        folder = logs / session.name
+        slm = run_slm_session(host, spec, model, session, tasks, folder=folder / "slm", seed=seed)
+        rule = run_rule_based_session(host, spec, session, tasks, folder=folder, seed=seed)
+        results += [slm, rule]
+        total = sum(s.feasible for s in slm.steps)
+        progress(
+            f"{session.name}: SLM {sum(s.success for s in slm.steps if s.feasible)}/{total} served in "
+            f"{slm.seconds:.1f} s (peak RSS {slm.usage.rss_peak:.0f} MB), "
+            f"rule-based {sum(s.success for s in rule.steps if s.feasible)}/{total}"
+        )
+    return results
 
 
 def run_experiment(
@@ -113,27 +149,11 @@ def run_experiment(
     tasks = load_tasks()
     sessions = experiment_sessions(load_operators(tasks=tasks), per_set)
     spec = host.load_vehicle(VEHICLE)
-    if spec.vehicle.name != VEHICLE:
-        msg = f"the experiment harness is for {VEHICLE}, not {spec.vehicle.name}"
-        raise ExperimentError(msg)
-    model, info, overrides = prepare_planner(spec, host, quick=quick, progress=progress)
+    model, info, trained_spec, overrides = prepare_planner(spec, host, quick=quick, progress=progress)
     progress("evaluating the planner on the test split")
-    accuracy = test_accuracy(spec, host, model, overrides)
+    accuracy = test_accuracy(trained_spec, host, model, overrides)
     progress(f"test sequence accuracy {accuracy['sequence_accuracy']:.4f}")
-    results: list[SessionResult] = []
-    logs = out / SESSIONS_FOLDER
-    for seed, session in enumerate(sessions):
-        folder = logs / session.name
-        slm = run_slm_session(host, spec, model, session, tasks, folder=folder / "slm", seed=seed)
-        rule = run_rule_based_session(host, spec, session, tasks, folder=folder, seed=seed)
-        results += [slm, rule]
-        served = sum(s.success for s in slm.steps if s.feasible)
-        total = sum(s.feasible for s in slm.steps)
-        progress(
-            f"{session.name}: SLM {served}/{total} served in {slm.seconds:.1f} s "
-            f"(peak RSS {slm.usage.rss_peak:.0f} MB), "
-            f"rule-based {sum(s.success for s in rule.steps if s.feasible)}/{total}"
-        )
+    results = run_sessions(host, spec, model, sessions, tasks, out / SESSIONS_FOLDER, progress)
     inputs = ExperimentInputs(info, accuracy, time.perf_counter() - started, quick, per_set)
     md, _, _ = write_report(build_report(results, inputs), out)
     return md

@@ -307,7 +307,7 @@ def plot_report(report: dict[str, Any], path: Path) -> Path:
                         by_plan.setdefault(p["plan"], []).append(p["cs"])
     if by_plan:
         labels = sorted(by_plan)
-        ax.boxplot([by_plan[k] for k in labels], vert=False)
+        ax.boxplot([by_plan[k] for k in labels], orientation="horizontal")
         ax.set_yticks(range(1, len(labels) + 1), labels)
     ax.axvline(50.0, color="grey", linestyle="--", linewidth=1)
     ax.set_xlabel("confidence score (%)")
