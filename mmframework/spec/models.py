@@ -353,7 +353,8 @@ class ManagerSpec(StrictModel):
     skip_tag: str = Field("skip", description="Tag that does nothing.")
     repeat_check: bool = Field(True, description="Ask before repeating a completed task.")
     repeat_check_tags: list[str] | None = Field(
-        None, description="Tags the repeat check watches; null watches every tag.")
+        None, description="Tags the repeat check watches; null watches every tag."
+    )
     completed_field: str | None = Field(
         None, description="Memory field (list) that records completed tasks; null keeps them outside memory."
     )
