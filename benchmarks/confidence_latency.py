@@ -53,6 +53,7 @@ def main() -> int:
     parser.add_argument("--epochs", type=int, default=1, help="epochs when a model must be trained")
     parser.add_argument("--examples-per-batch", type=int, default=16, help="examples when a model must be trained")
     parser.add_argument("--threads", type=int, default=2, help="torch threads")
+    parser.add_argument("--adapter", type=Path, help="a backend model folder to load directly (no metadata needed)")
     args = parser.parse_args()
 
     import torch
@@ -61,7 +62,7 @@ def main() -> int:
     from mmframework.confidence.scorer import plan_command
     from mmframework.memory import MissionMemory
     from mmframework.plugins import make_host
-    from mmframework.training import TrainOverrides, find_adapter, load_planner, train_vehicle
+    from mmframework.training import TrainOverrides, backend_for, find_adapter, load_planner, train_vehicle
 
     host = make_host()
     if args.vehicle:
@@ -71,14 +72,15 @@ def main() -> int:
         spec_file = Path(tempfile.mkdtemp()) / "toy_vehicle.yaml"
         spec_file.write_text(text)
         spec = host.load_vehicle(str(spec_file))
-    if find_adapter(spec) is None:
+    if args.adapter is None and find_adapter(spec) is None:
         os.environ.setdefault("MMF_CACHE_DIR", tempfile.mkdtemp(prefix="mmf-bench-"))
         if find_adapter(spec) is None:
             print(f"training a small {spec.model.backend} model of {spec.vehicle.name} ...", file=sys.stderr)
             train_vehicle(
                 spec, host, overrides=TrainOverrides(epochs=args.epochs, examples_per_batch=args.examples_per_batch)
             )
-    planner = CountingPlanner(load_planner(spec, host))
+    inner = backend_for(spec, host).load(args.adapter) if args.adapter else load_planner(spec, host)
+    planner = CountingPlanner(inner)
     from mmframework.dataset import build_dataset
 
     records = [r for r in build_dataset(spec, host=host).test if r.prompt_type == "classic"]
