@@ -49,7 +49,11 @@ def register_model_backends(register: RegisterBackend) -> None:
 
 @hookspec
 def register_paraphrasers(register: RegisterParaphraser) -> None:
-    """Register command paraphrasers: ``register("lexical", factory)``; ``factory(spec, backend)``."""
+    """Register command paraphrasers: ``register("lexical", factory)``.
+
+    Args:
+        register: takes a name and ``factory(spec, planner)``, where ``planner`` is the loaded ``PlannerModel``.
+    """
 
 
 @hookspec(firstresult=True)

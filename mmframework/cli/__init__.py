@@ -11,27 +11,13 @@ from typer._click import ClickException
 
 from mmframework.errors import MmfError
 
-from . import basics  # noqa: F401  - registers commands
+# Each module registers its commands on import; they import nothing heavy at module level.
+from . import basics, dataset, experiment, logs, model, runtime, suggest, tree  # noqa: F401
 from .app import OPTIONS, app
-
-_EXTRA_COMMANDS = ("dataset", "model", "runtime", "logs", "experiment", "suggest", "tree")
-
-
-def _register_optional() -> None:
-    # Modules written by other work streams; each registers its commands when imported.
-    import importlib
-
-    for name in _EXTRA_COMMANDS:
-        try:
-            importlib.import_module(f"mmframework.cli.{name}")
-        except ModuleNotFoundError as exc:
-            if exc.name != f"mmframework.cli.{name}":
-                raise
 
 
 def main(argv: list[str] | None = None) -> int:
     """Run `mmf`; MmfError becomes one line on stderr and exit code 1 (``--traceback`` shows the trace)."""
-    _register_optional()
     args = sys.argv[1:] if argv is None else argv
     try:
         # Outside standalone mode click returns the code of ctx.exit(code) / typer.Exit instead of raising.

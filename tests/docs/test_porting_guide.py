@@ -17,7 +17,7 @@ from typing import Any
 import pytest
 import typer
 
-from mmframework.cli import _register_optional, main
+from mmframework.cli import main
 from mmframework.cli.app import app
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -42,7 +42,6 @@ def split(argv: list[str]) -> tuple[list[str], str, list[str]]:
 
 
 def click_command(name: str) -> Any:
-    _register_optional()
     group = typer.main.get_command(app)  # typer's vendored click: a Group, read by duck typing
     command = group.commands.get(name)  # type: ignore[attr-defined]
     assert command is not None, f"the guide uses `mmf {name}`, which does not exist"
