@@ -17,6 +17,10 @@ def test_scaffolded_vehicle_validates_and_its_tests_pass(tmp_path: Path, capsys:
     assert (root / "pyproject.toml").read_text().count('reef_scout = "reef_scout.plugin"') == 1
     assert main(["--plugins-dir", str(tmp_path), "validate", "reef_scout"]) == 0
     assert "reef_scout: 3 operations" in capsys.readouterr().out
+    out = tmp_path / "dataset"
+    assert main(["--plugins-dir", str(tmp_path), "build-dataset", "reef_scout", "--out", str(out)]) == 0
+    assert "DATASETS GENERATED" in capsys.readouterr().out
+    assert (out / "train.jsonl").read_text().count("\n") > 0
     result = subprocess.run(
         [sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", str(root / "tests")],
         capture_output=True,
