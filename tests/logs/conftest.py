@@ -14,5 +14,5 @@ FIXTURE_BAGS = Path(__file__).resolve().parents[2].parent / "shared" / "fixtures
 def fixture_bags() -> Path:
     """The folder of real ROS bags recorded by other projects; skip when absent."""
     if not FIXTURE_BAGS.is_dir():
-        pytest.skip(f"fixture bags not found at {FIXTURE_BAGS}")
+        pytest.skip(reason=f"fixture bags not found at {FIXTURE_BAGS}")
     return FIXTURE_BAGS
