@@ -3,9 +3,7 @@
 from __future__ import annotations
 
 import json
-import os
 import re
-import tempfile
 from collections.abc import Iterable, Mapping
 from functools import lru_cache
 from pathlib import Path
@@ -15,6 +13,7 @@ import jinja2
 import jinja2.meta
 
 from mmframework.errors import MmfError, SpecError
+from mmframework.fileio import write_json_atomic
 from mmframework.spec.models import VehicleSpec
 from mmframework.spec.values import check_memory_value
 from mmframework.templating import environment, render_string
@@ -135,20 +134,6 @@ def join_context(sentences: Iterable[str]) -> str:
     return " ".join(parts)
 
 
-def write_json_atomic(path: Path, data: Any) -> None:
-    """Write JSON through a temporary file and rename, so readers never see half a file."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as handle:
-            json.dump(data, handle, indent=2, sort_keys=True)
-            handle.write("\n")
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-
-
 @lru_cache(maxsize=512)
 def _template_names(source: str) -> tuple[str, ...] | None:
     """The names a sentence template reads; None when it does not parse (rendering reports that)."""
@@ -174,4 +159,4 @@ def _copy(value: Any) -> Any:
     return list(value) if isinstance(value, list) else value
 
 
-__all__ = ["MissionMemory", "SpecError", "join_context", "keyword_in", "selected_fields", "write_json_atomic"]
+__all__ = ["MissionMemory", "SpecError", "join_context", "keyword_in", "selected_fields"]

@@ -22,7 +22,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from mmframework.errors import MmfError
-from mmframework.memory import write_json_atomic
+from mmframework.fileio import write_json_atomic
 from mmframework.planner.backend import (
     DEFAULT_ANSWER_OPTIONS,
     ModelBackend,

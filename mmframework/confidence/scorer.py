@@ -110,11 +110,10 @@ def plan_constraint(spec: VehicleSpec, host: PluginHost, constrained: bool | Non
 
 
 def output_tags(spec: VehicleSpec, host: PluginHost) -> tuple[str, ...]:
-    """Tags the planner may emit: the spec's operations, then plugins' extra operations, no repeats."""
-    tags = dict.fromkeys(spec.tags)
-    for op in host.extra_operations(spec):
-        tags.setdefault(op.tag, None)
-    return tuple(tags)
+    """Tags the planner may emit: the prompt's available operations (spec, then plugins' extras)."""
+    from mmframework.prompts import available_operations
+
+    return tuple(available_operations(spec, host))
 
 
 def classic_prompt_for(spec: VehicleSpec, memory: MissionMemory, host: PluginHost) -> PromptForCommand:
