@@ -252,7 +252,7 @@ class _HfJob:
     def cache_encoder(self, examples: Sequence[TrainExample]) -> bool:
         return False  # every epoch fine-tunes the whole LoRA model
 
-    def planner(self) -> HfPlanner:
+    def planner(self, *, cached: bool = False) -> HfPlanner:
         return self._planner
 
     def save(self, directory: Path) -> None:

@@ -11,7 +11,7 @@ from __future__ import annotations
 import importlib.resources
 import json
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -31,11 +31,11 @@ from mmframework.planner.backend import (
 )
 from mmframework.planner.errors import ModelNotFoundError
 from mmframework.planner.output_vocab import OutputVocab
-from mmframework.planner.text_prep import droppable_lines, encoder_text
+from mmframework.planner.text_prep import command_span, droppable_lines, encoder_text
 from mmframework.planner.training_loop import Batch, run_training
 
 NAME = "minilm-seq2seq"
-FORMAT_VERSION = 1
+FORMAT_VERSION = 2
 DEFAULT_TARGET_MODULES = ("query", "key", "value", "dense")
 MAX_INPUT_TOKENS = 256
 CONFIG_FILE = "planner.json"
@@ -93,6 +93,25 @@ def load_encoder(path: Path) -> BertModel:
             f"(missing {real_missing[:3]}, unexpected {unexpected[:3]})"
         )
     return model
+
+
+def command_token_mask(texts: Sequence[str], offsets: torch.Tensor, attention_mask: torch.Tensor) -> torch.Tensor:
+    """1 for the tokens of each text's command words; all real tokens when it has none.
+
+    Args:
+        texts: Encoder texts, as tokenized.
+        offsets: The tokenizer's ``offset_mapping``, ``(batch, length, 2)``.
+        attention_mask: ``(batch, length)``.
+    """
+    mask = torch.zeros_like(attention_mask)
+    for i, text in enumerate(texts):
+        span = command_span(text)
+        if span is not None:
+            starts, ends = offsets[i, :, 0], offsets[i, :, 1]
+            mask[i] = ((starts >= span[0]) & (ends <= span[1]) & (ends > starts)).long()
+        if span is None or not bool(mask[i].any()):
+            mask[i] = attention_mask[i]
+    return mask
 
 
 KVCache = list[tuple[torch.Tensor, torch.Tensor]]
@@ -243,6 +262,23 @@ class PlannerNet(nn.Module):
     def _decoder_layers(self) -> list[DecoderLayer]:
         return [layer for layer in self.layers if isinstance(layer, DecoderLayer)]
 
+    @staticmethod
+    def with_summary(
+        memory: torch.Tensor, attention_mask: torch.Tensor, summary_mask: torch.Tensor | None
+    ) -> tuple[torch.Tensor, torch.Tensor]:
+        """Prepend the mean of the command's token states as one extra memory slot.
+
+        Mean pooling is how all-MiniLM-L6-v2 was trained to embed sentences; frozen,
+        that embedding of the command alone separates sibling requests ("find the gate
+        buoys" / "cross the gate") that cross-attention over single tokens confuses.
+        """
+        if summary_mask is None:
+            return memory, attention_mask
+        weights = summary_mask.to(memory.dtype).unsqueeze(-1)
+        pooled = (memory * weights).sum(dim=1, keepdim=True) / weights.sum(dim=1, keepdim=True).clamp(min=1.0)
+        ones = torch.ones_like(attention_mask[:, :1])
+        return torch.cat([pooled, memory], dim=1), torch.cat([ones, attention_mask], dim=1)
+
     def decode(
         self, memory: torch.Tensor, attention_mask: torch.Tensor, decoder_input_ids: torch.Tensor
     ) -> torch.Tensor:
@@ -277,17 +313,20 @@ class PlannerNet(nn.Module):
         input_ids: torch.Tensor | None = None,
         lower: torch.Tensor | None = None,
         memory: torch.Tensor | None = None,
+        summary_mask: torch.Tensor | None = None,
     ) -> torch.Tensor:
         """Teacher-forced cross-entropy.
 
         Exactly one of ``memory`` (cached encoder output), ``lower`` (cached output
-        of the frozen layers) or ``input_ids`` is used, in that order.
+        of the frozen layers) or ``input_ids`` is used, in that order. ``summary_mask``
+        marks the command tokens pooled into the summary slot (``None``: no slot).
         """
         if memory is None:
             if lower is None:
                 assert input_ids is not None
                 lower = self.encode_lower(input_ids, attention_mask)
             memory = self.encode_upper(lower, attention_mask)
+        memory, attention_mask = self.with_summary(memory, attention_mask, summary_mask)
         logits = self.decode(memory, attention_mask, decoder_input_ids)
         return F.cross_entropy(logits.reshape(-1, logits.shape[-1]), labels.reshape(-1))
 
@@ -308,16 +347,37 @@ class MiniLMPlanner:
         self.config = config
         self.drop_lines = frozenset(config["drop_lines"])
         self.max_new_tokens = int(config["max_new_tokens"])
+        self.summary_token = bool(config.get("summary_token", False))  # absent in format 1
         self._device = net.embed.weight.device
+        # Training swaps in an encoder that reads its caches (``_MiniLMJob.planner``).
+        self.encode_prompts: Callable[[Sequence[str]], tuple[torch.Tensor, torch.Tensor]] = self.encode
 
     def tokenize(self, prompts: Sequence[str]) -> dict[str, torch.Tensor]:
-        """Encoder inputs of ``prompts`` (dynamic padding)."""
+        """Encoder inputs of ``prompts`` (dynamic padding), with ``summary_mask`` when used."""
         texts = [encoder_text(p, self.drop_lines) for p in prompts]
-        enc = self.tokenizer(texts, padding=True, truncation=True, max_length=MAX_INPUT_TOKENS, return_tensors="pt")
-        return {
+        enc = self.tokenizer(
+            texts,
+            padding=True,
+            truncation=True,
+            max_length=MAX_INPUT_TOKENS,
+            return_tensors="pt",
+            return_offsets_mapping=self.summary_token,
+        )
+        out = {
             "input_ids": enc["input_ids"].to(self._device),
             "attention_mask": enc["attention_mask"].to(self._device),
         }
+        if self.summary_token:
+            out["summary_mask"] = command_token_mask(texts, enc["offset_mapping"], enc["attention_mask"]).to(
+                self._device
+            )
+        return out
+
+    def encode(self, prompts: Sequence[str]) -> tuple[torch.Tensor, torch.Tensor]:
+        """Decoder memory of ``prompts`` and its ``(batch, length)`` mask, summary slot included."""
+        enc = self.tokenize(prompts)
+        states = self.net.encode(enc["input_ids"], enc["attention_mask"])
+        return self.net.with_summary(states, enc["attention_mask"], enc.get("summary_mask"))
 
     @torch.no_grad()
     def generate(
@@ -345,8 +405,7 @@ class MiniLMPlanner:
         temperature: float,
         seed: int | None,
     ) -> list[str]:
-        enc = self.tokenize(prompts)
-        memory = self.net.encode(enc["input_ids"], enc["attention_mask"])
+        memory, memory_mask_2d = self.encode_prompts(prompts)
         vocab = self.vocab
         size = len(prompts)
         trie = vocab.constraint(constraint) if constraint is not None else None
@@ -358,7 +417,7 @@ class MiniLMPlanner:
             generator = torch.Generator(device=self._device)
             generator.manual_seed(seed if seed is not None else torch.seed())
         memory_kv = self.net.memory_kv(memory)
-        memory_mask = enc["attention_mask"][:, None, None, :].bool()
+        memory_mask = memory_mask_2d[:, None, None, :].bool()
         token = torch.full((size, 1), vocab.bos_id, dtype=torch.long, device=self._device)
         cache: KVCache | None = None
         steps = min(self.max_new_tokens, self.net.max_len - 1)
@@ -456,6 +515,7 @@ class _MiniLMJob:
         self.module: nn.Module = planner.net
         self._cache: dict[str, torch.Tensor] = {}  # full encoder output (frozen epochs)
         self._lower: dict[str, torch.Tensor] = {}  # output of the LoRA-free lower layers
+        self._summary: dict[str, torch.Tensor] = {}  # command-token masks of the summary slot
 
     def _targets(self, examples: Sequence[TrainExample]) -> tuple[torch.Tensor, torch.Tensor]:
         vocab = self._planner.vocab
@@ -472,15 +532,16 @@ class _MiniLMJob:
         dec_in, labels = self._targets(examples)
         batch: Batch = {"decoder_input_ids": dec_in, "labels": labels}
         prompts = [ex.prompt for ex in examples]
-        if cached:
-            memory, mask = self._stack([self._cache[p] for p in prompts])
-            batch.update(memory=memory, attention_mask=mask)
-        elif self._planner.net.split > 0:
-            self._fill(self._lower, prompts, lower=True)
-            lower, mask = self._stack([self._lower[p] for p in prompts])
-            batch.update(lower=lower, attention_mask=mask)
-        else:
+        if not cached and self._planner.net.split == 0:
             batch.update({k: v.cpu() for k, v in self._planner.tokenize(prompts).items()})
+            return batch
+        cache = self._cache if cached else self._lower
+        if not cached:
+            self._fill(cache, prompts, lower=True)
+        states, mask = self._stack([cache[p] for p in prompts])
+        batch.update({"memory" if cached else "lower": states, "attention_mask": mask})
+        if self._planner.summary_token:
+            batch["summary_mask"] = self._pad([self._summary[p] for p in prompts], mask.shape[1])
         return batch
 
     @staticmethod
@@ -492,6 +553,13 @@ class _MiniLMJob:
             out[i, : s.shape[0]] = s
             mask[i, : s.shape[0]] = 1
         return out, mask
+
+    @staticmethod
+    def _pad(masks: Sequence[torch.Tensor], length: int) -> torch.Tensor:
+        out = torch.zeros(len(masks), length, dtype=torch.long)
+        for i, m in enumerate(masks):
+            out[i, : m.shape[0]] = m
+        return out
 
     def _fill(self, cache: dict[str, torch.Tensor], prompts: Sequence[str], *, lower: bool) -> None:
         """Compute missing cache entries without gradients (eval mode, no dropout)."""
@@ -510,16 +578,37 @@ class _MiniLMJob:
                 else:
                     states = net.encode(enc["input_ids"], enc["attention_mask"])
                 lengths = enc["attention_mask"].sum(dim=1).tolist()
-                for prompt, s, n in zip(chunk, states.cpu(), lengths, strict=True):
+                for i, (prompt, s, n) in enumerate(zip(chunk, states.cpu(), lengths, strict=True)):
                     cache[prompt] = s[:n].clone()
+                    if "summary_mask" in enc:
+                        self._summary[prompt] = enc["summary_mask"][i, :n].cpu().clone()
         net.train(was_training)
 
     def cache_encoder(self, examples: Sequence[TrainExample]) -> bool:
         self._fill(self._cache, [ex.prompt for ex in examples], lower=False)
         return True
 
-    def planner(self) -> MiniLMPlanner:
-        return self._planner
+    def planner(self, *, cached: bool = False) -> MiniLMPlanner:
+        """The planner, encoding from this job's caches: validation then costs no frozen layers."""
+        planner = self._planner
+        planner.encode_prompts = lambda prompts: self._encode_cached(prompts, cached=cached)
+        return planner
+
+    def _encode_cached(self, prompts: Sequence[str], *, cached: bool) -> tuple[torch.Tensor, torch.Tensor]:
+        net = self._planner.net
+        if not cached and net.split == 0:
+            return self._planner.encode(prompts)
+        device = net.embed.weight.device
+        cache = self._cache if cached else self._lower
+        self._fill(cache, prompts, lower=not cached)
+        states, mask = self._stack([cache[p] for p in prompts])
+        states, mask = states.to(device), mask.to(device)
+        if not cached:
+            states = net.encode_upper(states, mask)
+        if not self._planner.summary_token:
+            return states, mask
+        summary = self._pad([self._summary[p] for p in prompts], mask.shape[1]).to(device)
+        return net.with_summary(states, mask, summary)
 
     def save(self, directory: Path) -> None:
         self._planner.save(directory)
@@ -536,6 +625,8 @@ class MiniLMSeq2SeqBackend:
         lora_top_layers: Adapt only this many top encoder layers (``None``: all).
             The lower layers' outputs are then cached once, which roughly halves
             the cost of a LoRA step on CPU.
+        summary_token: Give the decoder the mean-pooled command embedding as an extra
+            memory slot (see ``PlannerNet.with_summary``).
     """
 
     name = NAME
@@ -548,8 +639,10 @@ class MiniLMSeq2SeqBackend:
         decoder_ff: int = 1024,
         decoder_dropout: float = 0.1,
         lora_top_layers: int | None = 3,
+        summary_token: bool = True,
     ) -> None:
         self.lora_top_layers = lora_top_layers
+        self.summary_token = summary_token
         self.decoder = {
             "layers": decoder_layers,
             "heads": decoder_heads,
@@ -578,6 +671,7 @@ class MiniLMSeq2SeqBackend:
                 "top_layers": self.lora_top_layers,
             },
             "drop_lines": sorted(droppable_lines(train)),
+            "summary_token": self.summary_token,
             "max_new_tokens": settings.max_new_tokens,
             "constrained_decoding": settings.constrained_decoding,
             "output_tags": list(settings.output_tags),

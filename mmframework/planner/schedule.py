@@ -30,14 +30,19 @@ def linear_warmup_decay(step: int, warmup_steps: int, total_steps: int) -> float
 def should_stop_early(losses: Sequence[float], patience: int, threshold: float) -> bool:
     """Whether the loss has been flat for ``patience`` consecutive epochs.
 
-    An epoch is flat when ``|loss[i] - loss[i-1]| < threshold``. The rule follows the
+    An epoch is flat when the loss moved by less than ``threshold`` of its previous
+    value: ``|loss[i] - loss[i-1]| < threshold * loss[i-1]``. The rule follows the
     thesis: a loss that stops moving means the model is no longer learning and
-    risks memorising the examples.
+    risks memorising the examples. The change is relative because an absolute 0.05
+    stops any run whose loss is already below 0.05, the usual state after two
+    epochs; thesis Table 1 (losses 0.11, 0.08, 0.07, 0.06, 0.05, 0.044 in epochs
+    4 to 9), which the thesis says never came near its 0.05 threshold, only fits
+    the relative reading.
 
     Args:
         losses: One loss per finished epoch, oldest first.
         patience: Consecutive flat epochs needed; ``<= 0`` disables stopping.
-        threshold: Absolute change below which an epoch counts as flat.
+        threshold: Relative change below which an epoch counts as flat.
 
     Returns:
         True when training should stop after the last epoch.
@@ -45,7 +50,7 @@ def should_stop_early(losses: Sequence[float], patience: int, threshold: float) 
     if patience <= 0 or len(losses) <= patience:
         return False
     recent = losses[-(patience + 1) :]
-    return all(abs(b - a) < threshold for a, b in itertools.pairwise(recent))
+    return all(abs(b - a) < threshold * abs(a) for a, b in itertools.pairwise(recent))
 
 
 def best_epoch_index(sequence_accuracies: Sequence[float], val_losses: Sequence[float]) -> int:

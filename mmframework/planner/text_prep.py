@@ -100,6 +100,18 @@ def encoder_text(prompt: str, drop: Iterable[str] = ()) -> str:
     return "\n".join(context + rest)
 
 
+def command_span(text: str) -> tuple[int, int] | None:
+    """Character span of the words after ``Command:`` in ``text``, or ``None``."""
+    offset = 0
+    for line in text.splitlines(keepends=True):
+        stripped = line.strip()
+        if stripped.lower().startswith(COMMAND_PREFIX):
+            start = offset + line.index(stripped) + len(COMMAND_PREFIX)
+            return start, offset + line.index(stripped) + len(stripped)
+        offset += len(line)
+    return None
+
+
 def command_of(prompt: str) -> str:
     """The normalised ``Command:`` line of a prompt, or ``""``."""
     for raw in prompt.splitlines():

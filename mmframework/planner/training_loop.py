@@ -53,8 +53,8 @@ class TrainJob(Protocol):
         """Precompute frozen-encoder outputs; False when unsupported."""
         ...
 
-    def planner(self) -> PlannerModel:
-        """A planner view of the current weights (for validation)."""
+    def planner(self, *, cached: bool = False) -> PlannerModel:
+        """A planner view of the current weights (for validation); ``cached`` as in ``collate``."""
         ...
 
     def save(self, directory: Path) -> None:
@@ -131,6 +131,8 @@ def evaluate(
     val: Sequence[TrainExample],
     settings: TrainSettings,
     batch_size: int = 32,
+    *,
+    cached: bool = False,
 ) -> tuple[float, float, float]:
     """Validation loss (teacher forcing), token accuracy and sequence accuracy.
 
@@ -140,6 +142,7 @@ def evaluate(
         val: Validation examples.
         settings: Decides the constraint used for greedy generation.
         batch_size: Examples per forward pass.
+        cached: Read frozen-encoder outputs (``job.cache_encoder(val)`` was called).
 
     Returns:
         ``(val_loss, token_accuracy, sequence_accuracy)``; zeros without examples.
@@ -150,11 +153,11 @@ def evaluate(
     losses: list[float] = []
     tok_acc = 0.0
     exact = 0
-    planner = job.planner()
+    planner = job.planner(cached=cached)
     with torch.no_grad():
         for start in range(0, len(val), batch_size):
             chunk = val[start : start + batch_size]
-            batch = {k: v.to(accelerator.device) for k, v in job.collate(chunk, cached=False).items()}
+            batch = {k: v.to(accelerator.device) for k, v in job.collate(chunk, cached=cached).items()}
             losses.append(float(job.module(**batch)) * len(chunk))
             groups: dict[OutputConstraint | None, list[int]] = {}
             for i, ex in enumerate(chunk):
@@ -243,7 +246,7 @@ def run_training(
 
     cached_ok = False
     if settings.frozen_encoder_epochs >= first_epoch:
-        cached_ok = job.cache_encoder(train)
+        cached_ok = job.cache_encoder([*train, *val])
     loop_start = time.perf_counter()
     for epoch in range(first_epoch, settings.epochs + 1):
         if stopped:
@@ -280,7 +283,7 @@ def run_training(
                 if progress is not None:
                     per_step = (time.perf_counter() - loop_start) / (step - start_step)
                     progress(step, total_steps, float(loss.detach()), per_step * (total_steps - step))
-        val_loss, tok_acc, seq_acc = evaluate(job, accelerator, val, settings)
+        val_loss, tok_acc, seq_acc = evaluate(job, accelerator, val, settings, cached=cached)
         metrics = EpochMetrics(
             epoch=epoch,
             train_loss=loss_sum / max(1, loss_n),

@@ -50,9 +50,15 @@ class TrainingSettings(StrictModel):
     warmup_steps: int = Field(50, ge=0, description="Linear warm-up steps, then linear decay to zero.")
     early_stopping_patience: int = Field(3, ge=1, description="Epochs the loss may stay flat before stopping.")
     early_stopping_threshold: float = Field(
-        0.05, ge=0, description="A loss change below this counts as flat for early stopping."
+        0.05, ge=0, description="A loss change below this share of the previous loss counts as flat for early stopping."
     )
     seed: int = Field(13, description="Seed for initialisation and shuffling.")
+    frozen_encoder_epochs: int | None = Field(
+        None, ge=0, description="Leading epochs training the decoder on cached encoder outputs; null: backend default."
+    )
+    context_oversampling: int | None = Field(
+        None, ge=1, description="Times context-dependent batches are seen per epoch; null: backend default."
+    )
 
 
 class GenerationSettings(StrictModel):

@@ -111,3 +111,37 @@ def test_missing_model_folder_is_a_clear_error(tmp_path: Path) -> None:
     settings = dataclasses.replace(SETTINGS, base_model=str(tmp_path / "nope"))
     with pytest.raises(ModelNotFoundError, match="nope"):
         MiniLMSeq2SeqBackend().train(TRAIN, VAL, settings, tmp_path / "m")
+
+
+def test_validation_caches_give_the_same_memory_and_plans(
+    trained: tuple[TrainResult, Path, list[tuple[int, int]]],
+) -> None:
+    from mmframework.planner.minilm_seq2seq import _MiniLMJob
+
+    model = MiniLMSeq2SeqBackend().load(trained[1])
+    prompts = [ex.prompt for ex in VAL]
+    direct_memory, direct_mask = model.encode(prompts)
+    direct_plans = model.generate(prompts, constraint=TagSequence(syn.TAGS))
+    job = _MiniLMJob(model)
+    assert job.cache_encoder(VAL)
+    for cached in (False, True):
+        memory, mask = job._encode_cached(prompts, cached=cached)
+        assert torch.equal(mask, direct_mask)
+        assert torch.allclose(memory, direct_memory, atol=1e-5)
+        assert job.planner(cached=cached).generate(prompts, constraint=TagSequence(syn.TAGS)) == direct_plans
+
+
+def test_summary_slot_pools_exactly_the_command_tokens(
+    trained: tuple[TrainResult, Path, list[tuple[int, int]]],
+) -> None:
+    model = MiniLMSeq2SeqBackend().load(trained[1])
+    assert model.summary_token
+    prompts = ["Current knowledge: 1 yellow buoy found\nCommand: cross the gate now\nPlan:", "no command line"]
+    enc = model.tokenize(prompts)
+    pooled = [
+        model.tokenizer.decode(enc["input_ids"][i][enc["summary_mask"][i].bool()]) for i in range(len(prompts))
+    ]
+    assert pooled[0] == "cross the gate now"
+    assert pooled[1] == "[CLS] no command line [SEP]"  # no command: every real token
+    memory, mask = model.encode(prompts)
+    assert memory.shape[1] == enc["input_ids"].shape[1] + 1 and bool(mask[:, 0].all())

@@ -28,12 +28,22 @@ def test_warmup_then_linear_decay_to_zero() -> None:
 
 
 def test_early_stopping_needs_patience_flat_epochs() -> None:
-    history = [3.0, 1.0, 0.5, 0.47, 0.45, 0.44]
+    history = [3.0, 1.0, 0.5, 0.48, 0.47, 0.465]
     stops = [should_stop_early(history[: i + 1], 3, 0.05) for i in range(len(history))]
-    # changes: 2.0, 0.5, 0.03, 0.02, 0.01 -> third flat change comes at epoch 6
+    # relative changes: 67%, 50%, 4%, 2.1%, 1.1% -> third flat change comes at epoch 6
     assert stops == [False, False, False, False, False, True]
     assert not should_stop_early([1.0, 0.99, 0.98, 0.97], 0, 0.05)
     assert not should_stop_early([1.0, 0.99, 0.5, 0.49, 0.48], 3, 0.05)
+
+
+def test_early_stopping_threshold_is_relative_to_the_loss() -> None:
+    # Thesis Table 1, epochs 4-10: every change is below 0.05 in absolute terms, yet the
+    # thesis says the loss never went flat; relative to the loss only the last one is.
+    thesis = [0.1106, 0.0815, 0.0678, 0.0575, 0.0500, 0.0442, 0.0423]
+    assert not any(should_stop_early(thesis[: i + 1], 3, 0.05) for i in range(len(thesis)))
+    tiny = [0.040, 0.0399, 0.0398, 0.0397]
+    assert should_stop_early(tiny, 3, 0.05)
+    assert not should_stop_early([0.040, 0.030, 0.0299, 0.0298], 3, 0.05)
 
 
 def test_best_epoch_is_highest_sequence_accuracy_then_lowest_loss() -> None:
@@ -107,3 +117,12 @@ def test_droppable_lines_keep_prompt_types_recognisable() -> None:
     dropped = droppable_lines(plan + reflect + repeat)
     assert "Answer with:" in dropped and "Instruction: do" in dropped
     assert "Repeat mission: yes" not in dropped  # the only marker of its type
+
+
+def test_command_span_covers_the_words_after_command() -> None:
+    from mmframework.planner.text_prep import command_span
+
+    text = "Current knowledge: nothing\n  Command: cross the gate  \nPlan: pass through"
+    span = command_span(text)
+    assert span is not None and text[span[0] : span[1]].strip() == "cross the gate"
+    assert command_span("Current knowledge: nothing") is None

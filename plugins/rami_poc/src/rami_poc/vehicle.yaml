@@ -181,6 +181,30 @@ dataset:
         - make your way to the waypoint
         - go to the received coordinates
         - reach the goal position
+        - "head over to the waypoint"
+        - "sail to the waypoint"
+        - "drive to the target waypoint"
+        - "go reach the destination point"
+        - "navigate to the received waypoint"
+        - "next up is reaching the waypoint the drone sent us"
+        - "I need you to get to the waypoint as soon as possible"
+        - "could you move to the target coordinates"
+        - "please navigate to the destination we were given"
+        - "waypoint navigation: reach the target"
+        - "take the vehicle to the waypoint"
+        - "steer toward the goal coordinates and reach them"
+        - "reach the waypoint shared by the UAV"
+        - "the UAV sent us a waypoint, go there with autonomous underwater navigation"
+        - "move on to the waypoint now"
+        - "proceed underwater to the destination coordinates"
+        - "we received a target position from the aerial drone, so please navigate there using autonomous underwater navigation"
+        - "first task of the run: get the vehicle to the waypoint received from the UAV"
+        - "go to the goal"
+        - "transit to the waypoint"
+        - "plot a path to the waypoint and follow it"
+        - "I would like the vehicle at the destination point"
+        - "can you bring the AUV to the target location"
+        - "the waypoint has to be reached before anything else, so head there now"
       test:
         - acquire the externally transmitted coordinates and then bring the vehicle to that exact spot
         - the destination has been broadcast by the surface team, proceed there without delay
@@ -212,6 +236,30 @@ dataset:
         - go across the gate
         - drive through the gate
         - pass between the gate buoys
+        - "go between the two gate buoys"
+        - "swim through the gate"
+        - "pass the yellow gate"
+        - "gate crossing, please"
+        - "head through the gate"
+        - "I need you to pass through the gate now"
+        - "could you cross the gate for me"
+        - "the next step is getting through the gate"
+        - "make a pass through the gate"
+        - "steer between the yellow buoys and come out the other side"
+        - "thread the gap between the two yellow buoys"
+        - "cross over the gate line"
+        - "travel through the gate"
+        - "gate task: cross it"
+        - "the gate is the next obstacle, so go through it and continue on the far side"
+        - "please get the vehicle across the gate formed by the two yellow buoys"
+        - "now move past the gate by going between its buoys"
+        - "run the gate crossing"
+        - "perform the gate passage"
+        - "complete the gate traversal"
+        - "we need to pass through the gate to reach the rest of the course, please do it now"
+        - "cruise through the gate"
+        - "slip through the buoy gate"
+        - "execute the pass through the gate"
       test:
         - execute gate transit with both reference positions maintained in visual acquisition
         - proceed through the gate aperture maintaining equidistant spacing from the flanking posts
@@ -241,6 +289,30 @@ dataset:
         - find both gate buoys
         - seek the yellow gate buoys
         - discover the gate buoys
+        - "find the two yellow buoys"
+        - "hunt for the gate buoys"
+        - "locate both yellow buoys of the gate"
+        - "I need the positions of the two gate buoys, just find them for now"
+        - "could you look for the yellow buoys that form the gate"
+        - "now comes finding the gate buoys"
+        - "detect both yellow buoys"
+        - "find the gate"
+        - "locate the gate"
+        - "spot the two yellow buoys"
+        - "scan for the yellow buoys of the gate"
+        - "identify where the gate buoys are"
+        - "figure out where the yellow buoys are"
+        - "gate detection: find both yellow buoys"
+        - "please find the yellow buoys marking the gate"
+        - "before we do anything with the gate, I want you to find its two yellow buoys"
+        - "pinpoint the gate buoys"
+        - "get a fix on both yellow buoys"
+        - "look around for the two yellow buoys of the gate"
+        - "localize the gate buoys"
+        - "track the yellow buoys down"
+        - "we have to know where the gate is, so locate the yellow buoys that define it"
+        - "find the yellow buoy pair"
+        - "go and find the gate buoys"
       test:
         - before any crossing is attempted, establish where the two yellow buoys of the gate are
         - the gate posts are yellow floats, I need both of them located but do not go through
@@ -270,6 +342,30 @@ dataset:
         - make a generic survey
         - start a generic survey
         - explore around
+        - "do a quick survey"
+        - "survey around the vehicle"
+        - "run a generic survey"
+        - "begin a survey"
+        - "execute a general survey"
+        - "have a look around"
+        - "explore nearby"
+        - "scan around you"
+        - "I need a general survey of where we are"
+        - "could you survey the surroundings"
+        - "look around and note anything interesting"
+        - "next on the list is a generic survey of the surroundings"
+        - "survey request: generic, around the current position"
+        - "start surveying"
+        - "perform a sweep of the surroundings"
+        - "explore the nearby waters"
+        - "check out the surroundings"
+        - "a general look around would help, so please run a simple survey before we decide the next step"
+        - "launch a survey"
+        - "take a look around the vehicle"
+        - "do a general exploration"
+        - "go exploring around"
+        - "scout the surroundings"
+        - "survey the surroundings to pick up points of interest"
       test:
         - conduct a broad sweep of the surroundings and note anything that looks interesting
         - perform a generic reconnaissance pattern, collecting points of interest as you go
@@ -301,6 +397,30 @@ dataset:
         - do the mapping of the buoy area
         - parse the potential buoys in the area
         - map the interesting points of the buoy area
+        - "map the coloured buoy area"
+        - "map the coloured buoys"
+        - "buoy area mapping"
+        - "I need a map of the buoy area"
+        - "could you map the area where the coloured buoys are"
+        - "the next step is mapping the buoy field"
+        - "provide a geo-localized map of the buoy positions"
+        - "map the positions of the coloured buoys"
+        - "chart the coloured buoys"
+        - "verify the potential buoys and map the area"
+        - "mapping request: buoy area"
+        - "produce a buoy map"
+        - "map where every coloured buoy sits in the buoy area"
+        - "we need a geo-referenced map of the buoy area for the judges, so please map it now"
+        - "lay out a map of the buoy zone"
+        - "start mapping the buoy area"
+        - "go map the buoy field"
+        - "record the buoy positions in the buoy area"
+        - "check the potential buoys and build the map of the area"
+        - "create the buoy area map"
+        - "please do the mapping of the coloured buoys"
+        - "sketch a map of the area with the coloured buoys"
+        - "map the buoy area so we know where each coloured buoy is"
+        - "map the area containing the coloured buoys"
       test:
         - the buoy area needs to be charted in detail, classify every potential buoy you come across
         - put together a map of the zone where the buoys are expected to be
@@ -330,6 +450,30 @@ dataset:
         - seek the pipeline
         - find the pipeline with the correct id
         - locate the pipeline structure
+        - "find the pipeline structure with the right id"
+        - "locate the pipeline with the given id"
+        - "search for the pipeline structure"
+        - "look for the pipeline structure"
+        - "I need you to find the pipeline"
+        - "could you locate the given pipeline structure"
+        - "next up is finding the pipeline"
+        - "go look for the pipeline"
+        - "hunt for the pipeline"
+        - "pipeline search: find the structure with the correct id"
+        - "track down the pipeline structure"
+        - "find which pipeline structure matches the id"
+        - "we must inspect a specific pipeline later, so first find the structure with the matching id"
+        - "identify the pipeline with the requested id"
+        - "find the requested pipeline"
+        - "locate the assigned pipeline"
+        - "search the seabed for the pipeline structure"
+        - "spot the pipeline structure"
+        - "find the designated pipeline"
+        - "discover the pipeline structure"
+        - "detect the given pipeline structure"
+        - "please search for the pipeline we were assigned"
+        - "look for the pipeline whose console shows the given id"
+        - "pinpoint the pipeline"
       test:
         - somewhere on the seabed there is a pipeline structure, get it located
         - the pipeline with the assigned id must be found before anything else
@@ -359,6 +503,30 @@ dataset:
         - examine the yellow pipes
         - check the yellow pipe
         - verify the pipes for damage
+        - "check the two yellow pipes"
+        - "inspect both pipes for the red marker"
+        - "look for the damage marker on the pipes"
+        - "find which pipe is damaged"
+        - "check the pipes of the pipeline structure"
+        - "I need you to inspect the pipes for damage"
+        - "could you check both yellow pipes for a red marker"
+        - "now comes checking the pipes for damage"
+        - "search both pipes for the damage"
+        - "pipe inspection: look for the red damage marker"
+        - "examine both yellow pipes"
+        - "detect the damaged pipe"
+        - "identify the damaged pipe"
+        - "find the red marker on one of the two pipes"
+        - "check each yellow pipe for damage"
+        - "one of the two pipes carries a red marker showing the damage, please check them and find which one"
+        - "we suspect damage on the pipeline, so inspect both yellow pipes and locate the red marker"
+        - "look over the yellow pipes"
+        - "scan the pipes for damage"
+        - "inspect the pipes connected to the pipeline structure"
+        - "locate the damage on the pipes"
+        - "find the damage on the yellow pipes"
+        - "run the yellow pipe check"
+        - "verify whether one of the pipes is damaged"
       test:
         - are any of the yellow pipes broken? look them over for the red damage marker
         - give the pipes of the structure a careful once-over for signs of damage
@@ -388,6 +556,30 @@ dataset:
         - shut down the valve
         - close the leaking valve
         - block the valve
+        - "close the valve on the damaged pipe"
+        - "shut the valve of the damaged pipe"
+        - "turn the valve shut"
+        - "I need the valve closed"
+        - "could you close the valve"
+        - "next on the list is closing the valve"
+        - "grab the valve and turn it off"
+        - "cut off the flow by closing the valve"
+        - "valve intervention: close it"
+        - "close off the valve"
+        - "rotate the valve to the closed position"
+        - "the damaged pipe is leaking, so go to its valve and shut it"
+        - "please turn off the valve connected to the damaged pipe"
+        - "stop the leak by closing the valve"
+        - "go close the valve"
+        - "close the pipeline valve"
+        - "get the valve closed"
+        - "crank the valve closed"
+        - "turn the valve until it is closed"
+        - "intervene on the pipeline and close the valve"
+        - "operate the valve to close it"
+        - "shut the valve now"
+        - "we have to isolate the damaged pipe, so close its valve while staying in contact with it"
+        - "twist the valve off"
       test:
         - the valve must be shut, do it on the pipe that carries the damage
         - I want that valve closed right away so the leak stops
@@ -417,6 +609,30 @@ dataset:
         - capture the ring
         - snatch the ring
         - grab the ring from the housing
+        - "grab hold of the ring"
+        - "catch the ring pole"
+        - "take the ring out of its housing"
+        - "pull the ring from its housing"
+        - "I need you to catch the ring"
+        - "could you grab the ring"
+        - "the next step is catching the ring"
+        - "extract the ring from its housing"
+        - "clutch the ring"
+        - "catch hold of the ring"
+        - "get hold of the ring"
+        - "pick the ring off the pipe"
+        - "remove the ring"
+        - "ring task: catch it"
+        - "secure the ring in the gripper"
+        - "use the gripper to grab the ring"
+        - "go grab the ring"
+        - "grab the ring and stay at depth"
+        - "the ring-pole needs to be removed from its housing, so catch it"
+        - "latch onto the ring"
+        - "grip the ring"
+        - "detach the ring from its housing"
+        - "snag the ring"
+        - "catch the ring next to the damaged pipe"
       test:
         - the ring sitting on the damaged pipe, I want it in your gripper
         - go and get hold of that ring, remove it from its housing
@@ -446,6 +662,30 @@ dataset:
         - take the ring up
         - fetch the ring and surface
         - catch the ring and surface
+        - "bring the ring to the top"
+        - "take the ring up to the surface"
+        - "grab the ring and surface"
+        - "catch the ring and bring it up"
+        - "I need the ring brought to the surface"
+        - "could you bring the ring up to the surface"
+        - "next up is bringing the ring to the surface"
+        - "recover the ring and come up"
+        - "grab the ring-pole and bring it to the surface"
+        - "haul the ring to the surface"
+        - "deliver the ring to the surface"
+        - "take hold of the ring and ascend"
+        - "collect the ring and return to the surface"
+        - "bring the ring topside"
+        - "ring recovery: catch it and surface"
+        - "pick up the ring and emerge with it"
+        - "the final task is to grab the ring and bring it up to the surface"
+        - "get the ring out of its housing and rise to the surface with it"
+        - "snatch the ring and head up"
+        - "carry the ring up"
+        - "fetch the ring up to the surface"
+        - "take the ring and float up"
+        - "we need the ring on the surface, so catch it and ascend"
+        - "bring the ring back to the surface with you"
       test:
         - I want the ring up here with me on the boat
         - ring to the top, please, and do not drop it on the way
@@ -475,6 +715,30 @@ dataset:
         - get to the surface
         - move to the surface
         - ascend
+        - "surface please"
+        - "go surface"
+        - "come to the surface"
+        - "back to the surface"
+        - "I need you to surface"
+        - "could you come up to the surface"
+        - "now comes surfacing"
+        - "emerge to the surface"
+        - "bring the vehicle to the surface"
+        - "rise up"
+        - "head up"
+        - "ascend now"
+        - "return topside"
+        - "go topside"
+        - "break the surface"
+        - "pop up to the surface"
+        - "we are done down here, so please come back up to the surface"
+        - "surface the vehicle"
+        - "move up to the surface"
+        - "climb to the surface"
+        - "start ascending to the surface"
+        - "resurface now"
+        - "get back to the surface"
+        - "time to surface"
       test:
         - time to come up for air, end the dive
         - I want you topside now
@@ -504,6 +768,30 @@ dataset:
         - look over the main pipe
         - scan the main pipe
         - check the principal pipe
+        - "follow and inspect the main pipe"
+        - "inspect the main pipe for markers"
+        - "check the main pipe markers"
+        - "I need the main pipe checked"
+        - "could you inspect the main pipe"
+        - "next on the list is checking the main pipe"
+        - "follow the main pipe and look for the coloured markers"
+        - "find the main pipe and check it"
+        - "go along the main pipe and check its markers"
+        - "look for the red and green markers on the main pipe"
+        - "check the red and green markers along the main pipe"
+        - "main pipe inspection"
+        - "inspect the length of the main pipe"
+        - "run along the main pipe looking for markers"
+        - "identify the markers on the main pipe"
+        - "the main pipe is six to nine meters long, follow it and detect the coloured markers on it"
+        - "please follow the main pipe and locate its markers"
+        - "track the main pipe"
+        - "examine the main pipe markers"
+        - "check out the main pipe"
+        - "do the main pipe check"
+        - "detect the markers on the main pipe"
+        - "inspect the main pipe from one end to the other"
+        - "we need to know the state of the main pipe, so follow it and check every marker"
       test:
         - how is the main pipe doing? follow it and read its coloured marker
         - give the main pipe an inspection from one end to the other
@@ -533,6 +821,25 @@ dataset:
         - erase memory
         - flush the memory
         - clear all memory
+        - "clear the mission memory"
+        - "erase all memory"
+        - "I need you to clear your memory"
+        - "could you reset the memory"
+        - "forget everything you know"
+        - "start with a blank memory"
+        - "clear everything you remember"
+        - "forget all previous information"
+        - "purge the memory"
+        - "delete everything in memory"
+        - "memory reset"
+        - "wipe all stored knowledge"
+        - "start fresh and clear the memory"
+        - "please empty your memory"
+        - "erase the stored mission knowledge"
+        - "clear the world memory"
+        - "we are starting a new run, so clear the memory and forget all previous findings"
+        - "reinitialize the memory"
+        - "discard the current memory"
       test:
         - start again from a blank memory
         - forget what you know so far
@@ -564,6 +871,29 @@ dataset:
         - land on the seabed
         - print the mission report
         - recharge the batteries
+        - "take a picture of the seabed"
+        - "measure the water depth"
+        - "check the battery level"
+        - "send a status report to the base station"
+        - "turn on the lights"
+        - "film the coral reef"
+        - "dive to twenty meters"
+        - "what time is it"
+        - "order a pizza"
+        - "calibrate the compass"
+        - "measure the current speed"
+        - "deploy a sonar beacon"
+        - "chase the school of fish"
+        - "I need you to measure the oxygen level in the water"
+        - "could you play the radio"
+        - "dock with the mother ship"
+        - "collect a water sample"
+        - "switch on the hydrophone and listen for whales"
+        - "how deep is the ocean here"
+        - "pick up the trash on the seabed"
+        - "translate this message into french"
+        - "tow the boat back to the harbour"
+        - "please open the hatch"
       test:
         - could you snap a picture of the support boat for the press
         - find a spot to dock and start charging
@@ -721,6 +1051,14 @@ dataset:
 # Words the lexical paraphraser may swap. No keyword of the filter is ever replaced by a word outside its
 # field's keywords, or the paraphrased prompt would lose the context that decides the plan; the only
 # keyword with alternatives is `waypoint`, whose alternatives select the same field.
+# The thesis's schedule (batch 8 x 2, warm-up 50, linear decay, patience 3, threshold 0.05) on the
+# embedded default: 5 cheap epochs train the decoder on cached encoder outputs, then 2 LoRA epochs
+# (docs/training.md). About 15 minutes on 2 cores.
+model:
+  training:
+    epochs: 7
+    frozen_encoder_epochs: 5
+
 confidence:
   synonyms:
     waypoint: [target, goal, destination]
