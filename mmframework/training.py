@@ -87,8 +87,8 @@ def output_tags(spec: VehicleSpec, host: PluginHost) -> tuple[str, ...]:
 def train_settings(spec: VehicleSpec, host: PluginHost) -> TrainSettings:
     """``TrainSettings`` from the spec's ``model`` section.
 
-    Settings the spec does not name (e.g. ``frozen_encoder_epochs``) keep the backend defaults
-    unless the spec's training section grows a field of that name.
+    ``frozen_encoder_epochs`` and ``context_oversampling`` keep the backend defaults when the
+    spec leaves them null.
     """
     model = spec.model
     training = model.training

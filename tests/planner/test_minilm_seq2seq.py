@@ -127,7 +127,8 @@ def test_validation_caches_give_the_same_memory_and_plans(
     for cached in (False, True):
         memory, mask = job._encode_cached(prompts, cached=cached)
         assert torch.equal(mask, direct_mask)
-        assert torch.allclose(memory, direct_memory, atol=1e-5)
+        real = mask.bool()  # padded positions are never attended to
+        assert torch.allclose(memory[real], direct_memory[real], atol=1e-5)
         assert job.planner(cached=cached).generate(prompts, constraint=TagSequence(syn.TAGS)) == direct_plans
 
 
