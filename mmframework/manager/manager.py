@@ -259,10 +259,16 @@ class MissionManager:
         confirmed = False
         for asked in range(rounds + 1):
             planned = self._plan(request, outcome)
-            # A plan the operator just confirmed, re-planned unchanged, is accepted whatever its score.
-            if self._is_confident(planned) or (
-                confirmed and previous is not None and planned.tags == previous.tags and not planned.unknown_tags
-            ):
+            if confirmed and previous is not None:
+                # The operator approved the plan shown to them: it runs whatever the re-plan scores. A re-plan
+                # that differs would run something the operator never saw, so it is logged and dropped.
+                if planned.tags != previous.tags:
+                    self.emit(
+                        "confirmed_plan_kept", plan=list(previous.tags), replanned=list(planned.tags), cs=planned.cs
+                    )
+                    return previous
+                return planned
+            if self._is_confident(planned):
                 return planned
             if asked == rounds:
                 break
@@ -282,7 +288,8 @@ class MissionManager:
             answer = self.operator.answer(question)
             outcome.clarifications += 1
             self.emit("clarify", question=question.text, answer=answer, plan=list(planned.tags), cs=planned.cs)
-            confirmed = is_affirmative(answer)
+            # "yes, but ..." adds information: the re-plan decides then, not the confirmation.
+            confirmed = is_affirmative(answer) and "but" not in answer.lower().replace(",", " ").split()
             previous = planned
             request = PlanRequest(
                 command, kind="clarification", clarification=Clarification([t for t in planned.tags], answer)

@@ -107,7 +107,7 @@ class SessionReport:
         data = self.to_dict()
         lines = [f"SESSION REPORT: {self.name}", ""]
         lines.append(f"{'#':>2}  {'command':<44} {'plan':<48} {'CS':>5}  {'status':<9} tasks")
-        for i, o in enumerate(self.outcomes, 1):
+        for i, (o, expected) in enumerate(zip(self.outcomes, self.expected, strict=True), 1):
             cs = f"{o.confidence:5.1f}" if o.confidence is not None else "    -"
             tasks = ", ".join(f"{t.tag}:{t.status}" for t in o.tasks) or "-"
             extra = []
@@ -117,6 +117,8 @@ class SessionReport:
                 extra.append("repeat asked")
             if o.replans:
                 extra.append(f"re-planned x{o.replans}")
+            if expected is not None and o.plan != tuple(expected):
+                extra.append(f"meant: {', '.join(expected)}")
             note = f" [{'; '.join(extra)}]" if extra else ""
             lines.append(f"{i:>2}  {o.command[:44]:<44} {', '.join(o.plan)[:48]:<48} {cs}  {o.status:<9} {tasks}{note}")
         rate = data["task_success_rate"]
@@ -127,11 +129,21 @@ class SessionReport:
             f"succeeded: {data['tasks_succeeded']}   failed: {data['tasks_failed']}   "
             f"aborted: {data['tasks_aborted']}",
             f"task success rate: {rate:.1%}" if rate is not None else "task success rate: -",
+            _plans_line(self.outcomes, self.expected),
             f"mean confidence: {mean:.1f}" if mean is not None else "mean confidence: -",
             f"clarifications: {data['clarifications']}   repeat questions: {data['repeat_questions']}   "
             f"re-plans: {data['replans']}   skips: {data['skips']}",
         ]
         return "\n".join(lines)
+
+
+def _plans_line(outcomes: list[CommandOutcome], expected: list[list[str] | None]) -> str:
+    """How many final plans were the ones the script says the operator meant."""
+    pairs = [(o.plan, tuple(e)) for o, e in zip(outcomes, expected, strict=True) if e is not None]
+    if not pairs:
+        return "plans as meant: - (the script names no expected plans)"
+    hits = sum(plan == meant for plan, meant in pairs)
+    return f"plans as meant: {hits}/{len(pairs)} ({hits / len(pairs):.1%})"
 
 
 def run_script(manager: MissionManager, script: SessionScript) -> SessionReport:

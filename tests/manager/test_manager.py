@@ -11,6 +11,7 @@ import pytest
 from rule_model import Rule, RuleModel
 
 from mmframework.manager import MissionManager, ScriptedOperator
+from mmframework.events import ManagerEvent
 from mmframework.manager.planning import ModelPlanner
 from mmframework.manager.session import open_manager
 from mmframework.manager.session_log import read_session_log
@@ -219,3 +220,38 @@ def test_resume_restores_memory_completed_and_queue(host: PluginHost, tmp_path: 
     assert resumed.completed == ["acquire target", "survey", "map area"]
     assert read_session_log(tmp_path / "session" / "session.jsonl")[0]["kind"] == "resume"
     assert json.loads((tmp_path / "session" / "state.json").read_text())["pending"] == []
+
+
+def test_session_report_counts_and_marks_plans_the_operator_did_not_mean() -> None:
+    from mmframework.manager.manager import CommandOutcome
+    from mmframework.manager.script import SessionReport
+
+    report = SessionReport(
+        "t",
+        outcomes=[
+            CommandOutcome("cross the gate", plan=("pass through",)),
+            CommandOutcome("surface", plan=("surface",)),
+            CommandOutcome("free text", plan=("skip",)),
+        ],
+        expected=[["find yellow buoy", "pass through"], ["surface"], None],
+    )
+    text = report.render()
+    assert "plans as meant: 1/2 (50.0%)" in text
+    assert "meant: find yellow buoy, pass through" in text
+    assert text.count("meant:") == 2  # the summary line and the one wrong plan
+    assert report.to_dict()["plans_as_expected"] == 0.5
+
+
+def test_a_confirmed_plan_runs_even_when_the_replan_differs(host: PluginHost, tmp_path: Path) -> None:
+    rules = [
+        Rule("gate", GATE_0, context="clarification: yes"),  # the re-plan contradicts the confirmation
+        Rule("gate", "pass through", reflection="0.0", context="(?m)^command: cross the gate$"),
+    ]
+    manager, _ = manager_for(host, tmp_path, rules, answers=["yes, that is correct"])
+    events: list[ManagerEvent] = []
+    manager.on_event = events.append
+    outcome = manager.handle("cross the gate")
+    assert outcome.clarifications == 1
+    assert outcome.plan == ("pass through",)
+    kept = [e.data for e in events if e.kind == "confirmed_plan_kept"]
+    assert kept and kept[0]["replanned"] == GATE_0.split(", ")

@@ -139,9 +139,7 @@ def test_summary_slot_pools_exactly_the_command_tokens(
     assert model.summary_token
     prompts = ["Current knowledge: 1 yellow buoy found\nCommand: cross the gate now\nPlan:", "no command line"]
     enc = model.tokenize(prompts)
-    pooled = [
-        model.tokenizer.decode(enc["input_ids"][i][enc["summary_mask"][i].bool()]) for i in range(len(prompts))
-    ]
+    pooled = [model.tokenizer.decode(enc["input_ids"][i][enc["summary_mask"][i].bool()]) for i in range(len(prompts))]
     assert pooled[0] == "cross the gate now"
     assert pooled[1] == "[CLS] no command line [SEP]"  # no command: every real token
     memory, mask = model.encode(prompts)
