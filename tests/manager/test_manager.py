@@ -10,8 +10,8 @@ from pathlib import Path
 import pytest
 from rule_model import Rule, RuleModel
 
-from mmframework.manager import MissionManager, ScriptedOperator
 from mmframework.events import ManagerEvent
+from mmframework.manager import MissionManager, ScriptedOperator
 from mmframework.manager.planning import ModelPlanner
 from mmframework.manager.session import open_manager
 from mmframework.manager.session_log import read_session_log
