@@ -4,7 +4,8 @@ Two are built in and registered through the ``register_paraphrasers`` hook:
 
 * ``lexical`` (default) works with any backend: synonym swaps from ``confidence.synonyms``, filler
   words added, dropped or moved (``confidence.fillers``), and, only above ``HIGH_TEMPERATURE``,
-  another training variation of the same dataset request group or swapped neighbouring words.
+  another training variation of the same dataset request group (for a command that is itself a
+  training variation; test variations are never looked up) or swapped neighbouring words.
   The temperature scales how likely each edit is, so variants stray further as it rises.
   Below ``HIGH_TEMPERATURE`` an edit that adds or drops a keyword-filter keyword is undone,
   so a variant's prompt selects the same memory fields as the original command.
@@ -108,10 +109,12 @@ class LexicalParaphraser:
                 groups.setdefault(member, set()).update(members - {member})
         # Longest phrases first so "pass through" wins over "pass".
         self.synonyms = {k: tuple(sorted(v)) for k, v in sorted(groups.items(), key=lambda kv: -len(kv[0]))}
+        # Only training variations: knowing a test command's request group would leak its label into
+        # OC (a swap to a training variation of the right request flags exactly the wrong plans).
         self.request_of: dict[str, tuple[str, ...]] = {}
         for variations in spec.dataset.requests.values():
             train = tuple(normalise_command(v) for v in variations.train)
-            for text in (*train, *(normalise_command(v) for v in variations.test)):
+            for text in train:
                 self.request_of.setdefault(text.lower(), train)
 
     @classmethod

@@ -99,3 +99,17 @@ def test_keyword_set_matches_whole_words_only(toy_spec: VehicleSpec) -> None:
     assert keywords.present("cross the Gate now") == {"gate"}
     assert keywords.present("gateway to the yellow  buoy") == {"yellow buoy"}
     assert keywords.present("buoy yellow") == frozenset()
+
+
+def test_test_variations_never_reveal_their_request() -> None:
+    # A swap to a training variation of the right request would leak the test label into OC.
+    from mmframework.plugins import make_host
+
+    spec = make_host().load_vehicle("rami_poc")
+    bare = spec.model_copy(update={"confidence": spec.confidence.model_copy(update={"synonyms": {}, "fillers": []})})
+    para = LexicalParaphraser(bare)
+    train = {v.lower() for r in spec.dataset.requests.values() for v in r.train}
+    for request in spec.dataset.requests.values():
+        for command in request.test[:3]:
+            variants = para.paraphrase(command, 7, temperature=1.9, seed=0)
+            assert not train & {v.lower() for v in variants}, command
