@@ -119,9 +119,14 @@ def train_settings(spec: VehicleSpec, host: PluginHost) -> TrainSettings:
     )
 
 
+UNTRAINED_SECTIONS = ("confidence",)
+"""Spec sections that only shape planning, never the dataset or the model: tuning them keeps the model."""
+
+
 def spec_hash(spec: VehicleSpec) -> str:
-    """sha256 of the spec's canonical JSON (sorted keys, no spaces)."""
-    text = json.dumps(spec.model_dump(mode="json"), sort_keys=True, separators=(",", ":"), ensure_ascii=False)
+    """sha256 of the spec's canonical JSON (sorted keys, no spaces), without ``UNTRAINED_SECTIONS``."""
+    data = spec.model_dump(mode="json", exclude=set(UNTRAINED_SECTIONS))
+    text = json.dumps(data, sort_keys=True, separators=(",", ":"), ensure_ascii=False)
     return hashlib.sha256(text.encode("utf-8")).hexdigest()
 
 

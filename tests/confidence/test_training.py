@@ -87,3 +87,18 @@ def test_folder_without_metadata_is_not_a_model(toy_spec: VehicleSpec, host: Plu
     (outcome.adapter_dir / "metadata.json").unlink()
     assert find_adapter(toy_spec, tmp_path) is None
     assert train_vehicle(toy_spec, host, root=tmp_path).trained
+
+
+def test_tuning_confidence_keeps_the_model_but_training_settings_do_not(
+    toy_spec: VehicleSpec, host: PluginHost, tmp_path: Path
+) -> None:
+    first = train_vehicle(toy_spec, host, root=tmp_path)
+    tuned = toy_spec.model_copy(
+        update={"confidence": toy_spec.confidence.model_copy(update={"threshold": 80.0, "oc_temperature": 1.3})}
+    )
+    assert spec_hash(tuned) == spec_hash(toy_spec)
+    again = train_vehicle(tuned, host, root=tmp_path)
+    assert not again.trained and again.adapter_dir == first.adapter_dir
+    training = toy_spec.model.training.model_copy(update={"learning_rate": 1e-3})
+    retuned = toy_spec.model_copy(update={"model": toy_spec.model.model_copy(update={"training": training})})
+    assert spec_hash(retuned) != spec_hash(toy_spec)
