@@ -114,6 +114,18 @@ def command_token_mask(texts: Sequence[str], offsets: torch.Tensor, attention_ma
     return mask
 
 
+def teacher_forcing(vocab: OutputVocab, targets: Sequence[str], max_len: int) -> tuple[torch.Tensor, torch.Tensor]:
+    """Decoder inputs (BOS-shifted, padded) and labels (-100 on padding) of ``targets``."""
+    encoded = [vocab.encode(t)[:max_len] for t in targets]
+    longest = max(len(t) for t in encoded)
+    dec_in = torch.full((len(encoded), longest), vocab.pad_id, dtype=torch.long)
+    labels = torch.full((len(encoded), longest), -100, dtype=torch.long)
+    for i, t in enumerate(encoded):
+        dec_in[i, : len(t)] = torch.tensor([vocab.bos_id, *t[:-1]])
+        labels[i, : len(t)] = torch.tensor(t)
+    return dec_in, labels
+
+
 KVCache = list[tuple[torch.Tensor, torch.Tensor]]
 
 
@@ -380,6 +392,25 @@ class MiniLMPlanner:
         return self.net.with_summary(states, enc["attention_mask"], enc.get("summary_mask"))
 
     @torch.no_grad()
+    def score(self, prompts: Sequence[str], targets: Sequence[str]) -> list[float]:
+        """Teacher-forced cross-entropy of each target, averaged over its tokens (the report's loss)."""
+        if not prompts:
+            return []
+        was_training = self.net.training
+        self.net.eval()
+        try:
+            memory, mask = self.encode_prompts(prompts)
+            dec_in, labels = teacher_forcing(self.vocab, targets, self.net.max_len)
+            logits = self.net.decode(memory, mask, dec_in.to(self._device))
+            token_loss = F.cross_entropy(
+                logits.transpose(1, 2), labels.to(self._device), ignore_index=-100, reduction="none"
+            )
+            counts = (labels != -100).sum(dim=1).clamp(min=1).to(token_loss.dtype)
+            return (token_loss.sum(dim=1) / counts.to(self._device)).tolist()
+        finally:
+            self.net.train(was_training)
+
+    @torch.no_grad()
     def generate(
         self,
         prompts: Sequence[str],
@@ -517,19 +548,8 @@ class _MiniLMJob:
         self._lower: dict[str, torch.Tensor] = {}  # output of the LoRA-free lower layers
         self._summary: dict[str, torch.Tensor] = {}  # command-token masks of the summary slot
 
-    def _targets(self, examples: Sequence[TrainExample]) -> tuple[torch.Tensor, torch.Tensor]:
-        vocab = self._planner.vocab
-        encoded = [vocab.encode(ex.target)[: self._planner.net.max_len] for ex in examples]
-        longest = max(len(t) for t in encoded)
-        dec_in = torch.full((len(encoded), longest), vocab.pad_id, dtype=torch.long)
-        labels = torch.full((len(encoded), longest), -100, dtype=torch.long)
-        for i, t in enumerate(encoded):
-            dec_in[i, : len(t)] = torch.tensor([vocab.bos_id, *t[:-1]])
-            labels[i, : len(t)] = torch.tensor(t)
-        return dec_in, labels
-
     def collate(self, examples: Sequence[TrainExample], *, cached: bool) -> Batch:
-        dec_in, labels = self._targets(examples)
+        dec_in, labels = teacher_forcing(self._planner.vocab, [ex.target for ex in examples], self._planner.net.max_len)
         batch: Batch = {"decoder_input_ids": dec_in, "labels": labels}
         prompts = [ex.prompt for ex in examples]
         if not cached and self._planner.net.split == 0:

@@ -144,3 +144,17 @@ def test_summary_slot_pools_exactly_the_command_tokens(
     assert pooled[1] == "[CLS] no command line [SEP]"  # no command: every real token
     memory, mask = model.encode(prompts)
     assert memory.shape[1] == enc["input_ids"].shape[1] + 1 and bool(mask[:, 0].all())
+
+
+def test_score_is_the_teacher_forced_loss_and_prefers_the_trained_target(
+    trained: tuple[TrainResult, Path, list[tuple[int, int]]],
+) -> None:
+    model = MiniLMSeq2SeqBackend().load(trained[1])
+    examples = [ex for ex in TRAIN if ex.target != "surface"][:4]
+    prompts = [ex.prompt for ex in examples]
+    right = model.score(prompts, [ex.target for ex in examples])
+    wrong = model.score(prompts, ["surface"] * len(examples))
+    assert len(right) == len(examples) and all(r >= 0.0 for r in right)
+    assert sum(right) < sum(wrong)
+    # one example alone scores the same as inside a padded batch
+    assert model.score(prompts[:1], [examples[0].target])[0] == pytest.approx(right[0], rel=1e-4, abs=1e-5)
