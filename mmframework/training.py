@@ -21,6 +21,7 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from mmframework.confidence.scorer import output_tags
 from mmframework.errors import MmfError
 from mmframework.fileio import write_json_atomic
 from mmframework.planner.backend import (
@@ -75,13 +76,6 @@ def apply_overrides(spec: VehicleSpec, overrides: TrainOverrides) -> VehicleSpec
     if overrides.dataset_seed is not None:
         spec = spec.model_copy(update={"dataset": spec.dataset.model_copy(update={"seed": overrides.dataset_seed})})
     return spec
-
-
-def output_tags(spec: VehicleSpec, host: PluginHost) -> tuple[str, ...]:
-    """The planner's output vocabulary: spec tags, then plugins' extra operations, without repeats."""
-    from mmframework.prompts import available_operations
-
-    return tuple(available_operations(spec, host))
 
 
 def train_settings(spec: VehicleSpec, host: PluginHost) -> TrainSettings:

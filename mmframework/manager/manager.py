@@ -18,7 +18,7 @@ from typing import TYPE_CHECKING, Any
 from mmframework.events import ManagerEvent
 from mmframework.prompts.inputs import Clarification, FailureContext, RepeatAnswer
 
-from .operator import Operator, Question, is_affirmative
+from .operator import Operator, Question, is_affirmative, is_plain_confirmation
 from .planning import Planner, PlanOutcome, PlanRequest
 from .state import ManagerState, PendingTask
 from .world import WorldHooks
@@ -288,8 +288,7 @@ class MissionManager:
             answer = self.operator.answer(question)
             outcome.clarifications += 1
             self.emit("clarify", question=question.text, answer=answer, plan=list(planned.tags), cs=planned.cs)
-            # "yes, but ..." adds information: the re-plan decides then, not the confirmation.
-            confirmed = is_affirmative(answer) and "but" not in answer.lower().replace(",", " ").split()
+            confirmed = is_plain_confirmation(answer)
             previous = planned
             request = PlanRequest(
                 command, kind="clarification", clarification=Clarification([t for t in planned.tags], answer)

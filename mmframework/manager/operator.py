@@ -63,6 +63,11 @@ def is_affirmative(text: str) -> bool:
     return cleaned in _YES or (bool(words) and words[0] in _YES and not any(w in {"no", "not", "don't"} for w in words))
 
 
+def is_plain_confirmation(text: str) -> bool:
+    """A yes that adds nothing: "yes, that is correct", but not "yes, but find the buoys first"."""
+    return is_affirmative(text) and "but" not in text.lower().replace(",", " ").split()
+
+
 class ScriptedOperator:
     """Answers from a fixed list, in order; asking more questions than scripted is an error.
 

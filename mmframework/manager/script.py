@@ -83,7 +83,7 @@ class SessionReport:
     def to_dict(self) -> dict[str, Any]:
         tasks = [t for o in self.outcomes for t in o.tasks]
         confidences = [o.confidence for o in self.outcomes if o.confidence is not None]
-        matched = [o.plan == tuple(e) for o, e in zip(self.outcomes, self.expected, strict=True) if e is not None]
+        matched = [m for m in self.plan_matches() if m is not None]
         return {
             "name": self.name,
             "commands_sent": len(self.outcomes),
@@ -103,11 +103,16 @@ class SessionReport:
             "commands": [o.to_dict() for o in self.outcomes],
         }
 
+    def plan_matches(self) -> list[bool | None]:
+        """Per command: whether the final plan is the one the script says the operator meant (None: unsaid)."""
+        return [None if e is None else o.plan == tuple(e) for o, e in zip(self.outcomes, self.expected, strict=True)]
+
     def render(self) -> str:
         data = self.to_dict()
         lines = [f"SESSION REPORT: {self.name}", ""]
         lines.append(f"{'#':>2}  {'command':<44} {'plan':<48} {'CS':>5}  {'status':<9} tasks")
-        for i, (o, expected) in enumerate(zip(self.outcomes, self.expected, strict=True), 1):
+        matches = self.plan_matches()
+        for i, (o, expected, match) in enumerate(zip(self.outcomes, self.expected, matches, strict=True), 1):
             cs = f"{o.confidence:5.1f}" if o.confidence is not None else "    -"
             tasks = ", ".join(f"{t.tag}:{t.status}" for t in o.tasks) or "-"
             extra = []
@@ -117,7 +122,7 @@ class SessionReport:
                 extra.append("repeat asked")
             if o.replans:
                 extra.append(f"re-planned x{o.replans}")
-            if expected is not None and o.plan != tuple(expected):
+            if expected is not None and not match:
                 extra.append(f"meant: {', '.join(expected)}")
             note = f" [{'; '.join(extra)}]" if extra else ""
             lines.append(f"{i:>2}  {o.command[:44]:<44} {', '.join(o.plan)[:48]:<48} {cs}  {o.status:<9} {tasks}{note}")
@@ -129,7 +134,7 @@ class SessionReport:
             f"succeeded: {data['tasks_succeeded']}   failed: {data['tasks_failed']}   "
             f"aborted: {data['tasks_aborted']}",
             f"task success rate: {rate:.1%}" if rate is not None else "task success rate: -",
-            _plans_line(self.outcomes, self.expected),
+            _plans_line(matches),
             f"mean confidence: {mean:.1f}" if mean is not None else "mean confidence: -",
             f"clarifications: {data['clarifications']}   repeat questions: {data['repeat_questions']}   "
             f"re-plans: {data['replans']}   skips: {data['skips']}",
@@ -137,13 +142,12 @@ class SessionReport:
         return "\n".join(lines)
 
 
-def _plans_line(outcomes: list[CommandOutcome], expected: list[list[str] | None]) -> str:
+def _plans_line(matches: list[bool | None]) -> str:
     """How many final plans were the ones the script says the operator meant."""
-    pairs = [(o.plan, tuple(e)) for o, e in zip(outcomes, expected, strict=True) if e is not None]
-    if not pairs:
+    said = [m for m in matches if m is not None]
+    if not said:
         return "plans as meant: - (the script names no expected plans)"
-    hits = sum(plan == meant for plan, meant in pairs)
-    return f"plans as meant: {hits}/{len(pairs)} ({hits / len(pairs):.1%})"
+    return f"plans as meant: {sum(said)}/{len(said)} ({sum(said) / len(said):.1%})"
 
 
 def run_script(manager: MissionManager, script: SessionScript) -> SessionReport:

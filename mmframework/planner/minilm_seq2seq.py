@@ -8,6 +8,7 @@ tags, so the output layer has tens of rows instead of 30,522. Imported lazily.
 
 from __future__ import annotations
 
+import copy
 import importlib.resources
 import json
 import math
@@ -20,6 +21,7 @@ import torch.nn.functional as F
 from peft import LoraConfig, get_peft_model, get_peft_model_state_dict, set_peft_model_state_dict
 from safetensors.torch import load_file, save_file
 from torch import nn
+from torch.nn.utils.rnn import pad_sequence
 from transformers import AutoTokenizer, BertConfig, BertModel, PreTrainedTokenizerBase
 
 from mmframework.planner.backend import (
@@ -400,13 +402,11 @@ class MiniLMPlanner:
         self.net.eval()
         try:
             memory, mask = self.encode_prompts(prompts)
-            dec_in, labels = teacher_forcing(self.vocab, targets, self.net.max_len)
-            logits = self.net.decode(memory, mask, dec_in.to(self._device))
-            token_loss = F.cross_entropy(
-                logits.transpose(1, 2), labels.to(self._device), ignore_index=-100, reduction="none"
-            )
-            counts = (labels != -100).sum(dim=1).clamp(min=1).to(token_loss.dtype)
-            return (token_loss.sum(dim=1) / counts.to(self._device)).tolist()
+            dec_in, labels = (t.to(self._device) for t in teacher_forcing(self.vocab, targets, self.net.max_len))
+            logits = self.net.decode(memory, mask, dec_in)
+            token_loss = F.cross_entropy(logits.transpose(1, 2), labels, ignore_index=-100, reduction="none")
+            counts = (labels != -100).sum(dim=1).clamp(min=1)
+            return (token_loss.sum(dim=1) / counts).tolist()
         finally:
             self.net.train(was_training)
 
@@ -555,31 +555,23 @@ class _MiniLMJob:
         if not cached and self._planner.net.split == 0:
             batch.update({k: v.cpu() for k, v in self._planner.tokenize(prompts).items()})
             return batch
-        cache = self._cache if cached else self._lower
-        if not cached:
-            self._fill(cache, prompts, lower=True)
-        states, mask = self._stack([cache[p] for p in prompts])
+        states, mask, summary = self._cached_states(prompts, cached=cached)
         batch.update({"memory" if cached else "lower": states, "attention_mask": mask})
-        if self._planner.summary_token:
-            batch["summary_mask"] = self._pad([self._summary[p] for p in prompts], mask.shape[1])
+        if summary is not None:
+            batch["summary_mask"] = summary
         return batch
 
-    @staticmethod
-    def _stack(states: Sequence[torch.Tensor]) -> tuple[torch.Tensor, torch.Tensor]:
-        longest = max(s.shape[0] for s in states)
-        out = torch.zeros(len(states), longest, states[0].shape[1])
-        mask = torch.zeros(len(states), longest, dtype=torch.long)
-        for i, s in enumerate(states):
-            out[i, : s.shape[0]] = s
-            mask[i, : s.shape[0]] = 1
-        return out, mask
-
-    @staticmethod
-    def _pad(masks: Sequence[torch.Tensor], length: int) -> torch.Tensor:
-        out = torch.zeros(len(masks), length, dtype=torch.long)
-        for i, m in enumerate(masks):
-            out[i, : m.shape[0]] = m
-        return out
+    def _cached_states(
+        self, prompts: Sequence[str], *, cached: bool
+    ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor | None]:
+        """Padded cached states (full encoder if ``cached``, else the lower layers), mask, summary mask."""
+        cache = self._cache if cached else self._lower
+        self._fill(cache, prompts, lower=not cached)
+        states = pad_sequence([cache[p] for p in prompts], batch_first=True)
+        mask = pad_sequence([torch.ones(cache[p].shape[0], dtype=torch.long) for p in prompts], batch_first=True)
+        if not self._planner.summary_token:
+            return states, mask, None
+        return states, mask, pad_sequence([self._summary[p] for p in prompts], batch_first=True)
 
     def _fill(self, cache: dict[str, torch.Tensor], prompts: Sequence[str], *, lower: bool) -> None:
         """Compute missing cache entries without gradients (eval mode, no dropout)."""
@@ -609,26 +601,21 @@ class _MiniLMJob:
         return True
 
     def planner(self, *, cached: bool = False) -> MiniLMPlanner:
-        """The planner, encoding from this job's caches: validation then costs no frozen layers."""
-        planner = self._planner
-        planner.encode_prompts = lambda prompts: self._encode_cached(prompts, cached=cached)
-        return planner
+        """A view of the planner that encodes from this job's caches: validation runs no frozen layers."""
+        view = copy.copy(self._planner)
+        view.encode_prompts = lambda prompts: self._encode_cached(prompts, cached=cached)
+        return view
 
     def _encode_cached(self, prompts: Sequence[str], *, cached: bool) -> tuple[torch.Tensor, torch.Tensor]:
         net = self._planner.net
         if not cached and net.split == 0:
             return self._planner.encode(prompts)
         device = net.embed.weight.device
-        cache = self._cache if cached else self._lower
-        self._fill(cache, prompts, lower=not cached)
-        states, mask = self._stack([cache[p] for p in prompts])
+        states, mask, summary = self._cached_states(prompts, cached=cached)
         states, mask = states.to(device), mask.to(device)
         if not cached:
             states = net.encode_upper(states, mask)
-        if not self._planner.summary_token:
-            return states, mask
-        summary = self._pad([self._summary[p] for p in prompts], mask.shape[1]).to(device)
-        return net.with_summary(states, mask, summary)
+        return net.with_summary(states, mask, None if summary is None else summary.to(device))
 
     def save(self, directory: Path) -> None:
         self._planner.save(directory)

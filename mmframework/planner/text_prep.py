@@ -106,8 +106,8 @@ def command_span(text: str) -> tuple[int, int] | None:
     for line in text.splitlines(keepends=True):
         stripped = line.strip()
         if stripped.lower().startswith(COMMAND_PREFIX):
-            start = offset + line.index(stripped) + len(COMMAND_PREFIX)
-            return start, offset + line.index(stripped) + len(stripped)
+            begin = offset + line.index(stripped)
+            return begin + len(COMMAND_PREFIX), begin + len(stripped)
         offset += len(line)
     return None
 
