@@ -5,7 +5,7 @@ Factories import their modules only when called, so loading the plugin never imp
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import mmframework
 from mmframework.hookspecs import RegisterBackend, RegisterBehaviour, RegisterParaphraser
@@ -16,16 +16,16 @@ if TYPE_CHECKING:
     from mmframework.spec.models import VehicleSpec
 
 
-def _minilm_seq2seq() -> ModelBackend:
+def _minilm_seq2seq(**options: Any) -> ModelBackend:
     from mmframework.planner.minilm_seq2seq import MiniLMSeq2SeqBackend
 
-    return MiniLMSeq2SeqBackend()
+    return MiniLMSeq2SeqBackend(**options)
 
 
-def _hf_seq2seq() -> ModelBackend:
+def _hf_seq2seq(**options: Any) -> ModelBackend:
     from mmframework.planner import hf_seq2seq
 
-    backend: ModelBackend = hf_seq2seq.HfSeq2SeqBackend()
+    backend: ModelBackend = hf_seq2seq.HfSeq2SeqBackend(**options)
     return backend
 
 

@@ -22,7 +22,7 @@ hookspec = pluggy.HookspecMarker("mmframework")
 
 RegisterVehicle = Callable[[str, Path], None]
 RegisterBehaviour = Callable[[str, Callable[..., Any]], None]
-RegisterBackend = Callable[[str, Callable[[], Any]], None]
+RegisterBackend = Callable[[str, Callable[..., Any]], None]
 RegisterParaphraser = Callable[[str, Callable[..., Any]], None]
 
 
@@ -44,7 +44,10 @@ def register_behaviours(register: RegisterBehaviour) -> None:
 
 @hookspec
 def register_model_backends(register: RegisterBackend) -> None:
-    """Register planner model backends: ``register("minilm-seq2seq", backend_factory)``."""
+    """Register planner model backends: ``register("minilm-seq2seq", factory)``.
+
+    The factory is called as ``factory(**spec.model.backend_options)``.
+    """
 
 
 @hookspec

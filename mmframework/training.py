@@ -136,9 +136,22 @@ def adapter_dir(spec: VehicleSpec, data_hash: str, root: Path | None = None) -> 
     return (root or cache_root()) / f"{spec.vehicle.name}-{key}"
 
 
-def to_train_examples(records: Sequence[Record]) -> list[TrainExample]:
-    """Dataset records as backend examples."""
-    return [TrainExample(r.prompt, r.target, r.batch_id, r.prompt_type) for r in records]
+def to_train_examples(records: Sequence[Record], spec: VehicleSpec | None = None) -> list[TrainExample]:
+    """Dataset records as backend examples; with ``spec``, each labelled with its command's request group.
+
+    Clarification records keep no label: their correction may name another request than the command.
+    """
+    request_of = {plan.id: plan.request for plan in spec.dataset.plans} if spec is not None else {}
+    return [
+        TrainExample(
+            r.prompt,
+            r.target,
+            r.batch_id,
+            r.prompt_type,
+            None if r.prompt_type == "clarification" else request_of.get(r.batch_id),
+        )
+        for r in records
+    ]
 
 
 def package_versions() -> dict[str, str]:
@@ -210,7 +223,12 @@ class TrainPlan:
 def backend_for(spec: VehicleSpec, host: PluginHost) -> ModelBackend:
     """The registered backend named by ``model.backend``."""
     factory = host.model_backends().get(spec.model.backend)
-    backend: ModelBackend = factory()
+    options = spec.model.backend_options
+    try:
+        backend: ModelBackend = factory(**options)
+    except TypeError as exc:  # an unknown or mistyped keyword
+        msg = f"model.backend_options: {spec.model.backend} does not take {sorted(options)}: {exc}"
+        raise MmfError(msg) from None
     return backend
 
 
@@ -258,7 +276,7 @@ def train_vehicle(
         return TrainOutcome(target, False, existing)
     settings = train_settings(effective, host)
     backend = backend_for(effective, host)
-    train, val = to_train_examples(data.train), to_train_examples(data.val)
+    train, val = to_train_examples(data.train, effective), to_train_examples(data.val, effective)
     if on_start is not None:
         on_start(TrainPlan(target, settings, len(train), len(val), effective.model.backend, resume))
     started = time.time()

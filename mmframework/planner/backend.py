@@ -61,12 +61,16 @@ class TrainExample:
         batch_id: Identifier of the dataset batch (examples sharing one output).
         prompt_type: ``"classic"``, ``"clarification"``, ``"failure"``, ``"repeat"``,
             ``"reflection"``, ...; free text, used for reporting and sampling.
+        request: The request group (spec ``dataset.requests``) the prompt's command is a
+            variation of; ``None`` when unknown or when the command is not the whole request
+            (a clarification may correct it). Backends may learn it as a side task.
     """
 
     prompt: str
     target: str
     batch_id: str
     prompt_type: str
+    request: str | None = None
 
 
 @dataclass(frozen=True)

@@ -37,9 +37,10 @@ from mmframework.planner.text_prep import command_span, droppable_lines, encoder
 from mmframework.planner.training_loop import Batch, run_training
 
 NAME = "minilm-seq2seq"
-FORMAT_VERSION = 2
+FORMAT_VERSION = 3
 DEFAULT_TARGET_MODULES = ("query", "key", "value", "dense")
 MAX_INPUT_TOKENS = 256
+REQUEST_LOGIT_SCALE = 10.0  # cosine-style logits: unit-length summaries times this
 CONFIG_FILE = "planner.json"
 
 
@@ -205,6 +206,9 @@ class PlannerNet(nn.Module):
         max_len: Longest output (including BOS).
         hidden: Encoder width (decoder width too).
         split: Number of lower encoder layers without LoRA.
+        requests: Request groups the request slot chooses among (0: no slot).
+        hide_command_tokens: With the slots, the decoder does not attend to the
+            command's own token states (see ``with_summary``).
     """
 
     def __init__(
@@ -219,10 +223,15 @@ class PlannerNet(nn.Module):
         max_len: int,
         hidden: int,
         split: int,
+        requests: int = 0,
+        hide_command_tokens: bool = False,
     ) -> None:
         super().__init__()
         self.encoder = encoder
         self.split = split
+        self.hide_command_tokens = hide_command_tokens
+        self.request_head = nn.Linear(hidden, requests) if requests else None
+        self.request_embed = nn.Parameter(torch.randn(requests, hidden) * 0.3) if requests else None
         self.embed = nn.Embedding(vocab_size, hidden)
         self.pos = nn.Embedding(max_len, hidden)
         self.layers = nn.ModuleList(DecoderLayer(hidden, heads, ff, dropout) for _ in range(layers))
@@ -277,21 +286,51 @@ class PlannerNet(nn.Module):
         return [layer for layer in self.layers if isinstance(layer, DecoderLayer)]
 
     @staticmethod
-    def with_summary(
-        memory: torch.Tensor, attention_mask: torch.Tensor, summary_mask: torch.Tensor | None
-    ) -> tuple[torch.Tensor, torch.Tensor]:
-        """Prepend the mean of the command's token states as one extra memory slot.
+    def command_summary(memory: torch.Tensor, summary_mask: torch.Tensor) -> torch.Tensor:
+        """Mean of the command's token states, ``(batch, 1, hidden)``.
 
         Mean pooling is how all-MiniLM-L6-v2 was trained to embed sentences; frozen,
         that embedding of the command alone separates sibling requests ("find the gate
         buoys" / "cross the gate") that cross-attention over single tokens confuses.
         """
+        weights = summary_mask.to(memory.dtype).unsqueeze(-1)
+        return (memory * weights).sum(dim=1, keepdim=True) / weights.sum(dim=1, keepdim=True).clamp(min=1.0)
+
+    def request_logits(self, summary: torch.Tensor) -> torch.Tensor:
+        """Scores of the request groups for a command summary, ``(batch, requests)``.
+
+        A linear read-out of the normalised sentence embedding: a logistic regression
+        on frozen MiniLM embeddings names the request of unseen paraphrases far more
+        reliably than the decoder learns to (docs/training.md).
+        """
+        assert self.request_head is not None
+        logits: torch.Tensor = self.request_head(F.normalize(summary.squeeze(1), dim=-1) * REQUEST_LOGIT_SCALE)
+        return logits
+
+    def with_summary(
+        self, memory: torch.Tensor, attention_mask: torch.Tensor, summary_mask: torch.Tensor | None
+    ) -> tuple[torch.Tensor, torch.Tensor]:
+        """Prepend the summary slot (the pooled command) and, when trained with one, the request slot.
+
+        The request slot is the request embeddings weighted by the request head's
+        probabilities: the decoder reads which request was made from one vector and
+        learns from the context tokens what that request means in this memory state.
+        With ``hide_command_tokens`` the command reaches the decoder only through the
+        slots: attending to its single tokens let the decoder memorise the training
+        phrasings and misread unseen paraphrases (docs/training.md). A prompt
+        without a command line keeps all its tokens.
+        """
         if summary_mask is None:
             return memory, attention_mask
-        weights = summary_mask.to(memory.dtype).unsqueeze(-1)
-        pooled = (memory * weights).sum(dim=1, keepdim=True) / weights.sum(dim=1, keepdim=True).clamp(min=1.0)
-        ones = torch.ones_like(attention_mask[:, :1])
-        return torch.cat([pooled, memory], dim=1), torch.cat([ones, attention_mask], dim=1)
+        summary = self.command_summary(memory, summary_mask)
+        slots = [summary]
+        if self.request_head is not None and self.request_embed is not None:
+            slots.append((self.request_logits(summary).softmax(dim=-1) @ self.request_embed).unsqueeze(1))
+        if self.hide_command_tokens:
+            has_command = (summary_mask.sum(dim=1) < attention_mask.sum(dim=1)).unsqueeze(1)
+            attention_mask = attention_mask * ~(summary_mask.bool() & has_command)
+        ones = torch.ones_like(attention_mask[:, :1]).expand(-1, len(slots))
+        return torch.cat([*slots, memory], dim=1), torch.cat([ones, attention_mask], dim=1)
 
     def decode(
         self, memory: torch.Tensor, attention_mask: torch.Tensor, decoder_input_ids: torch.Tensor
@@ -328,21 +367,31 @@ class PlannerNet(nn.Module):
         lower: torch.Tensor | None = None,
         memory: torch.Tensor | None = None,
         summary_mask: torch.Tensor | None = None,
+        request_labels: torch.Tensor | None = None,
     ) -> torch.Tensor:
-        """Teacher-forced cross-entropy.
+        """Teacher-forced cross-entropy, plus the request head's in training.
 
         Exactly one of ``memory`` (cached encoder output), ``lower`` (cached output
         of the frozen layers) or ``input_ids`` is used, in that order. ``summary_mask``
         marks the command tokens pooled into the summary slot (``None``: no slot).
+        ``request_labels`` (-100: unknown) train the request head; the side loss is
+        left out in eval mode, so validation loss stays the plan's alone.
         """
         if memory is None:
             if lower is None:
                 assert input_ids is not None
                 lower = self.encode_lower(input_ids, attention_mask)
             memory = self.encode_upper(lower, attention_mask)
-        memory, attention_mask = self.with_summary(memory, attention_mask, summary_mask)
+        encoded = memory
+        memory, attention_mask = self.with_summary(encoded, attention_mask, summary_mask)
         logits = self.decode(memory, attention_mask, decoder_input_ids)
-        return F.cross_entropy(logits.reshape(-1, logits.shape[-1]), labels.reshape(-1))
+        loss = F.cross_entropy(logits.reshape(-1, logits.shape[-1]), labels.reshape(-1))
+        known = request_labels is not None and bool((request_labels != -100).any())
+        if self.training and known and summary_mask is not None and self.request_head is not None:
+            assert request_labels is not None
+            head = self.request_logits(self.command_summary(encoded, summary_mask))
+            loss = loss + F.cross_entropy(head, request_labels, ignore_index=-100)
+        return loss
 
 
 class MiniLMPlanner:
@@ -533,6 +582,8 @@ def build_net(config: dict[str, Any]) -> tuple[PlannerNet, PreTrainedTokenizerBa
         max_len=int(config["max_new_tokens"]) + 1,
         hidden=encoder.config.hidden_size,
         split=split,
+        requests=len(config.get("requests", [])),  # absent before format 3
+        hide_command_tokens=bool(config.get("hide_command_tokens", False)),
     )
     tokenizer = AutoTokenizer.from_pretrained(str(path), local_files_only=True)
     return net, tokenizer
@@ -554,12 +605,22 @@ class _MiniLMJob:
         prompts = [ex.prompt for ex in examples]
         if not cached and self._planner.net.split == 0:
             batch.update({k: v.cpu() for k, v in self._planner.tokenize(prompts).items()})
+            batch.update(self._request_labels(examples))
             return batch
         states, mask, summary = self._cached_states(prompts, cached=cached)
         batch.update({"memory" if cached else "lower": states, "attention_mask": mask})
         if summary is not None:
             batch["summary_mask"] = summary
+        batch.update(self._request_labels(examples))
         return batch
+
+    def _request_labels(self, examples: Sequence[TrainExample]) -> Batch:
+        """``request_labels`` of a batch when the planner has a request slot (-100: no label)."""
+        index = {name: i for i, name in enumerate(self._planner.config.get("requests", []))}
+        if not index:
+            return {}
+        labels = [index.get(ex.request, -100) if ex.request is not None else -100 for ex in examples]
+        return {"request_labels": torch.tensor(labels, dtype=torch.long)}
 
     def _cached_states(
         self, prompts: Sequence[str], *, cached: bool
@@ -634,6 +695,11 @@ class MiniLMSeq2SeqBackend:
             the cost of a LoRA step on CPU.
         summary_token: Give the decoder the mean-pooled command embedding as an extra
             memory slot (see ``PlannerNet.with_summary``).
+        request_slot: With the summary slot, also learn which request group the command
+            is (a side task on the examples' ``request`` labels) and give the decoder
+            that choice as one more slot. Needs ``summary_token``.
+        hide_command_tokens: With the summary slot, let the command reach the decoder
+            only through the slots (``PlannerNet.with_summary``).
     """
 
     name = NAME
@@ -647,9 +713,13 @@ class MiniLMSeq2SeqBackend:
         decoder_dropout: float = 0.1,
         lora_top_layers: int | None = 3,
         summary_token: bool = True,
+        request_slot: bool = True,
+        hide_command_tokens: bool = False,
     ) -> None:
         self.lora_top_layers = lora_top_layers
         self.summary_token = summary_token
+        self.request_slot = request_slot and summary_token
+        self.hide_command_tokens = hide_command_tokens and summary_token
         self.decoder = {
             "layers": decoder_layers,
             "heads": decoder_heads,
@@ -679,6 +749,8 @@ class MiniLMSeq2SeqBackend:
             },
             "drop_lines": sorted(droppable_lines(train)),
             "summary_token": self.summary_token,
+            "requests": sorted({ex.request for ex in train if ex.request is not None}) if self.request_slot else [],
+            "hide_command_tokens": self.hide_command_tokens,
             "max_new_tokens": settings.max_new_tokens,
             "constrained_decoding": settings.constrained_decoding,
             "output_tags": list(settings.output_tags),

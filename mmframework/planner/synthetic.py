@@ -507,7 +507,8 @@ def _example(case: Case, phrases: list[str], rng: random.Random, clarification: 
             correction = rng.choice(CORRECTIONS).format(c=rng.choice(phrases))
             extra = [f"Previous response: {other.plan}", f"Clarification: {correction}"]
     kind = "clarification" if clarification else "classic"
-    return TrainExample(make_prompt(command, memory, extra), case.plan, f"b{CASES.index(case):02d}", kind)
+    request = None if clarification else case.request
+    return TrainExample(make_prompt(command, memory, extra), case.plan, f"b{CASES.index(case):02d}", kind, request)
 
 
 def examples(per_case: int, *, hard: bool, seed: int, cases: tuple[Case, ...] = CASES) -> list[TrainExample]:

@@ -75,6 +75,11 @@ class ModelSpec(StrictModel):
     training: TrainingSettings = Field(default_factory=TrainingSettings, description="Training schedule.")
     generation: GenerationSettings = Field(default_factory=GenerationSettings, description="Decoding settings.")
     constrained_decoding: bool = Field(True, description="Only declared tags separated by ', ' can be generated.")
+    backend_options: dict[str, Any] = Field(
+        default_factory=dict,
+        description="Keyword options of the backend's constructor (minilm-seq2seq: decoder_layers, "
+        "hide_command_tokens, ...; see docs/training.md).",
+    )
 
 
 # --------------------------------------------------------------------------- operations

@@ -102,3 +102,38 @@ def test_tuning_confidence_keeps_the_model_but_training_settings_do_not(
     training = toy_spec.model.training.model_copy(update={"learning_rate": 1e-3})
     retuned = toy_spec.model_copy(update={"model": toy_spec.model.model_copy(update={"training": training})})
     assert spec_hash(retuned) != spec_hash(toy_spec)
+
+
+def test_examples_carry_the_request_of_their_batch_except_clarifications(
+    toy_spec: VehicleSpec, host: PluginHost
+) -> None:
+    from mmframework.dataset import build_dataset
+    from mmframework.training import to_train_examples
+
+    data = build_dataset(toy_spec, host=host)
+    request_of = {plan.id: plan.request for plan in toy_spec.dataset.plans}
+    examples = to_train_examples(data.train, toy_spec)
+    kinds = {ex.prompt_type for ex in examples}
+    assert {"classic", "clarification"} <= kinds
+    for ex in examples:
+        expected = None if ex.prompt_type == "clarification" else request_of.get(ex.batch_id)
+        assert ex.request == expected, ex
+    assert any(ex.request is not None for ex in examples)
+    assert all(ex.request is None for ex in to_train_examples(data.train))  # no spec, no labels
+
+
+def test_backend_options_reach_the_backend_and_unknown_ones_are_a_clear_error(
+    toy_spec: VehicleSpec, host: PluginHost
+) -> None:
+    from mmframework.training import backend_for
+
+    options = {"hide_command_tokens": True, "decoder_layers": 3}
+    model = toy_spec.model.model_copy(update={"backend": "minilm-seq2seq", "backend_options": options})
+    backend = backend_for(toy_spec.model_copy(update={"model": model}), host)
+    assert backend.hide_command_tokens and backend.decoder["layers"] == 3  # type: ignore[attr-defined]
+    assert spec_hash(toy_spec.model_copy(update={"model": model})) != spec_hash(
+        toy_spec.model_copy(update={"model": model.model_copy(update={"backend_options": {}})})
+    )
+    wrong = toy_spec.model.model_copy(update={"backend_options": {"decoder_floors": 3}})
+    with pytest.raises(MmfError, match=r"model\.backend_options: lookup does not take \['decoder_floors'\]"):
+        backend_for(toy_spec.model_copy(update={"model": wrong}), host)

@@ -143,7 +143,23 @@ def test_summary_slot_pools_exactly_the_command_tokens(
     assert pooled[0] == "cross the gate now"
     assert pooled[1] == "[CLS] no command line [SEP]"  # no command: every real token
     memory, mask = model.encode(prompts)
-    assert memory.shape[1] == enc["input_ids"].shape[1] + 1 and bool(mask[:, 0].all())
+    assert memory.shape[1] == enc["input_ids"].shape[1] + 2 and bool(mask[:, :2].all())  # summary, request
+
+
+def test_request_head_learns_the_request_groups_of_its_training_commands(
+    trained: tuple[TrainResult, Path, list[tuple[int, int]]],
+) -> None:
+    model = MiniLMSeq2SeqBackend().load(trained[1])
+    assert model.config["requests"] == sorted({c.request for c in CASES})
+    labelled = [ex for ex in TRAIN if ex.request is not None]
+    assert labelled and all(ex.prompt_type == "classic" for ex in labelled)
+    enc = model.tokenize([ex.prompt for ex in labelled])
+    with torch.no_grad():
+        states = model.net.encode(enc["input_ids"], enc["attention_mask"])
+        guesses = model.net.request_logits(model.net.command_summary(states, enc["summary_mask"])).argmax(-1)
+    names = [model.config["requests"][i] for i in guesses.tolist()]
+    hits = sum(name == ex.request for name, ex in zip(names, labelled, strict=True))
+    assert hits / len(labelled) >= 0.8, (hits, len(labelled))
 
 
 def test_score_is_the_teacher_forced_loss_and_prefers_the_trained_target(
@@ -158,3 +174,21 @@ def test_score_is_the_teacher_forced_loss_and_prefers_the_trained_target(
     assert sum(right) < sum(wrong)
     # one example alone scores the same as inside a padded batch
     assert model.score(prompts[:1], [examples[0].target])[0] == pytest.approx(right[0], rel=1e-4, abs=1e-5)
+
+
+def test_hidden_command_tokens_reach_the_decoder_only_through_the_slots(
+    trained: tuple[TrainResult, Path, list[tuple[int, int]]],
+) -> None:
+    model = MiniLMSeq2SeqBackend().load(trained[1])
+    prompts = ["Current knowledge: 1 yellow buoy found\nCommand: cross the gate now\nPlan:", "no command line"]
+    enc = model.tokenize(prompts)
+    visible_memory, visible = model.encode(prompts)
+    model.net.hide_command_tokens = True
+    hidden_memory, hidden = model.encode(prompts)
+    assert torch.equal(hidden_memory, visible_memory)  # same states, fewer of them attended to
+    command = enc["summary_mask"][0].bool()
+    assert bool(visible[0, 2:][command].all()) and not bool(hidden[0, 2:][command].any())
+    assert torch.equal(hidden[0, 2:][~command], visible[0, 2:][~command])  # the context stays visible
+    assert torch.equal(hidden[1], visible[1])  # no command line: nothing is hidden
+    assert bool(hidden[:, :2].all())
+

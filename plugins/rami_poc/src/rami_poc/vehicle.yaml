@@ -1058,6 +1058,9 @@ model:
   training:
     epochs: 7
     frozen_encoder_epochs: 5
+  # RAMI's requests differ in meaning, which the pooled sentence embedding catches; the decoder reads
+  # the command only through the summary and request slots (docs/training.md: validation 0.894 vs 0.885).
+  backend_options: {hide_command_tokens: true}
 
 confidence:
   synonyms:
