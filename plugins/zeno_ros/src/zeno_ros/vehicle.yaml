@@ -1992,6 +1992,9 @@ model:
     # falling); frozen epochs cost about 35 s each here, LoRA epochs minutes.
     epochs: 10
     frozen_encoder_epochs: 8
+  # No request slot: with it, validation 0.824 against 0.821 without, a tie, so the simpler model; the
+  # pooled sentence embedding blurs the compass words Zeno's requests differ by (docs/training.md).
+  backend_options: {request_slot: false}
 
 confidence:
   synonyms:
