@@ -6,7 +6,7 @@ of the test commands it names right and the ones it misses. A high share says th
 ``minilm-seq2seq`` can carry the command alone (``hide_command_tokens``); a low one says keep the
 command tokens visible (docs/training.md).
 
-    .venv/bin/python benchmarks/request_probe.py [--vehicle rami_poc]
+    .venv/bin/python benchmarks/request_probe.py [--vehicle rami_poc] [--plugins-dir examples]
 """
 
 from __future__ import annotations
@@ -14,6 +14,7 @@ from __future__ import annotations
 import argparse
 import os
 import platform
+from pathlib import Path
 
 import torch
 from nearest_neighbour_baseline import embed  # benchmarks/ is on sys.path when run as a script
@@ -55,8 +56,9 @@ def command_requests(records: list[Record], spec: VehicleSpec) -> list[tuple[str
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--vehicle", default="rami_poc")
+    parser.add_argument("--plugins-dir", type=Path, default=None, help="folder of extra vehicle plugins")
     args = parser.parse_args()
-    host = make_host()
+    host = make_host(args.plugins_dir)
     spec = host.load_vehicle(args.vehicle)
     data = build_dataset(spec, host=host)
     train = command_requests([*data.train, *data.val], spec)
