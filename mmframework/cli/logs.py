@@ -150,7 +150,7 @@ def send_command(
     world = h.make_world(spec, scenario, seed)
     if world is None:
         raise MmfError(f"vehicle {spec.vehicle.name!r} has no world to run missions on (no make_world for it)")
-    results = _dispatch(
+    results = dispatch_missions(
         h,
         spec,
         world,
@@ -171,7 +171,7 @@ class MissionFailedError(MmfError):
     """A dispatched mission failed or was aborted: `mmf send` exits with code 1."""
 
 
-def _dispatch(
+def dispatch_missions(
     h: PluginHost,
     spec: VehicleSpec,
     world: Any,

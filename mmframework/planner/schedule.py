@@ -74,3 +74,41 @@ def best_epoch_index(sequence_accuracies: Sequence[float], val_losses: Sequence[
         range(len(sequence_accuracies)),
         key=lambda i: (-sequence_accuracies[i], val_losses[i], i),
     )
+
+
+# A LoRA step on this project's 2-core machines took 4 to 5 times a frozen-encoder step (RAMI, Zeno).
+FULL_STEP_PRIOR = 5.0
+
+
+class EtaEstimator:
+    """Seconds left in a run whose first steps are cheap (frozen encoder, cached states) and the rest full.
+
+    Each kind of step is timed on its own; until a full step has run, a full step is assumed to cost
+    ``full_to_cheap`` cheap ones, so the estimate during the cheap epochs is not a fraction of the truth.
+
+    Args:
+        cheap_steps: Cheap steps left in the run.
+        full_steps: Full steps left in the run.
+        full_to_cheap: Prior ratio of a full step's time to a cheap one's.
+    """
+
+    def __init__(self, cheap_steps: int, full_steps: int, full_to_cheap: float = FULL_STEP_PRIOR) -> None:
+        self.left = {True: cheap_steps, False: full_steps}
+        self.seconds = {True: 0.0, False: 0.0}
+        self.done = {True: 0, False: 0}
+        self.full_to_cheap = full_to_cheap
+
+    def record(self, seconds: float, *, cheap: bool) -> None:
+        """One finished step of the given kind took ``seconds`` (validation time included)."""
+        self.seconds[cheap] += seconds
+        self.done[cheap] += 1
+        self.left[cheap] = max(0, self.left[cheap] - 1)
+
+    def remaining(self) -> float:
+        """Estimated seconds to the end of the run (0 before any step)."""
+        rates = {kind: self.seconds[kind] / self.done[kind] for kind in (True, False) if self.done[kind]}
+        if not rates:
+            return 0.0
+        cheap = rates.get(True, rates.get(False, 0.0) / self.full_to_cheap)
+        full = rates.get(False, cheap * self.full_to_cheap)
+        return self.left[True] * cheap + self.left[False] * full

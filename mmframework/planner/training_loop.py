@@ -34,7 +34,7 @@ from mmframework.planner.backend import (
     TrainResult,
     TrainSettings,
 )
-from mmframework.planner.schedule import best_epoch_index, linear_warmup_decay, should_stop_early
+from mmframework.planner.schedule import EtaEstimator, best_epoch_index, linear_warmup_decay, should_stop_early
 from mmframework.planner.text_prep import context_dependent_batches, token_accuracy
 
 Batch = dict[str, torch.Tensor]
@@ -247,7 +247,10 @@ def run_training(
     cached_ok = False
     if settings.frozen_encoder_epochs >= first_epoch:
         cached_ok = job.cache_encoder([*train, *val])
-    loop_start = time.perf_counter()
+    cheap_epochs = max(0, min(settings.frozen_encoder_epochs, settings.epochs) - first_epoch + 1) if cached_ok else 0
+    epochs_left = settings.epochs - first_epoch + 1
+    eta = EtaEstimator(steps_per_epoch * cheap_epochs, steps_per_epoch * (epochs_left - cheap_epochs))
+    last_step_at = time.perf_counter()
     for epoch in range(first_epoch, settings.epochs + 1):
         if stopped:
             break
@@ -280,9 +283,11 @@ def run_training(
                 scheduler.step()
                 opt.zero_grad()
                 step += 1
+                now = time.perf_counter()
+                eta.record(now - last_step_at, cheap=cached)
+                last_step_at = now
                 if progress is not None:
-                    per_step = (time.perf_counter() - loop_start) / (step - start_step)
-                    progress(step, total_steps, float(loss.detach()), per_step * (total_steps - step))
+                    progress(step, total_steps, float(loss.detach()), eta.remaining())
         val_loss, tok_acc, seq_acc = evaluate(job, accelerator, val, settings, cached=cached)
         metrics = EpochMetrics(
             epoch=epoch,

@@ -191,4 +191,3 @@ def test_hidden_command_tokens_reach_the_decoder_only_through_the_slots(
     assert torch.equal(hidden[0, 2:][~command], visible[0, 2:][~command])  # the context stays visible
     assert torch.equal(hidden[1], visible[1])  # no command line: nothing is hidden
     assert bool(hidden[:, :2].all())
-

@@ -9,7 +9,7 @@ import pytest
 from mmframework.planner.backend import OneOf, TagSequence, TrainExample
 from mmframework.planner.constraints import TokenTrie, TrieConstraint
 from mmframework.planner.output_vocab import OutputVocab
-from mmframework.planner.schedule import best_epoch_index, linear_warmup_decay, should_stop_early
+from mmframework.planner.schedule import EtaEstimator, best_epoch_index, linear_warmup_decay, should_stop_early
 from mmframework.planner.text_prep import (
     constant_lines,
     context_dependent_batches,
@@ -126,3 +126,18 @@ def test_command_span_covers_the_words_after_command() -> None:
     span = command_span(text)
     assert span is not None and text[span[0] : span[1]].strip() == "cross the gate"
     assert command_span("Current knowledge: nothing") is None
+
+
+def test_eta_prices_the_full_steps_ahead_before_any_has_run() -> None:
+    eta = EtaEstimator(cheap_steps=10, full_steps=10, full_to_cheap=5.0)
+    assert eta.remaining() == 0.0
+    for _ in range(5):
+        eta.record(1.0, cheap=True)
+    assert eta.remaining() == pytest.approx(5 * 1.0 + 10 * 5.0)  # 5 cheap left, 10 full at the prior
+    for _ in range(5):
+        eta.record(1.0, cheap=True)
+    eta.record(3.0, cheap=False)  # measured: the prior gives way
+    assert eta.remaining() == pytest.approx(9 * 3.0)
+    full_only = EtaEstimator(cheap_steps=0, full_steps=4)
+    full_only.record(2.0, cheap=False)
+    assert full_only.remaining() == pytest.approx(3 * 2.0)

@@ -237,7 +237,7 @@ def run_rule_based_session(
     The operator sends each task's tags; after a failed mission with a plan B in ``tasks.plan_b`` they send
     plan B, once per failure, as the operators of thesis 7.3.2 did.
     """
-    from mmframework.cli.logs import _dispatch, effective_operations  # the `mmf send` code path
+    from mmframework.cli.logs import dispatch_missions, effective_operations  # the `mmf send` code path
     from mmframework.memory import MissionMemory
 
     world = host.make_world(spec, None, seed)
@@ -257,7 +257,7 @@ def run_rule_based_session(
                 commands += 1
                 transcript.write(f"$ mmf send zeno_ros {' '.join(repr(t) for t in tags)}\n")
                 with contextlib.redirect_stdout(transcript):
-                    results = _dispatch(
+                    results = dispatch_missions(
                         host,
                         spec,
                         world,
