@@ -225,11 +225,13 @@ class PlannerNet(nn.Module):
         split: int,
         requests: int = 0,
         hide_command_tokens: bool = False,
+        request_forcing: bool = False,
     ) -> None:
         super().__init__()
         self.encoder = encoder
         self.split = split
         self.hide_command_tokens = hide_command_tokens
+        self.request_forcing = request_forcing
         self.request_head = nn.Linear(hidden, requests) if requests else None
         self.request_embed = nn.Parameter(torch.randn(requests, hidden) * 0.3) if requests else None
         self.embed = nn.Embedding(vocab_size, hidden)
@@ -308,7 +310,11 @@ class PlannerNet(nn.Module):
         return logits
 
     def with_summary(
-        self, memory: torch.Tensor, attention_mask: torch.Tensor, summary_mask: torch.Tensor | None
+        self,
+        memory: torch.Tensor,
+        attention_mask: torch.Tensor,
+        summary_mask: torch.Tensor | None,
+        request_labels: torch.Tensor | None = None,
     ) -> tuple[torch.Tensor, torch.Tensor]:
         """Prepend the summary slot (the pooled command) and, when trained with one, the request slot.
 
@@ -318,14 +324,21 @@ class PlannerNet(nn.Module):
         With ``hide_command_tokens`` the command reaches the decoder only through the
         slots: attending to its single tokens let the decoder memorise the training
         phrasings and misread unseen paraphrases (docs/training.md). A prompt
-        without a command line keeps all its tokens.
+        without a command line keeps all its tokens. With ``request_forcing``, training
+        examples with a known request (``request_labels`` not -100) get that request's
+        embedding, so the decoder learns to trust the slot as it trusts its inputs.
         """
         if summary_mask is None:
             return memory, attention_mask
         summary = self.command_summary(memory, summary_mask)
         slots = [summary]
         if self.request_head is not None and self.request_embed is not None:
-            slots.append((self.request_logits(summary).softmax(dim=-1) @ self.request_embed).unsqueeze(1))
+            probs = self.request_logits(summary).softmax(dim=-1)
+            if self.request_forcing and request_labels is not None:
+                known = request_labels != -100
+                forced = F.one_hot(request_labels.clamp(min=0), probs.shape[-1]).to(probs.dtype)
+                probs = torch.where(known.unsqueeze(-1), forced, probs)
+            slots.append((probs @ self.request_embed).unsqueeze(1))
         if self.hide_command_tokens:
             has_command = (summary_mask.sum(dim=1) < attention_mask.sum(dim=1)).unsqueeze(1)
             attention_mask = attention_mask * ~(summary_mask.bool() & has_command)
@@ -383,7 +396,8 @@ class PlannerNet(nn.Module):
                 lower = self.encode_lower(input_ids, attention_mask)
             memory = self.encode_upper(lower, attention_mask)
         encoded = memory
-        memory, attention_mask = self.with_summary(encoded, attention_mask, summary_mask)
+        forcing = request_labels if self.training else None
+        memory, attention_mask = self.with_summary(encoded, attention_mask, summary_mask, forcing)
         logits = self.decode(memory, attention_mask, decoder_input_ids)
         loss = F.cross_entropy(logits.reshape(-1, logits.shape[-1]), labels.reshape(-1))
         known = request_labels is not None and bool((request_labels != -100).any())
@@ -584,6 +598,7 @@ def build_net(config: dict[str, Any]) -> tuple[PlannerNet, PreTrainedTokenizerBa
         split=split,
         requests=len(config.get("requests", [])),  # absent before format 3
         hide_command_tokens=bool(config.get("hide_command_tokens", False)),
+        request_forcing=bool(config.get("request_forcing", False)),
     )
     tokenizer = AutoTokenizer.from_pretrained(str(path), local_files_only=True)
     return net, tokenizer
@@ -715,11 +730,13 @@ class MiniLMSeq2SeqBackend:
         summary_token: bool = True,
         request_slot: bool = True,
         hide_command_tokens: bool = False,
+        request_forcing: bool = False,
     ) -> None:
         self.lora_top_layers = lora_top_layers
         self.summary_token = summary_token
         self.request_slot = request_slot and summary_token
         self.hide_command_tokens = hide_command_tokens and summary_token
+        self.request_forcing = request_forcing and self.request_slot
         self.decoder = {
             "layers": decoder_layers,
             "heads": decoder_heads,
@@ -751,6 +768,7 @@ class MiniLMSeq2SeqBackend:
             "summary_token": self.summary_token,
             "requests": sorted({ex.request for ex in train if ex.request is not None}) if self.request_slot else [],
             "hide_command_tokens": self.hide_command_tokens,
+            "request_forcing": self.request_forcing,
             "max_new_tokens": settings.max_new_tokens,
             "constrained_decoding": settings.constrained_decoding,
             "output_tags": list(settings.output_tags),

@@ -191,3 +191,24 @@ def test_hidden_command_tokens_reach_the_decoder_only_through_the_slots(
     assert torch.equal(hidden[0, 2:][~command], visible[0, 2:][~command])  # the context stays visible
     assert torch.equal(hidden[1], visible[1])  # no command line: nothing is hidden
     assert bool(hidden[:, :2].all())
+
+
+def test_request_forcing_gives_labelled_training_examples_their_own_request(
+    trained: tuple[TrainResult, Path, list[tuple[int, int]]],
+) -> None:
+    model = MiniLMSeq2SeqBackend().load(trained[1])
+    net = model.net
+    assert net.request_embed is not None
+    prompts = ["Current knowledge: 1 yellow buoy found\nCommand: cross the gate now\nPlan:", "Command: surface\nPlan:"]
+    enc = model.tokenize(prompts)
+    with torch.no_grad():
+        states = net.encode(enc["input_ids"], enc["attention_mask"])
+        chosen = net.request_logits(net.command_summary(states, enc["summary_mask"])).argmax(-1)
+        other = (int(chosen[0]) + 1) % net.request_embed.shape[0]  # a request the head did not choose
+        labels = torch.tensor([other, -100])
+        free, _ = net.with_summary(states, enc["attention_mask"], enc["summary_mask"], labels)
+        net.request_forcing = True
+        forced, _ = net.with_summary(states, enc["attention_mask"], enc["summary_mask"], labels)
+    assert torch.allclose(forced[0, 1], net.request_embed[other])
+    assert not torch.allclose(free[0, 1], net.request_embed[other], atol=1e-3)
+    assert torch.equal(forced[1], free[1])  # no label: the head's own choice

@@ -1060,7 +1060,7 @@ model:
     frozen_encoder_epochs: 5
   # RAMI's requests differ in meaning, which the pooled sentence embedding catches; the decoder reads
   # the command only through the summary and request slots (docs/training.md: validation 0.894 vs 0.885).
-  backend_options: {hide_command_tokens: true}
+  backend_options: {hide_command_tokens: true, request_forcing: true}
 
 confidence:
   synonyms:
