@@ -9,6 +9,7 @@ Repeated prompts in a batch are decoded once (decoding is greedy, so they give t
 
 from __future__ import annotations
 
+import itertools
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import asdict, dataclass, field
@@ -103,10 +104,24 @@ class ScoredPlan:
 
 
 def plan_constraint(spec: VehicleSpec, host: PluginHost, constrained: bool | None = None) -> OutputConstraint | None:
-    """``TagSequence`` of the spec's tags plus plugins' extra operations, or None for free decoding."""
+    """``TagSequence`` of the spec's tags plus plugins' extra operations, or None for free decoding.
+
+    A tag may follow itself as many times as it does at most in the spec's dataset plans.
+    """
     if not (spec.model.constrained_decoding if constrained is None else constrained):
         return None
-    return TagSequence(output_tags(spec, host))
+    return TagSequence(output_tags(spec, host), max_repeat=longest_tag_run(spec))
+
+
+def longest_tag_run(spec: VehicleSpec) -> int:
+    """Most times one tag appears in a row in any of the spec's dataset plans (at least 1)."""
+    longest = 1
+    for entry in spec.dataset.plans:
+        run = 1
+        for before, tag in itertools.pairwise(entry.plan):
+            run = run + 1 if tag == before else 1
+            longest = max(longest, run)
+    return longest
 
 
 def output_tags(spec: VehicleSpec, host: PluginHost) -> tuple[str, ...]:

@@ -24,12 +24,15 @@ class TagSequence:
 
     Attributes:
         tags: The declared task tags the planner may emit.
+        max_repeat: How many times in a row one tag may appear (``None``: no limit).
     """
 
     tags: tuple[str, ...]
+    max_repeat: int | None
 
-    def __init__(self, tags: Sequence[str]) -> None:
+    def __init__(self, tags: Sequence[str], max_repeat: int | None = None) -> None:
         object.__setattr__(self, "tags", tuple(tags))
+        object.__setattr__(self, "max_repeat", max_repeat)
 
 
 @dataclass(frozen=True)

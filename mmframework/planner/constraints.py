@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 class _Node:
     children: dict[int, _Node] = field(default_factory=dict)
     value: str | None = None  # set where a complete tag/option ends
+    below: set[str] = field(default_factory=set)  # every value ending here or deeper
 
 
 class TokenTrie:
@@ -25,8 +26,10 @@ class TokenTrie:
     def add(self, ids: Sequence[int], value: str) -> None:
         """Insert ``ids`` as the tokenisation of ``value``."""
         node = self.root
+        node.below.add(value)
         for token in ids:
             node = node.children.setdefault(token, _Node())
+            node.below.add(value)
         node.value = value
 
 
@@ -48,6 +51,8 @@ class TrieConstraint:
         eos_id: Token that ends the output.
         separator_ids: Tokens between two tags; required when ``repeat``.
         repeat: Allow several entries joined by the separator.
+        max_repeat: With ``repeat``, how many times in a row one entry may appear
+            (``None``: no limit). A model once emitted "move to waypoint" seven times.
     """
 
     def __init__(
@@ -57,6 +62,7 @@ class TrieConstraint:
         separator_ids: Sequence[int] = (),
         *,
         repeat: bool,
+        max_repeat: int | None = None,
     ) -> None:
         if repeat and not separator_ids:
             raise ValueError("a repeating constraint needs separator tokens")
@@ -64,6 +70,7 @@ class TrieConstraint:
         self.eos_id = eos_id
         self.repeat = repeat
         self.separator = tuple(separator_ids)
+        self.max_repeat = max_repeat
 
     def start(self) -> ConstraintState:
         """State before the first output token."""
@@ -75,12 +82,23 @@ class TrieConstraint:
             return [self.eos_id]
         if state.sep_pos:
             return [self.separator[state.sep_pos]]
-        allowed = list(state.node.children)
-        if state.node.value is not None:
+        banned = self._used_up(state.parts)
+        node = state.node
+        allowed = [t for t, child in node.children.items() if banned is None or child.below - {banned}]
+        if node.value is not None and node.value != banned:
             allowed.append(self.eos_id)
-            if self.repeat:
-                allowed.append(self.separator[0])
+            after = self._used_up([*state.parts, node.value])
+            if self.repeat and (after is None or self.trie.root.below - {after}):
+                allowed.append(self.separator[0])  # only when some entry may follow
         return allowed
+
+    def _used_up(self, parts: Sequence[str]) -> str | None:
+        """The entry that the last ``max_repeat`` finished entries all were, if any."""
+        limit = self.max_repeat
+        if limit is None or len(parts) < limit:
+            return None
+        last = parts[-limit:]
+        return last[0] if all(part == last[0] for part in last) else None
 
     def advance(self, state: ConstraintState, token: int) -> None:
         """Consume ``token`` (must be allowed) and update ``state`` in place.

@@ -132,7 +132,13 @@ class _Tokens:
             for entry in spec.tags if isinstance(spec, TagSequence) else spec.options:
                 if self.ids(entry):
                     trie.add(self.ids(entry), entry)
-            self._tries[spec] = TrieConstraint(trie, self.eos_id, self.separator, repeat=not isinstance(spec, OneOf))
+            self._tries[spec] = TrieConstraint(
+                trie,
+                self.eos_id,
+                self.separator,
+                repeat=not isinstance(spec, OneOf),
+                max_repeat=spec.max_repeat if isinstance(spec, TagSequence) else None,
+            )
         return self._tries[spec]
 
 

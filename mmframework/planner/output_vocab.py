@@ -78,6 +78,12 @@ class OutputVocab:
                 usable += 1
         if usable == 0:
             raise ValueError(f"no entry of {spec!r} fits the output vocabulary")
-        made = TrieConstraint(trie, self.eos_id, (self.sep_id,), repeat=not isinstance(spec, OneOf))
+        made = TrieConstraint(
+            trie,
+            self.eos_id,
+            (self.sep_id,),
+            repeat=not isinstance(spec, OneOf),
+            max_repeat=spec.max_repeat if isinstance(spec, TagSequence) else None,
+        )
         self._constraints[spec] = made
         return made

@@ -141,3 +141,54 @@ def test_eta_prices_the_full_steps_ahead_before_any_has_run() -> None:
     full_only = EtaEstimator(cheap_steps=0, full_steps=4)
     full_only.record(2.0, cheap=False)
     assert full_only.remaining() == pytest.approx(3 * 2.0)
+
+
+def test_a_tag_repeats_no_more_than_max_repeat_times_in_a_row() -> None:
+    trie = TokenTrie()
+    trie.add([5, 6], "a b")  # "a" is a prefix of "a b"
+    trie.add([5], "a")
+    trie.add([7], "c")
+    con = TrieConstraint(trie, eos_id=0, separator_ids=[1], repeat=True, max_repeat=2)
+    state = con.start()
+    for token in (5, 1, 5):
+        con.advance(state, token)
+    assert sorted(con.allowed(state)) == [0, 1, 6]  # "a, a" may end or go on
+    con.advance(state, 1)
+    assert sorted(con.allowed(state)) == [5, 7]  # 5 still leads to "a b"
+    con.advance(state, 5)
+    assert con.allowed(state) == [6]  # a third "a" cannot end here: only "a b" goes on
+    con.advance(state, 6)
+    con.advance(state, 1)
+    assert sorted(con.allowed(state)) == [5, 7]
+    con.advance(state, 5)
+    assert sorted(con.allowed(state)) == [0, 1, 6]  # after "a b", "a" is allowed again
+    only = TokenTrie()
+    only.add([7], "c")
+    single = TrieConstraint(only, eos_id=0, separator_ids=[1], repeat=True, max_repeat=1)
+    state = single.start()
+    single.advance(state, 7)
+    assert single.allowed(state) == [0]  # no separator when nothing may follow
+    unlimited = TrieConstraint(only, eos_id=0, separator_ids=[1], repeat=True)
+    state = unlimited.start()
+    unlimited.advance(state, 7)
+    assert sorted(unlimited.allowed(state)) == [0, 1]
+
+
+def test_plan_constraint_allows_the_longest_run_of_the_spec_plans() -> None:
+    from mmframework.confidence.scorer import longest_tag_run, plan_constraint
+    from mmframework.plugins import make_host
+
+    host = make_host()
+    rami = host.load_vehicle("rami_poc")
+    assert longest_tag_run(rami) == 2  # find yellow buoy, find yellow buoy, pass through
+    constraint = plan_constraint(rami, host)
+    assert isinstance(constraint, TagSequence) and constraint.max_repeat == 2
+    vocab = OutputVocab.build(list(constraint.tags))
+    trie = vocab.constraint(constraint)
+    state = trie.start()
+    for word in ["find", "yellow", "buoy,", "find", "yellow", "buoy,", "find"]:
+        trie.advance(state, vocab.encode(word.rstrip(","))[0])
+        if word.endswith(","):
+            trie.advance(state, vocab.sep_id)
+    yellow = vocab.encode("yellow")[0]
+    assert yellow not in trie.allowed(state)  # a third "find yellow buoy" is not allowed
