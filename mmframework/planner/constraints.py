@@ -9,6 +9,8 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
+from mmframework.planner.backend import OutputConstraint, TagSequence
+
 
 @dataclass
 class _Node:
@@ -71,6 +73,15 @@ class TrieConstraint:
         self.repeat = repeat
         self.separator = tuple(separator_ids)
         self.max_repeat = max_repeat
+
+    @classmethod
+    def for_spec(
+        cls, trie: TokenTrie, eos_id: int, separator_ids: Sequence[int], spec: OutputConstraint
+    ) -> TrieConstraint:
+        """The constraint ``spec`` asks for over ``trie``: a repeating tag sequence or a single option."""
+        if isinstance(spec, TagSequence):
+            return cls(trie, eos_id, separator_ids, repeat=True, max_repeat=spec.max_repeat)
+        return cls(trie, eos_id, separator_ids, repeat=False)
 
     def start(self) -> ConstraintState:
         """State before the first output token."""

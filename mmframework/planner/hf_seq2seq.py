@@ -22,7 +22,6 @@ from transformers import AutoModelForSeq2SeqLM, AutoTokenizer, PreTrainedModel, 
 from transformers.utils import logging as hf_logging
 
 from mmframework.planner.backend import (
-    OneOf,
     OutputConstraint,
     ProgressCallback,
     TagSequence,
@@ -132,13 +131,7 @@ class _Tokens:
             for entry in spec.tags if isinstance(spec, TagSequence) else spec.options:
                 if self.ids(entry):
                     trie.add(self.ids(entry), entry)
-            self._tries[spec] = TrieConstraint(
-                trie,
-                self.eos_id,
-                self.separator,
-                repeat=not isinstance(spec, OneOf),
-                max_repeat=spec.max_repeat if isinstance(spec, TagSequence) else None,
-            )
+            self._tries[spec] = TrieConstraint.for_spec(trie, self.eos_id, self.separator, spec)
         return self._tries[spec]
 
 

@@ -214,12 +214,25 @@ class PlannerNet(nn.Module):
         examples with a known request (``request_labels`` not -100) get that request's
         embedding, so the decoder learns to trust the slot as it trusts its inputs.
         """
+        memory, attention_mask, _ = self._with_slots(memory, attention_mask, summary_mask, request_labels)
+        return memory, attention_mask
+
+    def _with_slots(
+        self,
+        memory: torch.Tensor,
+        attention_mask: torch.Tensor,
+        summary_mask: torch.Tensor | None,
+        request_labels: torch.Tensor | None,
+    ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor | None]:
+        """``with_summary``, plus the request head's logits (None without a request slot)."""
         if summary_mask is None:
-            return memory, attention_mask
+            return memory, attention_mask, None
         summary = self.command_summary(memory, summary_mask)
         slots = [summary]
+        logits = None
         if self.request_head is not None and self.request_embed is not None:
-            probs = self.request_logits(summary).softmax(dim=-1)
+            logits = self.request_logits(summary)
+            probs = logits.softmax(dim=-1)
             if self.request_forcing and request_labels is not None:
                 known = request_labels != -100
                 forced = F.one_hot(request_labels.clamp(min=0), probs.shape[-1]).to(probs.dtype)
@@ -229,7 +242,7 @@ class PlannerNet(nn.Module):
             has_command = (summary_mask.sum(dim=1) < attention_mask.sum(dim=1)).unsqueeze(1)
             attention_mask = attention_mask * ~(summary_mask.bool() & has_command)
         ones = torch.ones_like(attention_mask[:, :1]).expand(-1, len(slots))
-        return torch.cat([*slots, memory], dim=1), torch.cat([ones, attention_mask], dim=1)
+        return torch.cat([*slots, memory], dim=1), torch.cat([ones, attention_mask], dim=1), logits
 
     def decode(
         self, memory: torch.Tensor, attention_mask: torch.Tensor, decoder_input_ids: torch.Tensor
@@ -281,14 +294,10 @@ class PlannerNet(nn.Module):
                 assert input_ids is not None
                 lower = self.encode_lower(input_ids, attention_mask)
             memory = self.encode_upper(lower, attention_mask)
-        encoded = memory
-        forcing = request_labels if self.training else None
-        memory, attention_mask = self.with_summary(encoded, attention_mask, summary_mask, forcing)
+        labels_in_use = request_labels if self.training else None
+        memory, attention_mask, head = self._with_slots(memory, attention_mask, summary_mask, labels_in_use)
         logits = self.decode(memory, attention_mask, decoder_input_ids)
         loss = F.cross_entropy(logits.reshape(-1, logits.shape[-1]), labels.reshape(-1))
-        known = request_labels is not None and bool((request_labels != -100).any())
-        if self.training and known and summary_mask is not None and self.request_head is not None:
-            assert request_labels is not None
-            head = self.request_logits(self.command_summary(encoded, summary_mask))
-            loss = loss + F.cross_entropy(head, request_labels, ignore_index=-100)
+        if head is not None and labels_in_use is not None and bool((labels_in_use != -100).any()):
+            loss = loss + F.cross_entropy(head, labels_in_use, ignore_index=-100)
         return loss

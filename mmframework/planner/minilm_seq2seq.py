@@ -334,29 +334,23 @@ class _MiniLMJob:
         self._cache: dict[str, torch.Tensor] = {}  # full encoder output (frozen epochs)
         self._lower: dict[str, torch.Tensor] = {}  # output of the LoRA-free lower layers
         self._summary: dict[str, torch.Tensor] = {}  # command-token masks of the summary slot
+        self._request_index = {name: i for i, name in enumerate(planner.config.get("requests", []))}
 
     def collate(self, examples: Sequence[TrainExample], *, cached: bool) -> Batch:
         dec_in, labels = teacher_forcing(self._planner.vocab, [ex.target for ex in examples], self._planner.net.max_len)
         batch: Batch = {"decoder_input_ids": dec_in, "labels": labels}
+        if self._request_index:  # the planner has a request slot; -100: no label
+            ids = [self._request_index.get(ex.request or "", -100) for ex in examples]
+            batch["request_labels"] = torch.tensor(ids, dtype=torch.long)
         prompts = [ex.prompt for ex in examples]
         if not cached and self._planner.net.split == 0:
             batch.update({k: v.cpu() for k, v in self._planner.tokenize(prompts).items()})
-            batch.update(self._request_labels(examples))
             return batch
         states, mask, summary = self._cached_states(prompts, cached=cached)
         batch.update({"memory" if cached else "lower": states, "attention_mask": mask})
         if summary is not None:
             batch["summary_mask"] = summary
-        batch.update(self._request_labels(examples))
         return batch
-
-    def _request_labels(self, examples: Sequence[TrainExample]) -> Batch:
-        """``request_labels`` of a batch when the planner has a request slot (-100: no label)."""
-        index = {name: i for i, name in enumerate(self._planner.config.get("requests", []))}
-        if not index:
-            return {}
-        labels = [index.get(ex.request, -100) if ex.request is not None else -100 for ex in examples]
-        return {"request_labels": torch.tensor(labels, dtype=torch.long)}
 
     def _cached_states(
         self, prompts: Sequence[str], *, cached: bool

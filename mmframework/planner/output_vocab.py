@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
 
-from mmframework.planner.backend import OneOf, OutputConstraint, TagSequence
+from mmframework.planner.backend import OutputConstraint, TagSequence
 from mmframework.planner.constraints import TokenTrie, TrieConstraint
 from mmframework.planner.text_prep import output_words
 
@@ -78,12 +78,6 @@ class OutputVocab:
                 usable += 1
         if usable == 0:
             raise ValueError(f"no entry of {spec!r} fits the output vocabulary")
-        made = TrieConstraint(
-            trie,
-            self.eos_id,
-            (self.sep_id,),
-            repeat=not isinstance(spec, OneOf),
-            max_repeat=spec.max_repeat if isinstance(spec, TagSequence) else None,
-        )
+        made = TrieConstraint.for_spec(trie, self.eos_id, (self.sep_id,), spec)
         self._constraints[spec] = made
         return made
