@@ -3,7 +3,8 @@
 Two are built in and registered through the ``register_paraphrasers`` hook:
 
 * ``lexical`` (default) works with any backend: synonym swaps from ``confidence.synonyms``, filler
-  words added, dropped or moved (``confidence.fillers``), and, only above ``HIGH_TEMPERATURE``,
+  words added, dropped or moved (``confidence.fillers``), words of longer commands left out
+  (``confidence.word_dropout``; never a keyword, a negation or a quantity), and, only above ``HIGH_TEMPERATURE``,
   another training variation of the same dataset request group (for a command that is itself a
   training variation; test variations are never looked up) or swapped neighbouring words.
   The temperature scales how likely each edit is, so variants stray further as it rises.
@@ -35,6 +36,15 @@ HIGH_TEMPERATURE = 1.0
 
 MAX_RETRIES = 4
 """Extra draws per variant to avoid repeating an earlier variant."""
+
+MIN_DROPOUT_WORDS = 5
+"""Commands shorter than this keep all their words: each word of a short command carries its meaning."""
+
+NEVER_DROPPED = frozenset(
+    "not no nor never don't dont do does without but yet only except unless both all every each none "
+    "one two three four five first second third last then after before and or".split()
+)
+"""Words whose loss can flip a command's meaning ("do not go through", "both buoys", "then surface")."""
 
 DEFAULT_PARAPHRASE_PROMPT = "Paraphrase the following command, keeping its meaning: {command}"
 
@@ -102,6 +112,9 @@ class LexicalParaphraser:
     def __init__(self, spec: VehicleSpec) -> None:
         self.keywords = KeywordSet(filter_keywords(spec))
         self.fillers = tuple(normalise_command(f).lower() for f in spec.confidence.fillers if f.strip())
+        self.word_dropout = spec.confidence.word_dropout
+        keyword_words = {w for k in self.keywords.keywords for w in _WORDS.findall(k.lower())}
+        self.protected = NEVER_DROPPED | keyword_words | {w.lower() for w in spec.confidence.protected_words}
         groups: dict[str, set[str]] = {}
         for phrase, alternatives in spec.confidence.synonyms.items():
             members = {normalise_command(p).lower() for p in (phrase, *alternatives) if p.strip()}
@@ -154,7 +167,7 @@ class LexicalParaphraser:
         text = original
         if temperature > HIGH_TEMPERATURE:
             text = self._swap_request(text, temperature, rng)
-        for edit in (self._synonyms, self._fillers, self._word_order):
+        for edit in (self._synonyms, self._fillers, self._word_order, self._dropout):
             candidate = normalise_command(edit(text, temperature, rng))
             if keep is not None and self.keywords.present(candidate) != keep:
                 continue  # undo: the variant would select a different context
@@ -210,6 +223,21 @@ class LexicalParaphraser:
             i = rng.randrange(len(words) - 1)
             words[i], words[i + 1] = words[i + 1], words[i]
         return " ".join(words)
+
+
+    def _dropout(self, text: str, temperature: float, rng: random.Random) -> str:
+        # Leaving words out moves a sentence embedding further than a synonym does, so a plan that
+        # hangs on one word of a long command shows it (docs/confidence.md: OC AUROC with and without).
+        words = text.split()
+        chance = min(0.9, self.word_dropout * temperature)
+        if chance <= 0 or len(words) < MIN_DROPOUT_WORDS:
+            return text
+        kept = [w for w in words if self._protected(w) or rng.random() >= chance]
+        return " ".join(kept) if len(kept) >= MIN_DROPOUT_WORDS - 2 else text
+
+    def _protected(self, word: str) -> bool:
+        bare = word.lower().strip(",.;:!?\"'()")
+        return bare in self.protected or any(ch.isdigit() for ch in bare)
 
 
 class ModelParaphraser:

@@ -3,7 +3,8 @@
 Every variant of a request is generated in one batch: one ``generate`` call for the original
 plan, one for all Observed Consistency plans and one for all Self-reflection answers, so a plan
 with full confidence costs three calls (plus one per variant set with the ``model`` paraphraser).
-Repeated prompts in a batch are decoded once (decoding is greedy, so they give the same output).
+Repeated prompts in a batch are decoded once (decoding is greedy, so they give the same output),
+unless ``confidence.oc_plan_temperature`` samples the OC plans.
 ``score_confidence_batch`` goes further and scores many requests in the same two calls.
 """
 
@@ -199,8 +200,14 @@ def score_confidence_batch(
         paraphraser.paraphrase(r.command, conf.n_src, temperature=conf.src_temperature, seed=seed + 1) for r in requests
     ]
     oc_prompts = [r.prompt_for(v) for r, vs in zip(requests, oc_variants, strict=True) for v in vs]
-    known = {r.prompt: r.plan for r in requests if r.prompt is not None}
-    oc_plans = _generate_unique(planner, oc_prompts, constraint, known)
+    if conf.oc_plan_temperature > 0:
+        # Sampled plans: a repeated variant is a fresh draw, so every prompt is decoded.
+        oc_plans = planner.generate(
+            oc_prompts, constraint=constraint, temperature=conf.oc_plan_temperature, seed=seed + 2
+        )
+    else:
+        known = {r.prompt: r.plan for r in requests if r.prompt is not None}
+        oc_plans = _generate_unique(planner, oc_prompts, constraint, known)
     src_prompts = [
         reflection_prompt(spec, r.prompt_for(v), r.plan)
         for r, vs in zip(requests, src_variants, strict=True)

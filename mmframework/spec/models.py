@@ -343,6 +343,11 @@ class DatasetSpec(StrictModel):
 class ConfidenceSpec(StrictModel):
     n_oc: int = Field(7, ge=1, description="Command variants for Observed Consistency.")
     oc_temperature: float = Field(0.9, ge=0, description="Paraphrase temperature for OC variants.")
+    oc_plan_temperature: float = Field(
+        1.0,
+        ge=0,
+        description="Sampling temperature of the OC variants' plans; 0 plans them greedily like the thesis.",
+    )
     n_src: int = Field(5, ge=1, description="Command variants for Self-reflection Certainty.")
     src_temperature: float = Field(0.3, ge=0, description="Paraphrase temperature for SRC variants.")
     beta: float = Field(0.8, ge=0, le=1, description="CS = beta*OC + (1-beta)*SRC.")
@@ -352,6 +357,18 @@ class ConfidenceSpec(StrictModel):
     fillers: list[str] = Field(
         default_factory=lambda: ["please", "now", "could you"],
         description="Words the lexical paraphraser may add or drop.",
+    )
+    word_dropout: float = Field(
+        0.15,
+        ge=0,
+        le=1,
+        description="Lexical paraphraser: chance, at temperature 1, that each droppable word of a command "
+        "of 5 or more words is left out (keywords and negation words never are).",
+    )
+    protected_words: list[str] = Field(
+        default_factory=list,
+        description="Words the lexical paraphraser never drops, besides keyword-filter keywords and "
+        "the built-in negation and quantity words.",
     )
 
 

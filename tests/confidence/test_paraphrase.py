@@ -113,3 +113,39 @@ def test_test_variations_never_reveal_their_request() -> None:
         for command in request.test[:3]:
             variants = para.paraphrase(command, 7, temperature=1.9, seed=0)
             assert not train & {v.lower() for v in variants}, command
+
+
+def _bare(spec: VehicleSpec, **update: object) -> VehicleSpec:
+    """``spec`` without synonyms and fillers, so word dropout is the only edit left."""
+    confidence = spec.confidence.model_copy(update={"synonyms": {}, "fillers": [], **update})
+    return spec.model_copy(update={"confidence": confidence})
+
+
+LONG_COMMAND = "do not pass through the gate yet, just find both of the 2 yellow buoys for me"
+
+
+def test_word_dropout_leaves_out_words_of_long_commands_only(toy_spec: VehicleSpec) -> None:
+    para = LexicalParaphraser(_bare(toy_spec, word_dropout=0.5))
+    variants = [v for seed in range(10) for v in para.paraphrase(LONG_COMMAND, 7, temperature=0.9, seed=seed)]
+    assert any(len(v.split()) < len(LONG_COMMAND.split()) for v in variants)
+    # every variant keeps the original word order: it is the command with some words left out
+    for variant in variants:
+        words = iter(LONG_COMMAND.split())
+        assert all(w in words for w in variant.split()), variant
+    short = {v for seed in range(10) for v in para.paraphrase("pass through the gate", 7, temperature=0.9, seed=seed)}
+    assert short == {"pass through the gate"}
+
+
+def test_word_dropout_never_drops_keywords_negations_quantities_or_numbers(toy_spec: VehicleSpec) -> None:
+    para = LexicalParaphraser(_bare(toy_spec, word_dropout=1.0, protected_words=["me"]))
+    never = {"do", "not", "gate", "yet", "both", "2", "buoys", "me"} & set(LONG_COMMAND.split())
+    for seed in range(10):
+        for variant in para.paraphrase(LONG_COMMAND, 7, temperature=0.9, seed=seed):
+            assert never <= set(variant.replace(",", "").split()), variant
+
+
+def test_no_word_dropout_keeps_every_word(toy_spec: VehicleSpec) -> None:
+    para = LexicalParaphraser(_bare(toy_spec, word_dropout=0.0))
+    assert {v for seed in range(5) for v in para.paraphrase(LONG_COMMAND, 7, temperature=0.9, seed=seed)} == {
+        LONG_COMMAND
+    }

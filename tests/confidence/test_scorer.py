@@ -138,7 +138,12 @@ def test_model_paraphraser_keeps_keywords_at_low_temperature(toy_spec: VehicleSp
     assert variants == ["cross the gate"] * 3
 
 
-def test_repeated_variants_are_decoded_once(toy_spec: VehicleSpec, host: PluginHost) -> None:
+def _confidence(spec: VehicleSpec, **update: object) -> VehicleSpec:
+    return spec.model_copy(update={"confidence": spec.confidence.model_copy(update=update)})
+
+
+def test_repeated_variants_are_decoded_once_when_greedy(toy_spec: VehicleSpec, host: PluginHost) -> None:
+    toy_spec = _confidence(toy_spec, oc_plan_temperature=0.0)
     planner = LookupPlanner(plans={"cross the gate": "pass through", "v1": "surface"})
     para = FixedParaphraser(["cross the gate", "v1", "v1", "cross the gate", "v1", "v1", "v1"], ["s1"] * 5)
     memory = MissionMemory(toy_spec, {"buoys_found": 2})
@@ -158,3 +163,28 @@ def test_repeated_variants_are_decoded_once(toy_spec: VehicleSpec, host: PluginH
     assert conf.oc_plans == ("pass through", "surface", "surface", "pass through", "surface", "surface", "surface")
     assert conf.oc == pytest.approx(200 / 7)
     assert len(conf.src_answers) == 5
+
+
+def test_sampled_oc_plans_decode_every_variant(toy_spec: VehicleSpec, host: PluginHost) -> None:
+    # With oc_plan_temperature the OC plans are draws: a repeated variant and the original command
+    # are decoded again, at that temperature, in the same single call.
+    sampled = _confidence(toy_spec, oc_plan_temperature=1.0)
+    planner = LookupPlanner(plans={"cross the gate": "pass through", "v1": "surface"})
+    para = FixedParaphraser(["cross the gate", "v1", "v1", "cross the gate", "v1", "v1", "v1"], ["s1"] * 5)
+    memory = MissionMemory(sampled, {"buoys_found": 2})
+
+    def prompt_for(command: str) -> str:
+        return build_prompt(sampled, memory, command, host=host)
+
+    (conf,) = score_confidence_batch(
+        sampled,
+        planner,
+        [ConfidenceRequest("cross the gate", "pass through", prompt_for, prompt_for("cross the gate"))],
+        paraphraser=para,
+        constraint=None,
+        seed=4,
+    )
+    oc_call, src_call = planner.calls
+    assert len(oc_call.prompts) == 7 and (oc_call.temperature, oc_call.seed) == (1.0, 6)
+    assert src_call.temperature == 0.0
+    assert conf.oc == pytest.approx(200 / 7)
