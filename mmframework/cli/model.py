@@ -143,7 +143,7 @@ def plan_command(
     as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
     verbose: Annotated[bool, typer.Option("--verbose", help="Also print the prompt.")] = False,
     confidence: Annotated[bool, typer.Option("--confidence", help="Also compute OC, SRC and CS.")] = False,
-    seed: Annotated[int, typer.Option("--seed", help="Paraphraser seed.")] = 0,
+    seed: Annotated[int, typer.Option("--seed", help="Seed of the paraphrases and of the sampled OC plans.")] = 0,
     adapter: Annotated[Path | None, typer.Option("--adapter", help="Model folder instead of the cache.")] = None,
 ) -> None:
     """Plan one command with the trained model (and, with --confidence, say whether to ask back)."""
@@ -205,7 +205,7 @@ def evaluate_command(
     target_error: Annotated[
         float, typer.Option("--target-error", min=0.0, max=1.0, help="Accepted-plan error for the suggested threshold.")
     ] = 0.05,
-    seed: Annotated[int, typer.Option("--seed", help="Paraphraser seed.")] = 0,
+    seed: Annotated[int, typer.Option("--seed", help="Seed of the paraphrases and of the sampled OC plans.")] = 0,
     adapter: Annotated[Path | None, typer.Option("--adapter", help="Model folder instead of the cache.")] = None,
 ) -> None:
     """Evaluate the trained model: the thesis's detailed metrics report plus confidence calibration."""

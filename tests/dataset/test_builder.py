@@ -20,7 +20,7 @@ def _plan_records(dataset: Dataset) -> list[Record]:
     return [r for r in (*dataset.train, *dataset.val) if r.prompt_type != "self_reflection"]
 
 
-def test_shape_matches_the_thesis(rami_dataset: Dataset) -> None:
+def test_shape_matches_the_thesis(rami_dataset: Dataset, rami_spec: VehicleSpec) -> None:
     stats = rami_dataset.stats
     assert stats.unique_patterns == 22  # the 21 patterns of thesis 7.1, plus skip
     assert stats.plan_examples == 21 * 100 + 15
@@ -29,7 +29,8 @@ def test_shape_matches_the_thesis(rami_dataset: Dataset) -> None:
     assert stats.max_per_pattern == 100
     assert stats.test == 21 * 10 + 2  # one tenth of each batch
     assert stats.test_patterns["clear memory"] == 2
-    assert sum(stats.self_reflection.values()) == 22 * 20
+    assert rami_spec.dataset.self_reflection_per_batch == 60
+    assert sum(stats.self_reflection.values()) == 22 * 60
 
 
 def test_every_batch_has_the_prompt_type_ratio(rami_dataset: Dataset) -> None:
@@ -64,7 +65,7 @@ def test_clarifications_both_confirm_and_correct(rami_dataset: Dataset) -> None:
 
 def test_split_is_a_shuffled_eighty_twenty(rami_dataset: Dataset) -> None:
     total = len(rami_dataset.train) + len(rami_dataset.val)
-    assert total == 2115 + 440
+    assert total == 2115 + 22 * 60
     assert len(rami_dataset.val) == round(total * 0.2)
     first = [r.batch_id for r in rami_dataset.train[:50]]
     assert len(set(first)) > 10, "train is not shuffled"
@@ -137,7 +138,7 @@ def test_self_reflection_answers_match_the_judged_plan(rami_dataset: Dataset, ra
         else:
             assert record.reflected_plan not in every_plan
             assert set(record.reflected_plan) & set(right)
-    assert counts == {"1.0": 176, "0.0": 176, "0.5": 88}
+    assert counts == {"1.0": 528, "0.0": 528, "0.5": 264}  # 2 : 2 : 1 of 22 batches x 60
 
 
 def test_same_seed_gives_identical_files(rami_spec: VehicleSpec, rami_dataset: Dataset, tmp_path: Path) -> None:
@@ -171,7 +172,12 @@ def test_written_files_hold_the_records(rami_dataset: Dataset, tmp_path: Path) -
 
 @pytest.mark.parametrize("prompt_type", ["classic", "clarification", "self_reflection"])
 def test_record_fields_per_prompt_type(rami_dataset: Dataset, prompt_type: str) -> None:
-    record = next(r for r in rami_dataset.train if r.prompt_type == prompt_type)
+    # A self-reflection record judges a plan prompt, so one over a failure prompt carries its fields too.
+    record = next(
+        r
+        for r in rami_dataset.train
+        if r.prompt_type == prompt_type and (prompt_type != "self_reflection" or r.previous_response is None)
+    )
     keys = set(record.to_dict())
     base = {"prompt", "target", "prompt_type", "batch_id", "command", "memory", "context_dependent"}
     expected = {

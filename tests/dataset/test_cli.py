@@ -26,7 +26,7 @@ def test_rami_poc_prints_the_thesis_summary(tmp_path: Path, capsys: pytest.Captu
         "- Plan: 1. find yellow buoy 2. pass through: 100",
         "- Plan: 1. clear memory: 15",
         "- Total examples: 212",
-        "- Total examples: 440 (1.0 176, 0.5 88, 0.0 176)",
+        "- Total examples: 1320 (1.0 528, 0.5 264, 0.0 528)",
     ):
         assert line in printed.splitlines(), line
     assert sorted(p.name for p in out.iterdir()) == ["stats.json", "test.jsonl", "train.jsonl", "val.jsonl"]

@@ -139,7 +139,9 @@ dataset:
   clarification_ratio: 0.3
   validation_fraction: 0.2
   test_fraction: 0.1
-  self_reflection_per_batch: 20
+  # Three times the default: with 20, the model answered its own training self-reflection prompts no
+  # better than the majority answer, and SRC was worse than chance (docs/training.md).
+  self_reflection_per_batch: 60
   seed: 13
   confirmations:
     - yes, that is correct
