@@ -41,8 +41,9 @@ MIN_DROPOUT_WORDS = 5
 """Commands shorter than this keep all their words: each word of a short command carries its meaning."""
 
 NEVER_DROPPED = frozenset(
-    "not no nor never don't dont do does without but yet only except unless both all every each none "
-    "one two three four five first second third last then after before and or".split()
+    {"not", "no", "nor", "never", "don't", "dont", "do", "does", "without", "but", "yet", "only", "except"}
+    | {"unless", "both", "all", "every", "each", "none", "one", "two", "three", "four", "five"}
+    | {"first", "second", "third", "last", "then", "after", "before", "and", "or"}
 )
 """Words whose loss can flip a command's meaning ("do not go through", "both buoys", "then surface")."""
 
@@ -223,7 +224,6 @@ class LexicalParaphraser:
             i = rng.randrange(len(words) - 1)
             words[i], words[i + 1] = words[i + 1], words[i]
         return " ".join(words)
-
 
     def _dropout(self, text: str, temperature: float, rng: random.Random) -> str:
         # Leaving words out moves a sentence embedding further than a synonym does, so a plan that
