@@ -27,6 +27,11 @@ from mmframework.spec.models import VehicleSpec
 from mmframework.training import to_train_examples
 
 
+def scores(x: torch.Tensor, weights: torch.Tensor, bias: torch.Tensor) -> torch.Tensor:
+    """The regression's class scores of normalised embeddings (cosine features scaled by 10)."""
+    return x @ weights * 10 + bias
+
+
 def fit_logistic_regression(x: torch.Tensor, y: torch.Tensor, classes: int) -> tuple[torch.Tensor, torch.Tensor]:
     """Weights and bias of a multinomial logistic regression on cosine-scaled features."""
     weights = torch.zeros(x.shape[1], classes, requires_grad=True)
@@ -35,7 +40,7 @@ def fit_logistic_regression(x: torch.Tensor, y: torch.Tensor, classes: int) -> t
 
     def closure() -> torch.Tensor:
         optimiser.zero_grad()
-        loss = torch.nn.functional.cross_entropy(x @ weights * 10 + bias, y) + 1e-4 * (weights**2).sum()
+        loss = torch.nn.functional.cross_entropy(scores(x, weights, bias), y) + 1e-4 * (weights**2).sum()
         loss.backward()
         return loss
 
@@ -72,7 +77,7 @@ def main() -> None:
     y = torch.tensor([index[r] for _, r in train])
     weights, bias = fit_logistic_regression(x, y, len(names))
     test_x = embed([c for c, _ in test], tokenizer, model)
-    guesses = (test_x @ weights * 10 + bias).argmax(dim=1).tolist()
+    guesses = scores(test_x, weights, bias).argmax(dim=1).tolist()
     right = sum(names[g] == r for g, (_, r) in zip(guesses, test, strict=True))
     print(f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} cores")
     print(f"vehicle {args.vehicle}: {len(train)} training commands, {len(test)} test commands, {len(names)} requests")

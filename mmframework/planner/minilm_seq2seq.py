@@ -430,6 +430,8 @@ class MiniLMSeq2SeqBackend:
             that choice as one more slot. Needs ``summary_token``.
         hide_command_tokens: With the summary slot, let the command reach the decoder
             only through the slots (``PlannerNet.with_summary``).
+        request_forcing: With the request slot, training examples with a known request
+            get that request's embedding in the slot instead of the head's mixture.
     """
 
     name = NAME
