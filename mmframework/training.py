@@ -117,9 +117,17 @@ UNTRAINED_SECTIONS = ("confidence",)
 """Spec sections that only shape planning, never the dataset or the model: tuning them keeps the model."""
 
 
+LATER_OPTIONAL_FIELDS = (("dataset", "mirrors"),)
+"""Fields added to the spec later: left empty, they are not hashed, so older models keep their folder."""
+
+
 def spec_hash(spec: VehicleSpec) -> str:
     """sha256 of the spec's canonical JSON (sorted keys, no spaces), without ``UNTRAINED_SECTIONS``."""
     data = spec.model_dump(mode="json", exclude=set(UNTRAINED_SECTIONS))
+    # An empty section added after models were trained must not orphan them.
+    for section, name in LATER_OPTIONAL_FIELDS:
+        if not data[section][name]:
+            del data[section][name]
     text = json.dumps(data, sort_keys=True, separators=(",", ":"), ensure_ascii=False)
     return hashlib.sha256(text.encode("utf-8")).hexdigest()
 

@@ -28,6 +28,7 @@ from mmframework.prompts.inputs import plan_text
 from mmframework.templating import render_string
 
 from .batches import Batch, PlanEntry, share
+from .mirrors import training_variations
 from .records import SELF_REFLECTION, Record
 from .states import StateSampler, freeze_state
 
@@ -87,6 +88,7 @@ class ExampleMaker:
         self._all_plans = {b.plan for b in self.batches}
         # One snapshot: a plugin may re-read its operations file at every call; the dataset uses one list.
         self.operations = available_operations(spec, host)
+        self.train_variations = training_variations(spec)
 
     # ------------------------------------------------------------------ plan batches
 
@@ -106,8 +108,9 @@ class ExampleMaker:
 
     def _decks(self, batch: Batch, split: Split, rng: random.Random) -> dict[str, CommandDeck]:
         requests = sorted({e.plan.request for e in batch.entries})
-        variations = self.spec.dataset.requests
-        return {r: CommandDeck(getattr(variations[r], split), rng) for r in requests}
+        if split == "train":
+            return {r: CommandDeck(self.train_variations[r], rng) for r in requests}
+        return {r: CommandDeck(self.spec.dataset.requests[r].test, rng) for r in requests}
 
     def _situation(self, entry: PlanEntry, decks: dict[str, CommandDeck], rng: random.Random) -> _Situation:
         k = rng.randrange(len(entry.plan.memory))

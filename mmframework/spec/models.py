@@ -296,6 +296,23 @@ class RequestVariations(StrictModel):
     test: list[str] = Field(min_length=1, description="Harder test command variations.")
 
 
+class RequestMirror(StrictModel):
+    """A symmetry of the requests: a phrasing of one request, words swapped, is a phrasing of another."""
+
+    words: dict[str, str] = Field(
+        min_length=1,
+        description="Word to its mirror image, applied both ways and to whole words only (east: west, NE: NW).",
+    )
+    requests: dict[str, str] = Field(
+        min_length=1,
+        description="Request group to its mirror group, both ways: each gets the other's mirrored train variations.",
+    )
+    unless: list[str] = Field(
+        default_factory=list,
+        description="Words that pin a phrasing to one request (a landmark in one quadrant): never mirrored.",
+    )
+
+
 class DatasetSpec(StrictModel):
     examples_per_batch: int = Field(100, ge=1, description="Examples per output plan (thesis: 100).")
     clarification_ratio: float = Field(0.3, ge=0, le=1, description="Share of clarification examples (70/30).")
@@ -334,6 +351,11 @@ class DatasetSpec(StrictModel):
         description="jinja2 expressions over memory fields that every generated memory state satisfies.",
     )
     requests: dict[str, RequestVariations] = Field(description="Request group name to command variations.")
+    mirrors: list[RequestMirror] = Field(
+        default_factory=list,
+        description="Symmetries of the requests, applied in order (a later one also mirrors the earlier ones' "
+        "output): train variations only; a mirrored text that is a test variation is dropped.",
+    )
     plans: list[DatasetPlan] = Field(min_length=1, description="One entry per expected output plan.")
 
 

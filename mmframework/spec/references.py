@@ -104,6 +104,7 @@ def _check_dataset(spec: VehicleSpec, fields: list[str]) -> None:
             for j, text in enumerate(getattr(variations, part)):
                 if not text.strip():
                     raise SpecError("empty command variation", field=f"dataset.requests.{name}.{part}.{j}")
+    _check_mirrors(spec)
     for i, plan in enumerate(spec.dataset.plans):
         path = f"dataset.plans.{i}"
         if plan.request not in spec.dataset.requests:
@@ -136,3 +137,16 @@ def _check_dataset(spec: VehicleSpec, fields: list[str]) -> None:
                         check_memory_value(field, option)
                     except ValueError as exc:
                         raise SpecError(str(exc), field=f"{path}.memory.{k}.{name}") from None
+
+
+def _check_mirrors(spec: VehicleSpec) -> None:
+    known = sorted(spec.dataset.requests)
+    for i, mirror in enumerate(spec.dataset.mirrors):
+        path = f"dataset.mirrors.{i}"
+        for source, image in mirror.requests.items():
+            for end, name in (("", source), (f".{source}", image)):
+                if name not in spec.dataset.requests:
+                    raise SpecError(f"unknown request {name!r} (known: {_known(known)})", field=f"{path}.requests{end}")
+        for word, image in mirror.words.items():
+            if not word.strip() or not image.strip() or word.lower() == image.lower():
+                raise SpecError("a mirrored word needs a different, non-empty image", field=f"{path}.words.{word}")

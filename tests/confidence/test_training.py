@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import hashlib
+import json
 from pathlib import Path
 
 import pytest
@@ -9,7 +11,7 @@ import pytest
 from mmframework.confidence.testing import LookupPlanner
 from mmframework.errors import MmfError
 from mmframework.plugins import PluginHost
-from mmframework.spec.models import VehicleSpec
+from mmframework.spec.models import RequestMirror, VehicleSpec
 from mmframework.training import (
     TrainOverrides,
     adapter_dir,
@@ -43,6 +45,17 @@ def test_overrides_change_the_hash(toy_spec: VehicleSpec) -> None:
     assert (small.model.training.epochs, small.dataset.examples_per_batch, small.dataset.seed) == (1, 4, 3)
     assert spec_hash(small) != spec_hash(toy_spec)
     assert spec_hash(toy_spec) == spec_hash(toy_spec.model_copy())
+
+
+def test_mirrors_change_the_hash_only_when_declared(toy_spec: VehicleSpec) -> None:
+    # Left empty, the later field is not hashed: the hash is the one of a spec without it.
+    data = toy_spec.model_dump(mode="json", exclude={"confidence"})
+    del data["dataset"]["mirrors"]
+    text = json.dumps(data, sort_keys=True, separators=(",", ":"), ensure_ascii=False)
+    assert spec_hash(toy_spec) == hashlib.sha256(text.encode("utf-8")).hexdigest()
+    mirror = RequestMirror(words={"go": "come"}, requests={"gate": "up"})
+    mirrored = toy_spec.model_copy(update={"dataset": toy_spec.dataset.model_copy(update={"mirrors": [mirror]})})
+    assert spec_hash(mirrored) != spec_hash(toy_spec)
 
 
 def test_cache_root_and_folder_name(toy_spec: VehicleSpec, monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:
