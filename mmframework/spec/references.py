@@ -144,9 +144,10 @@ def _check_mirrors(spec: VehicleSpec) -> None:
     for i, mirror in enumerate(spec.dataset.mirrors):
         path = f"dataset.mirrors.{i}"
         for source, image in mirror.requests.items():
-            for end, name in (("", source), (f".{source}", image)):
+            # A bad key is reported on the mapping, a bad value on its key.
+            for name, field in ((source, f"{path}.requests"), (image, f"{path}.requests.{source}")):
                 if name not in spec.dataset.requests:
-                    raise SpecError(f"unknown request {name!r} (known: {_known(known)})", field=f"{path}.requests{end}")
+                    raise SpecError(f"unknown request {name!r} (known: {_known(known)})", field=field)
         for word, image in mirror.words.items():
             if not word.strip() or not image.strip() or word.lower() == image.lower():
                 raise SpecError("a mirrored word needs a different, non-empty image", field=f"{path}.words.{word}")
