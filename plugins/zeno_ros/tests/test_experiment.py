@@ -10,7 +10,7 @@ from collections.abc import Sequence
 from pathlib import Path
 
 import pytest
-from zeno_ros.experiment.harness import run_sessions
+from zeno_ros.experiment.harness import SESSIONS_FOLDER, replace_session_logs, run_sessions
 from zeno_ros.experiment.report import ExperimentInputs, build_report, describe, write_report
 from zeno_ros.experiment.resources import ResourceSampler, rss_mb
 from zeno_ros.experiment.sessions import experiment_sessions, load_operators, load_tasks
@@ -116,6 +116,21 @@ def test_describe_and_the_resource_sampler() -> None:
         ResourceSampler(interval=0)
 
 
+def test_a_new_run_s_session_logs_replace_the_last_run_s(tmp_path: Path) -> None:
+    logs, partial = tmp_path / SESSIONS_FOLDER, tmp_path / "partial"
+    (logs / "set1_training" / "operator_1" / "slm").mkdir(parents=True)
+    (logs / "set1_training" / "operator_1" / "slm" / "session-1797200000.jsonl").write_text("old\n", encoding="utf-8")
+    (partial / "set1_training" / "operator_1" / "slm").mkdir(parents=True)
+    (partial / "set1_training" / "operator_1" / "slm" / "session.jsonl").write_text("new\n", encoding="utf-8")
+    replace_session_logs(partial, logs)
+    assert not partial.exists()
+    assert [p.name for p in (logs / "set1_training" / "operator_1" / "slm").iterdir()] == ["session.jsonl"]
+    first = tmp_path / "first_run"
+    first.mkdir()
+    replace_session_logs(first, tmp_path / "never_written")  # the first run: no old logs to remove
+    assert (tmp_path / "never_written").is_dir() and not first.exists()
+
+
 def test_unknown_vehicle_and_vehicle_without_harness(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
     assert main(["experiment", "no_such_vehicle", "--out", str(tmp_path)]) == 1
     assert "no_such_vehicle" in capsys.readouterr().err
@@ -129,7 +144,13 @@ def test_mmf_experiment_quick_end_to_end(
 ) -> None:
     """Trains the small quick model into a fresh cache (minutes on 2 cores) and runs one session per set."""
     monkeypatch.setenv("MMF_CACHE_DIR", str(tmp_path / "cache"))
+    stale = tmp_path / "out" / SESSIONS_FOLDER / "set1_training" / "operator_9"
+    stale.mkdir(parents=True)
     assert main(["experiment", "zeno_ros", "--quick", "--out", str(tmp_path / "out")]) == 0
+    logs = tmp_path / "out" / SESSIONS_FOLDER
+    assert not stale.exists() and not (tmp_path / "out" / f".{SESSIONS_FOLDER}.partial").exists()
+    assert sorted(p.name for p in logs.iterdir()) == ["set1_training", "set2_test", "set3_order"]
+    assert all(p.name == "session.jsonl" for p in logs.glob("*/*/slm/session*.jsonl"))
     report = json.loads((tmp_path / "out" / "zeno_ros-experiment.json").read_text(encoding="utf-8"))
     assert report["quick"] is True and report["sessions_per_set"] == 1
     assert {s["set"] for s in report["sessions"]} == {"set1_training", "set2_test", "set3_order"}

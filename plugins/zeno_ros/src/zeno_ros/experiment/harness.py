@@ -9,6 +9,7 @@ cache) and uses a small model with one session per set, for CI; the full run use
 
 from __future__ import annotations
 
+import shutil
 import time
 from collections.abc import Callable, Sequence
 from pathlib import Path
@@ -153,7 +154,21 @@ def run_experiment(
     progress("evaluating the planner on the test split")
     accuracy = test_accuracy(trained_spec, host, model, overrides)
     progress(f"test sequence accuracy {accuracy['sequence_accuracy']:.4f}")
-    results = run_sessions(host, spec, model, sessions, tasks, out / SESSIONS_FOLDER, progress)
+    partial = out / f".{SESSIONS_FOLDER}.partial"
+    shutil.rmtree(partial, ignore_errors=True)
+    results = run_sessions(host, spec, model, sessions, tasks, partial, progress)
     inputs = ExperimentInputs(info, accuracy, time.perf_counter() - started, quick, per_set)
     md, _, _ = write_report(build_report(results, inputs), out)
+    replace_session_logs(partial, out / SESSIONS_FOLDER)
     return md
+
+
+def replace_session_logs(partial: Path, logs: Path) -> None:
+    """Put this run's session logs where the last run's were.
+
+    The logs are written aside and swapped in only after the report, so a run that fails keeps the last
+    report's logs, and a finished run leaves no log of an older run beside its own (the manager would
+    otherwise keep each old session log, renamed).
+    """
+    shutil.rmtree(logs, ignore_errors=True)
+    partial.rename(logs)
