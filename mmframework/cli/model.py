@@ -54,17 +54,18 @@ class ProgressBar:
 
 
 def epoch_table(history: Sequence[EpochMetrics] | Sequence[dict[str, Any]]) -> str:
-    """The per-epoch table, like thesis Table 1."""
+    """The per-epoch table, like thesis Table 1, with the plans' own sequence accuracy added."""
     lines = [
         f"{'Epoch (Step)':<14}{'Training Loss':>15}{'Validation Loss':>17}{'Token Accuracy':>16}"
-        f"{'Sequence Accuracy':>19}"
+        f"{'Sequence Accuracy':>19}{'Plan Accuracy':>15}"
     ]
     for h in history:
         row = h if isinstance(h, dict) else h.__dict__
         label = f"{row['epoch']} ({row['steps']})"
+        plans = row.get("plan_accuracy")  # absent from the history of older models
         lines.append(
             f"{label:<14}{row['train_loss']:>15.4f}{row['val_loss']:>17.4f}{row['token_accuracy']:>16.4f}"
-            f"{row['sequence_accuracy']:>19.4f}"
+            f"{row['sequence_accuracy']:>19.4f}{'-' if plans is None else f'{plans:.4f}':>15}"
         )
     return "\n".join(lines)
 

@@ -140,6 +140,9 @@ class EpochMetrics:
         sequence_accuracy: Share of validation examples generated exactly.
         seconds: Wall time of the epoch including validation.
         steps: Optimiser steps done so far (cumulative).
+        plan_accuracy: Sequence accuracy of the validation plans alone, without the
+            self-reflection answers (whose targets are a judgement, not a plan); ``None``
+            in the history of models trained before it was measured.
     """
 
     epoch: int
@@ -149,6 +152,7 @@ class EpochMetrics:
     sequence_accuracy: float
     seconds: float
     steps: int
+    plan_accuracy: float | None = None
 
 
 @dataclass(frozen=True)

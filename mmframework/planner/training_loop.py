@@ -17,7 +17,7 @@ import tempfile
 import time
 from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import Any, Protocol
+from typing import Any, NamedTuple, Protocol
 
 import torch
 from accelerate import Accelerator
@@ -125,6 +125,15 @@ def _epoch_order(n: int, weights: Sequence[int], seed: int, epoch: int, rank: in
     return order[rank::world]
 
 
+class ValidationScores(NamedTuple):
+    """What one pass over the validation examples measured."""
+
+    loss: float
+    token_accuracy: float
+    sequence_accuracy: float
+    plan_accuracy: float | None
+
+
 def evaluate(
     job: TrainJob,
     accelerator: Accelerator,
@@ -133,8 +142,8 @@ def evaluate(
     batch_size: int = 32,
     *,
     cached: bool = False,
-) -> tuple[float, float, float]:
-    """Validation loss (teacher forcing), token accuracy and sequence accuracy.
+) -> ValidationScores:
+    """Validation loss (teacher forcing), token accuracy and sequence accuracy, overall and of the plans.
 
     Args:
         job: The backend job.
@@ -145,14 +154,15 @@ def evaluate(
         cached: Read frozen-encoder outputs (``job.cache_encoder(val)`` was called).
 
     Returns:
-        ``(val_loss, token_accuracy, sequence_accuracy)``; zeros without examples.
+        The scores; zeros without examples (``plan_accuracy`` is ``None`` without plans).
     """
     if not val:
-        return 0.0, 0.0, 0.0
+        return ValidationScores(0.0, 0.0, 0.0, None)
     job.module.eval()
     losses: list[float] = []
     tok_acc = 0.0
     exact = 0
+    plans = plans_exact = 0
     planner = job.planner(cached=cached)
     with torch.no_grad():
         for start in range(0, len(val), batch_size):
@@ -167,8 +177,13 @@ def evaluate(
                 for i, out in zip(idxs, outs, strict=True):
                     tok_acc += token_accuracy(out, chunk[i].target)
                     exact += out == chunk[i].target
+                    if chunk[i].target not in settings.answer_options:
+                        plans += 1
+                        plans_exact += out == chunk[i].target
     job.module.train()
-    return sum(losses) / len(val), tok_acc / len(val), exact / len(val)
+    return ValidationScores(
+        sum(losses) / len(val), tok_acc / len(val), exact / len(val), plans_exact / plans if plans else None
+    )
 
 
 def run_training(
@@ -288,15 +303,16 @@ def run_training(
                 last_step_at = now
                 if progress is not None:
                     progress(step, total_steps, float(loss.detach()), eta.remaining())
-        val_loss, tok_acc, seq_acc = evaluate(job, accelerator, val, settings, cached=cached)
+        scores = evaluate(job, accelerator, val, settings, cached=cached)
         metrics = EpochMetrics(
             epoch=epoch,
             train_loss=loss_sum / max(1, loss_n),
-            val_loss=val_loss,
-            token_accuracy=tok_acc,
-            sequence_accuracy=seq_acc,
+            val_loss=scores.loss,
+            token_accuracy=scores.token_accuracy,
+            sequence_accuracy=scores.sequence_accuracy,
             seconds=time.perf_counter() - t0,
             steps=step,
+            plan_accuracy=scores.plan_accuracy,
         )
         history.append(metrics)
         best = best_epoch_index([h.sequence_accuracy for h in history], [h.val_loss for h in history])

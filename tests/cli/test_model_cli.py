@@ -161,3 +161,12 @@ def test_real_default_backend_end_to_end(mmf, tmp_path: Path) -> None:  # type: 
     code, out, _ = mmf("evaluate", str(real), "--out", "rep")
     assert code == 0
     assert (tmp_path / "rep" / "report.json").is_file()
+
+
+def test_the_epoch_table_shows_plan_accuracy_and_a_dash_for_older_histories() -> None:
+    from mmframework.cli.model import epoch_table
+
+    row = {"epoch": 1, "steps": 4, "train_loss": 0.5, "val_loss": 0.4, "token_accuracy": 0.9, "sequence_accuracy": 0.8}
+    lines = epoch_table([{**row, "plan_accuracy": 0.875}, {**row, "epoch": 2}]).splitlines()
+    assert lines[0].split()[-2:] == ["Plan", "Accuracy"]
+    assert lines[1].split()[-2:] == ["0.8000", "0.8750"] and lines[2].split()[-2:] == ["0.8000", "-"]

@@ -212,3 +212,26 @@ def test_request_forcing_gives_labelled_training_examples_their_own_request(
     assert torch.allclose(forced[0, 1], net.request_embed[other])
     assert not torch.allclose(free[0, 1], net.request_embed[other], atol=1e-3)
     assert torch.equal(forced[1], free[1])  # no label: the head's own choice
+
+
+def test_validation_scores_plans_apart_from_self_reflection_answers(
+    trained: tuple[TrainResult, Path, list[tuple[int, int]]],
+) -> None:
+    from accelerate import Accelerator
+
+    from mmframework.planner.backend import TrainExample
+    from mmframework.planner.minilm_seq2seq import _MiniLMJob
+    from mmframework.planner.training_loop import evaluate
+
+    model = MiniLMSeq2SeqBackend().load(trained[1])
+    plans = list(VAL)
+    answers = [TrainExample(f"{ex.prompt}\nCertainty?", "1.0", ex.batch_id, "reflection") for ex in VAL]
+    planned = model.generate([ex.prompt for ex in plans], constraint=TagSequence(syn.TAGS))
+    answered = model.generate([ex.prompt for ex in answers], constraint=OneOf(SETTINGS.answer_options))
+    plans_right = sum(out == ex.target for out, ex in zip(planned, plans, strict=True))
+    answers_right = sum(out == "1.0" for out in answered)
+    scores = evaluate(_MiniLMJob(model), Accelerator(cpu=True), [*plans, *answers], SETTINGS)
+    assert scores.plan_accuracy == pytest.approx(plans_right / len(plans))
+    assert scores.sequence_accuracy == pytest.approx((plans_right + answers_right) / (2 * len(plans)))
+    assert evaluate(_MiniLMJob(model), Accelerator(cpu=True), answers, SETTINGS).plan_accuracy is None
+    assert all(h.plan_accuracy is not None and 0 <= h.plan_accuracy <= 1 for h in trained[0].history)
