@@ -16,6 +16,7 @@ from pathlib import Path
 from typing import Any
 
 import torch
+import torch.nn.functional as F
 from peft import LoraConfig, PeftModel, TaskType, get_peft_model
 from torch import nn
 from transformers import AutoModelForSeq2SeqLM, AutoTokenizer, PreTrainedModel, PreTrainedTokenizerBase
@@ -208,6 +209,31 @@ class HfPlanner:
         texts = self.tokenizer.batch_decode(rows, skip_special_tokens=True, clean_up_tokenization_spaces=True)
         return [re.sub(r"\s+,", ",", " ".join(t.split())) for t in texts]
 
+    def labels(self, targets: Sequence[str]) -> torch.Tensor:
+        """Label ids of ``targets``, padded with -100 (ignored by the loss)."""
+        tags = self.config["output_tags"]
+        ids = [self.tokens.label_ids(target, tags) for target in targets]
+        padded = torch.full((len(ids), max(len(row) for row in ids)), -100, dtype=torch.long)
+        for i, row in enumerate(ids):
+            padded[i, : len(row)] = torch.tensor(row)
+        return padded
+
+    @torch.no_grad()
+    def score(self, prompts: Sequence[str], targets: Sequence[str]) -> list[float]:
+        """Teacher-forced cross-entropy of each target, averaged over its tokens (the report's loss)."""
+        if not prompts:
+            return []
+        was_training = self.model.training
+        self.model.eval()
+        try:
+            labels = self.labels(targets).to(self._device())
+            logits = self.model(**self.tokenize(prompts), labels=labels).logits
+        finally:
+            self.model.train(was_training)
+        token_loss = F.cross_entropy(logits.transpose(1, 2), labels, ignore_index=-100, reduction="none")
+        counts = (labels != -100).sum(dim=1).clamp(min=1)
+        return (token_loss.sum(dim=1) / counts).tolist()
+
     def save(self, directory: Path) -> None:
         """Write the LoRA adapter (safetensors), tokenizer and ``planner.json``."""
         directory = Path(directory)
@@ -239,13 +265,7 @@ class _HfJob:
 
     def collate(self, examples: Sequence[TrainExample], *, cached: bool) -> Batch:
         batch = {k: v.cpu() for k, v in self._planner.tokenize([ex.prompt for ex in examples]).items()}
-        tags = self._planner.config["output_tags"]
-        labels = [self._planner.tokens.label_ids(ex.target, tags) for ex in examples]
-        longest = max(len(lab) for lab in labels)
-        padded = torch.full((len(labels), longest), -100, dtype=torch.long)
-        for i, lab in enumerate(labels):
-            padded[i, : len(lab)] = torch.tensor(lab)
-        batch["labels"] = padded
+        batch["labels"] = self._planner.labels([ex.target for ex in examples])
         return batch
 
     def cache_encoder(self, examples: Sequence[TrainExample]) -> bool:

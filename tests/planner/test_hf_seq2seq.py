@@ -77,6 +77,13 @@ def test_tiny_t5_trains_and_generates_constrained(tmp_path: Path) -> None:
     again = backend.load(tmp_path / "copy")
     assert again.generate(prompts, constraint=tags) == model.generate(prompts, constraint=tags)
     assert len(model.generate(prompts[:2], constraint=None)) == 2
+    # score(): the per-target loss of the evaluation report, the same as the model's own loss of one example
+    targets = [ex.target for ex in VAL]
+    losses = model.score(prompts, targets)
+    assert len(losses) == len(prompts) and all(loss > 0 for loss in losses) and model.score([], []) == []
+    model.model.eval()  # no dropout, as inside score()
+    alone = model.model(**model.tokenize(prompts[:1]), labels=model.labels(targets[:1])).loss
+    assert losses[0] == pytest.approx(float(alone), rel=1e-4)
 
 
 def test_missing_weights_error_names_every_place(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
