@@ -52,6 +52,33 @@ def test_failures_say_why(host: PluginHost, tags: list[str], scenario: str, reas
     assert reason in results[-1].reason
 
 
+def test_a_resumed_session_inspects_what_the_saved_one_found(host: PluginHost, tmp_path: Path) -> None:
+    from mmframework.confidence.testing import LookupPlanner
+    from mmframework.manager.planning import ModelPlanner
+    from mmframework.manager.session import open_manager
+
+    spec = host.load_vehicle("hull_inspector")
+
+    def manager(resume: bool):  # type: ignore[no-untyped-def]
+        planner = ModelPlanner(spec, host, LookupPlanner())  # no command is planned here
+        return open_manager(host, "hull_inspector", session_dir=tmp_path, planner=planner, resume=resume)
+
+    with manager(resume=False) as first:
+        for tag in ("dive to depth", "transect hull"):
+            assert first.executor.run_task(tag, {}).status == "SUCCESS"
+        first.save_state()
+        found = first.executor.world.snapshot()["found"]
+    assert len(found) == 2
+    with manager(resume=True) as resumed:  # a fresh world: docked, nothing found, unless restored
+        world = resumed.executor.world
+        assert world.snapshot()["found"] == found and not world.docked
+        assert [resumed.executor.run_task("inspect anomaly", {}).status for _ in range(3)] == [
+            "SUCCESS",
+            "SUCCESS",
+            "FAILURE",
+        ]
+
+
 def test_another_vehicles_world_is_not_made_here(host: PluginHost) -> None:
     from hull_inspector.plugin import make_world
 

@@ -6,6 +6,7 @@ import random
 from dataclasses import dataclass, field
 from importlib.resources import as_file, files
 from pathlib import Path
+from typing import Any
 
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
@@ -114,6 +115,23 @@ class HullWorld:
 
     def abort(self) -> None:
         self.depth = 0.0
+
+    def snapshot(self) -> dict[str, Any]:
+        """What the mission changed, as JSON (the manager saves it beside the memory)."""
+        return {
+            "docked": self.docked,
+            "depth": self.depth,
+            "battery": self.battery,
+            "found": [a.model_dump() for a in self.found],
+            "inspected": self.inspected,
+            "photos": list(self.photos),
+        }
+
+    def restore(self, state: dict[str, Any]) -> None:
+        """Take back a ``snapshot`` (``mmf run --resume``), so a resumed session inspects the anomalies found."""
+        self.docked, self.depth, self.battery = bool(state["docked"]), float(state["depth"]), float(state["battery"])
+        self.found = [Anomaly.model_validate(a) for a in state["found"]]
+        self.inspected, self.photos = int(state["inspected"]), list(state["photos"])
 
 
 def make_world(scenario: Path | None = None, seed: int = 0) -> HullWorld:
