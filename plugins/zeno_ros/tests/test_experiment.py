@@ -10,7 +10,7 @@ from collections.abc import Sequence
 from pathlib import Path
 
 import pytest
-from zeno_ros.experiment.harness import SESSIONS_FOLDER, replace_session_logs, run_sessions
+from zeno_ros.experiment.harness import SESSIONS_FOLDER, run_sessions, session_logs_aside
 from zeno_ros.experiment.report import ExperimentInputs, build_report, describe, write_report
 from zeno_ros.experiment.resources import ResourceSampler, rss_mb
 from zeno_ros.experiment.sessions import experiment_sessions, load_operators, load_tasks
@@ -116,19 +116,21 @@ def test_describe_and_the_resource_sampler() -> None:
         ResourceSampler(interval=0)
 
 
-def test_a_new_run_s_session_logs_replace_the_last_run_s(tmp_path: Path) -> None:
-    logs, partial = tmp_path / SESSIONS_FOLDER, tmp_path / "partial"
-    (logs / "set1_training" / "operator_1" / "slm").mkdir(parents=True)
-    (logs / "set1_training" / "operator_1" / "slm" / "session-1797200000.jsonl").write_text("old\n", encoding="utf-8")
-    (partial / "set1_training" / "operator_1" / "slm").mkdir(parents=True)
-    (partial / "set1_training" / "operator_1" / "slm" / "session.jsonl").write_text("new\n", encoding="utf-8")
-    replace_session_logs(partial, logs)
-    assert not partial.exists()
-    assert [p.name for p in (logs / "set1_training" / "operator_1" / "slm").iterdir()] == ["session.jsonl"]
-    first = tmp_path / "first_run"
-    first.mkdir()
-    replace_session_logs(first, tmp_path / "never_written")  # the first run: no old logs to remove
-    assert (tmp_path / "never_written").is_dir() and not first.exists()
+def test_a_run_s_session_logs_replace_the_last_run_s_only_when_it_finishes(tmp_path: Path) -> None:
+    logs = tmp_path / SESSIONS_FOLDER
+    with session_logs_aside(logs) as first:  # the first run: no old logs to remove
+        (first / "set1_training").mkdir(parents=True)
+        (first / "set1_training" / "session-1797200000.jsonl").write_text("old\n", encoding="utf-8")
+    assert [p.name for p in (logs / "set1_training").iterdir()] == ["session-1797200000.jsonl"]
+    with pytest.raises(RuntimeError, match="session broke"), session_logs_aside(logs) as failed:
+        (failed / "set1_training").mkdir(parents=True)
+        raise RuntimeError("session broke")
+    assert not failed.exists() and [p.name for p in (logs / "set1_training").iterdir()] == ["session-1797200000.jsonl"]
+    with session_logs_aside(logs) as second:
+        (second / "set1_training").mkdir(parents=True)
+        (second / "set1_training" / "session.jsonl").write_text("new\n", encoding="utf-8")
+    assert not second.exists()
+    assert [p.name for p in (logs / "set1_training").iterdir()] == ["session.jsonl"]
 
 
 def test_unknown_vehicle_and_vehicle_without_harness(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:

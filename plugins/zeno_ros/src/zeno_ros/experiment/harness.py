@@ -9,9 +9,10 @@ cache) and uses a small model with one session per set, for CI; the full run use
 
 from __future__ import annotations
 
+import contextlib
 import shutil
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -154,21 +155,26 @@ def run_experiment(
     progress("evaluating the planner on the test split")
     accuracy = test_accuracy(trained_spec, host, model, overrides)
     progress(f"test sequence accuracy {accuracy['sequence_accuracy']:.4f}")
-    partial = out / f".{SESSIONS_FOLDER}.partial"
-    shutil.rmtree(partial, ignore_errors=True)
-    results = run_sessions(host, spec, model, sessions, tasks, partial, progress)
-    inputs = ExperimentInputs(info, accuracy, time.perf_counter() - started, quick, per_set)
-    md, _, _ = write_report(build_report(results, inputs), out)
-    replace_session_logs(partial, out / SESSIONS_FOLDER)
+    with session_logs_aside(out / SESSIONS_FOLDER) as logs:
+        results = run_sessions(host, spec, model, sessions, tasks, logs, progress)
+        inputs = ExperimentInputs(info, accuracy, time.perf_counter() - started, quick, per_set)
+        md, _, _ = write_report(build_report(results, inputs), out)
     return md
 
 
-def replace_session_logs(partial: Path, logs: Path) -> None:
-    """Put this run's session logs where the last run's were.
+@contextlib.contextmanager
+def session_logs_aside(logs: Path) -> Iterator[Path]:
+    """A fresh folder beside ``logs`` for this run's session logs, put in place of ``logs`` when the block ends.
 
-    The logs are written aside and swapped in only after the report, so a run that fails keeps the last
-    report's logs, and a finished run leaves no log of an older run beside its own (the manager would
-    otherwise keep each old session log, renamed).
+    A run that fails removes its folder and keeps the last report's logs; a finished run leaves no log of an
+    older run beside its own (the manager would otherwise keep each old session log, renamed).
     """
+    partial = logs.with_name(f".{logs.name}.partial")
+    shutil.rmtree(partial, ignore_errors=True)
+    try:
+        yield partial
+    except BaseException:
+        shutil.rmtree(partial, ignore_errors=True)
+        raise
     shutil.rmtree(logs, ignore_errors=True)
     partial.rename(logs)
