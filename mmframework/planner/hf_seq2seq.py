@@ -16,7 +16,6 @@ from pathlib import Path
 from typing import Any
 
 import torch
-import torch.nn.functional as F
 from peft import LoraConfig, PeftModel, TaskType, get_peft_model
 from torch import nn
 from transformers import AutoModelForSeq2SeqLM, AutoTokenizer, PreTrainedModel, PreTrainedTokenizerBase
@@ -33,7 +32,7 @@ from mmframework.planner.backend import (
 from mmframework.planner.constraints import TokenTrie, TrieConstraint
 from mmframework.planner.errors import ModelNotFoundError
 from mmframework.planner.text_prep import encoder_text
-from mmframework.planner.training_loop import Batch, run_training
+from mmframework.planner.training_loop import Batch, mean_target_loss, run_training
 
 NAME = "hf-seq2seq"
 DEFAULT_BASE_MODEL = "google/flan-t5-base"
@@ -230,9 +229,7 @@ class HfPlanner:
             logits = self.model(**self.tokenize(prompts), labels=labels).logits
         finally:
             self.model.train(was_training)
-        token_loss = F.cross_entropy(logits.transpose(1, 2), labels, ignore_index=-100, reduction="none")
-        counts = (labels != -100).sum(dim=1).clamp(min=1)
-        return (token_loss.sum(dim=1) / counts).tolist()
+        return mean_target_loss(logits, labels)
 
     def save(self, directory: Path) -> None:
         """Write the LoRA adapter (safetensors), tokenizer and ``planner.json``."""

@@ -17,7 +17,6 @@ from pathlib import Path
 from typing import Any
 
 import torch
-import torch.nn.functional as F
 from peft import LoraConfig, get_peft_model, get_peft_model_state_dict, set_peft_model_state_dict
 from safetensors.torch import load_file, save_file
 from torch import nn
@@ -35,7 +34,7 @@ from mmframework.planner.errors import ModelNotFoundError
 from mmframework.planner.minilm_net import KVCache, PlannerNet
 from mmframework.planner.output_vocab import OutputVocab
 from mmframework.planner.text_prep import command_span, droppable_lines, encoder_text
-from mmframework.planner.training_loop import Batch, run_training
+from mmframework.planner.training_loop import Batch, mean_target_loss, run_training
 
 NAME = "minilm-seq2seq"
 FORMAT_VERSION = 3
@@ -187,10 +186,7 @@ class MiniLMPlanner:
         try:
             memory, mask = self.encode_prompts(prompts)
             dec_in, labels = (t.to(self._device) for t in teacher_forcing(self.vocab, targets, self.net.max_len))
-            logits = self.net.decode(memory, mask, dec_in)
-            token_loss = F.cross_entropy(logits.transpose(1, 2), labels, ignore_index=-100, reduction="none")
-            counts = (labels != -100).sum(dim=1).clamp(min=1)
-            return (token_loss.sum(dim=1) / counts).tolist()
+            return mean_target_loss(self.net.decode(memory, mask, dec_in), labels)
         finally:
             self.net.train(was_training)
 

@@ -13,9 +13,8 @@ import os
 import random
 import resource
 import shutil
-import tempfile
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any, NamedTuple, Protocol
 
@@ -23,6 +22,7 @@ import torch
 from accelerate import Accelerator
 from safetensors.torch import load_file, save_file
 
+from mmframework.fileio import write_folder_atomic
 from mmframework.planner.backend import (
     EpochMetrics,
     OneOf,
@@ -76,25 +76,11 @@ def constraint_for(target: str, settings: TrainSettings) -> OutputConstraint | N
     return TagSequence(settings.output_tags) if settings.output_tags else None
 
 
-def atomic_write(directory: Path, write: Callable[[Path], None]) -> None:
-    """Run ``write`` into a sibling temp folder, then rename it to ``directory``.
-
-    A KeyboardInterrupt during ``write`` leaves ``directory`` untouched.
-    """
-    directory.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix=f".{directory.name}.tmp-", dir=directory.parent))
-    try:
-        write(tmp)
-        if directory.exists():
-            old = directory.with_name(f".{directory.name}.old-{os.getpid()}")
-            os.replace(directory, old)
-            os.replace(tmp, directory)
-            shutil.rmtree(old, ignore_errors=True)
-        else:
-            os.replace(tmp, directory)
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        raise
+def mean_target_loss(logits: torch.Tensor, labels: torch.Tensor) -> list[float]:
+    """Cross-entropy of each target row, averaged over its label tokens (-100 marks padding)."""
+    token_loss = torch.nn.functional.cross_entropy(logits.transpose(1, 2), labels, ignore_index=-100, reduction="none")
+    counts = (labels != -100).sum(dim=1).clamp(min=1)
+    return (token_loss.sum(dim=1) / counts).tolist()
 
 
 def _trainable_state(module: torch.nn.Module) -> dict[str, torch.Tensor]:
@@ -317,7 +303,7 @@ def run_training(
         history.append(metrics)
         best = best_epoch_index([h.sequence_accuracy for h in history], [h.val_loss for h in history])
         if best == len(history) - 1:
-            atomic_write(work / "best", job.save)
+            write_folder_atomic(work / "best", job.save)
         stopped = should_stop_early(
             [h.train_loss for h in history],
             settings.early_stopping_patience,
@@ -327,7 +313,7 @@ def run_training(
 
     best = best_epoch_index([h.sequence_accuracy for h in history], [h.val_loss for h in history])
     if not (work / "best").exists():
-        atomic_write(work / "best", job.save)
+        write_folder_atomic(work / "best", job.save)
     if out_dir.exists():
         shutil.rmtree(out_dir)
     os.replace(work / "best", out_dir)
@@ -366,4 +352,4 @@ def _write_checkpoint(
         }
         (tmp / "state.json").write_text(json.dumps(state))
 
-    atomic_write(directory, write)
+    write_folder_atomic(directory, write)

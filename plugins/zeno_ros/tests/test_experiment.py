@@ -10,12 +10,13 @@ from collections.abc import Sequence
 from pathlib import Path
 
 import pytest
-from zeno_ros.experiment.harness import SESSIONS_FOLDER, run_sessions, session_logs_aside
+from zeno_ros.experiment.harness import SESSIONS_FOLDER, run_sessions
 from zeno_ros.experiment.report import ExperimentInputs, build_report, describe, write_report
 from zeno_ros.experiment.resources import ResourceSampler, rss_mb
 from zeno_ros.experiment.sessions import experiment_sessions, load_operators, load_tasks
 
 from mmframework.cli import main
+from mmframework.fileio import replace_folder_atomic
 from mmframework.planner.backend import OneOf, OutputConstraint
 from mmframework.plugins import PluginHost
 from mmframework.spec.models import VehicleSpec
@@ -118,15 +119,15 @@ def test_describe_and_the_resource_sampler() -> None:
 
 def test_a_run_s_session_logs_replace_the_last_run_s_only_when_it_finishes(tmp_path: Path) -> None:
     logs = tmp_path / SESSIONS_FOLDER
-    with session_logs_aside(logs) as first:  # the first run: no old logs to remove
+    with replace_folder_atomic(logs) as first:  # the first run: no old logs to remove
         (first / "set1_training").mkdir(parents=True)
         (first / "set1_training" / "session-1797200000.jsonl").write_text("old\n", encoding="utf-8")
     assert [p.name for p in (logs / "set1_training").iterdir()] == ["session-1797200000.jsonl"]
-    with pytest.raises(RuntimeError, match="session broke"), session_logs_aside(logs) as failed:
+    with pytest.raises(RuntimeError, match="session broke"), replace_folder_atomic(logs) as failed:
         (failed / "set1_training").mkdir(parents=True)
         raise RuntimeError("session broke")
     assert not failed.exists() and [p.name for p in (logs / "set1_training").iterdir()] == ["session-1797200000.jsonl"]
-    with session_logs_aside(logs) as second:
+    with replace_folder_atomic(logs) as second:
         (second / "set1_training").mkdir(parents=True)
         (second / "set1_training" / "session.jsonl").write_text("new\n", encoding="utf-8")
     assert not second.exists()
@@ -150,7 +151,7 @@ def test_mmf_experiment_quick_end_to_end(
     stale.mkdir(parents=True)
     assert main(["experiment", "zeno_ros", "--quick", "--out", str(tmp_path / "out")]) == 0
     logs = tmp_path / "out" / SESSIONS_FOLDER
-    assert not stale.exists() and not (tmp_path / "out" / f".{SESSIONS_FOLDER}.partial").exists()
+    assert not stale.exists() and not list((tmp_path / "out").glob(".*"))  # no temp folder left
     assert sorted(p.name for p in logs.iterdir()) == ["set1_training", "set2_test", "set3_order"]
     assert all(p.name == "session.jsonl" for p in logs.glob("*/*/slm/session*.jsonl"))
     report = json.loads((tmp_path / "out" / "zeno_ros-experiment.json").read_text(encoding="utf-8"))

@@ -9,12 +9,12 @@ cache) and uses a small model with one session per set, for CI; the full run use
 
 from __future__ import annotations
 
-import contextlib
-import shutil
 import time
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
+
+from mmframework.fileio import replace_folder_atomic
 
 from .report import ExperimentInputs, build_report, write_report
 from .runner import VEHICLE, SessionResult, run_rule_based_session, run_slm_session
@@ -155,26 +155,10 @@ def run_experiment(
     progress("evaluating the planner on the test split")
     accuracy = test_accuracy(trained_spec, host, model, overrides)
     progress(f"test sequence accuracy {accuracy['sequence_accuracy']:.4f}")
-    with session_logs_aside(out / SESSIONS_FOLDER) as logs:
+    # The logs replace the last run's only once the report is written: a failed run keeps the last ones, and
+    # no old session log stays beside the new (the manager would keep each one, renamed).
+    with replace_folder_atomic(out / SESSIONS_FOLDER) as logs:
         results = run_sessions(host, spec, model, sessions, tasks, logs, progress)
         inputs = ExperimentInputs(info, accuracy, time.perf_counter() - started, quick, per_set)
         md, _, _ = write_report(build_report(results, inputs), out)
     return md
-
-
-@contextlib.contextmanager
-def session_logs_aside(logs: Path) -> Iterator[Path]:
-    """A fresh folder beside ``logs`` for this run's session logs, put in place of ``logs`` when the block ends.
-
-    A run that fails removes its folder and keeps the last report's logs; a finished run leaves no log of an
-    older run beside its own (the manager would otherwise keep each old session log, renamed).
-    """
-    partial = logs.with_name(f".{logs.name}.partial")
-    shutil.rmtree(partial, ignore_errors=True)
-    try:
-        yield partial
-    except BaseException:
-        shutil.rmtree(partial, ignore_errors=True)
-        raise
-    shutil.rmtree(logs, ignore_errors=True)
-    partial.rename(logs)
