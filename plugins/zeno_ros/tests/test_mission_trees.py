@@ -6,6 +6,7 @@ last of the four points around the buoy reached; every buoy of the area found; s
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import pytest
@@ -210,3 +211,16 @@ def test_world_follows_a_memory_cleared_between_tasks(make_world: WorldFactory) 
     assert "Loaded 1 buoys from mission memory." in texts(result)
     assert "Buoy not in memory - executing FindBuoy mission..." in texts(result)
     assert set(world.objects.colors()) >= {"red", "black"}
+
+
+def test_snapshot_survives_json_and_drops_buoys_the_scenario_lacks(make_world: WorldFactory) -> None:
+    world, executor = make_world()
+    assert executor.run_task("map buoy area B").succeeded
+    saved = json.loads(json.dumps(world.snapshot()))
+    saved["found"].append({**saved["found"][0], "id": "not-in-this-scenario", "color": "green"})
+    fresh, fresh_executor = make_world()
+    fresh.restore(saved)
+    assert fresh.snapshot() == world.snapshot()
+    fresh_executor.memory.update({"buoys_found": executor.memory["buoys_found"]})  # as the manager restores it
+    move = fresh_executor.run_task("make move red A")
+    assert move.succeeded and "Buoy position loaded from memory." in texts(move)

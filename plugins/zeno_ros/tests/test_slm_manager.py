@@ -79,7 +79,9 @@ def opened() -> Iterator[None]:
         OPENED.pop().close()
 
 
-def manager_for(host: PluginHost, tmp_path: Path, answers: Sequence[str] = ()) -> tuple[MissionManager, RuleModel]:
+def manager_for(
+    host: PluginHost, tmp_path: Path, answers: Sequence[str] = (), *, resume: bool = False
+) -> tuple[MissionManager, RuleModel]:
     spec = host.load_vehicle("zeno_ros")
     model = RuleModel(RULES)
     manager = open_manager(
@@ -88,6 +90,7 @@ def manager_for(host: PluginHost, tmp_path: Path, answers: Sequence[str] = ()) -
         session_dir=tmp_path / "session",
         planner=ModelPlanner(spec, host, model),
         operator=ScriptedOperator(answers),
+        resume=resume,
     )
     OPENED.append(manager)
     return manager, model
@@ -129,6 +132,21 @@ def test_make_move_a_expands_to_the_three_colour_moves(plugin_host: PluginHost, 
     manager.handle("map the buoy area")
     outcome = manager.handle("perform the moves for each buoy")
     assert outcome.plan == ("make move A",)
+    assert statuses(outcome) == ["make move black A:SUCCESS", "make move red A:SUCCESS", "make move white A:SUCCESS"]
+
+
+@pytest.mark.usefixtures("opened")
+def test_a_resumed_session_moves_around_the_buoys_the_saved_one_found(plugin_host: PluginHost, tmp_path: Path) -> None:
+    first, _ = manager_for(plugin_host, tmp_path)
+    first.handle("map the buoy area")
+    saved = first.executor.world
+    first.close()
+    # A fresh world knows no buoy: without the saved snapshot "make move black A" would search and fail.
+    resumed, _ = manager_for(plugin_host, tmp_path, resume=True)
+    world = resumed.executor.world
+    assert world.sim.state.position == saved.sim.state.position and world.sim.time == saved.sim.time
+    assert [(b.id, b.position) for b in world.objects.found] == [(b.id, b.position) for b in saved.objects.found]
+    outcome = resumed.handle("perform the moves for each buoy")
     assert statuses(outcome) == ["make move black A:SUCCESS", "make move red A:SUCCESS", "make move white A:SUCCESS"]
 
 

@@ -252,6 +252,47 @@ class ZenoWorld:
             # Perception must see them again, or a new search could never find them.
             self.sim.perception.forget(self.objects.keep_colors(set(map(str, colors))))
 
+    def snapshot(self) -> dict[str, Any]:
+        """Where the vehicle is and the buoys found, as JSON (the manager saves it beside the memory).
+
+        The memory holds the colours found but not where the buoys are; without this a resumed
+        session's "make move" would search again for buoys the memory says were found.
+        """
+        state = self.sim.state
+        return {
+            "time": self.sim.time,
+            "pose": {"north": state.north, "east": state.east, "yaw": state.yaw},
+            "found": [
+                {
+                    "id": b.id,
+                    "color": b.color,
+                    "north": b.position.north,
+                    "east": b.position.east,
+                    "time": b.time,
+                    "mission": b.mission,
+                }
+                for b in self.objects.found
+            ],
+        }
+
+    def restore(self, state: Mapping[str, Any]) -> None:
+        """Take back a ``snapshot`` (``mmf run --resume``): the vehicle's pose, the clock and the buoys found.
+
+        Buoys the scenario does not have (the session was saved over another scenario) are left out.
+        """
+        pose = state["pose"]
+        self.sim.place(float(pose["north"]), float(pose["east"]), float(pose["yaw"]), float(state["time"]))
+        known = {b.id for b in self.scenario.all_buoys}
+        self.objects.clear()
+        for item in state["found"]:
+            if item["id"] in known:
+                position = NE(float(item["north"]), float(item["east"]))
+                self.objects.add(
+                    FoundBuoy(item["id"], item["color"], position, float(item["time"]), str(item["mission"]))
+                )
+        self.sim.perception.forget()
+        self.sim.perception.mark_seen(b.id for b in self.objects.found)
+
     # ------------------------------------------------------------------ geometry and guidance
 
     def to_local(self, simm: SetInfoMissionManager) -> NE:

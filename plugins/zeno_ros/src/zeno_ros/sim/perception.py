@@ -110,6 +110,10 @@ class Perception:
             self._seen.discard(buoy_id)
             self._in_view.discard(buoy_id)
 
+    def mark_seen(self, buoy_ids: Iterable[str]) -> None:
+        """Treat these buoys as recognised already (a resumed session's mission objects)."""
+        self._seen.update(buoy_ids)
+
     def _perceived(self, position: NE) -> NE:
         sigma = self.settings.position_noise_m
         if not sigma:

@@ -102,6 +102,14 @@ class Simulator:
         self.follower.clear()
         self.vehicle.stop()
 
+    def place(self, north: float, east: float, yaw: float, time: float) -> None:
+        """Put the vehicle at rest at this pose and the clock at ``time`` s (a resumed session)."""
+        self.stop()
+        state = self.vehicle.state  # changed in place: sinks and the follower read the same object
+        state.north, state.east, state.yaw = north, east, yaw
+        self.steps = max(self.steps, round(time / self.dt))  # the mission clock never runs backwards
+        self._sample()
+
     def run(self, max_steps: int, *, stop_on_detection: bool = True) -> RunReport:
         """Advance up to ``max_steps`` steps, returning early when the plan ends or a buoy is recognised.
 
