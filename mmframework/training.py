@@ -117,17 +117,27 @@ UNTRAINED_SECTIONS = ("confidence",)
 """Spec sections that only shape planning, never the dataset or the model: tuning them keeps the model."""
 
 
-LATER_OPTIONAL_FIELDS = (("dataset", "mirrors"),)
-"""Fields added to the spec later: left empty, they are not hashed, so older models keep their folder."""
+LATER_OPTIONAL_FIELDS = (("dataset", "mirrors"), ("model", "training", "command_paraphrases"))
+"""Fields added to the spec later: left empty (or 0), they are not hashed, so older models keep their folder."""
+
+COMMAND_PARAPHRASE_TEMPERATURE = 1.0
+"""The lexical paraphraser's temperature for training paraphrases: the hottest that keeps every keyword."""
 
 
 def spec_hash(spec: VehicleSpec) -> str:
-    """sha256 of the spec's canonical JSON (sorted keys, no spaces), without ``UNTRAINED_SECTIONS``."""
-    data = spec.model_dump(mode="json", exclude=set(UNTRAINED_SECTIONS))
-    # An empty section added after models were trained must not orphan them.
-    for section, name in LATER_OPTIONAL_FIELDS:
-        if not data[section][name]:
-            del data[section][name]
+    """sha256 of the spec's canonical JSON (sorted keys, no spaces), without ``UNTRAINED_SECTIONS``.
+
+    With ``command_paraphrases`` the confidence section words the training commands, so it is hashed too.
+    """
+    untrained = set() if spec.model.training.command_paraphrases else set(UNTRAINED_SECTIONS)
+    data = spec.model_dump(mode="json", exclude=untrained)
+    # An empty field added after models were trained must not orphan them.
+    for *parents, name in LATER_OPTIONAL_FIELDS:
+        section = data
+        for key in parents:
+            section = section[key]
+        if not section[name]:
+            del section[name]
     text = json.dumps(data, sort_keys=True, separators=(",", ":"), ensure_ascii=False)
     return hashlib.sha256(text.encode("utf-8")).hexdigest()
 
@@ -144,12 +154,18 @@ def adapter_dir(spec: VehicleSpec, data_hash: str, root: Path | None = None) -> 
     return (root or cache_root()) / f"{spec.vehicle.name}-{key}"
 
 
-def to_train_examples(records: Sequence[Record], spec: VehicleSpec | None = None) -> list[TrainExample]:
+def to_train_examples(
+    records: Sequence[Record], spec: VehicleSpec | None = None, *, paraphrased: bool = False
+) -> list[TrainExample]:
     """Dataset records as backend examples; with ``spec``, each labelled with its command's request group.
 
     Clarification records keep no label: their correction may name another request than the command.
+    With ``paraphrased`` (training examples) and the spec's ``command_paraphrases``, plan examples also
+    carry prompts with the command reworded (``command_variants``).
     """
     request_of = {plan.id: plan.request for plan in spec.dataset.plans} if spec is not None else {}
+    count = spec.model.training.command_paraphrases if spec is not None and paraphrased else 0
+    variants = command_variants(spec, count) if spec is not None and count else None
     return [
         TrainExample(
             r.prompt,
@@ -157,9 +173,37 @@ def to_train_examples(records: Sequence[Record], spec: VehicleSpec | None = None
             r.batch_id,
             r.prompt_type,
             None if r.prompt_type == "clarification" else request_of.get(r.batch_id),
+            variants(r) if variants is not None and r.prompt_type != "self_reflection" else (),
         )
         for r in records
     ]
+
+
+def command_variants(spec: VehicleSpec, count: int) -> Callable[[Record], tuple[str, ...]]:
+    """A function giving a record's prompt with its command swapped for up to ``count`` lexical paraphrases.
+
+    The paraphraser keeps every keyword-filter keyword, so the context the prompt shows stays right. Its
+    word dropout is off: it may leave out the word that decides the plan ("plan B", "top left"), which
+    Observed Consistency wants to see and training must not learn. A record whose command does not occur
+    exactly once in its prompt gets none (a template may quote it).
+    """
+    from mmframework.confidence.paraphrase import LexicalParaphraser
+
+    wording = spec.confidence.model_copy(update={"word_dropout": 0.0})
+    paraphraser = LexicalParaphraser(spec.model_copy(update={"confidence": wording}))
+    seed = spec.model.training.seed
+    reworded: dict[str, list[str]] = {}
+
+    def variants(record: Record) -> tuple[str, ...]:
+        command = record.command
+        if not command or record.prompt.count(command) != 1:
+            return ()
+        if command not in reworded:
+            drawn = paraphraser.paraphrase(command, count, temperature=COMMAND_PARAPHRASE_TEMPERATURE, seed=seed)
+            reworded[command] = [v for v in dict.fromkeys(drawn) if v.lower() != command.lower()]
+        return tuple(record.prompt.replace(command, v) for v in reworded[command])
+
+    return variants
 
 
 def package_versions() -> dict[str, str]:
@@ -284,7 +328,8 @@ def train_vehicle(
         return TrainOutcome(target, False, existing)
     settings = train_settings(effective, host)
     backend = backend_for(effective, host)
-    train, val = to_train_examples(data.train, effective), to_train_examples(data.val, effective)
+    train = to_train_examples(data.train, effective, paraphrased=True)
+    val = to_train_examples(data.val, effective)
     if on_start is not None:
         on_start(TrainPlan(target, settings, len(train), len(val), effective.model.backend, resume))
     started = time.time()

@@ -67,6 +67,9 @@ class TrainExample:
         request: The request group (spec ``dataset.requests``) the prompt's command is a
             variation of; ``None`` when unknown or when the command is not the whole request
             (a clarification may correct it). Backends may learn it as a side task.
+        variants: Other prompts with the same target, the command reworded (spec
+            ``model.training.command_paraphrases``). Each epoch the training loop trains on
+            ``prompt`` or one of these, drawn afresh; validation reads ``prompt`` only.
     """
 
     prompt: str
@@ -74,6 +77,7 @@ class TrainExample:
     batch_id: str
     prompt_type: str
     request: str | None = None
+    variants: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)

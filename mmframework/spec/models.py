@@ -59,6 +59,12 @@ class TrainingSettings(StrictModel):
     context_oversampling: int | None = Field(
         None, ge=1, description="Times context-dependent batches are seen per epoch; null: backend default."
     )
+    command_paraphrases: int = Field(
+        0,
+        ge=0,
+        description="Lexical paraphrases of each training command (confidence.synonyms and fillers); "
+        "each epoch trains on the command or one of them. 0: the commands as written.",
+    )
 
 
 class GenerationSettings(StrictModel):

@@ -2720,8 +2720,9 @@ model:
     # 2 frozen-encoder epochs (about 17 s each here), then 8 LoRA epochs (about 3 minutes each): the LoRA
     # epochs are what generalise to new phrasings. 2, 4, 6 and 8 LoRA epochs gave validation 0.748, 0.762,
     # 0.797, 0.848 (test 0.841, 0.853, 0.865, 0.941); 20 frozen + 2 LoRA fit the training set better and
-    # did not help. 12 LoRA epochs (val 0.836) and learning rate 0.001 (val 0.846) were no better by
-    # validation (docs/benchmarks.md). About 25 minutes on 2 cores.
+    # did not help. 12 LoRA epochs (val 0.836), learning rate 0.001 (val 0.846), LoRA on all 6 layers
+    # (val 0.836) and command_paraphrases: 3 (val 0.843) were no better by validation
+    # (docs/benchmarks.md). About 25 minutes on 2 cores.
     epochs: 10
     frozen_encoder_epochs: 2
   # No request slot: with it, validation 0.824 against 0.821 without, a tie, so the simpler model; the
