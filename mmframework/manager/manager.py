@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from mmframework.errors import MmfError
 from mmframework.events import ManagerEvent
 from mmframework.prompts.inputs import Clarification, FailureContext, RepeatAnswer
 
@@ -146,7 +147,10 @@ class MissionManager:
         self.pending = deque(state.pending)
         restore = getattr(self.executor.world, "restore", None)
         if state.world is not None and callable(restore):
-            restore(state.world)
+            try:
+                restore(state.world)
+            except (KeyError, TypeError, ValueError) as exc:  # a hand-edited or older state file
+                raise MmfError(f"{self.state_path}: the saved world does not fit this world ({exc!r})") from None
         self.emit("resume", memory=state.memory, completed=state.completed, pending=[p.tag for p in state.pending])
 
     def close(self) -> None:

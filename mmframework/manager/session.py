@@ -90,5 +90,9 @@ def open_manager(
         score=score,
     )
     if saved is not None:
-        manager.restore(saved)
+        try:
+            manager.restore(saved)
+        except BaseException:
+            manager.close()  # the session log is open already
+            raise
     return manager

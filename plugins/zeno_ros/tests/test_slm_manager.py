@@ -151,6 +151,23 @@ def test_a_resumed_session_moves_around_the_buoys_the_saved_one_found(plugin_hos
 
 
 @pytest.mark.usefixtures("opened")
+def test_a_saved_world_that_does_not_fit_is_a_one_line_error(plugin_host: PluginHost, tmp_path: Path) -> None:
+    import json
+
+    from mmframework.errors import MmfError
+
+    first, _ = manager_for(plugin_host, tmp_path)
+    first.handle("map the buoy area")
+    first.close()
+    state_file = tmp_path / "session" / "state.json"
+    saved = json.loads(state_file.read_text())
+    del saved["world"]["pose"]  # hand-edited
+    state_file.write_text(json.dumps(saved))
+    with pytest.raises(MmfError, match=r"state\.json: the saved world does not fit this world \(KeyError\('pose'\)\)"):
+        manager_for(plugin_host, tmp_path, resume=True)
+
+
+@pytest.mark.usefixtures("opened")
 def test_make_move_a_failing_replans_make_move_b_with_the_remaining_moves(
     plugin_host: PluginHost, tmp_path: Path
 ) -> None:
