@@ -32,7 +32,7 @@ from mmframework.planner.backend import (
 from mmframework.planner.constraints import TokenTrie, TrieConstraint
 from mmframework.planner.errors import ModelNotFoundError
 from mmframework.planner.text_prep import encoder_text
-from mmframework.planner.training_loop import Batch, mean_target_loss, run_training
+from mmframework.planner.training_loop import Batch, eval_mode, mean_target_loss, run_training
 
 NAME = "hf-seq2seq"
 DEFAULT_BASE_MODEL = "google/flan-t5-base"
@@ -178,8 +178,6 @@ class HfPlanner:
         """Plan or answer every prompt in one batch; see ``PlannerModel.generate``."""
         if not prompts:
             return []
-        was_training = self.model.training
-        self.model.eval()
         trie = self.tokens.constraint(constraint) if constraint is not None else None
         kwargs: dict[str, Any] = {"max_new_tokens": int(self.config["max_new_tokens"]), "num_beams": 1}
         if temperature > 0:
@@ -194,14 +192,11 @@ class HfPlanner:
                 return [eos] if state.done else trie.allowed(state)
 
             kwargs["prefix_allowed_tokens_fn"] = allowed
-        try:
-            with torch.random.fork_rng(devices=[]):
-                if seed is not None:
-                    torch.manual_seed(seed)
-                generate: Any = self.model.generate  # PeftModel forwards to the base model
-                out = generate(**self.tokenize(prompts), **kwargs)
-        finally:
-            self.model.train(was_training)
+        with eval_mode(self.model), torch.random.fork_rng(devices=[]):
+            if seed is not None:
+                torch.manual_seed(seed)
+            generate: Any = self.model.generate  # PeftModel forwards to the base model
+            out = generate(**self.tokenize(prompts), **kwargs)
         rows = [row[1:] for row in out.tolist()]
         if trie is not None:
             return [trie.text(_walk(trie, row)) for row in rows]
@@ -222,13 +217,9 @@ class HfPlanner:
         """Teacher-forced cross-entropy of each target, averaged over its tokens (the report's loss)."""
         if not prompts:
             return []
-        was_training = self.model.training
-        self.model.eval()
-        try:
+        with eval_mode(self.model):
             labels = self.labels(targets).to(self._device())
             logits = self.model(**self.tokenize(prompts), labels=labels).logits
-        finally:
-            self.model.train(was_training)
         return mean_target_loss(logits, labels)
 
     def save(self, directory: Path) -> None:

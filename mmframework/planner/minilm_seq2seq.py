@@ -34,7 +34,7 @@ from mmframework.planner.errors import ModelNotFoundError
 from mmframework.planner.minilm_net import KVCache, PlannerNet
 from mmframework.planner.output_vocab import OutputVocab
 from mmframework.planner.text_prep import command_span, droppable_lines, encoder_text
-from mmframework.planner.training_loop import Batch, mean_target_loss, run_training
+from mmframework.planner.training_loop import Batch, eval_mode, mean_target_loss, run_training
 
 NAME = "minilm-seq2seq"
 FORMAT_VERSION = 3
@@ -181,14 +181,10 @@ class MiniLMPlanner:
         """Teacher-forced cross-entropy of each target, averaged over its tokens (the report's loss)."""
         if not prompts:
             return []
-        was_training = self.net.training
-        self.net.eval()
-        try:
+        with eval_mode(self.net):
             memory, mask = self.encode_prompts(prompts)
             dec_in, labels = (t.to(self._device) for t in teacher_forcing(self.vocab, targets, self.net.max_len))
             return mean_target_loss(self.net.decode(memory, mask, dec_in), labels)
-        finally:
-            self.net.train(was_training)
 
     @torch.no_grad()
     def generate(
@@ -202,12 +198,8 @@ class MiniLMPlanner:
         """Plan or answer every prompt in one batch; see ``PlannerModel.generate``."""
         if not prompts:
             return []
-        was_training = self.net.training
-        self.net.eval()
-        try:
+        with eval_mode(self.net):
             return self._generate(prompts, constraint, temperature, seed)
-        finally:
-            self.net.train(was_training)
 
     def _generate(
         self,
@@ -366,9 +358,7 @@ class _MiniLMJob:
         if not todo:
             return
         net = self._planner.net
-        was_training = net.training
-        net.eval()
-        with torch.no_grad():
+        with eval_mode(net), torch.no_grad():
             for start in range(0, len(todo), 64):
                 chunk = todo[start : start + 64]
                 enc = self._planner.tokenize(chunk)
@@ -381,7 +371,6 @@ class _MiniLMJob:
                     cache[prompt] = s[:n].clone()
                     if "summary_mask" in enc:
                         self._summary[prompt] = enc["summary_mask"][i, :n].cpu().clone()
-        net.train(was_training)
 
     def cache_encoder(self, examples: Sequence[TrainExample]) -> bool:
         self._fill(self._cache, [ex.prompt for ex in examples], lower=False)

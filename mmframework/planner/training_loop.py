@@ -7,6 +7,7 @@ stopping, epoch checkpoints and the atomic write of the final model.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import math
 import os
@@ -14,7 +15,7 @@ import random
 import resource
 import shutil
 import time
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 from dataclasses import replace
 from pathlib import Path
 from typing import Any, NamedTuple, Protocol
@@ -75,6 +76,17 @@ def constraint_for(target: str, settings: TrainSettings) -> OutputConstraint | N
     if target in settings.answer_options:
         return OneOf(settings.answer_options)
     return TagSequence(settings.output_tags) if settings.output_tags else None
+
+
+@contextlib.contextmanager
+def eval_mode(module: torch.nn.Module) -> Iterator[None]:
+    """``module`` in eval mode (no dropout) for the block, then back in the mode it was in."""
+    was_training = module.training
+    module.eval()
+    try:
+        yield
+    finally:
+        module.train(was_training)
 
 
 def mean_target_loss(logits: torch.Tensor, labels: torch.Tensor) -> list[float]:

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Literal
 
@@ -262,17 +262,7 @@ class ZenoWorld:
         return {
             "time": self.sim.time,
             "pose": {"north": state.north, "east": state.east, "yaw": state.yaw},
-            "found": [
-                {
-                    "id": b.id,
-                    "color": b.color,
-                    "north": b.position.north,
-                    "east": b.position.east,
-                    "time": b.time,
-                    "mission": b.mission,
-                }
-                for b in self.objects.found
-            ],
+            "found": [asdict(b) for b in self.objects.found],
         }
 
     def restore(self, state: Mapping[str, Any]) -> None:
@@ -286,10 +276,7 @@ class ZenoWorld:
         self.objects.clear()
         for item in state["found"]:
             if item["id"] in known:
-                position = NE(float(item["north"]), float(item["east"]))
-                self.objects.add(
-                    FoundBuoy(item["id"], item["color"], position, float(item["time"]), str(item["mission"]))
-                )
+                self.objects.add(FoundBuoy(**{**item, "position": NE(**item["position"])}))
         self.sim.perception.forget()
         self.sim.perception.mark_seen(b.id for b in self.objects.found)
 
