@@ -272,7 +272,7 @@ class MiniLMPlanner:
 
 
 def build_net(config: dict[str, Any]) -> tuple[PlannerNet, PreTrainedTokenizerBase]:
-    """Fresh network + tokenizer described by a planner config (LoRA weights zero)."""
+    """Fresh network + tokenizer described by a planner config (LoRA B zero, A and the decoder seeded)."""
     path = resolve_encoder_path(config["encoder_path"])
     encoder = load_encoder(path)
     for p in encoder.parameters():
@@ -281,6 +281,9 @@ def build_net(config: dict[str, Any]) -> tuple[PlannerNet, PreTrainedTokenizerBa
     depth = encoder.config.num_hidden_layers
     top = lora.get("top_layers")
     split = depth - min(depth, int(top)) if top else 0
+    # peft draws LoRA A from the global generator, which torch seeds at random in every process: without
+    # this seed no two runs of one spec trained the same model.
+    torch.manual_seed(int(config.get("seed", 0)))
     peft_encoder = get_peft_model(
         encoder,
         LoraConfig(
@@ -294,7 +297,7 @@ def build_net(config: dict[str, Any]) -> tuple[PlannerNet, PreTrainedTokenizerBa
         ),
     )
     dec = config["decoder"]
-    torch.manual_seed(int(config.get("seed", 0)))
+    torch.manual_seed(int(config.get("seed", 0)))  # the decoder's draws as before LoRA A was seeded
     net = PlannerNet(
         peft_encoder,
         len(config["vocab"]),

@@ -105,6 +105,27 @@ def test_interrupt_leaves_no_model_and_resume_finishes(tmp_path: Path) -> None:
     assert out.is_dir() and not (tmp_path / "model.partial").exists()
 
 
+def test_a_resumed_run_ends_with_the_weights_of_an_uninterrupted_one(tmp_path: Path) -> None:
+    from safetensors.torch import load_file
+
+    settings = dataclasses.replace(SETTINGS, epochs=2, frozen_encoder_epochs=1)
+    first_epoch_steps = math.ceil(math.ceil(len(TRAIN) / 8) / 2)
+
+    def interrupt(step: int, total: int, loss: float, eta: float) -> None:
+        if step > first_epoch_steps:
+            raise KeyboardInterrupt
+
+    backend = MiniLMSeq2SeqBackend()
+    straight = backend.train(TRAIN, VAL, settings, tmp_path / "straight")
+    with pytest.raises(KeyboardInterrupt):
+        backend.train(TRAIN, VAL, settings, tmp_path / "resumed", progress=interrupt)
+    resumed = backend.train(TRAIN, VAL, settings, tmp_path / "resumed", resume=True)
+    assert [h.train_loss for h in resumed.history] == [h.train_loss for h in straight.history]
+    for name in ("adapter.safetensors", "decoder.safetensors"):
+        a, b = load_file(str(tmp_path / "straight" / name)), load_file(str(tmp_path / "resumed" / name))
+        assert a.keys() == b.keys() and all(torch.equal(a[k], b[k]) for k in a), name
+
+
 def test_missing_model_folder_is_a_clear_error(tmp_path: Path) -> None:
     with pytest.raises(ModelNotFoundError, match=r"planner\.json"):
         MiniLMSeq2SeqBackend().load(tmp_path)
