@@ -90,7 +90,7 @@ def observe_manager_event(event: ManagerEvent) -> None:
 
 
 @hookspec(firstresult=True)
-def run_experiment(vehicle: str, out: Path, quick: bool, sessions: int | None) -> Path | None:
+def run_experiment(vehicle: str, out: Path, quick: bool, sessions: int | None, adapter: Path | None) -> Path | None:
     """Run the vehicle's experiment harness and return the report path; first non-None result wins.
 
     Args:
@@ -98,4 +98,6 @@ def run_experiment(vehicle: str, out: Path, quick: bool, sessions: int | None) -
         out: the report folder.
         quick: a small, fast run (CI).
         sessions: sessions per set of experiments; None lets the plugin choose.
+        adapter: a trained model folder to run instead of the spec's cached model (never with ``quick``);
+            an implementation that does not take it ignores it.
     """

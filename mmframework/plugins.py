@@ -228,9 +228,13 @@ class PluginHost:
         """Tell every plugin about a manager step."""
         self.pm.hook.observe_manager_event(event=event)
 
-    def run_experiment(self, vehicle: str, out: Path, quick: bool, sessions: int | None = None) -> Path | None:
+    def run_experiment(
+        self, vehicle: str, out: Path, quick: bool, sessions: int | None = None, adapter: Path | None = None
+    ) -> Path | None:
         """Run a vehicle's experiment harness; None when no plugin has one."""
-        result: Path | None = self.pm.hook.run_experiment(vehicle=vehicle, out=out, quick=quick, sessions=sessions)
+        result: Path | None = self.pm.hook.run_experiment(
+            vehicle=vehicle, out=out, quick=quick, sessions=sessions, adapter=adapter
+        )
         return result
 
     # ------------------------------------------------------------------ vehicles

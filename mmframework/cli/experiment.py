@@ -20,12 +20,17 @@ def experiment_command(
     sessions: Annotated[
         int | None, typer.Option("--sessions", min=1, help="Sessions per set (default: the plugin's choice).")
     ] = None,
+    adapter: Annotated[
+        Path | None, typer.Option("--adapter", help="Model folder to run instead of the spec's cached model.")
+    ] = None,
 ) -> None:
     """Run the vehicle's experiments (thesis 6.6.1) and write the report."""
+    if quick and adapter is not None:
+        raise MmfError("--quick trains its own small model; leave out --adapter or --quick")
     h = host()
     h.vehicles().get(vehicle)  # an unknown vehicle is an error naming the known ones
     folder = out or Path("reports") / vehicle / "experiment"
-    report = h.run_experiment(vehicle, folder, quick, sessions)
+    report = h.run_experiment(vehicle, folder, quick, sessions, adapter)
     if report is None:
         raise MmfError(f"vehicle {vehicle!r} has no experiment harness (no plugin implements run_experiment for it)")
     echo(f"report written to {report}")

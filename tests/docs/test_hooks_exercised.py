@@ -168,7 +168,11 @@ def test_ingest_logs_answers_mmf_ingest_bag(tmp_path: Path, capsys: pytest.Captu
 def test_run_experiment_returns_the_report(host: PluginHost, tmp_path: Path) -> None:
     report = host.run_experiment("probe_vehicle", tmp_path, quick=True, sessions=2)
     assert report == tmp_path / "probe-report.md" and report.read_text().startswith("# probe")
-    assert calls(host, "run_experiment") == [("probe_vehicle", True, 2)]
+    host.run_experiment("probe_vehicle", tmp_path, quick=False, adapter=tmp_path / "model")
+    assert calls(host, "run_experiment") == [
+        ("probe_vehicle", True, 2, None),
+        ("probe_vehicle", False, None, tmp_path / "model"),
+    ]
 
 
 class _StubPlanner:

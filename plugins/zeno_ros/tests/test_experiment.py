@@ -141,6 +141,17 @@ def test_unknown_vehicle_and_vehicle_without_harness(capsys: pytest.CaptureFixtu
     assert "has no experiment harness" in capsys.readouterr().err
 
 
+def test_adapter_option_errors(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    out = ["--out", str(tmp_path / "out")]
+    assert main(["experiment", "zeno_ros", "--quick", "--adapter", str(tmp_path), *out]) == 1
+    assert "leave out --adapter or --quick" in capsys.readouterr().err
+    missing = tmp_path / "no_model"
+    assert main(["experiment", "zeno_ros", "--adapter", str(missing), *out]) == 1
+    err = capsys.readouterr().err
+    assert str(missing) in err and "Traceback" not in err and len(err.strip().splitlines()) == 1
+    assert not (tmp_path / "out").exists()  # nothing written
+
+
 @pytest.mark.slow
 def test_mmf_experiment_quick_end_to_end(
     monkeypatch: pytest.MonkeyPatch, tmp_path: Path, capsys: pytest.CaptureFixture[str]
@@ -161,3 +172,14 @@ def test_mmf_experiment_quick_end_to_end(
     # Peak RSS is measured and reported (target < 800 MB, docs/benchmarks.md), not asserted: a test checks behaviour.
     assert report["resources"]["slm"]["rss_peak"]["max"] > 0
     assert "report written to" in capsys.readouterr().out
+
+    # --adapter runs that model, from an empty cache, without training another.
+    model = Path(report["model"]["folder"])
+    monkeypatch.setenv("MMF_CACHE_DIR", str(tmp_path / "empty_cache"))
+    args = ["experiment", "zeno_ros", "--adapter", str(model), "--sessions", "1", "--out", str(tmp_path / "again")]
+    assert main(args) == 0
+    again = json.loads((tmp_path / "again" / "zeno_ros-experiment.json").read_text(encoding="utf-8"))
+    assert again["model"]["folder"] == str(model) and again["model"]["trained_now"] is False
+    assert again["model"]["overrides"] == report["model"]["overrides"] != {}
+    assert again["test_accuracy"] == report["test_accuracy"]  # the test split of the model's own dataset
+    assert not (tmp_path / "empty_cache").exists() or not any((tmp_path / "empty_cache").iterdir())

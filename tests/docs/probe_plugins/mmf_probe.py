@@ -124,8 +124,8 @@ def observe_manager_event(event: Any) -> None:
 
 
 @mmframework.hookimpl
-def run_experiment(vehicle: str, out: Path, quick: bool, sessions: int | None) -> Path | None:
-    record("run_experiment", vehicle, quick, sessions)
+def run_experiment(vehicle: str, out: Path, quick: bool, sessions: int | None, adapter: Path | None) -> Path | None:
+    record("run_experiment", vehicle, quick, sessions, adapter)
     report = out / "probe-report.md"
     report.write_text("# probe experiment\n", encoding="utf-8")
     return report

@@ -74,11 +74,11 @@ def ingest_logs(path: Path, vehicle: str | None) -> IngestResult | None:
 
 
 @mmframework.hookimpl
-def run_experiment(vehicle: str, out: Path, quick: bool, sessions: int | None) -> Path | None:
+def run_experiment(vehicle: str, out: Path, quick: bool, sessions: int | None, adapter: Path | None) -> Path | None:
     if vehicle != VEHICLE:
         return None
     from mmframework.plugins import make_host
 
     from .experiment.harness import run_experiment as run
 
-    return run(make_host(), out, quick=quick, sessions_per_set=sessions)
+    return run(make_host(), out, quick=quick, sessions_per_set=sessions, adapter=adapter)

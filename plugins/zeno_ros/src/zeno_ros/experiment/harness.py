@@ -10,7 +10,7 @@ cache) and uses a small model with one session per set, for CI; the full run use
 from __future__ import annotations
 
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -50,6 +50,34 @@ def quick_spec(spec: VehicleSpec) -> VehicleSpec:
     return spec.model_copy(update={"dataset": dataset})
 
 
+def model_info(spec: VehicleSpec, folder: Path, meta: Mapping[str, Any], *, trained_now: bool) -> dict[str, Any]:
+    """What the report says about the model in ``folder``, from its metadata."""
+    return {
+        "folder": str(folder),
+        "backend": meta.get("backend"),
+        "overrides": dict(meta.get("overrides", {})),
+        "examples": meta.get("examples"),
+        "best_epoch": meta.get("best_epoch"),
+        "train_seconds": meta.get("seconds"),
+        "trained_now": trained_now,
+        "self_reflection_per_batch": spec.dataset.self_reflection_per_batch,
+    }
+
+
+def given_planner(
+    spec: VehicleSpec, host: PluginHost, adapter: Path, progress: Progress
+) -> tuple[PlannerModel, dict[str, Any], VehicleSpec, TrainOverrides]:
+    """The model in ``adapter`` (``--adapter``), as ``prepare_planner`` returns it; its metadata gives the
+    overrides it was trained with, so the test split is that of its own dataset (as `mmf evaluate --adapter`)."""
+    from mmframework.training import TrainOverrides, load_planner, read_metadata
+
+    model = load_planner(spec, host, adapter=adapter)  # a missing or broken folder is a one-line error
+    meta = read_metadata(adapter) or {}
+    progress(f"running the model in {adapter}")
+    info = model_info(spec, adapter, meta, trained_now=False)
+    return model, info, spec, TrainOverrides(**meta.get("overrides", {}))
+
+
 def prepare_planner(
     spec: VehicleSpec, host: PluginHost, *, quick: bool, progress: Progress
 ) -> tuple[PlannerModel, dict[str, Any], VehicleSpec, TrainOverrides]:
@@ -64,17 +92,7 @@ def prepare_planner(
         progress(f"training {VEHICLE} ({plan.train_examples} examples) into {plan.adapter_dir}")
 
     outcome = train_vehicle(spec, host, overrides=overrides, on_start=started)
-    meta = outcome.metadata
-    info = {
-        "folder": str(outcome.adapter_dir),
-        "backend": meta.get("backend"),
-        "overrides": dict(meta.get("overrides", {})),
-        "examples": meta.get("examples"),
-        "best_epoch": meta.get("best_epoch"),
-        "train_seconds": meta.get("seconds"),
-        "trained_now": outcome.trained,
-        "self_reflection_per_batch": spec.dataset.self_reflection_per_batch,
-    }
+    info = model_info(spec, outcome.adapter_dir, outcome.metadata, trained_now=outcome.trained)
     return load_planner(spec, host, adapter=outcome.adapter_dir), info, spec, overrides
 
 
@@ -128,6 +146,7 @@ def run_experiment(
     *,
     quick: bool = False,
     sessions_per_set: int | None = None,
+    adapter: Path | None = None,
     progress: Progress = print,
 ) -> Path:
     """Run the three sets through both managers and write the report to ``out``.
@@ -137,6 +156,7 @@ def run_experiment(
         out: report folder (``zeno_ros-experiment.md``, ``.json``, ``.png``; session logs below it).
         quick: a small model and one session per set.
         sessions_per_set: sessions in each set (default 1 quick, 4 full; at most one per scripted operator).
+        adapter: a trained model folder to run instead of the spec's (trained when the cache has none).
         progress: gets one line per step.
 
     Returns:
@@ -151,7 +171,10 @@ def run_experiment(
     tasks = load_tasks()
     sessions = experiment_sessions(load_operators(tasks=tasks), per_set)
     spec = host.load_vehicle(VEHICLE)
-    model, info, trained_spec, overrides = prepare_planner(spec, host, quick=quick, progress=progress)
+    if adapter is not None:
+        model, info, trained_spec, overrides = given_planner(spec, host, adapter, progress)
+    else:
+        model, info, trained_spec, overrides = prepare_planner(spec, host, quick=quick, progress=progress)
     progress("evaluating the planner on the test split")
     accuracy = test_accuracy(trained_spec, host, model, overrides)
     progress(f"test sequence accuracy {accuracy['sequence_accuracy']:.4f}")
