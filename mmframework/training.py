@@ -226,6 +226,11 @@ def read_metadata(directory: Path) -> dict[str, Any] | None:
     return data if isinstance(data, dict) else None
 
 
+def trained_overrides(meta: Mapping[str, Any] | None) -> TrainOverrides:
+    """The command-line overrides a model was trained with, from its metadata (none when absent)."""
+    return TrainOverrides(**(meta or {}).get("overrides", {}))
+
+
 def format_params(trainable: int, total: int) -> str:
     """Parameter counts as the thesis writes them: ``5.9 M of 248 M (2.38%)``."""
 
@@ -396,14 +401,14 @@ def load_planner(
         MmfError: When no trained model matches: ``run `mmf train VEHICLE```.
     """
     directory = adapter or find_adapter(spec, root)
-    if directory is None or read_metadata(directory) is None:
+    meta = read_metadata(directory) if directory is not None else None
+    if directory is None or meta is None:
         where = adapter if adapter is not None else root or cache_root()
         msg = (
             f"no trained model for {spec.vehicle.name!r} in {where}: run `mmf train {spec.vehicle.name}` "
             f"(or set {CACHE_ENV})"
         )
         raise MmfError(msg)
-    meta = read_metadata(directory) or {}
     backend_name = str(meta.get("backend", spec.model.backend))
     backend: ModelBackend = host.model_backends().get(backend_name)()
     try:
@@ -435,4 +440,5 @@ __all__ = [
     "to_train_examples",
     "train_settings",
     "train_vehicle",
+    "trained_overrides",
 ]

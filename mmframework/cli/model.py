@@ -211,12 +211,12 @@ def evaluate_command(
 ) -> None:
     """Evaluate the trained model: the thesis's detailed metrics report plus confidence calibration."""
     from mmframework.evaluation import evaluate_planner, render_markdown, test_items, write_report
-    from mmframework.training import TrainOverrides, apply_overrides, find_adapter, read_metadata
+    from mmframework.training import apply_overrides, find_adapter, read_metadata, trained_overrides
 
     h, spec, planner = _load(vehicle, adapter)
     folder = adapter or find_adapter(spec)
     meta = read_metadata(folder) if folder is not None else None
-    overrides = TrainOverrides(**(meta or {}).get("overrides", {}))
+    overrides = trained_overrides(meta)
     data_spec = apply_overrides(spec, overrides)  # the test split of the dataset the model was trained on
     items, source = test_items(data_spec, h, test_file=test_file)
     if not items:

@@ -297,7 +297,8 @@ def build_net(config: dict[str, Any]) -> tuple[PlannerNet, PreTrainedTokenizerBa
         ),
     )
     dec = config["decoder"]
-    torch.manual_seed(int(config.get("seed", 0)))  # the decoder's draws as before LoRA A was seeded
+    # Seeded again: the decoder starts the same whatever number of draws the LoRA rank and depth took.
+    torch.manual_seed(int(config.get("seed", 0)))
     net = PlannerNet(
         peft_encoder,
         len(config["vocab"]),

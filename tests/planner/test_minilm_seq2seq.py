@@ -86,21 +86,27 @@ def test_save_load_roundtrip_gives_identical_generations(
     assert first.generate(prompts, **sample) == second.generate(prompts, **sample)  # type: ignore[arg-type]
 
 
-def test_interrupt_leaves_no_model_and_resume_finishes(tmp_path: Path) -> None:
-    out = tmp_path / "model"
-    settings = dataclasses.replace(SETTINGS, epochs=2, frozen_encoder_epochs=1)
+RESUME_SETTINGS = dataclasses.replace(SETTINGS, epochs=2, frozen_encoder_epochs=1)
+
+
+def interrupt_after_first_epoch(out: Path) -> None:
+    """Train ``RESUME_SETTINGS`` into ``out`` and stop it with Ctrl-C once the first epoch is done."""
     first_epoch_steps = math.ceil(math.ceil(len(TRAIN) / 8) / 2)
 
     def interrupt(step: int, total: int, loss: float, eta: float) -> None:
         if step > first_epoch_steps:
             raise KeyboardInterrupt
 
-    backend = MiniLMSeq2SeqBackend()
     with pytest.raises(KeyboardInterrupt):
-        backend.train(TRAIN, VAL, settings, out, progress=interrupt)
+        MiniLMSeq2SeqBackend().train(TRAIN, VAL, RESUME_SETTINGS, out, progress=interrupt)
+
+
+def test_interrupt_leaves_no_model_and_resume_finishes(tmp_path: Path) -> None:
+    out = tmp_path / "model"
+    interrupt_after_first_epoch(out)
     assert not out.exists()
     assert (tmp_path / "model.partial" / "last" / "state.json").is_file()
-    result = backend.train(TRAIN, VAL, settings, out, resume=True)
+    result = MiniLMSeq2SeqBackend().train(TRAIN, VAL, RESUME_SETTINGS, out, resume=True)
     assert [h.epoch for h in result.history] == [1, 2]
     assert out.is_dir() and not (tmp_path / "model.partial").exists()
 
@@ -108,18 +114,10 @@ def test_interrupt_leaves_no_model_and_resume_finishes(tmp_path: Path) -> None:
 def test_a_resumed_run_ends_with_the_weights_of_an_uninterrupted_one(tmp_path: Path) -> None:
     from safetensors.torch import load_file
 
-    settings = dataclasses.replace(SETTINGS, epochs=2, frozen_encoder_epochs=1)
-    first_epoch_steps = math.ceil(math.ceil(len(TRAIN) / 8) / 2)
-
-    def interrupt(step: int, total: int, loss: float, eta: float) -> None:
-        if step > first_epoch_steps:
-            raise KeyboardInterrupt
-
     backend = MiniLMSeq2SeqBackend()
-    straight = backend.train(TRAIN, VAL, settings, tmp_path / "straight")
-    with pytest.raises(KeyboardInterrupt):
-        backend.train(TRAIN, VAL, settings, tmp_path / "resumed", progress=interrupt)
-    resumed = backend.train(TRAIN, VAL, settings, tmp_path / "resumed", resume=True)
+    straight = backend.train(TRAIN, VAL, RESUME_SETTINGS, tmp_path / "straight")
+    interrupt_after_first_epoch(tmp_path / "resumed")
+    resumed = backend.train(TRAIN, VAL, RESUME_SETTINGS, tmp_path / "resumed", resume=True)
     assert [h.train_loss for h in resumed.history] == [h.train_loss for h in straight.history]
     for name in ("adapter.safetensors", "decoder.safetensors"):
         a, b = load_file(str(tmp_path / "straight" / name)), load_file(str(tmp_path / "resumed" / name))

@@ -69,13 +69,13 @@ def given_planner(
 ) -> tuple[PlannerModel, dict[str, Any], VehicleSpec, TrainOverrides]:
     """The model in ``adapter`` (``--adapter``), as ``prepare_planner`` returns it; its metadata gives the
     overrides it was trained with, so the test split is that of its own dataset (as `mmf evaluate --adapter`)."""
-    from mmframework.training import TrainOverrides, load_planner, read_metadata
+    from mmframework.training import load_planner, read_metadata, trained_overrides
 
     model = load_planner(spec, host, adapter=adapter)  # a missing or broken folder is a one-line error
     meta = read_metadata(adapter) or {}
     progress(f"running the model in {adapter}")
     info = model_info(spec, adapter, meta, trained_now=False)
-    return model, info, spec, TrainOverrides(**meta.get("overrides", {}))
+    return model, info, spec, trained_overrides(meta)
 
 
 def prepare_planner(
