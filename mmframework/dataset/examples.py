@@ -5,6 +5,12 @@ use the entry's main type (classic, failure or repeat). Clarification examples a
 confirming the right plan (``dataset.confirmations``) and correcting a wrong one: the entry's
 ``corrections`` when it has any, else a sibling plan (same request, other memory) corrected with the
 deciding context sentences, else another request's plan corrected by restating the command.
+
+Clarification examples come from the batch's classic entries. The manager asks for a clarification only
+after a classic prompt, and a clarification prompt carries no failure context or repeat answer: built on
+a failure or repeat entry, a correction restating the command ("no, I meant: map the buoy area") would
+teach that entry's plan (plan B, or skip) for a command whose classic plan is another. A batch without
+classic entries only confirms.
 """
 
 from __future__ import annotations
@@ -97,12 +103,16 @@ class ExampleMaker:
         count = batch.size if split == "train" else batch.test_size
         clarifications = share(count, batch.clarification_ratio)
         decks = self._decks(batch, split, rng)
+        classic = [e for e in batch.entries if e.plan.prompt_type == "classic"]
         records = []
         for i in range(count):
-            situation = self._situation(batch.entries[i % len(batch.entries)], decks, rng)
             if i < clarifications:
-                records.append(self._clarification(batch, situation, decks, rng, confirm=i % 2 == 0))
+                entry = classic[i % len(classic)] if classic else batch.entries[i % len(batch.entries)]
+                situation = self._situation(entry, decks, rng)
+                confirm = i % 2 == 0 or not classic
+                records.append(self._clarification(batch, situation, decks, rng, confirm=confirm))
             else:
+                situation = self._situation(batch.entries[i % len(batch.entries)], decks, rng)
                 records.append(self._main(batch, situation, rng))
         return records
 

@@ -124,6 +124,44 @@ def test_failure_and_repeat_batches(tmp_path: Path) -> None:
     assert "Failure context:" in reflection.prompt
 
 
+def test_clarifications_come_from_classic_entries(tmp_path: Path) -> None:
+    # "skip" mixes a classic entry with a repeat entry of another request ("no" to surfacing again). A
+    # clarification prompt has no repeat answer, so one built on the repeat entry would teach skip for a
+    # plain "surface" command; the manager only clarifies classic prompts.
+    requests = {**TOY["dataset"]["requests"], "nonsense": {"train": ["bake a cake", "sing"], "test": ["dance"]}}
+    plans = [
+        *TOY["dataset"]["plans"],
+        {"id": "skip", "request": "nonsense", "plan": ["skip"]},
+        {
+            "id": "up_again_no",
+            "request": "up",
+            "plan": ["skip"],
+            "prompt_type": "repeat",
+            "repeat": ["no"],
+            "repeat_previous": ["surface"],
+        },
+        {
+            "id": "replan",
+            "request": "gate",
+            "plan": ["find buoy", "find buoy", "pass gate"],
+            "prompt_type": "failure",
+            "memory": [{"buoys": 0}],
+            "failure": {"task": "find buoy", "events": ["Buoy NOT found."], "remaining": ["pass gate"]},
+        },
+    ]
+    dataset = build_dataset(_spec(tmp_path, requests=requests, plans=plans))
+    records = [*dataset.train, *dataset.val, *dataset.test]
+    skip = [r for r in records if r.batch_id == "skip" and r.prompt_type != "self_reflection"]
+    assert {r.prompt_type for r in skip} == {"classic", "clarification", "repeat"}
+    nonsense = {"bake a cake", "sing", "dance"}
+    assert all(r.command in nonsense for r in skip if r.prompt_type in {"classic", "clarification"})
+    corrections = [r for r in skip if r.prompt_type == "clarification" and r.previous_response != ("skip",)]
+    assert corrections and all("surface" not in (r.clarification or "") for r in corrections)
+    # A batch without a classic entry only confirms: its clarification prompts lose the failure context.
+    replan = [r for r in records if r.batch_id == "replan" and r.prompt_type == "clarification"]
+    assert replan and all(r.previous_response == ("find buoy", "find buoy", "pass gate") for r in replan)
+
+
 class _Examples:
     """A local plugin that adds test-file cases to the training set."""
 

@@ -2723,8 +2723,8 @@ model:
     # did not help. 12 LoRA epochs (val 0.836), learning rate 0.001 (val 0.846), LoRA on all 6 layers
     # (val 0.836) and command_paraphrases: 3 (val 0.843) were no better by validation
     # (docs/benchmarks.md). Those runs drew LoRA's initialisation at random, and three runs of this very
-    # schedule gave validation 0.841 to 0.848, so the differences are noise. Seeded, it gives validation
-    # 0.833, test 0.929. About 16 minutes on 2 cores.
+    # schedule gave validation 0.841 to 0.848, so the differences are noise. Seeded, and with the ninth
+    # session's clarification fix, it gives validation 0.858, test 0.929. About 17 minutes on 2 cores.
     epochs: 10
     frozen_encoder_epochs: 2
   # No request slot: with it, validation 0.824 against 0.821 without, a tie, so the simpler model; the
