@@ -2717,15 +2717,15 @@ dataset:
 # embedded default (docs/training.md).
 model:
   training:
-    # 2 frozen-encoder epochs (about 17 s each here), then 8 LoRA epochs (about 3 minutes each): the LoRA
+    # 2 frozen-encoder epochs (about 17 s each here), then 12 LoRA epochs (about 1.7 minutes each): the LoRA
     # epochs are what generalise to new phrasings. 2, 4, 6 and 8 LoRA epochs gave validation 0.748, 0.762,
     # 0.797, 0.848 (test 0.841, 0.853, 0.865, 0.941); 20 frozen + 2 LoRA fit the training set better and
-    # did not help. 12 LoRA epochs (val 0.836), learning rate 0.001 (val 0.846), LoRA on all 6 layers
-    # (val 0.836) and command_paraphrases: 3 (val 0.843) were no better by validation
-    # (docs/benchmarks.md). Those runs drew LoRA's initialisation at random, and three runs of this very
-    # schedule gave validation 0.841 to 0.848, so the differences are noise. Seeded, and with the ninth
-    # session's clarification fix, it gives validation 0.858, test 0.929. About 17 minutes on 2 cores.
-    epochs: 10
+    # did not help. 12 LoRA epochs (val 0.836 against 0.848), learning rate 0.001, LoRA on all 6 layers and
+    # command_paraphrases: 3 were no better by validation, but those runs drew LoRA's initialisation at random, which alone moved validation by
+    # about 2 points (docs/benchmarks.md). Seeded, on the data of the ninth session's clarification fix:
+    # 8 LoRA epochs gave validation 0.858 (plans 0.935), best at the last epoch; 12 give 0.878 (plans
+    # 0.958), also best at the last, and test 0.965. About 23 minutes on 2 cores.
+    epochs: 14
     frozen_encoder_epochs: 2
   # No request slot: with it, validation 0.824 against 0.821 without, a tie, so the simpler model; the
   # pooled sentence embedding blurs the compass words Zeno's requests differ by (docs/training.md).
