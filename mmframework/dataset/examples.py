@@ -104,15 +104,16 @@ class ExampleMaker:
         clarifications = share(count, batch.clarification_ratio)
         decks = self._decks(batch, split, rng)
         classic = [e for e in batch.entries if e.plan.prompt_type == "classic"]
+        clarified = classic or list(batch.entries)
         records = []
         for i in range(count):
-            if i < clarifications:
-                entry = classic[i % len(classic)] if classic else batch.entries[i % len(batch.entries)]
-                situation = self._situation(entry, decks, rng)
+            clarify = i < clarifications
+            entries = clarified if clarify else batch.entries
+            situation = self._situation(entries[i % len(entries)], decks, rng)
+            if clarify:
                 confirm = i % 2 == 0 or not classic
                 records.append(self._clarification(batch, situation, decks, rng, confirm=confirm))
             else:
-                situation = self._situation(batch.entries[i % len(batch.entries)], decks, rng)
                 records.append(self._main(batch, situation, rng))
         return records
 
