@@ -54,11 +54,14 @@ class TrainOverrides:
         epochs: Replaces ``model.training.epochs``.
         examples_per_batch: Replaces ``dataset.examples_per_batch`` (small models for tests and CI).
         dataset_seed: Seed of the dataset builder instead of ``dataset.seed``.
+        seed: Training seed (initialisation and shuffling) instead of ``model.training.seed``: another
+            draw of the same schedule, to measure the spread of a figure.
     """
 
     epochs: int | None = None
     examples_per_batch: int | None = None
     dataset_seed: int | None = None
+    seed: int | None = None
 
     def as_dict(self) -> dict[str, int]:
         """The overrides that are set."""
@@ -67,8 +70,9 @@ class TrainOverrides:
 
 def apply_overrides(spec: VehicleSpec, overrides: TrainOverrides) -> VehicleSpec:
     """A copy of ``spec`` with the overrides applied (the spec models are frozen)."""
-    if overrides.epochs is not None:
-        training = spec.model.training.model_copy(update={"epochs": overrides.epochs})
+    training_update = {k: v for k, v in (("epochs", overrides.epochs), ("seed", overrides.seed)) if v is not None}
+    if training_update:
+        training = spec.model.training.model_copy(update=training_update)
         spec = spec.model_copy(update={"model": spec.model.model_copy(update={"training": training})})
     if overrides.examples_per_batch is not None:
         dataset = spec.dataset.model_copy(update={"examples_per_batch": overrides.examples_per_batch})
@@ -309,7 +313,7 @@ def train_vehicle(
         force: Train even when a matching model exists.
         resume: Continue an interrupted run of the same spec and dataset.
         progress: Per-step callback ``(step, total, loss, eta_seconds)``.
-        overrides: Command-line overrides (epochs, examples per batch, dataset seed).
+        overrides: Command-line overrides (epochs, examples per batch, dataset seed, training seed).
         root: Cache root; default ``cache_root()``.
         dataset: A prebuilt dataset of the overridden spec (skips building it).
         on_start: Called once training is about to start.

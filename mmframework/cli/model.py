@@ -80,13 +80,16 @@ def train_command(
     examples_per_batch: Annotated[
         int | None, typer.Option("--examples-per-batch", min=1, help="Override dataset.examples_per_batch.")
     ] = None,
+    seed: Annotated[int | None, typer.Option("--seed", help="Override model.training.seed.")] = None,
 ) -> None:
     """Fine-tune the vehicle's planner; a no-op when a model of the same spec and dataset exists."""
     from mmframework.training import TrainOverrides, format_params, train_vehicle
 
     h = host()
     spec = h.load_vehicle(vehicle)
-    overrides = TrainOverrides(epochs=epochs, examples_per_batch=examples_per_batch, dataset_seed=dataset_seed)
+    overrides = TrainOverrides(
+        epochs=epochs, examples_per_batch=examples_per_batch, dataset_seed=dataset_seed, seed=seed
+    )
     bar = ProgressBar()
 
     def started(plan: TrainPlan) -> None:

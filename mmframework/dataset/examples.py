@@ -109,7 +109,10 @@ class ExampleMaker:
         for i in range(count):
             clarify = i < clarifications
             entries = clarified if clarify else batch.entries
-            situation = self._situation(entries[i % len(entries)], decks, rng)
+            # Clarifications alternate confirm / correct by i, so they step through the entries by pairs:
+            # each classic entry gets both kinds.
+            index = i // 2 if clarify else i
+            situation = self._situation(entries[index % len(entries)], decks, rng)
             if clarify:
                 confirm = i % 2 == 0 or not classic
                 records.append(self._clarification(batch, situation, decks, rng, confirm=confirm))

@@ -44,6 +44,10 @@ def test_overrides_change_the_hash(toy_spec: VehicleSpec) -> None:
     small = apply_overrides(toy_spec, TrainOverrides(epochs=1, examples_per_batch=4, dataset_seed=3))
     assert (small.model.training.epochs, small.dataset.examples_per_batch, small.dataset.seed) == (1, 4, 3)
     assert spec_hash(small) != spec_hash(toy_spec)
+    reseeded = apply_overrides(toy_spec, TrainOverrides(seed=toy_spec.model.training.seed + 1))
+    assert reseeded.model.training.seed == toy_spec.model.training.seed + 1
+    assert reseeded.model.training.epochs == toy_spec.model.training.epochs
+    assert spec_hash(reseeded) not in {spec_hash(toy_spec), spec_hash(small)}
     assert spec_hash(toy_spec) == spec_hash(toy_spec.model_copy())
 
 

@@ -162,6 +162,29 @@ def test_clarifications_come_from_classic_entries(tmp_path: Path) -> None:
     assert replan and all(r.previous_response == ("find buoy", "find buoy", "pass gate") for r in replan)
 
 
+def test_each_classic_entry_gets_confirmations_and_corrections(tmp_path: Path) -> None:
+    # Two requests with the same plan share a batch. Clarifications alternate confirm / correct, so
+    # picking the entry by the same counter would give all confirmations to one and all corrections to the other.
+    requests = {
+        **TOY["dataset"]["requests"],
+        "nonsense": {"train": ["bake a cake", "sing"], "test": ["dance"]},
+        "weather": {"train": ["how is the weather", "will it rain"], "test": ["is it sunny"]},
+    }
+    plans = [
+        *TOY["dataset"]["plans"],
+        {"id": "skip", "request": "nonsense", "plan": ["skip"]},
+        {"id": "skip_weather", "request": "weather", "plan": ["skip"]},
+    ]
+    dataset = build_dataset(_spec(tmp_path, requests=requests, plans=plans))
+    clarifications = [
+        r for r in dataset.train + dataset.val if r.batch_id == "skip" and r.prompt_type == "clarification"
+    ]
+    for commands in (requests["nonsense"]["train"], requests["weather"]["train"]):
+        own = [r for r in clarifications if r.command in commands]
+        kinds = {"confirm" if r.previous_response == ("skip",) else "correct" for r in own}
+        assert kinds == {"confirm", "correct"}, commands
+
+
 class _Examples:
     """A local plugin that adds test-file cases to the training set."""
 
