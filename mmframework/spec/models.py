@@ -69,7 +69,9 @@ class TrainingSettings(StrictModel):
 
 class GenerationSettings(StrictModel):
     max_new_tokens: int = Field(32, ge=1, description="Longest plan, in output tokens.")
-    num_beams: int = Field(1, ge=1, description="Beam width; 1 is greedy.")
+    num_beams: int = Field(
+        1, ge=1, le=1, description="Beam width. Both backends decode greedily, so only 1 is accepted for now."
+    )
 
 
 class ModelSpec(StrictModel):
