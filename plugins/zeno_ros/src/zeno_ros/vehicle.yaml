@@ -2724,7 +2724,8 @@ model:
     # command_paraphrases: 3 were no better by validation, but those runs drew LoRA's initialisation at random, which alone moved validation by
     # about 2 points (docs/benchmarks.md). Seeded, on the data of the ninth session's clarification fix:
     # 8 LoRA epochs gave validation 0.858 (plans 0.935), best at the last epoch; 12 give 0.878 (plans
-    # 0.958), also best at the last, and test 0.965. About 23 minutes on 2 cores.
+    # 0.958), also best at the last, and test 0.965 (Intel Xeon; on an AMD EPYC the same spec trains another
+    # model: best epoch 13, validation 0.897, test 0.9765). About 23 to 25 minutes on 2 cores.
     epochs: 14
     frozen_encoder_epochs: 2
   # No request slot: with it, validation 0.824 against 0.821 without, a tie, so the simpler model; the
