@@ -70,16 +70,18 @@ class TrainOverrides:
 
 def apply_overrides(spec: VehicleSpec, overrides: TrainOverrides) -> VehicleSpec:
     """A copy of ``spec`` with the overrides applied (the spec models are frozen)."""
-    training_update = {k: v for k, v in (("epochs", overrides.epochs), ("seed", overrides.seed)) if v is not None}
-    if training_update:
-        training = spec.model.training.model_copy(update=training_update)
-        spec = spec.model_copy(update={"model": spec.model.model_copy(update={"training": training})})
-    if overrides.examples_per_batch is not None:
-        dataset = spec.dataset.model_copy(update={"examples_per_batch": overrides.examples_per_batch})
-        spec = spec.model_copy(update={"dataset": dataset})
-    if overrides.dataset_seed is not None:
-        spec = spec.model_copy(update={"dataset": spec.dataset.model_copy(update={"seed": overrides.dataset_seed})})
+    training = _given(epochs=overrides.epochs, seed=overrides.seed)
+    dataset = _given(examples_per_batch=overrides.examples_per_batch, seed=overrides.dataset_seed)
+    if training:
+        model = spec.model.model_copy(update={"training": spec.model.training.model_copy(update=training)})
+        spec = spec.model_copy(update={"model": model})
+    if dataset:
+        spec = spec.model_copy(update={"dataset": spec.dataset.model_copy(update=dataset)})
     return spec
+
+
+def _given(**values: int | None) -> dict[str, int]:
+    return {name: value for name, value in values.items() if value is not None}
 
 
 def train_settings(spec: VehicleSpec, host: PluginHost) -> TrainSettings:
