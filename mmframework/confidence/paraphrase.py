@@ -25,6 +25,7 @@ from functools import lru_cache
 from typing import TYPE_CHECKING, ClassVar, Protocol, runtime_checkable
 
 from mmframework.memory import keyword_in
+from mmframework.spec.mirrors import training_variations
 
 if TYPE_CHECKING:
     from mmframework.planner.backend import PlannerModel
@@ -125,9 +126,10 @@ class LexicalParaphraser:
         self.synonyms = {k: tuple(sorted(v)) for k, v in sorted(groups.items(), key=lambda kv: -len(kv[0]))}
         # Only training variations: knowing a test command's request group would leak its label into
         # OC (a swap to a training variation of the right request flags exactly the wrong plans).
+        # The mirrored ones (dataset.mirrors) are training variations of their request too.
         self.request_of: dict[str, tuple[str, ...]] = {}
-        for variations in spec.dataset.requests.values():
-            train = tuple(normalise_command(v) for v in variations.train)
+        for variations in training_variations(spec).values():
+            train = tuple(normalise_command(v) for v in variations)
             for text in train:
                 self.request_of.setdefault(text.lower(), train)
 

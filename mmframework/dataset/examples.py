@@ -31,10 +31,10 @@ from mmframework.prompts import (
     self_reflection_prompt,
 )
 from mmframework.prompts.inputs import plan_text
+from mmframework.spec.mirrors import training_variations
 from mmframework.templating import render_string
 
 from .batches import Batch, PlanEntry, share
-from .mirrors import training_variations
 from .records import SELF_REFLECTION, Record
 from .states import StateSampler, freeze_state
 

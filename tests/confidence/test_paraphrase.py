@@ -149,3 +149,17 @@ def test_no_word_dropout_keeps_every_word(toy_spec: VehicleSpec) -> None:
     assert {v for seed in range(5) for v in para.paraphrase(LONG_COMMAND, 7, temperature=0.9, seed=seed)} == {
         LONG_COMMAND
     }
+
+
+def test_a_mirrored_training_command_swaps_to_its_requests_other_variations() -> None:
+    # dataset.mirrors makes these training variations of the mirror request, so they are looked up too.
+    from mmframework.plugins import make_host
+    from mmframework.spec.mirrors import training_variations
+
+    spec = _bare(make_host().load_vehicle("zeno_ros"))
+    para = LexicalParaphraser(spec)
+    own = set(spec.dataset.requests["survey_nw"].train)
+    group = {v.lower() for v in training_variations(spec)["survey_nw"]}
+    mirrored = next(v for v in training_variations(spec)["survey_nw"] if v not in own)
+    variants = {v.lower() for seed in range(5) for v in para.paraphrase(mirrored, 7, temperature=1.9, seed=seed)}
+    assert variants & (group - {mirrored.lower()})

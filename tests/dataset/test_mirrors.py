@@ -7,10 +7,10 @@ from pathlib import Path
 import pytest
 
 from mmframework.dataset import build_dataset
-from mmframework.dataset.mirrors import WordSwap, training_variations
 from mmframework.errors import SpecError
 from mmframework.plugins import make_host
 from mmframework.spec import load_spec
+from mmframework.spec.mirrors import WordSwap, training_variations
 from mmframework.spec.models import RequestMirror
 
 from .conftest import write_spec

@@ -78,5 +78,5 @@ def _whole_words(words: dict[str, str]) -> re.Pattern[str]:
 
 def _key(text: str) -> str:
     # The same key as the paraphraser's ``normalise_command(text).lower()``; the confidence package is a
-    # peer layer (docs/architecture.md), so it is not imported here.
+    # higher layer (docs/architecture.md), so it is not imported here.
     return " ".join(text.lower().split())
