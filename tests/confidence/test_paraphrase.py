@@ -159,7 +159,8 @@ def test_a_mirrored_training_command_swaps_to_its_requests_other_variations() ->
     spec = _bare(make_host().load_vehicle("zeno_ros"))
     para = LexicalParaphraser(spec)
     own = set(spec.dataset.requests["survey_nw"].train)
-    group = {v.lower() for v in training_variations(spec)["survey_nw"]}
-    mirrored = next(v for v in training_variations(spec)["survey_nw"] if v not in own)
+    survey_nw = training_variations(spec)["survey_nw"]
+    group = {v.lower() for v in survey_nw}
+    mirrored = next(v for v in survey_nw if v not in own)
     variants = {v.lower() for seed in range(5) for v in para.paraphrase(mirrored, 7, temperature=1.9, seed=seed)}
     assert variants & (group - {mirrored.lower()})
