@@ -224,3 +224,15 @@ def test_snapshot_survives_json_and_drops_buoys_the_scenario_lacks(make_world: W
     fresh_executor.memory.update({"buoys_found": executor.memory["buoys_found"]})  # as the manager restores it
     move = fresh_executor.run_task("make move red A")
     assert move.succeeded and "Buoy position loaded from memory." in texts(move)
+
+
+def test_a_snapshot_saved_before_missions_and_track_were_kept_still_restores(make_world: WorldFactory) -> None:
+    world, executor = make_world()
+    assert executor.run_task("map buoy area B").succeeded
+    saved = json.loads(json.dumps(world.snapshot()))
+    for key in ("history", "marks", "track"):
+        del saved[key]
+    fresh, _ = make_world()
+    fresh.restore(saved)
+    assert fresh.sim.state.position == world.sim.state.position and len(fresh.objects.found) == len(world.objects.found)
+    assert fresh.history == [] and fresh.marks == [] and [p.time for p in fresh.sim.track][-1] == world.sim.time

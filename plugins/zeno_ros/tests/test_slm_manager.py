@@ -136,7 +136,9 @@ def test_make_move_a_expands_to_the_three_colour_moves(plugin_host: PluginHost, 
 
 
 @pytest.mark.usefixtures("opened")
-def test_a_resumed_session_moves_around_the_buoys_the_saved_one_found(plugin_host: PluginHost, tmp_path: Path) -> None:
+def test_a_resumed_session_moves_around_the_buoys_the_saved_one_found_and_keeps_its_missions_for_the_plot(
+    plugin_host: PluginHost, tmp_path: Path
+) -> None:
     first, _ = manager_for(plugin_host, tmp_path)
     first.handle("map the buoy area")
     saved = first.executor.world
@@ -146,8 +148,16 @@ def test_a_resumed_session_moves_around_the_buoys_the_saved_one_found(plugin_hos
     world = resumed.executor.world
     assert world.sim.state.position == saved.sim.state.position and world.sim.time == saved.sim.time
     assert [(b.id, b.position) for b in world.objects.found] == [(b.id, b.position) for b in saved.objects.found]
+    # What the plot of the resumed session draws: the saved missions, their marks and the track.
+    assert [(m.tag, m.status, m.simm) for m in world.history] == [(m.tag, m.status, m.simm) for m in saved.history]
+    assert world.marks == saved.marks and world.sim.track == saved.sim.track
+    assert world.mission is None  # nothing runs in a resumed world
     outcome = resumed.handle("perform the moves for each buoy")
     assert statuses(outcome) == ["make move black A:SUCCESS", "make move red A:SUCCESS", "make move white A:SUCCESS"]
+    assert [m.tag for m in world.history][:2] == ["map buoy area A", "map buoy area B"] and len(world.history) == 5
+    times = [p.time for p in world.sim.track]
+    assert times[: len(saved.sim.track)] == [p.time for p in saved.sim.track] and times == sorted(times)
+    assert len(world.marks) > len(saved.marks)
 
 
 @pytest.mark.usefixtures("opened")

@@ -20,10 +20,11 @@ from mmframework.bt.context import LeafContext
 from mmframework.errors import MmfError
 from mmframework.hookspecs import RegisterBehaviour
 
+from .journal import ActiveMission, Mark
 from .objects import FoundBuoy
 from .sim.geodesy import NE
 from .sim.perception import Buoy
-from .world import BT_NODE, GUIDANCE_NODE, PERCEPTION_NODE, ActiveMission, Mark, ZenoWorld
+from .world import BT_NODE, GUIDANCE_NODE, PERCEPTION_NODE, ZenoWorld
 
 BUOYS_FIELD = "buoys_found"
 """Memory field (list of colours) mirrored from the mission objects when the spec declares it."""

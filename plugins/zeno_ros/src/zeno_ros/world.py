@@ -8,24 +8,23 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
-from dataclasses import asdict, dataclass
+from dataclasses import asdict
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Literal
 
 from .errors import ZenoError
+from .journal import ActiveMission, Mark, mark_from_json, mark_to_json, mission_from_json, mission_to_json
 from .missions import MissionsConfig, MissionsFile
 from .objects import FoundBuoy, MissionObjects
 from .recorder import BagRecorder, NullRecorder, Recorder
 from .sim.geodesy import NE, GeoPoint
 from .sim.guidance import GuidancePlan
 from .sim.scenario import Scenario, load_scenario
-from .sim.simulator import RunReport, Simulator
+from .sim.simulator import RunReport, Simulator, TrackPoint
 from .simm import MissionType, SetInfoMissionManager
 
 if TYPE_CHECKING:
     from mmframework.logs.events import BagFormat
-
-MissionState = Literal["RUNNING", "SUCCESS", "FAILURE", "ABORTED"]
 
 BT_NODE = "/bt_manager"
 GUIDANCE_NODE = "/guidance_manager"
@@ -45,48 +44,6 @@ class WorldClock:
     def now(self) -> float:
         """Simulated seconds since the world was made."""
         return self._simulator.time
-
-
-@dataclass
-class ActiveMission:
-    """The mission being run: its tag, SIMM message, number in the queue and status.
-
-    Attributes:
-        tag: the name tag it was dispatched with.
-        simm: its Set Info Mission Manager message.
-        number: 1-based position in the current dispatch queue ("Mission 1 started.").
-        started: simulated start time, s.
-        status: RUNNING until it succeeds, fails or is aborted.
-        reason: why it failed or was aborted (the last problem it reported).
-        finished: simulated end time, s (None while running).
-    """
-
-    tag: str
-    simm: SetInfoMissionManager
-    number: int
-    started: float
-    status: MissionState = "RUNNING"
-    reason: str = ""
-    finished: float | None = None
-
-
-@dataclass(frozen=True, slots=True)
-class Mark:
-    """Something a mission asked of the guidance, kept for plots.
-
-    Attributes:
-        kind: goal, survey, gate (crossing points) or move (points around a buoy).
-        mission: the mission's tag.
-        points: the waypoints.
-        center: survey centre (survey only).
-        radius: survey radius (survey only).
-    """
-
-    kind: Literal["goal", "survey", "gate", "move"]
-    mission: str
-    points: tuple[NE, ...]
-    center: NE | None = None
-    radius: float | None = None
 
 
 class ZenoWorld:
@@ -253,25 +210,36 @@ class ZenoWorld:
             self.sim.perception.forget(self.objects.keep_colors(set(map(str, colors))))
 
     def snapshot(self) -> dict[str, Any]:
-        """Where the vehicle is and the buoys found, as JSON (the manager saves it beside the memory).
+        """The vehicle's pose, the buoys found and what the missions did, as JSON (saved beside the memory).
 
         The memory holds the colours found but not where the buoys are; without this a resumed
-        session's "make move" would search again for buoys the memory says were found.
+        session's "make move" would search again for buoys the memory says were found. The missions,
+        their marks and the track are kept for the plot of a resumed session.
         """
         state = self.sim.state
         return {
             "time": self.sim.time,
             "pose": {"north": state.north, "east": state.east, "yaw": state.yaw},
             "found": [asdict(b) for b in self.objects.found],
+            "history": [mission_to_json(m) for m in self.history],
+            "marks": [mark_to_json(m) for m in self.marks],
+            "track": [[p.time, p.north, p.east, p.yaw] for p in self.sim.track],
         }
 
     def restore(self, state: Mapping[str, Any]) -> None:
-        """Take back a ``snapshot`` (``mmf run --resume``): the vehicle's pose, the clock and the buoys found.
+        """Take back a ``snapshot`` (``mmf run --resume``): the pose, the clock, the buoys found and the missions.
 
-        Buoys the scenario does not have (the session was saved over another scenario) are left out.
+        Buoys the scenario does not have (the session was saved over another scenario) are left out. A
+        snapshot saved before the missions and the track were kept restores without them. The missions
+        come back as history only: none of them is running in the resumed world.
         """
         pose = state["pose"]
         self.sim.place(float(pose["north"]), float(pose["east"]), float(pose["yaw"]), float(state["time"]))
+        track = [TrackPoint(*map(float, point)) for point in state.get("track", [])]
+        if track:  # it ends where the vehicle was placed; the sample place() took would repeat that
+            self.sim.track = track
+        self.history = [mission_from_json(item) for item in state.get("history", [])]
+        self.marks = [mark_from_json(item) for item in state.get("marks", [])]
         known = {b.id for b in self.scenario.all_buoys}
         self.objects.clear()
         for item in state["found"]:
