@@ -1,7 +1,8 @@
 """Validation and test accuracy of an ensemble of trained embedded-default planners of one vehicle.
 
 Each decoding step takes the mean of the members' next-token log-probabilities; the decoding loop,
-its constraint and the metrics are the library's own (``MiniLMPlanner.generate``, ``constraint_for``).
+its constraint and the metrics are the library's own (``MiniLMPlanner.generate``, training's
+``count_generated``, ``evaluate_items``).
 Run alone (other torch processes on the 2 cores distort the timings only):
 
     .venv/bin/python benchmarks/planner_ensemble.py zeno_ros DIR [DIR ...]
@@ -43,13 +44,24 @@ class EnsembleNet(nn.Module):
         self, token: torch.Tensor, position: int, memory_kv: list[Any], memory_mask: torch.Tensor, cache: Any
     ) -> tuple[torch.Tensor, list[Any]]:
         caches = cache if cache is not None else [None] * len(self.members)
-        logps: list[torch.Tensor] = []
+        logits: list[torch.Tensor] = []
         new: list[Any] = []
         for net, kv, member_cache in zip(self.members, memory_kv, caches, strict=True):
-            logits, member_new = net.step(token, position, kv, memory_mask, member_cache)
-            logps.append(torch.log_softmax(logits, dim=-1))
+            member_logits, member_new = net.step(token, position, kv, memory_mask, member_cache)
+            logits.append(member_logits)
             new.append(member_new)
-        return torch.logsumexp(torch.stack(logps), dim=0) - math.log(len(logps)), new
+        return mean_probabilities(logits), new
+
+    def decode(self, memories: list[torch.Tensor], mask: torch.Tensor, decoder_input_ids: torch.Tensor) -> torch.Tensor:
+        """Teacher-forced log-probabilities (``MiniLMPlanner.score`` reads them as logits)."""
+        members = zip(self.members, memories, strict=True)
+        return mean_probabilities([net.decode(memory, mask, decoder_input_ids) for net, memory in members])
+
+
+def mean_probabilities(logits: list[torch.Tensor]) -> torch.Tensor:
+    """Log of the mean of the members' next-token probabilities."""
+    logps = torch.stack([torch.log_softmax(x, dim=-1) for x in logits])
+    return torch.logsumexp(logps, dim=0) - math.log(len(logits))
 
 
 def ensemble(planners: Sequence[MiniLMPlanner]) -> MiniLMPlanner:
@@ -79,11 +91,10 @@ def main() -> None:
     torch.set_num_threads(2)
 
     from mmframework.cli.app import host
-    from mmframework.confidence.scorer import plan_constraint
     from mmframework.dataset import build_dataset
-    from mmframework.evaluation import test_items
+    from mmframework.evaluation import evaluate_items, test_items
     from mmframework.planner.registry import load_model
-    from mmframework.planner.training_loop import constraint_for
+    from mmframework.planner.training_loop import GenerationCounts, count_generated
     from mmframework.training import to_train_examples, train_settings
 
     plugins = host()
@@ -92,29 +103,14 @@ def main() -> None:
     planner = ensemble(members)
     settings = train_settings(spec, plugins)
     val = to_train_examples(build_dataset(spec, host=plugins).val, spec)
-    right = plans = plans_right = 0
-    for start in range(0, len(val), 32):  # the batches and constraint groups of training's validation
-        chunk = val[start : start + 32]
-        groups: dict[Any, list[int]] = {}
-        for i, example in enumerate(chunk):
-            groups.setdefault(constraint_for(example.target, settings), []).append(i)
-        for group_constraint, indices in groups.items():
-            outs = planner.generate([chunk[i].prompt for i in indices], constraint=group_constraint)
-            for i, out in zip(indices, outs, strict=True):
-                right += out == chunk[i].target
-                if chunk[i].target not in settings.answer_options:
-                    plans += 1
-                    plans_right += out == chunk[i].target
+    counts = GenerationCounts()
+    for start in range(0, len(val), 32):  # the batches of training's validation
+        counts = count_generated(planner, val[start : start + 32], settings, counts)
     items, _ = test_items(spec, plugins)
-    constraint = plan_constraint(spec, plugins, None)
-    errors: list[str] = []
-    for start in range(0, len(items), 32):
-        batch = items[start : start + 32]
-        for item, out in zip(batch, planner.generate([i.prompt for i in batch], constraint=constraint), strict=True):
-            if out != item.target:
-                errors.append(f"  {item.command!r}: {item.target} -> {out}")
+    results = evaluate_items(spec, planner, items, host=plugins, confidence=False, unconstrained=False)
+    errors = [f"  {r.command!r}: {r.target} -> {r.predicted}" for r in results if r.predicted != r.target]
     print(f"models: {', '.join(str(m) for m in args.models)}")
-    print(f"validation sequence accuracy {right / len(val):.4f} (plans {plans_right / plans:.4f})")
+    print(f"validation sequence accuracy {counts.exact / len(val):.4f} (plans {counts.plans_exact / counts.plans:.4f})")
     print(f"test sequence accuracy {1 - len(errors) / len(items):.4f} ({len(items) - len(errors)}/{len(items)})")
     print("\n".join(errors))
 

@@ -166,30 +166,52 @@ def evaluate(
         return ValidationScores(0.0, 0.0, 0.0, None)
     job.module.eval()
     losses: list[float] = []
-    tok_acc = 0.0
-    exact = 0
-    plans = plans_exact = 0
+    counts = GenerationCounts()
     planner = job.planner(cached=cached)
     with torch.no_grad():
         for start in range(0, len(val), batch_size):
             chunk = val[start : start + batch_size]
             batch = {k: v.to(accelerator.device) for k, v in job.collate(chunk, cached=cached).items()}
             losses.append(float(job.module(**batch)) * len(chunk))
-            groups: dict[OutputConstraint | None, list[int]] = {}
-            for i, ex in enumerate(chunk):
-                groups.setdefault(constraint_for(ex.target, settings), []).append(i)
-            for constraint, idxs in groups.items():
-                outs = planner.generate([chunk[i].prompt for i in idxs], constraint=constraint)
-                for i, out in zip(idxs, outs, strict=True):
-                    tok_acc += token_accuracy(out, chunk[i].target)
-                    exact += out == chunk[i].target
-                    if chunk[i].target not in settings.answer_options:
-                        plans += 1
-                        plans_exact += out == chunk[i].target
+            counts = count_generated(planner, chunk, settings, counts)
     job.module.train()
     return ValidationScores(
-        sum(losses) / len(val), tok_acc / len(val), exact / len(val), plans_exact / plans if plans else None
+        sum(losses) / len(val),
+        counts.token_accuracy / len(val),
+        counts.exact / len(val),
+        counts.plans_exact / counts.plans if counts.plans else None,
     )
+
+
+class GenerationCounts(NamedTuple):
+    """Greedy generations of some validation examples: summed token accuracy, exact matches, of the plans too."""
+
+    token_accuracy: float = 0.0
+    exact: int = 0
+    plans: int = 0
+    plans_exact: int = 0
+
+
+def count_generated(
+    planner: PlannerModel, chunk: Sequence[TrainExample], settings: TrainSettings, counts: GenerationCounts
+) -> GenerationCounts:
+    """``counts`` plus ``chunk`` generated greedily, one call per validation constraint, against its targets.
+
+    Added one example at a time onto the running total, so the token-accuracy sum rounds as it always did.
+    """
+    groups: dict[OutputConstraint | None, list[int]] = {}
+    for i, ex in enumerate(chunk):
+        groups.setdefault(constraint_for(ex.target, settings), []).append(i)
+    tok_acc, exact, plans, plans_exact = counts
+    for constraint, idxs in groups.items():
+        outs = planner.generate([chunk[i].prompt for i in idxs], constraint=constraint)
+        for i, out in zip(idxs, outs, strict=True):
+            tok_acc += token_accuracy(out, chunk[i].target)
+            exact += out == chunk[i].target
+            if chunk[i].target not in settings.answer_options:
+                plans += 1
+                plans_exact += out == chunk[i].target
+    return GenerationCounts(tok_acc, exact, plans, plans_exact)
 
 
 def run_training(

@@ -67,13 +67,8 @@ def mission_from_json(item: dict[str, Any]) -> ActiveMission:
     return ActiveMission(**{**item, "simm": SetInfoMissionManager.model_validate(item["simm"])})
 
 
-def mark_to_json(mark: Mark) -> dict[str, Any]:
-    """``mark`` as JSON values."""
-    return asdict(mark)
-
-
 def mark_from_json(item: dict[str, Any]) -> Mark:
-    """The mark ``mark_to_json`` wrote."""
+    """The mark ``dataclasses.asdict`` wrote as JSON."""
     center = item.get("center")
     return Mark(
         kind=item["kind"],

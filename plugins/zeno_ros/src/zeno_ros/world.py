@@ -13,7 +13,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any, Literal
 
 from .errors import ZenoError
-from .journal import ActiveMission, Mark, mark_from_json, mark_to_json, mission_from_json, mission_to_json
+from .journal import ActiveMission, Mark, mark_from_json, mission_from_json, mission_to_json
 from .missions import MissionsConfig, MissionsFile
 from .objects import FoundBuoy, MissionObjects
 from .recorder import BagRecorder, NullRecorder, Recorder
@@ -222,7 +222,7 @@ class ZenoWorld:
             "pose": {"north": state.north, "east": state.east, "yaw": state.yaw},
             "found": [asdict(b) for b in self.objects.found],
             "history": [mission_to_json(m) for m in self.history],
-            "marks": [mark_to_json(m) for m in self.marks],
+            "marks": [asdict(m) for m in self.marks],
             "track": [[p.time, p.north, p.east, p.yaw] for p in self.sim.track],
         }
 
