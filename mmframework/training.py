@@ -17,7 +17,7 @@ import json
 import os
 import time
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -123,7 +123,11 @@ UNTRAINED_SECTIONS = ("confidence",)
 """Spec sections that only shape planning, never the dataset or the model: tuning them keeps the model."""
 
 
-LATER_OPTIONAL_FIELDS = (("dataset", "mirrors"), ("model", "training", "command_paraphrases"))
+LATER_OPTIONAL_FIELDS = (
+    ("dataset", "mirrors"),
+    ("model", "training", "command_paraphrases"),
+    ("model", "training", "refit_with_validation"),
+)
 """Fields added to the spec later: left empty (or 0), they are not hashed, so older models keep their folder."""
 
 COMMAND_PARAPHRASE_TEMPERATURE = 1.0
@@ -280,7 +284,7 @@ class TrainPlan:
     val_examples: int
     backend: str
     resume: bool
-    extra: dict[str, Any] = field(default_factory=dict)
+    refit: dict[str, Any] = field(default_factory=dict)  # refit_metadata's record; empty for a usual run
 
 
 def backend_for(spec: VehicleSpec, host: PluginHost) -> ModelBackend:
@@ -309,6 +313,9 @@ def train_vehicle(
 ) -> TrainOutcome:
     """Build the dataset and fine-tune the spec's backend, unless a matching model is cached.
 
+    With ``refit_with_validation`` the spec without it is trained first (or found cached); its best epoch by
+    validation is the epoch the refit, trained on the training and validation examples, keeps.
+
     Args:
         spec: Vehicle spec (before overrides).
         host: Plugin host (backends, extra operations and examples).
@@ -318,7 +325,7 @@ def train_vehicle(
         overrides: Command-line overrides (epochs, examples per batch, dataset seed, training seed).
         root: Cache root; default ``cache_root()``.
         dataset: A prebuilt dataset of the overridden spec (skips building it).
-        on_start: Called once training is about to start.
+        on_start: Called when training is about to start (for a refit: before each of its two runs).
 
     Returns:
         Where the model is, whether it was trained now, and its metadata.
@@ -338,11 +345,28 @@ def train_vehicle(
     if existing is not None and not force:
         return TrainOutcome(target, False, existing)
     settings = train_settings(effective, host)
+    records = data.train
+    refit: dict[str, Any] = {}
+    if effective.model.training.refit_with_validation:
+        chosen = train_vehicle(
+            without_refit(spec),
+            host,
+            force=force,
+            resume=resume,
+            progress=progress,
+            overrides=overrides,
+            root=root,
+            dataset=data,
+            on_start=on_start,
+        )
+        refit = refit_metadata(chosen.adapter_dir, chosen.metadata)
+        settings = replace(settings, keep_epoch=refit["kept_epoch"])
+        records = (*data.train, *data.val)
     backend = backend_for(effective, host)
-    train = to_train_examples(data.train, effective, paraphrased=True)
+    train = to_train_examples(records, effective, paraphrased=True)
     val = to_train_examples(data.val, effective)
     if on_start is not None:
-        on_start(TrainPlan(target, settings, len(train), len(val), effective.model.backend, resume))
+        on_start(TrainPlan(target, settings, len(train), len(val), effective.model.backend, resume, refit))
     started = time.time()
     result = backend.train(train, val, settings, target, progress=progress, resume=resume)
     metadata = {
@@ -366,6 +390,8 @@ def train_vehicle(
         "versions": package_versions(),
         "created": started,
     }
+    if refit:
+        metadata["refit"] = refit
     write_json_atomic(target / METADATA_FILE, metadata)
     curves = None
     if result.history:
@@ -373,6 +399,24 @@ def train_vehicle(
 
         curves = plot_training_curves(result.history, target / CURVES_FILE, title=f"{spec.vehicle.name} training")
     return TrainOutcome(target, True, metadata, result, curves)
+
+
+def without_refit(spec: VehicleSpec) -> VehicleSpec:
+    """``spec`` with ``refit_with_validation`` off: the run that chooses the refit's epoch."""
+    training = spec.model.training.model_copy(update={"refit_with_validation": False})
+    return spec.model_copy(update={"model": spec.model.model_copy(update={"training": training})})
+
+
+def refit_metadata(chosen_dir: Path, chosen: Mapping[str, Any]) -> dict[str, Any]:
+    """What a refit records of the run that chose its epoch: the folder, the epoch and its validation figures."""
+    kept = int(chosen["best_epoch"])
+    scores: Mapping[str, Any] = next((h for h in chosen.get("history", []) if h["epoch"] == kept), {})
+    return {
+        "chosen_by": chosen_dir.name,
+        "kept_epoch": kept,
+        "validation_sequence_accuracy": scores.get("sequence_accuracy"),
+        "validation_plan_accuracy": scores.get("plan_accuracy"),
+    }
 
 
 def find_adapter(spec: VehicleSpec, root: Path | None = None) -> Path | None:
@@ -442,9 +486,11 @@ __all__ = [
     "output_tags",
     "package_versions",
     "read_metadata",
+    "refit_metadata",
     "spec_hash",
     "to_train_examples",
     "train_settings",
     "train_vehicle",
     "trained_overrides",
+    "without_refit",
 ]

@@ -100,6 +100,11 @@ def train_command(
             f"{plan.val_examples} validation examples, {s.epochs} epochs, batch {s.batch_size} x "
             f"{s.gradient_accumulation}, lr {s.learning_rate:g}"
         )
+        if plan.refit:
+            echo(
+                f"refit on training + validation examples, keeping epoch {plan.refit['kept_epoch']} "
+                f"(chosen by validation in {plan.refit['chosen_by']})"
+            )
         echo(f"model folder: {plan.adapter_dir}")
 
     try:
@@ -127,6 +132,14 @@ def train_command(
         f"best epoch: {meta.get('best_epoch')}{' (stopped early)' if meta.get('stopped_early') else ''}; "
         f"time {_duration(float(meta.get('seconds', 0.0)))}; peak RSS {float(meta.get('peak_rss_mb', 0.0)):.0f} MB"
     )
+    refit = meta.get("refit")
+    if refit:
+        seq, plans = (refit.get(f"validation_{k}_accuracy") for k in ("sequence", "plan"))
+        echo(
+            f"refit: epoch {refit['kept_epoch']} kept, as chosen in {refit['chosen_by']} (validation "
+            f"{'-' if seq is None else f'{seq:.4f}'}, plans {'-' if plans is None else f'{plans:.4f}'}); "
+            "the validation columns above score examples this model trained on"
+        )
     if outcome.curves is not None:
         echo(f"training curves: {outcome.curves}")
 

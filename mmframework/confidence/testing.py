@@ -154,7 +154,7 @@ class LookupBackend:
         progress: ProgressCallback | None = None,
         resume: bool = False,
     ) -> TrainResult:
-        """Memorise ``train``; one epoch per ``settings.epochs``, each reporting the same metrics."""
+        """Memorise ``train``; ``settings.epochs`` epochs (``keep_epoch`` if sooner), each with the same metrics."""
         started = time.perf_counter()
         self.train_calls += 1
         planner = LookupPlanner()
@@ -169,9 +169,10 @@ class LookupBackend:
         right = sum(planner._answer(ex.prompt, None) == ex.target for ex in val)
         accuracy = right / len(val) if val else 1.0
         history = []
-        for epoch in range(1, settings.epochs + 1):
+        epochs = min(settings.epochs, settings.keep_epoch or settings.epochs)
+        for epoch in range(1, epochs + 1):
             if progress is not None:
-                progress(epoch, settings.epochs, 1.0 / epoch, 0.0)
+                progress(epoch, epochs, 1.0 / epoch, 0.0)
             history.append(EpochMetrics(epoch, 1.0 / epoch, 1.0 - accuracy, accuracy, accuracy, 0.0, epoch))
         tmp = out_dir.with_name(out_dir.name + ".partial")
         planner.save(tmp)
@@ -181,7 +182,7 @@ class LookupBackend:
         return TrainResult(
             out_dir,
             tuple(history),
-            settings.epochs,
+            epochs,
             len(planner.plans),
             10 * len(planner.plans) + 1,
             time.perf_counter() - started,

@@ -108,6 +108,10 @@ class TrainSettings:
             encoder (only backends that support it; others ignore it).
         context_oversampling: How many times examples of context-dependent batches
             are repeated per epoch (1 = no oversampling).
+        keep_epoch: Stop after this epoch and save it (or the last, when early stopping
+            ends the run sooner) instead of the best epoch by validation: a refit, whose
+            validation examples are in ``train``. The learning-rate schedule still spans
+            ``epochs``. None: the best by validation.
     """
 
     base_model: str | None = None
@@ -129,6 +133,7 @@ class TrainSettings:
     answer_options: tuple[str, ...] = DEFAULT_ANSWER_OPTIONS
     frozen_encoder_epochs: int = 4
     context_oversampling: int = 2
+    keep_epoch: int | None = None
 
 
 @dataclass(frozen=True)

@@ -265,7 +265,9 @@ def run_training(
     batches_per_epoch = math.ceil(per_epoch / settings.batch_size)
     accum = max(1, settings.gradient_accumulation)
     steps_per_epoch = math.ceil(batches_per_epoch / accum)
-    total_steps = steps_per_epoch * settings.epochs
+    total_steps = steps_per_epoch * settings.epochs  # the schedule's length, also when a refit stops earlier
+    last_epoch = min(settings.epochs, settings.keep_epoch or settings.epochs)
+    planned_steps = steps_per_epoch * last_epoch
 
     history: list[EpochMetrics] = []
     step = 0
@@ -290,11 +292,11 @@ def run_training(
     cached_ok = False
     if settings.frozen_encoder_epochs >= first_epoch:
         cached_ok = job.cache_encoder([*train, *val])
-    cheap_epochs = max(0, min(settings.frozen_encoder_epochs, settings.epochs) - first_epoch + 1) if cached_ok else 0
-    epochs_left = settings.epochs - first_epoch + 1
+    cheap_epochs = max(0, min(settings.frozen_encoder_epochs, last_epoch) - first_epoch + 1) if cached_ok else 0
+    epochs_left = last_epoch - first_epoch + 1
     eta = EtaEstimator(steps_per_epoch * cheap_epochs, steps_per_epoch * (epochs_left - cheap_epochs))
     last_step_at = time.perf_counter()
-    for epoch in range(first_epoch, settings.epochs + 1):
+    for epoch in range(first_epoch, last_epoch + 1):
         if stopped:
             break
         t0 = time.perf_counter()
@@ -331,7 +333,7 @@ def run_training(
                 eta.record(now - last_step_at, cheap=cached)
                 last_step_at = now
                 if progress is not None:
-                    progress(step, total_steps, float(loss.detach()), eta.remaining())
+                    progress(step, planned_steps, float(loss.detach()), eta.remaining())
         scores = evaluate(job, accelerator, val, settings, cached=cached)
         metrics = EpochMetrics(
             epoch=epoch,
@@ -344,8 +346,7 @@ def run_training(
             plan_accuracy=scores.plan_accuracy,
         )
         history.append(metrics)
-        best = best_epoch_index([h.sequence_accuracy for h in history], [h.val_loss for h in history])
-        if best == len(history) - 1:
+        if _kept_index(history, settings) == len(history) - 1:
             write_folder_atomic(work / "best", job.save)
         stopped = should_stop_early(
             [h.train_loss for h in history],
@@ -354,7 +355,7 @@ def run_training(
         )
         _write_checkpoint(last_dir, module, raw_opt, history, step, stopped)
 
-    best = best_epoch_index([h.sequence_accuracy for h in history], [h.val_loss for h in history])
+    best = _kept_index(history, settings)
     if not (work / "best").exists():
         write_folder_atomic(work / "best", job.save)
     if out_dir.exists():
@@ -370,8 +371,15 @@ def run_training(
         total_parameters=total,
         seconds=time.perf_counter() - started,
         peak_rss_mb=peak_rss_mb(),
-        stopped_early=stopped and len(history) < settings.epochs,
+        stopped_early=stopped and len(history) < last_epoch,
     )
+
+
+def _kept_index(history: Sequence[EpochMetrics], settings: TrainSettings) -> int:
+    # A refit keeps its last epoch: its validation examples are training examples, so they cannot choose.
+    if settings.keep_epoch is not None:
+        return len(history) - 1
+    return best_epoch_index([h.sequence_accuracy for h in history], [h.val_loss for h in history])
 
 
 def _write_checkpoint(

@@ -65,6 +65,11 @@ class TrainingSettings(StrictModel):
         description="Lexical paraphrases of each training command (confidence.synonyms and fillers); "
         "each epoch trains on the command or one of them. 0: the commands as written.",
     )
+    refit_with_validation: bool = Field(
+        False,
+        description="After the usual run, train again on the training and validation examples with the same "
+        "schedule, and keep the epoch the usual run chose by validation (docs/training.md, Refit).",
+    )
 
 
 class GenerationSettings(StrictModel):

@@ -10,6 +10,7 @@ import json
 from pathlib import Path
 
 import pytest
+import yaml
 
 from mmframework.cli import main
 from mmframework.confidence.testing import LookupBackend
@@ -72,6 +73,21 @@ def test_overrides_train_a_separate_model(mmf, tmp_path: Path) -> None:  # type:
     assert mmf("train", "toy_gate", "--epochs", "1")[0] == 0
     assert mmf("train", "toy_gate", "--epochs", "1", "--examples-per-batch", "4")[0] == 0
     assert len(list((tmp_path / "cache").glob("toy_gate-*"))) == 2
+
+
+def test_a_refit_trains_the_usual_run_then_says_which_epoch_it_kept(mmf, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    spec = yaml.safe_load(TOY_SPEC.read_text(encoding="utf-8"))
+    spec["model"].setdefault("training", {})["refit_with_validation"] = True
+    refit_file = tmp_path / "toy_refit.yaml"
+    refit_file.write_text(yaml.safe_dump(spec), encoding="utf-8")
+    code, out, _ = mmf("train", str(refit_file), "--epochs", "2")
+    assert code == 0
+    usual, refit = (Path(part.split("\n")[0]) for part in out.split("model folder: ")[1:])
+    assert f"keeping epoch 2 (chosen by validation in {usual.name})" in out
+    assert f"refit: epoch 2 kept, as chosen in {usual.name} (validation " in out
+    assert json.loads((refit / "metadata.json").read_text())["refit"]["chosen_by"] == usual.name
+    code, out, _ = mmf("train", "toy_gate", "--epochs", "2")  # the usual run is the registered spec's model
+    assert code == 0 and f"up to date: {usual}" in out
 
 
 def test_plan_without_a_model_says_how_to_train(mmf) -> None:  # type: ignore[no-untyped-def]

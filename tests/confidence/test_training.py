@@ -9,11 +9,13 @@ from pathlib import Path
 import pytest
 
 from mmframework.confidence.testing import LookupPlanner
+from mmframework.dataset import build_dataset
 from mmframework.errors import MmfError
 from mmframework.plugins import PluginHost
 from mmframework.spec.models import RequestMirror, VehicleSpec
 from mmframework.training import (
     TrainOverrides,
+    TrainPlan,
     adapter_dir,
     apply_overrides,
     cache_root,
@@ -21,8 +23,10 @@ from mmframework.training import (
     format_params,
     load_planner,
     spec_hash,
+    to_train_examples,
     train_settings,
     train_vehicle,
+    without_refit,
 )
 
 
@@ -56,6 +60,7 @@ def test_mirrors_change_the_hash_only_when_declared(toy_spec: VehicleSpec) -> No
     data = toy_spec.model_dump(mode="json", exclude={"confidence"})
     del data["dataset"]["mirrors"]
     del data["model"]["training"]["command_paraphrases"]
+    del data["model"]["training"]["refit_with_validation"]
     text = json.dumps(data, sort_keys=True, separators=(",", ":"), ensure_ascii=False)
     assert spec_hash(toy_spec) == hashlib.sha256(text.encode("utf-8")).hexdigest()
     mirror = RequestMirror(words={"go": "come"}, requests={"gate": "up"})
@@ -200,3 +205,41 @@ def test_backend_options_reach_the_backend_and_unknown_ones_are_a_clear_error(
     wrong = toy_spec.model.model_copy(update={"backend_options": {"decoder_floors": 3}})
     with pytest.raises(MmfError, match=r"model\.backend_options: lookup does not take \['decoder_floors'\]"):
         backend_for(toy_spec.model_copy(update={"model": wrong}), host)
+
+
+def with_refit(spec: VehicleSpec) -> VehicleSpec:
+    training = spec.model.training.model_copy(update={"refit_with_validation": True})
+    return spec.model_copy(update={"model": spec.model.model_copy(update={"training": training})})
+
+
+def test_refit_trains_the_chosen_run_first_then_on_validation_too(
+    toy_spec: VehicleSpec, host: PluginHost, tmp_path: Path
+) -> None:
+    refit_spec = with_refit(toy_spec)
+    assert spec_hash(without_refit(refit_spec)) == spec_hash(toy_spec) != spec_hash(refit_spec)
+    plans: list[TrainPlan] = []
+    refit = train_vehicle(refit_spec, host, root=tmp_path, on_start=plans.append)
+    chosen = train_vehicle(toy_spec, host, root=tmp_path)
+    assert refit.trained and not chosen.trained  # the usual run was trained on the way, and is reused
+    assert [p.adapter_dir for p in plans] == [chosen.adapter_dir, refit.adapter_dir]
+    assert not plans[0].refit and plans[1].refit["chosen_by"] == chosen.adapter_dir.name
+    kept = chosen.metadata["best_epoch"]
+    assert plans[1].settings.keep_epoch == kept == refit.metadata["best_epoch"]
+    assert refit.metadata["refit"]["kept_epoch"] == kept
+    assert (
+        refit.metadata["refit"]["validation_sequence_accuracy"]
+        == chosen.metadata["history"][kept - 1]["sequence_accuracy"]
+    )
+    data = build_dataset(toy_spec, host=host)
+    assert chosen.metadata["examples"]["train"] == len(data.train)
+    assert refit.metadata["examples"] == {
+        "train": len(data.train) + len(data.val),
+        "val": len(data.val),
+        "test": len(data.test),
+    }
+    # The lookup model memorises what it trains on: the refit has seen the validation prompts.
+    answers = train_settings(toy_spec, host).answer_options  # the lookup model does not memorise these
+    val_prompts = {ex.prompt for ex in to_train_examples(data.val, toy_spec) if ex.target not in answers}
+    assert val_prompts <= set(load_planner(refit_spec, host, root=tmp_path).plans)  # type: ignore[attr-defined]
+    assert not val_prompts <= set(load_planner(toy_spec, host, root=tmp_path).plans)  # type: ignore[attr-defined]
+    assert not train_vehicle(refit_spec, host, root=tmp_path).trained

@@ -86,6 +86,25 @@ def test_save_load_roundtrip_gives_identical_generations(
     assert first.generate(prompts, **sample) == second.generate(prompts, **sample)  # type: ignore[arg-type]
 
 
+def test_a_kept_epoch_ends_the_run_there_on_the_full_schedule(
+    trained: tuple[TrainResult, Path, list[tuple[int, int]]], tmp_path: Path
+) -> None:
+    calls: list[tuple[int, int]] = []
+    kept = MiniLMSeq2SeqBackend().train(
+        TRAIN,
+        VAL,
+        dataclasses.replace(SETTINGS, keep_epoch=2),
+        tmp_path / "kept",
+        progress=lambda s, t, loss, eta: calls.append((s, t)),
+    )
+    full = trained[0].history
+    assert [h.epoch for h in kept.history] == [1, 2] and kept.best_epoch == 2 and not kept.stopped_early
+    # The learning rate still decays over all 3 epochs: epoch 2 trains exactly as in the 3-epoch run.
+    assert [h.train_loss for h in kept.history] == [h.train_loss for h in full[:2]]
+    assert calls[-1] == (full[1].steps, full[1].steps)
+    assert (tmp_path / "kept" / "adapter.safetensors").is_file() and not (tmp_path / "kept.partial").exists()
+
+
 RESUME_SETTINGS = dataclasses.replace(SETTINGS, epochs=2, frozen_encoder_epochs=1)
 
 

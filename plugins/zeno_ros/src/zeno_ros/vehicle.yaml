@@ -2728,6 +2728,10 @@ model:
     # model: best epoch 13, validation 0.897, test 0.9765). About 23 to 25 minutes on 2 cores.
     epochs: 14
     frozen_encoder_epochs: 2
+    # Then trained again on training + validation (2,040 examples), keeping the epoch chosen above (13): on
+    # 60% of the data instead of 80%, validation plans fell from 0.964 to 0.926, so data is what limits this
+    # model (docs/benchmarks.md, thirteenth session). About 30 more minutes.
+    refit_with_validation: true
   # No request slot: with it, validation 0.824 against 0.821 without, a tie, so the simpler model; the
   # pooled sentence embedding blurs the compass words Zeno's requests differ by (docs/training.md).
   backend_options: {request_slot: false}

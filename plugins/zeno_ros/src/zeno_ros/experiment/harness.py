@@ -58,6 +58,7 @@ def model_info(spec: VehicleSpec, folder: Path, meta: Mapping[str, Any], *, trai
         "overrides": dict(meta.get("overrides", {})),
         "examples": meta.get("examples"),
         "best_epoch": meta.get("best_epoch"),
+        "refit": meta.get("refit"),
         "train_seconds": meta.get("seconds"),
         "trained_now": trained_now,
         "self_reflection_per_batch": spec.dataset.self_reflection_per_batch,

@@ -149,8 +149,11 @@ def render_markdown(report: dict[str, Any]) -> str:
     """The report for people."""
     lines = ["# Zeno experiments: SLM mission manager vs rule-based manager (thesis 6.6.1, 7.3)", ""]
     model = report["model"]
+    refit = model.get("refit")
+    kept = f", refit on training + validation, epoch {refit['kept_epoch']} kept" if refit else ""
     lines += [
-        f"Model: `{model.get('folder')}` ({model.get('backend')}, overrides {model.get('overrides') or 'none'}). "
+        f"Model: `{model.get('folder')}` ({model.get('backend')}, overrides {model.get('overrides') or 'none'}"
+        f"{kept}). "
         f"{report['sessions_per_set']} session(s) per set; experiment time {report['seconds']:.0f} s"
         f"{' (quick run)' if report['quick'] else ''}.",
         "",
