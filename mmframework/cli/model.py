@@ -46,11 +46,12 @@ class ProgressBar:
         self.shown = True
 
     def close(self) -> None:
-        """End the bar's line."""
+        """End the bar's line; the next run's bar (a refit's second run) is timed from here."""
         if self.shown:
             sys.stderr.write(f"\n  done in {_duration(time.perf_counter() - self.started)}\n")
             sys.stderr.flush()
             self.shown = False
+        self.started = time.perf_counter()
 
 
 def epoch_table(history: Sequence[EpochMetrics] | Sequence[dict[str, Any]]) -> str:
@@ -93,6 +94,7 @@ def train_command(
     bar = ProgressBar()
 
     def started(plan: TrainPlan) -> None:
+        bar.close()  # a refit's usual run may have drawn a bar already
         s = plan.settings
         what = "resuming" if plan.resume else "training"
         echo(

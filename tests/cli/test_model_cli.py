@@ -80,8 +80,8 @@ def test_a_refit_trains_the_usual_run_then_says_which_epoch_it_kept(mmf, tmp_pat
     spec["model"].setdefault("training", {})["refit_with_validation"] = True
     refit_file = tmp_path / "toy_refit.yaml"
     refit_file.write_text(yaml.safe_dump(spec), encoding="utf-8")
-    code, out, _ = mmf("train", str(refit_file), "--epochs", "2")
-    assert code == 0
+    code, out, err = mmf("train", str(refit_file), "--epochs", "2")
+    assert code == 0 and err.count("done in") == 2  # one progress bar per run, each ended
     usual, refit = (Path(part.split("\n")[0]) for part in out.split("model folder: ")[1:])
     assert f"keeping epoch 2 (chosen by validation in {usual.name})" in out
     assert f"refit: epoch 2 kept, as chosen in {usual.name} (validation " in out
