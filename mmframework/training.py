@@ -73,11 +73,16 @@ def apply_overrides(spec: VehicleSpec, overrides: TrainOverrides) -> VehicleSpec
     training = _given(epochs=overrides.epochs, seed=overrides.seed)
     dataset = _given(examples_per_batch=overrides.examples_per_batch, seed=overrides.dataset_seed)
     if training:
-        model = spec.model.model_copy(update={"training": spec.model.training.model_copy(update=training)})
-        spec = spec.model_copy(update={"model": model})
+        spec = with_training(spec, **training)
     if dataset:
         spec = spec.model_copy(update={"dataset": spec.dataset.model_copy(update=dataset)})
     return spec
+
+
+def with_training(spec: VehicleSpec, **fields: Any) -> VehicleSpec:
+    """A copy of ``spec`` with these ``model.training`` fields replaced (the spec models are frozen)."""
+    training = spec.model.training.model_copy(update=fields)
+    return spec.model_copy(update={"model": spec.model.model_copy(update={"training": training})})
 
 
 def _given(**values: int | None) -> dict[str, int]:
@@ -349,7 +354,7 @@ def train_vehicle(
     refit: dict[str, Any] = {}
     if effective.model.training.refit_with_validation:
         chosen = train_vehicle(
-            without_refit(spec),
+            with_training(spec, refit_with_validation=False),  # the usual run, which chooses the epoch
             host,
             force=force,
             resume=resume,
@@ -399,12 +404,6 @@ def train_vehicle(
 
         curves = plot_training_curves(result.history, target / CURVES_FILE, title=f"{spec.vehicle.name} training")
     return TrainOutcome(target, True, metadata, result, curves)
-
-
-def without_refit(spec: VehicleSpec) -> VehicleSpec:
-    """``spec`` with ``refit_with_validation`` off: the run that chooses the refit's epoch."""
-    training = spec.model.training.model_copy(update={"refit_with_validation": False})
-    return spec.model_copy(update={"model": spec.model.model_copy(update={"training": training})})
 
 
 def refit_metadata(chosen_dir: Path, chosen: Mapping[str, Any]) -> dict[str, Any]:
@@ -492,5 +491,5 @@ __all__ = [
     "train_settings",
     "train_vehicle",
     "trained_overrides",
-    "without_refit",
+    "with_training",
 ]

@@ -63,12 +63,16 @@ def epoch_table(history: Sequence[EpochMetrics] | Sequence[dict[str, Any]]) -> s
     for h in history:
         row = h if isinstance(h, dict) else h.__dict__
         label = f"{row['epoch']} ({row['steps']})"
-        plans = row.get("plan_accuracy")  # absent from the history of older models
+        plans = _share(row.get("plan_accuracy"))  # absent from the history of older models
         lines.append(
             f"{label:<14}{row['train_loss']:>15.4f}{row['val_loss']:>17.4f}{row['token_accuracy']:>16.4f}"
-            f"{row['sequence_accuracy']:>19.4f}{'-' if plans is None else f'{plans:.4f}':>15}"
+            f"{row['sequence_accuracy']:>19.4f}{plans:>15}"
         )
     return "\n".join(lines)
+
+
+def _share(value: float | None) -> str:
+    return "-" if value is None else f"{value:.4f}"
 
 
 @app.command("train")
@@ -136,10 +140,9 @@ def train_command(
     )
     refit = meta.get("refit")
     if refit:
-        seq, plans = (refit.get(f"validation_{k}_accuracy") for k in ("sequence", "plan"))
         echo(
             f"refit: epoch {refit['kept_epoch']} kept, as chosen in {refit['chosen_by']} (validation "
-            f"{'-' if seq is None else f'{seq:.4f}'}, plans {'-' if plans is None else f'{plans:.4f}'}); "
+            f"{_share(refit['validation_sequence_accuracy'])}, plans {_share(refit['validation_plan_accuracy'])}); "
             "the validation columns above score examples this model trained on"
         )
     if outcome.curves is not None:

@@ -169,7 +169,7 @@ class LookupBackend:
         right = sum(planner._answer(ex.prompt, None) == ex.target for ex in val)
         accuracy = right / len(val) if val else 1.0
         history = []
-        epochs = min(settings.epochs, settings.keep_epoch or settings.epochs)
+        epochs = settings.last_epoch
         for epoch in range(1, epochs + 1):
             if progress is not None:
                 progress(epoch, epochs, 1.0 / epoch, 0.0)

@@ -135,6 +135,11 @@ class TrainSettings:
     context_oversampling: int = 2
     keep_epoch: int | None = None
 
+    @property
+    def last_epoch(self) -> int:
+        """The epoch a run ends at, early stopping aside: ``keep_epoch`` when it comes first, else ``epochs``."""
+        return min(self.epochs, self.keep_epoch or self.epochs)
+
 
 @dataclass(frozen=True)
 class EpochMetrics:

@@ -266,7 +266,7 @@ def run_training(
     accum = max(1, settings.gradient_accumulation)
     steps_per_epoch = math.ceil(batches_per_epoch / accum)
     total_steps = steps_per_epoch * settings.epochs  # the schedule's length, also when a refit stops earlier
-    last_epoch = min(settings.epochs, settings.keep_epoch or settings.epochs)
+    last_epoch = settings.last_epoch
     planned_steps = steps_per_epoch * last_epoch
 
     history: list[EpochMetrics] = []

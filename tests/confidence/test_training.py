@@ -26,7 +26,7 @@ from mmframework.training import (
     to_train_examples,
     train_settings,
     train_vehicle,
-    without_refit,
+    with_training,
 )
 
 
@@ -122,14 +122,12 @@ def test_tuning_confidence_keeps_the_model_but_training_settings_do_not(
     assert spec_hash(tuned) == spec_hash(toy_spec)
     again = train_vehicle(tuned, host, root=tmp_path)
     assert not again.trained and again.adapter_dir == first.adapter_dir
-    training = toy_spec.model.training.model_copy(update={"learning_rate": 1e-3})
-    retuned = toy_spec.model_copy(update={"model": toy_spec.model.model_copy(update={"training": training})})
+    retuned = with_training(toy_spec, learning_rate=1e-3)
     assert spec_hash(retuned) != spec_hash(toy_spec)
 
 
 def with_paraphrases(spec: VehicleSpec, count: int) -> VehicleSpec:
-    training = spec.model.training.model_copy(update={"command_paraphrases": count})
-    return spec.model_copy(update={"model": spec.model.model_copy(update={"training": training})})
+    return with_training(spec, command_paraphrases=count)
 
 
 def test_command_paraphrases_hash_the_confidence_section_that_words_them(toy_spec: VehicleSpec) -> None:
@@ -208,15 +206,18 @@ def test_backend_options_reach_the_backend_and_unknown_ones_are_a_clear_error(
 
 
 def with_refit(spec: VehicleSpec) -> VehicleSpec:
-    training = spec.model.training.model_copy(update={"refit_with_validation": True})
-    return spec.model_copy(update={"model": spec.model.model_copy(update={"training": training})})
+    return with_training(spec, refit_with_validation=True)
 
 
 def test_refit_trains_the_chosen_run_first_then_on_validation_too(
     toy_spec: VehicleSpec, host: PluginHost, tmp_path: Path
 ) -> None:
     refit_spec = with_refit(toy_spec)
-    assert spec_hash(without_refit(refit_spec)) == spec_hash(toy_spec) != spec_hash(refit_spec)
+    assert (
+        spec_hash(with_training(refit_spec, refit_with_validation=False))
+        == spec_hash(toy_spec)
+        != spec_hash(refit_spec)
+    )
     plans: list[TrainPlan] = []
     refit = train_vehicle(refit_spec, host, root=tmp_path, on_start=plans.append)
     chosen = train_vehicle(toy_spec, host, root=tmp_path)
