@@ -15,6 +15,7 @@ import hashlib
 import importlib.metadata
 import json
 import os
+import random
 import time
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import asdict, dataclass, field, replace
@@ -132,6 +133,7 @@ LATER_OPTIONAL_FIELDS = (
     ("dataset", "mirrors"),
     ("model", "training", "command_paraphrases"),
     ("model", "training", "refit_with_validation"),
+    ("model", "training", "memory_variants"),
 )
 """Fields added to the spec later: left empty (or 0), they are not hashed, so older models keep their folder."""
 
@@ -170,17 +172,27 @@ def adapter_dir(spec: VehicleSpec, data_hash: str, root: Path | None = None) -> 
 
 
 def to_train_examples(
-    records: Sequence[Record], spec: VehicleSpec | None = None, *, paraphrased: bool = False
+    records: Sequence[Record],
+    spec: VehicleSpec | None = None,
+    *,
+    paraphrased: bool = False,
+    host: PluginHost | None = None,
 ) -> list[TrainExample]:
     """Dataset records as backend examples; with ``spec``, each labelled with its command's request group.
 
     Clarification records keep no label: their correction may name another request than the command.
-    With ``paraphrased`` (training examples) and the spec's ``command_paraphrases``, plan examples also
-    carry prompts with the command reworded (``command_variants``).
+    With ``paraphrased`` (training examples), plan examples also carry prompts with the command reworded
+    (the spec's ``command_paraphrases``, ``command_variants``) and classic ones the prompt in other memory
+    states (``memory_variants``, rendered with ``host``'s operations and context hook).
     """
     request_of = {plan.id: plan.request for plan in spec.dataset.plans} if spec is not None else {}
-    count = spec.model.training.command_paraphrases if spec is not None and paraphrased else 0
-    variants = command_variants(spec, count) if spec is not None and count else None
+    makers: list[Callable[[Record], tuple[str, ...]]] = []
+    if spec is not None and paraphrased:
+        training = spec.model.training
+        if training.command_paraphrases:
+            makers.append(command_variants(spec, training.command_paraphrases))
+        if training.memory_variants:
+            makers.append(memory_variants(spec, host, training.memory_variants))
     return [
         TrainExample(
             r.prompt,
@@ -188,10 +200,33 @@ def to_train_examples(
             r.batch_id,
             r.prompt_type,
             None if r.prompt_type == "clarification" else request_of.get(r.batch_id),
-            variants(r) if variants is not None and r.prompt_type != "self_reflection" else (),
+            _variants(r, makers),
         )
         for r in records
     ]
+
+
+def _variants(record: Record, makers: Sequence[Callable[[Record], tuple[str, ...]]]) -> tuple[str, ...]:
+    if record.prompt_type == "self_reflection":
+        return ()
+    return tuple(prompt for make in makers for prompt in make(record))
+
+
+def memory_variants(spec: VehicleSpec, host: PluginHost | None, count: int) -> Callable[[Record], tuple[str, ...]]:
+    """A function giving a classic record's prompt in up to ``count`` other memory states its plan allows.
+
+    Each record draws its states from its own seeded stream, so the variants do not depend on record order.
+    """
+    from mmframework.dataset.batches import plan_batches
+    from mmframework.dataset.examples import ExampleMaker
+
+    maker = ExampleMaker(spec, plan_batches(spec), host=host, filtering=spec.keyword_filters.enabled)
+    seed = spec.model.training.seed
+
+    def variants(record: Record) -> tuple[str, ...]:
+        return maker.memory_variants(record, count, random.Random(f"{seed}:memory:{record.batch_id}:{record.prompt}"))
+
+    return variants
 
 
 def command_variants(spec: VehicleSpec, count: int) -> Callable[[Record], tuple[str, ...]]:
@@ -368,7 +403,7 @@ def train_vehicle(
         settings = replace(settings, keep_epoch=refit["kept_epoch"])
         records = (*data.train, *data.val)
     backend = backend_for(effective, host)
-    train = to_train_examples(records, effective, paraphrased=True)
+    train = to_train_examples(records, effective, paraphrased=True, host=host)
     val = to_train_examples(data.val, effective)
     if on_start is not None:
         on_start(TrainPlan(target, settings, len(train), len(val), effective.model.backend, resume, refit))

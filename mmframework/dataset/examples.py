@@ -36,7 +36,7 @@ from mmframework.templating import render_string
 
 from .batches import Batch, PlanEntry, share
 from .records import SELF_REFLECTION, Record
-from .states import StateSampler, freeze_state
+from .states import State, StateSampler, freeze_state
 
 if TYPE_CHECKING:
     from mmframework.plugins import PluginHost
@@ -92,6 +92,7 @@ class ExampleMaker:
         self.sampler = StateSampler(spec)
         self._memories: dict[tuple[Any, ...], MissionMemory] = {}
         self._all_plans = {b.plan for b in self.batches}
+        self._batch_of = {b.id: b for b in self.batches}
         # One snapshot: a plugin may re-read its operations file at every call; the dataset uses one list.
         self.operations = available_operations(spec, host)
         self.train_variations = training_variations(spec)
@@ -129,20 +130,72 @@ class ExampleMaker:
     def _situation(self, entry: PlanEntry, decks: dict[str, CommandDeck], rng: random.Random) -> _Situation:
         k = rng.randrange(len(entry.plan.memory))
         assignment = entry.plan.memory[k]
+        excluded = self._excluded(entry, assignment)
+        state = self.sampler.sample(rng, assignment, excluded=excluded, where=f"{entry.where}.memory.{k}")
+        return _Situation(entry, assignment, self._memory(state), decks[entry.plan.request].draw())
+
+    def _excluded(self, entry: PlanEntry, assignment: dict[str, Any]) -> list[dict[str, Any]]:
         # A sibling's broader assignment does not take states from this, more special, one.
-        excluded = [
+        return [
             other
             for sibling in entry.siblings
             for other in sibling.memory
             if not self.sampler.narrower(assignment, other)
         ]
-        state = self.sampler.sample(rng, assignment, excluded=excluded, where=f"{entry.where}.memory.{k}")
+
+    def _memory(self, state: dict[str, Any]) -> MissionMemory:
         key = freeze_state(list(state.values()))
         memory = self._memories.get(key)
         if memory is None:
             # Shared between records: nothing writes to these memories, and records keep copies of the values.
             memory = self._memories[key] = MissionMemory(self.spec, state)
-        return _Situation(entry, assignment, memory, decks[entry.plan.request].draw())
+        return memory
+
+    # ------------------------------------------------------------------ training-time memory variants
+
+    def memory_variants(self, record: Record, count: int, rng: random.Random) -> tuple[str, ...]:
+        """``record``'s classic prompt with its command in up to ``count`` other memory states of its plan.
+
+        The states are those the record's entry allows: the batch's classic entry whose request has the
+        command as a training variation and whose assignments hold the record's state. Sibling plans'
+        special cases are out of them, as when the dataset draws a state, so the plan stays the right one.
+        Prompts that render as the record's own (the keyword filter shows no memory) are left out; other
+        prompt types and records of no entry get none.
+        """
+        batch = self._batch_of.get(record.batch_id)
+        if record.prompt_type != "classic" or count <= 0 or batch is None:
+            return ()
+        own = freeze_state([record.memory[name] for name in self.sampler.names])
+        for entry in batch.entries:
+            if entry.plan.prompt_type != "classic" or record.command not in self.train_variations[entry.plan.request]:
+                continue
+            if not any(self.sampler.keeps(own, a, self._excluded(entry, a)) for a in entry.plan.memory):
+                continue
+            others = [state for state in self._entry_states(entry, rng, count) if state != own]
+            rng.shuffle(others)
+            prompts: dict[str, None] = {}
+            for state in others:
+                situation = _Situation(entry, {}, self._memory(self.sampler.thawed(state)), record.command)
+                prompt = self._prompt(situation)
+                if prompt != record.prompt:
+                    prompts[prompt] = None
+                if len(prompts) == count:
+                    break
+            return tuple(prompts)
+        return ()
+
+    def _entry_states(self, entry: PlanEntry, rng: random.Random, count: int) -> list[State]:
+        """The states ``entry`` allows, in spec order; ``count`` drawn ones for an assignment with too many."""
+        states: dict[State, None] = {}
+        for k, assignment in enumerate(entry.plan.memory):
+            excluded = self._excluded(entry, assignment)
+            where = f"{entry.where}.memory.{k}"
+            pool = self.sampler.pool(assignment, excluded=excluded, where=where)
+            if pool is None:
+                drawn = (self.sampler.sample(rng, assignment, excluded=excluded, where=where) for _ in range(count))
+                pool = [freeze_state(list(state.values())) for state in drawn]
+            states.update(dict.fromkeys(pool))
+        return list(states)
 
     def _main(self, batch: Batch, s: _Situation, rng: random.Random) -> Record:
         plan = s.entry.plan

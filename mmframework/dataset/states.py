@@ -60,7 +60,7 @@ class StateSampler:
         state = freeze_state(state)
         known = self._valid.get(state)
         if known is None:
-            values = self._thawed(state)
+            values = self.thawed(state)
             try:
                 known = self._all is None or bool(self._all(**values))
             except (jinja2.UndefinedError, jinja2.exceptions.SecurityError):
@@ -104,35 +104,56 @@ class StateSampler:
         Raises:
             DatasetError: no state satisfies the assignment and the constraints.
         """
-        pool = self._pools.get(where)
+        pool = self.pool(assignment, excluded=excluded, where=where)
         if pool is not None:
-            return self._thawed(rng.choice(pool))
-        choices = [
-            [_freeze(v) for v in (options(f, assignment[f.name]) if f.name in assignment else _domain_or_default(f))]
-            for f in self.fields
-        ]
-        size = 1
-        for values in choices:
-            size *= len(values)
-        if size <= _ENUMERATION_LIMIT:
-            pool = [s for s in itertools.product(*choices) if self._keep(s, excluded)]
-            if not pool:
-                raise DatasetError(
-                    f"{where}: no memory state satisfies this assignment, the dataset "
-                    "constraints and the sibling plans' assignments"
-                )
-            self._pools[where] = pool
-            return self._thawed(rng.choice(pool))
+            return self.thawed(rng.choice(pool))
+        choices = self._choices(assignment)
         for _ in range(_REJECTION_TRIES):
             state = tuple(rng.choice(values) for values in choices)
             if self._keep(state, excluded):
-                return self._thawed(state)
+                return self.thawed(state)
         raise DatasetError(
             f"{where}: no memory state found in {_REJECTION_TRIES} tries that satisfies this "
             "assignment, the dataset constraints and the sibling plans' assignments"
         )
 
-    def _thawed(self, state: State) -> dict[str, Any]:
+    def pool(self, assignment: Assignment, *, excluded: Sequence[Assignment] = (), where: str) -> list[State] | None:
+        """Every state ``sample`` draws from for ``assignment``; None past the enumeration limit.
+
+        Raises:
+            DatasetError: no state satisfies the assignment and the constraints.
+        """
+        pool = self._pools.get(where)
+        if pool is not None:
+            return pool
+        choices = self._choices(assignment)
+        size = 1
+        for values in choices:
+            size *= len(values)
+        if size > _ENUMERATION_LIMIT:
+            return None
+        pool = [s for s in itertools.product(*choices) if self._keep(s, excluded)]
+        if not pool:
+            raise DatasetError(
+                f"{where}: no memory state satisfies this assignment, the dataset "
+                "constraints and the sibling plans' assignments"
+            )
+        self._pools[where] = pool
+        return pool
+
+    def keeps(self, state: State, assignment: Assignment, excluded: Sequence[Assignment]) -> bool:
+        """True when ``sample`` could draw ``state`` for ``assignment`` with these ``excluded`` siblings."""
+        state = freeze_state(state)
+        return self.matches(state, assignment) and self._keep(state, excluded)
+
+    def _choices(self, assignment: Assignment) -> list[list[Any]]:
+        return [
+            [_freeze(v) for v in (options(f, assignment[f.name]) if f.name in assignment else _domain_or_default(f))]
+            for f in self.fields
+        ]
+
+    def thawed(self, state: State) -> dict[str, Any]:
+        """``state`` as field values (lists for list fields)."""
         return {f.name: list(v) if f.type == "list" else v for f, v in zip(self.fields, state, strict=True)}
 
     def _keep(self, state: State, excluded: Sequence[Assignment]) -> bool:

@@ -65,6 +65,12 @@ class TrainingSettings(StrictModel):
         description="Lexical paraphrases of each training command (confidence.synonyms and fillers); "
         "each epoch trains on the command or one of them. 0: the commands as written.",
     )
+    memory_variants: int = Field(
+        0,
+        ge=0,
+        description="Other memory states each classic training prompt is also shown in (states its plan "
+        "allows, so the plan stays right); each epoch trains on one prompt of them. 0: the prompts as built.",
+    )
     refit_with_validation: bool = Field(
         False,
         description="After the usual run, train again on the training and validation examples with the same "

@@ -61,6 +61,7 @@ def test_mirrors_change_the_hash_only_when_declared(toy_spec: VehicleSpec) -> No
     del data["dataset"]["mirrors"]
     del data["model"]["training"]["command_paraphrases"]
     del data["model"]["training"]["refit_with_validation"]
+    del data["model"]["training"]["memory_variants"]
     text = json.dumps(data, sort_keys=True, separators=(",", ":"), ensure_ascii=False)
     assert spec_hash(toy_spec) == hashlib.sha256(text.encode("utf-8")).hexdigest()
     mirror = RequestMirror(words={"go": "come"}, requests={"gate": "up"})

@@ -1,0 +1,92 @@
+"""How a vehicle's test-set and experiment figures spread over trained models of near-equal validation.
+
+For each model folder (default: every cached folder of the vehicle) it prints the validation figures the
+model was chosen by (its metadata), then runs `mmf evaluate VEHICLE --no-confidence --adapter DIR` and
+`mmf experiment VEHICLE --adapter DIR` and prints the test sequence accuracy, the SLM and rule-based
+tasks served and the SLM's failures. The table says how much of a one-task difference in the experiment
+is the draw of the model rather than its configuration; it chooses nothing.
+
+    .venv/bin/python benchmarks/model_spread.py [--vehicle zeno_ros] [DIR ...]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+from typing import Any
+
+from mmframework.training import cache_root, read_metadata
+
+
+def validation_figures(meta: dict[str, Any]) -> tuple[float | None, float | None]:
+    """Sequence and plan accuracy of the chosen epoch (for a refit: of the run that chose it)."""
+    refit = meta.get("refit")
+    if refit:
+        return refit.get("validation_sequence_accuracy"), refit.get("validation_plan_accuracy")
+    best: dict[str, Any] = next((h for h in meta.get("history", []) if h["epoch"] == meta.get("best_epoch")), {})
+    return best.get("sequence_accuracy"), best.get("plan_accuracy")
+
+
+def run_mmf(*args: str) -> None:
+    """One `mmf` command of this environment; its output is dropped unless it fails."""
+    mmf = Path(sys.executable).with_name("mmf")
+    done = subprocess.run([str(mmf), *args], capture_output=True, text=True, check=False)
+    if done.returncode != 0:
+        raise SystemExit(f"mmf {' '.join(args)} failed:\n{done.stdout}{done.stderr}")
+
+
+def measure(vehicle: str, folder: Path, scratch: Path) -> dict[str, Any]:
+    """The test and experiment figures of the model in ``folder``."""
+    run_mmf("evaluate", vehicle, "--no-confidence", "--adapter", str(folder), "--out", str(scratch / "eval"))
+    run_mmf("experiment", vehicle, "--adapter", str(folder), "--out", str(scratch / "experiment"))
+    report = json.loads((scratch / "eval" / "report.json").read_text(encoding="utf-8"))
+    experiment = json.loads((scratch / "experiment" / f"{vehicle}-experiment.json").read_text(encoding="utf-8"))
+    overall = experiment["success_overall"]
+    return {
+        "test": (report["perfect_matches"], report["count"]),
+        "slm": overall["slm"]["served"],
+        "rule_based": overall["rule_based"]["served"],
+        "tasks": overall["slm"]["tasks"],
+        "failures": [
+            f"{f['session']}: {f['command']!r} as {', '.join(f['plan']) or 'nothing'}" for f in experiment["failures"]
+        ],
+    }
+
+
+def share(value: float | None) -> str:
+    return "-" if value is None else f"{value:.4f}"
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("folders", nargs="*", type=Path, help="model folders (default: every cached one)")
+    parser.add_argument("--vehicle", default="zeno_ros")
+    args = parser.parse_args()
+    folders = args.folders or sorted(p for p in cache_root().glob(f"{args.vehicle}-*") if read_metadata(p))
+    print(f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} cores; vehicle {args.vehicle}")
+    print("| model | epoch | val | val plans | test | SLM | rule-based | SLM failures |")
+    print("|---|---|---|---|---|---|---|---|")
+    for folder in folders:
+        meta = read_metadata(folder) or {}
+        sequence, plans = validation_figures(meta)
+        epoch = (meta.get("refit") or {}).get("kept_epoch", meta.get("best_epoch"))
+        with tempfile.TemporaryDirectory() as scratch:
+            got = measure(args.vehicle, folder, Path(scratch))
+        right, count = got["test"]
+        refit = " (refit)" if meta.get("refit") else ""
+        failures = "; ".join(got["failures"]) or "-"
+        print(
+            f"| {folder.name}{refit} | {epoch} | {share(sequence)} | {share(plans)} | {right}/{count} "
+            f"| {got['slm']}/{got['tasks']} | {got['rule_based']}/{got['tasks']} | {failures} |",
+            flush=True,
+        )
+
+
+if __name__ == "__main__":
+    main()
