@@ -171,11 +171,13 @@ class ExampleMaker:
                 continue
             if not any(self.sampler.keeps(own, a, self._excluded(entry, a)) for a in entry.plan.memory):
                 continue
-            others = [state for state in self._entry_states(entry, rng, count) if state != own]
+            states = self._entry_states(entry, rng, count)
+            others = [state for state in states if state != own]
             rng.shuffle(others)
             prompts: dict[str, None] = {}
             for state in others:
-                situation = _Situation(entry, {}, self._memory(self.sampler.thawed(state)), record.command)
+                memory = self._memory(self.sampler.thawed(state))
+                situation = _Situation(entry, states[state], memory, record.command)
                 prompt = self._prompt(situation)
                 if prompt != record.prompt:
                     prompts[prompt] = None
@@ -184,9 +186,10 @@ class ExampleMaker:
             return tuple(prompts)
         return ()
 
-    def _entry_states(self, entry: PlanEntry, rng: random.Random, count: int) -> list[State]:
-        """The states ``entry`` allows, in spec order; ``count`` drawn ones for an assignment with too many."""
-        states: dict[State, None] = {}
+    def _entry_states(self, entry: PlanEntry, rng: random.Random, count: int) -> dict[State, dict[str, Any]]:
+        """The states ``entry`` allows, in spec order, each with its assignment; ``count`` drawn ones for an
+        assignment with too many to list."""
+        states: dict[State, dict[str, Any]] = {}
         for k, assignment in enumerate(entry.plan.memory):
             excluded = self._excluded(entry, assignment)
             where = f"{entry.where}.memory.{k}"
@@ -194,8 +197,9 @@ class ExampleMaker:
             if pool is None:
                 drawn = (self.sampler.sample(rng, assignment, excluded=excluded, where=where) for _ in range(count))
                 pool = [freeze_state(list(state.values())) for state in drawn]
-            states.update(dict.fromkeys(pool))
-        return list(states)
+            for state in pool:
+                states.setdefault(state, assignment)
+        return states
 
     def _main(self, batch: Batch, s: _Situation, rng: random.Random) -> Record:
         plan = s.entry.plan
