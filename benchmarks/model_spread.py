@@ -21,16 +21,7 @@ import tempfile
 from pathlib import Path
 from typing import Any
 
-from mmframework.training import cache_root, read_metadata
-
-
-def validation_figures(meta: dict[str, Any]) -> tuple[float | None, float | None]:
-    """Sequence and plan accuracy of the chosen epoch (for a refit: of the run that chose it)."""
-    refit = meta.get("refit")
-    if refit:
-        return refit.get("validation_sequence_accuracy"), refit.get("validation_plan_accuracy")
-    best: dict[str, Any] = next((h for h in meta.get("history", []) if h["epoch"] == meta.get("best_epoch")), {})
-    return best.get("sequence_accuracy"), best.get("plan_accuracy")
+from mmframework.training import cache_root, read_metadata, refit_metadata
 
 
 def run_mmf(*args: str) -> None:
@@ -74,8 +65,13 @@ def main() -> None:
     print("|---|---|---|---|---|---|---|---|")
     for folder in folders:
         meta = read_metadata(folder) or {}
-        sequence, plans = validation_figures(meta)
-        epoch = (meta.get("refit") or {}).get("kept_epoch", meta.get("best_epoch"))
+        # A usual run's chosen epoch and its validation figures, in the record a refit keeps of its chooser.
+        chosen = meta.get("refit") or refit_metadata(folder, meta)
+        epoch, sequence, plans = (
+            chosen["kept_epoch"],
+            chosen["validation_sequence_accuracy"],
+            chosen["validation_plan_accuracy"],
+        )
         with tempfile.TemporaryDirectory() as scratch:
             got = measure(args.vehicle, folder, Path(scratch))
         right, count = got["test"]

@@ -93,6 +93,7 @@ class ExampleMaker:
         self._memories: dict[tuple[Any, ...], MissionMemory] = {}
         self._all_plans = {b.plan for b in self.batches}
         self._batch_of = {b.id: b for b in self.batches}
+        self._exclusions: dict[str, list[dict[str, Any]]] = {}
         # One snapshot: a plugin may re-read its operations file at every call; the dataset uses one list.
         self.operations = available_operations(spec, host)
         self.train_variations = training_variations(spec)
@@ -130,18 +131,24 @@ class ExampleMaker:
     def _situation(self, entry: PlanEntry, decks: dict[str, CommandDeck], rng: random.Random) -> _Situation:
         k = rng.randrange(len(entry.plan.memory))
         assignment = entry.plan.memory[k]
-        excluded = self._excluded(entry, assignment)
+        excluded = self._excluded(entry, k)
         state = self.sampler.sample(rng, assignment, excluded=excluded, where=f"{entry.where}.memory.{k}")
         return _Situation(entry, assignment, self._memory(state), decks[entry.plan.request].draw())
 
-    def _excluded(self, entry: PlanEntry, assignment: dict[str, Any]) -> list[dict[str, Any]]:
-        # A sibling's broader assignment does not take states from this, more special, one.
-        return [
-            other
-            for sibling in entry.siblings
-            for other in sibling.memory
-            if not self.sampler.narrower(assignment, other)
-        ]
+    def _excluded(self, entry: PlanEntry, k: int) -> list[dict[str, Any]]:
+        """The sibling assignments whose states ``entry.plan.memory[k]`` must not take (computed once)."""
+        key = f"{entry.where}.memory.{k}"
+        excluded = self._exclusions.get(key)
+        if excluded is None:
+            # A sibling's broader assignment does not take states from this, more special, one.
+            assignment = entry.plan.memory[k]
+            excluded = self._exclusions[key] = [
+                other
+                for sibling in entry.siblings
+                for other in sibling.memory
+                if not self.sampler.narrower(assignment, other)
+            ]
+        return excluded
 
     def _memory(self, state: dict[str, Any]) -> MissionMemory:
         key = freeze_state(list(state.values()))
@@ -169,7 +176,7 @@ class ExampleMaker:
         for entry in batch.entries:
             if entry.plan.prompt_type != "classic" or record.command not in self.train_variations[entry.plan.request]:
                 continue
-            if not any(self.sampler.keeps(own, a, self._excluded(entry, a)) for a in entry.plan.memory):
+            if not any(self.sampler.keeps(own, a, self._excluded(entry, k)) for k, a in enumerate(entry.plan.memory)):
                 continue
             states = self._entry_states(entry, rng, count)
             others = [state for state in states if state != own]
@@ -191,7 +198,7 @@ class ExampleMaker:
         assignment with too many to list."""
         states: dict[State, dict[str, Any]] = {}
         for k, assignment in enumerate(entry.plan.memory):
-            excluded = self._excluded(entry, assignment)
+            excluded = self._excluded(entry, k)
             where = f"{entry.where}.memory.{k}"
             pool = self.sampler.pool(assignment, excluded=excluded, where=where)
             if pool is None:
