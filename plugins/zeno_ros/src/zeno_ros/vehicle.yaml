@@ -2732,6 +2732,7 @@ model:
     # 60% of the data instead of 80%, validation plans fell from 0.964 to 0.926, so data is what limits this
     # model (docs/benchmarks.md, thirteenth session). About 30 more minutes. memory_variants: 6 (each classic
     # prompt also in 6 other session states) was no better by validation: 0.895, plans 0.961 (fourteenth session).
+    # On the hard development set (hard_dev.jsonl, docs/zeno.md) the refit scores 318/339, its chooser 311.
     refit_with_validation: true
   # No request slot: with it, validation 0.824 against 0.821 without, a tie, so the simpler model; the
   # pooled sentence embedding blurs the compass words Zeno's requests differ by (docs/training.md).
