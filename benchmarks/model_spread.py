@@ -34,9 +34,10 @@ def run_mmf(*args: str) -> None:
         raise SystemExit(f"mmf {' '.join(args)} failed:\n{done.stdout}{done.stderr}")
 
 
-def evaluate(vehicle: str, folder: Path, out: Path, *test_file: str) -> tuple[int, int]:
-    """Plans right and cases of `mmf evaluate` on the test split, or on ``--test-file`` when given."""
-    run_mmf("evaluate", vehicle, "--no-confidence", *test_file, "--adapter", str(folder), "--out", str(out))
+def evaluate(vehicle: str, folder: Path, out: Path, test_file: Path | None = None) -> tuple[int, int]:
+    """Plans right and cases of `mmf evaluate` on the test split, or on ``test_file`` when given."""
+    cases = ["--test-file", str(test_file)] if test_file is not None else []
+    run_mmf("evaluate", vehicle, "--no-confidence", *cases, "--adapter", str(folder), "--out", str(out))
     report = json.loads((out / "report.json").read_text(encoding="utf-8"))
     return report["perfect_matches"], report["count"]
 
@@ -49,7 +50,7 @@ def measure(vehicle: str, folder: Path, scratch: Path, dev: Path | None) -> dict
     overall = experiment["success_overall"]
     return {
         "test": test,
-        "dev": evaluate(vehicle, folder, scratch / "dev", "--test-file", str(dev)) if dev else None,
+        "dev": evaluate(vehicle, folder, scratch / "dev", dev) if dev else None,
         "slm": overall["slm"]["served"],
         "rule_based": overall["rule_based"]["served"],
         "tasks": overall["slm"]["tasks"],
