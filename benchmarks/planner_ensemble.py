@@ -93,13 +93,12 @@ def main() -> None:
     from mmframework.cli.app import host
     from mmframework.dataset import build_dataset
     from mmframework.evaluation import evaluate_items, test_items
-    from mmframework.planner.registry import load_model
     from mmframework.planner.training_loop import GenerationCounts, count_generated
-    from mmframework.training import to_train_examples, train_settings
+    from mmframework.training import load_planner, to_train_examples, train_settings
 
     plugins = host()
     spec = plugins.load_vehicle(args.vehicle)
-    members: list[Any] = [load_model(folder) for folder in args.models]
+    members: list[Any] = [load_planner(spec, plugins, adapter=folder) for folder in args.models]
     planner = ensemble(members)
     settings = train_settings(spec, plugins)
     val = to_train_examples(build_dataset(spec, host=plugins).val, spec)

@@ -13,9 +13,9 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from mmframework.planner import synthetic as syn
 from mmframework.planner.backend import OneOf, TagSequence
 from mmframework.planner.training_loop import peak_rss_mb
+from tests.planner import synthetic as syn
 
 
 def main() -> None:
@@ -27,10 +27,13 @@ def main() -> None:
 
     if args.threads:
         torch.set_num_threads(args.threads)
-    from mmframework.planner.registry import load_model
+    import json
+
+    from mmframework.plugins import make_host
 
     start = time.perf_counter()
-    model = load_model(args.model)
+    backend = json.loads((args.model / "planner.json").read_text())["backend"]
+    model = make_host().model_backends().get(backend)().load(args.model)
     load_s = time.perf_counter() - start
     test = syn.examples(3, hard=True, seed=11)
     reflect = syn.reflection_examples(5, seed=12)

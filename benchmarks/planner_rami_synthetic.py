@@ -19,10 +19,10 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from mmframework.planner import synthetic as syn
 from mmframework.planner.backend import OneOf, TagSequence, TrainExample, TrainSettings
 from mmframework.planner.minilm_seq2seq import MiniLMSeq2SeqBackend
 from mmframework.planner.training_loop import peak_rss_mb
+from tests.planner import synthetic as syn
 
 
 def accuracy(model: object, data: list[TrainExample], constrained: bool) -> dict[str, float]:
@@ -95,6 +95,7 @@ def main() -> None:
         context_oversampling=args.oversample,
         learning_rate=args.lr,
         output_tags=syn.TAGS,
+        seed=42,  # the seed of the recorded figures
     )
     backend = MiniLMSeq2SeqBackend(decoder_layers=args.layers, lora_top_layers=args.top_layers or None)
 

@@ -15,7 +15,6 @@ import hashlib
 import importlib.metadata
 import json
 import os
-import random
 import time
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import asdict, dataclass, field, replace
@@ -131,23 +130,18 @@ UNTRAINED_SECTIONS = ("confidence",)
 
 LATER_OPTIONAL_FIELDS = (
     ("dataset", "mirrors"),
-    ("model", "training", "command_paraphrases"),
     ("model", "training", "refit_with_validation"),
-    ("model", "training", "memory_variants"),
 )
-"""Fields added to the spec later: left empty (or 0), they are not hashed, so older models keep their folder."""
+"""Fields added to the spec later: left empty (or false), they are not hashed, so older models keep their folder."""
 
-COMMAND_PARAPHRASE_TEMPERATURE = 1.0
-"""The lexical paraphraser's temperature for training paraphrases: the hottest that keeps every keyword."""
+RETIRED_FIELDS: dict[tuple[str, ...], Any] = {("model", "generation", "num_beams"): 1}
+"""Fields removed from the spec, each with the only value it could take: hashed as if still there, so the
+models trained while it existed keep their folder."""
 
 
 def spec_hash(spec: VehicleSpec) -> str:
-    """sha256 of the spec's canonical JSON (sorted keys, no spaces), without ``UNTRAINED_SECTIONS``.
-
-    With ``command_paraphrases`` the confidence section words the training commands, so it is hashed too.
-    """
-    untrained = set() if spec.model.training.command_paraphrases else set(UNTRAINED_SECTIONS)
-    data = spec.model_dump(mode="json", exclude=untrained)
+    """sha256 of the spec's canonical JSON (sorted keys, no spaces), without ``UNTRAINED_SECTIONS``."""
+    data = spec.model_dump(mode="json", exclude=set(UNTRAINED_SECTIONS))
     # An empty field added after models were trained must not orphan them.
     for *parents, name in LATER_OPTIONAL_FIELDS:
         section = data
@@ -155,6 +149,11 @@ def spec_hash(spec: VehicleSpec) -> str:
             section = section[key]
         if not section[name]:
             del section[name]
+    for (*parents, name), value in RETIRED_FIELDS.items():
+        section = data
+        for key in parents:
+            section = section[key]
+        section[name] = value
     text = json.dumps(data, sort_keys=True, separators=(",", ":"), ensure_ascii=False)
     return hashlib.sha256(text.encode("utf-8")).hexdigest()
 
@@ -171,28 +170,12 @@ def adapter_dir(spec: VehicleSpec, data_hash: str, root: Path | None = None) -> 
     return (root or cache_root()) / f"{spec.vehicle.name}-{key}"
 
 
-def to_train_examples(
-    records: Sequence[Record],
-    spec: VehicleSpec | None = None,
-    *,
-    paraphrased: bool = False,
-    host: PluginHost | None = None,
-) -> list[TrainExample]:
+def to_train_examples(records: Sequence[Record], spec: VehicleSpec | None = None) -> list[TrainExample]:
     """Dataset records as backend examples; with ``spec``, each labelled with its command's request group.
 
     Clarification records keep no label: their correction may name another request than the command.
-    With ``paraphrased`` (training examples), plan examples also carry prompts with the command reworded
-    (the spec's ``command_paraphrases``, ``command_variants``) and classic ones the prompt in other memory
-    states (``memory_variants``, rendered with ``host``'s operations and context hook).
     """
     request_of = {plan.id: plan.request for plan in spec.dataset.plans} if spec is not None else {}
-    makers: list[Callable[[Record], tuple[str, ...]]] = []
-    if spec is not None and paraphrased:
-        training = spec.model.training
-        if training.command_paraphrases:
-            makers.append(command_variants(spec, training.command_paraphrases))
-        if training.memory_variants:
-            makers.append(memory_variants(spec, host, training.memory_variants))
     return [
         TrainExample(
             r.prompt,
@@ -200,60 +183,9 @@ def to_train_examples(
             r.batch_id,
             r.prompt_type,
             None if r.prompt_type == "clarification" else request_of.get(r.batch_id),
-            _variants(r, makers),
         )
         for r in records
     ]
-
-
-def _variants(record: Record, makers: Sequence[Callable[[Record], tuple[str, ...]]]) -> tuple[str, ...]:
-    if record.prompt_type == "self_reflection":
-        return ()
-    return tuple(prompt for make in makers for prompt in make(record))
-
-
-def memory_variants(spec: VehicleSpec, host: PluginHost | None, count: int) -> Callable[[Record], tuple[str, ...]]:
-    """A function giving a classic record's prompt in up to ``count`` other memory states its plan allows.
-
-    Each record draws its states from its own seeded stream, so the variants do not depend on record order.
-    """
-    from mmframework.dataset.batches import plan_batches
-    from mmframework.dataset.examples import ExampleMaker
-
-    maker = ExampleMaker(spec, plan_batches(spec), host=host, filtering=spec.keyword_filters.enabled)
-    seed = spec.model.training.seed
-
-    def variants(record: Record) -> tuple[str, ...]:
-        return maker.memory_variants(record, count, random.Random(f"{seed}:memory:{record.batch_id}:{record.prompt}"))
-
-    return variants
-
-
-def command_variants(spec: VehicleSpec, count: int) -> Callable[[Record], tuple[str, ...]]:
-    """A function giving a record's prompt with its command swapped for up to ``count`` lexical paraphrases.
-
-    The paraphraser keeps every keyword-filter keyword, so the context the prompt shows stays right. Its
-    word dropout is off: it may leave out the word that decides the plan ("plan B", "top left"), which
-    Observed Consistency wants to see and training must not learn. A record whose command does not occur
-    exactly once in its prompt gets none (a template may quote it).
-    """
-    from mmframework.confidence.paraphrase import LexicalParaphraser
-
-    wording = spec.confidence.model_copy(update={"word_dropout": 0.0})
-    paraphraser = LexicalParaphraser(spec.model_copy(update={"confidence": wording}))
-    seed = spec.model.training.seed
-    reworded: dict[str, list[str]] = {}
-
-    def variants(record: Record) -> tuple[str, ...]:
-        command = record.command
-        if not command or record.prompt.count(command) != 1:
-            return ()
-        if command not in reworded:
-            drawn = paraphraser.paraphrase(command, count, temperature=COMMAND_PARAPHRASE_TEMPERATURE, seed=seed)
-            reworded[command] = [v for v in dict.fromkeys(drawn) if v.lower() != command.lower()]
-        return tuple(record.prompt.replace(command, v) for v in reworded[command])
-
-    return variants
 
 
 def package_versions() -> dict[str, str]:
@@ -328,12 +260,15 @@ class TrainPlan:
 
 
 def backend_for(spec: VehicleSpec, host: PluginHost) -> ModelBackend:
-    """The registered backend named by ``model.backend``."""
+    """The registered backend named by ``model.backend``, built with ``model.backend_options``."""
+    from mmframework.spec.backend_options import check_backend_options
+
     factory = host.model_backends().get(spec.model.backend)
     options = spec.model.backend_options
     try:
+        check_backend_options(spec.model.backend, options)  # a spec built in code skipped the load's check
         backend: ModelBackend = factory(**options)
-    except TypeError as exc:  # an unknown or mistyped keyword
+    except (TypeError, ValueError) as exc:  # an unknown or mistyped keyword
         msg = f"model.backend_options: {spec.model.backend} does not take {sorted(options)}: {exc}"
         raise MmfError(msg) from None
     return backend
@@ -403,7 +338,7 @@ def train_vehicle(
         settings = replace(settings, keep_epoch=refit["kept_epoch"])
         records = (*data.train, *data.val)
     backend = backend_for(effective, host)
-    train = to_train_examples(records, effective, paraphrased=True, host=host)
+    train = to_train_examples(records, effective)
     val = to_train_examples(data.val, effective)
     if on_start is not None:
         on_start(TrainPlan(target, settings, len(train), len(val), effective.model.backend, resume, refit))

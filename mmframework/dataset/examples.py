@@ -36,7 +36,7 @@ from mmframework.templating import render_string
 
 from .batches import Batch, PlanEntry, share
 from .records import SELF_REFLECTION, Record
-from .states import State, StateSampler, freeze_state
+from .states import StateSampler, freeze_state
 
 if TYPE_CHECKING:
     from mmframework.plugins import PluginHost
@@ -92,7 +92,6 @@ class ExampleMaker:
         self.sampler = StateSampler(spec)
         self._memories: dict[tuple[Any, ...], MissionMemory] = {}
         self._all_plans = {b.plan for b in self.batches}
-        self._batch_of = {b.id: b for b in self.batches}
         self._exclusions: dict[str, list[dict[str, Any]]] = {}
         # One snapshot: a plugin may re-read its operations file at every call; the dataset uses one list.
         self.operations = available_operations(spec, host)
@@ -157,56 +156,6 @@ class ExampleMaker:
             # Shared between records: nothing writes to these memories, and records keep copies of the values.
             memory = self._memories[key] = MissionMemory(self.spec, state)
         return memory
-
-    # ------------------------------------------------------------------ training-time memory variants
-
-    def memory_variants(self, record: Record, count: int, rng: random.Random) -> tuple[str, ...]:
-        """``record``'s classic prompt with its command in up to ``count`` other memory states of its plan.
-
-        The states are those the record's entry allows: the batch's classic entry whose request has the
-        command as a training variation and whose assignments hold the record's state. Sibling plans'
-        special cases are out of them, as when the dataset draws a state, so the plan stays the right one.
-        Prompts that render as the record's own (the keyword filter shows no memory) are left out; other
-        prompt types and records of no entry get none.
-        """
-        batch = self._batch_of.get(record.batch_id)
-        if record.prompt_type != "classic" or count <= 0 or batch is None:
-            return ()
-        own = freeze_state([record.memory[name] for name in self.sampler.names])
-        for entry in batch.entries:
-            if entry.plan.prompt_type != "classic" or record.command not in self.train_variations[entry.plan.request]:
-                continue
-            if not any(self.sampler.keeps(own, a, self._excluded(entry, k)) for k, a in enumerate(entry.plan.memory)):
-                continue
-            states = self._entry_states(entry, rng, count)
-            others = [state for state in states if state != own]
-            rng.shuffle(others)
-            prompts: dict[str, None] = {}
-            for state in others:
-                memory = self._memory(self.sampler.thawed(state))
-                situation = _Situation(entry, states[state], memory, record.command)
-                prompt = self._prompt(situation)
-                if prompt != record.prompt:
-                    prompts[prompt] = None
-                if len(prompts) == count:
-                    break
-            return tuple(prompts)
-        return ()
-
-    def _entry_states(self, entry: PlanEntry, rng: random.Random, count: int) -> dict[State, dict[str, Any]]:
-        """The states ``entry`` allows, in spec order, each with its assignment; ``count`` drawn ones for an
-        assignment with too many to list."""
-        states: dict[State, dict[str, Any]] = {}
-        for k, assignment in enumerate(entry.plan.memory):
-            excluded = self._excluded(entry, k)
-            where = f"{entry.where}.memory.{k}"
-            pool = self.sampler.pool(assignment, excluded=excluded, where=where)
-            if pool is None:
-                drawn = (self.sampler.sample(rng, assignment, excluded=excluded, where=where) for _ in range(count))
-                pool = [freeze_state(list(state.values())) for state in drawn]
-            for state in pool:
-                states.setdefault(state, assignment)
-        return states
 
     def _main(self, batch: Batch, s: _Situation, rng: random.Random) -> Record:
         plan = s.entry.plan

@@ -141,11 +141,6 @@ class StateSampler:
         self._pools[where] = pool
         return pool
 
-    def keeps(self, state: State, assignment: Assignment, excluded: Sequence[Assignment]) -> bool:
-        """True when ``sample`` could draw ``state`` for ``assignment`` with these ``excluded`` siblings."""
-        state = freeze_state(state)
-        return self.matches(state, assignment) and self._keep(state, excluded)
-
     def _choices(self, assignment: Assignment) -> list[list[Any]]:
         return [
             [_freeze(v) for v in (options(f, assignment[f.name]) if f.name in assignment else _domain_or_default(f))]

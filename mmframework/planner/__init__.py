@@ -1,7 +1,7 @@
 """Planner: natural-language command -> behaviour-tree task tags.
 
-Importing this package is cheap (no torch); backends load lazily via
-``get_backend``.
+Importing this package is cheap (no torch); the built-in plugin registers the backends and imports
+their modules only when one is built (``PluginHost.model_backends``).
 """
 
 from __future__ import annotations
@@ -21,12 +21,9 @@ from mmframework.planner.backend import (
     TrainSettings,
 )
 from mmframework.planner.errors import ModelNotFoundError
-from mmframework.planner.registry import BACKEND_NAMES, DEFAULT_BACKEND, get_backend
 
 __all__ = [
-    "BACKEND_NAMES",
     "DEFAULT_ANSWER_OPTIONS",
-    "DEFAULT_BACKEND",
     "TAG_SEPARATOR",
     "EpochMetrics",
     "ModelBackend",
@@ -39,5 +36,4 @@ __all__ = [
     "TrainExample",
     "TrainResult",
     "TrainSettings",
-    "get_backend",
 ]

@@ -9,13 +9,22 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Protocol, TypeAlias, runtime_checkable
+from typing import Any, Protocol, TypeAlias, runtime_checkable
+
+from pydantic import BaseModel
+
+from mmframework.spec.models import GenerationSettings, LoraSettings, ModelSpec, TrainingSettings
 
 TAG_SEPARATOR = ", "
 """Separator between tags in a plan string."""
 
 DEFAULT_ANSWER_OPTIONS: tuple[str, ...] = ("1.0", "0.5", "0.0")
 """Answers of self-reflection prompts."""
+
+
+def _spec_default(section: type[BaseModel], name: str) -> Any:
+    """The default of a spec field, so that backend settings and the spec cannot drift apart."""
+    return section.model_fields[name].default
 
 
 @dataclass(frozen=True)
@@ -67,9 +76,6 @@ class TrainExample:
         request: The request group (spec ``dataset.requests``) the prompt's command is a
             variation of; ``None`` when unknown or when the command is not the whole request
             (a clarification may correct it). Backends may learn it as a side task.
-        variants: Other prompts with the same target, the command reworded (spec
-            ``model.training.command_paraphrases``). Each epoch the training loop trains on
-            ``prompt`` or one of these, drawn afresh; validation reads ``prompt`` only.
     """
 
     prompt: str
@@ -77,12 +83,16 @@ class TrainExample:
     batch_id: str
     prompt_type: str
     request: str | None = None
-    variants: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)
 class TrainSettings:
     """Training hyper-parameters shared by all backends.
+
+    The defaults are the spec's (``model.lora``, ``model.training``, ``model.generation``), so a
+    ``TrainSettings()`` trains like a spec that leaves those sections out; ``train_settings`` in
+    ``mmframework.training`` builds one from a spec. ``frozen_encoder_epochs`` and
+    ``context_oversampling`` default to the backends' choice, which the spec leaves null.
 
     Attributes:
         base_model: Local folder or hub id of the base model; ``None`` means the
@@ -97,7 +107,8 @@ class TrainSettings:
         learning_rate: Peak learning rate after warm-up.
         warmup_steps: Optimiser steps of linear warm-up; then linear decay to zero.
         early_stopping_patience: Consecutive flat epochs that stop training.
-        early_stopping_threshold: Absolute loss change below which an epoch is flat.
+        early_stopping_threshold: Loss change, as a share of the previous epoch's loss, below
+            which an epoch is flat (``schedule.should_stop_early``).
         seed: Seed for shuffling, dropout and initialisation.
         max_new_tokens: Generation length limit (output tokens).
         constrained_decoding: Validate with constrained decoding; saved as the
@@ -114,21 +125,21 @@ class TrainSettings:
             ``epochs``. None: the best by validation.
     """
 
-    base_model: str | None = None
-    lora_r: int = 8
-    lora_alpha: int = 16
-    lora_dropout: float = 0.1
+    base_model: str | None = _spec_default(ModelSpec, "base_model")
+    lora_r: int = _spec_default(LoraSettings, "r")
+    lora_alpha: int = _spec_default(LoraSettings, "alpha")
+    lora_dropout: float = _spec_default(LoraSettings, "dropout")
     target_modules: tuple[str, ...] = ()
-    epochs: int = 8
-    batch_size: int = 8
-    gradient_accumulation: int = 2
-    learning_rate: float = 5e-4
-    warmup_steps: int = 50
-    early_stopping_patience: int = 3
-    early_stopping_threshold: float = 0.05
-    seed: int = 42
-    max_new_tokens: int = 32
-    constrained_decoding: bool = True
+    epochs: int = _spec_default(TrainingSettings, "epochs")
+    batch_size: int = _spec_default(TrainingSettings, "batch_size")
+    gradient_accumulation: int = _spec_default(TrainingSettings, "gradient_accumulation")
+    learning_rate: float = _spec_default(TrainingSettings, "learning_rate")
+    warmup_steps: int = _spec_default(TrainingSettings, "warmup_steps")
+    early_stopping_patience: int = _spec_default(TrainingSettings, "early_stopping_patience")
+    early_stopping_threshold: float = _spec_default(TrainingSettings, "early_stopping_threshold")
+    seed: int = _spec_default(TrainingSettings, "seed")
+    max_new_tokens: int = _spec_default(GenerationSettings, "max_new_tokens")
+    constrained_decoding: bool = _spec_default(ModelSpec, "constrained_decoding")
     output_tags: tuple[str, ...] = ()
     answer_options: tuple[str, ...] = DEFAULT_ANSWER_OPTIONS
     frozen_encoder_epochs: int = 4

@@ -35,6 +35,7 @@ from mmframework.planner.minilm_net import KVCache, PlannerNet
 from mmframework.planner.output_vocab import OutputVocab
 from mmframework.planner.text_prep import command_span, droppable_lines, encoder_text
 from mmframework.planner.training_loop import Batch, eval_mode, mean_target_loss, run_training
+from mmframework.spec.backend_options import MiniLMOptions
 
 NAME = "minilm-seq2seq"
 FORMAT_VERSION = 3
@@ -405,49 +406,28 @@ class MiniLMSeq2SeqBackend:
     """The embedded default backend (implements ``ModelBackend``).
 
     Args:
-        decoder_layers: Transformer decoder layers.
-        decoder_heads: Attention heads (must divide the encoder width, 384).
-        decoder_ff: Feed-forward width of the decoder.
-        decoder_dropout: Dropout inside the decoder.
-        lora_top_layers: Adapt only this many top encoder layers (``None``: all).
-            The lower layers' outputs are then cached once, which roughly halves
-            the cost of a LoRA step on CPU.
-        summary_token: Give the decoder the mean-pooled command embedding as an extra
-            memory slot (see ``PlannerNet.with_summary``).
-        request_slot: With the summary slot, also learn which request group the command
-            is (a side task on the examples' ``request`` labels) and give the decoder
-            that choice as one more slot. Needs ``summary_token``.
-        hide_command_tokens: With the summary slot, let the command reach the decoder
-            only through the slots (``PlannerNet.with_summary``).
-        request_forcing: With the request slot, training examples with a known request
-            get that request's embedding in the slot instead of the head's mixture.
+        options: The spec's ``model.backend_options``, keywords of ``MiniLMOptions``
+            (``mmframework.spec.backend_options``), which documents each and checks them.
+
+    Raises:
+        pydantic.ValidationError: An unknown or mistyped option (a ``ValueError``).
     """
 
     name = NAME
 
-    def __init__(
-        self,
-        *,
-        decoder_layers: int = 2,
-        decoder_heads: int = 6,
-        decoder_ff: int = 1024,
-        decoder_dropout: float = 0.1,
-        lora_top_layers: int | None = 3,
-        summary_token: bool = True,
-        request_slot: bool = True,
-        hide_command_tokens: bool = False,
-        request_forcing: bool = False,
-    ) -> None:
-        self.lora_top_layers = lora_top_layers
-        self.summary_token = summary_token
-        self.request_slot = request_slot and summary_token
-        self.hide_command_tokens = hide_command_tokens and summary_token
-        self.request_forcing = request_forcing and self.request_slot
+    def __init__(self, **options: Any) -> None:
+        opts = MiniLMOptions.model_validate(options)
+        self.options = opts
+        self.lora_top_layers = opts.lora_top_layers
+        self.summary_token = opts.summary_token
+        self.request_slot = opts.request_slot and opts.summary_token
+        self.hide_command_tokens = opts.hide_command_tokens and opts.summary_token
+        self.request_forcing = opts.request_forcing and self.request_slot
         self.decoder = {
-            "layers": decoder_layers,
-            "heads": decoder_heads,
-            "ff": decoder_ff,
-            "dropout": decoder_dropout,
+            "layers": opts.decoder_layers,
+            "heads": opts.decoder_heads,
+            "ff": opts.decoder_ff,
+            "dropout": opts.decoder_dropout,
         }
 
     def make_config(

@@ -16,7 +16,6 @@ import resource
 import shutil
 import time
 from collections.abc import Iterator, Sequence
-from dataclasses import replace
 from pathlib import Path
 from typing import Any, NamedTuple, Protocol
 
@@ -116,13 +115,6 @@ def _load_optimizer(opt: torch.optim.Optimizer, tensors: dict[str, torch.Tensor]
         idx, key = name.split(".", 1)
         state.setdefault(int(idx), {})[key] = val
     opt.load_state_dict({"state": state, "param_groups": groups})
-
-
-def _epoch_form(example: TrainExample, rng: random.Random) -> TrainExample:
-    """``example`` with the prompt this epoch trains on: its own or one of its ``variants``."""
-    if not example.variants:
-        return example
-    return replace(example, prompt=rng.choice((example.prompt, *example.variants)))
 
 
 def _epoch_order(n: int, weights: Sequence[int], seed: int, epoch: int, rank: int, world: int) -> list[int]:
@@ -310,13 +302,11 @@ def run_training(
             accelerator.process_index,
             accelerator.num_processes,
         )
-        # Seeded by epoch, so a resumed run draws the same command forms as an uninterrupted one.
-        forms = random.Random(f"forms:{settings.seed}:{epoch}")
         module.train()
         loss_sum, loss_n = 0.0, 0
         chunks = [order[i : i + settings.batch_size] for i in range(0, len(order), settings.batch_size)]
         for i, idxs in enumerate(chunks):
-            examples = [_epoch_form(train[j], forms) for j in idxs]
+            examples = [train[j] for j in idxs]
             batch = {k: v.to(accelerator.device) for k, v in job.collate(examples, cached=cached).items()}
             group = min(accum, len(chunks) - (i // accum) * accum)
             loss = module(**batch)

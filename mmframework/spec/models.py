@@ -9,7 +9,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, PrivateAttr, ValidationInfo, model_validator
+from pydantic import BaseModel, ConfigDict, Field, PrivateAttr, ValidationInfo, field_validator, model_validator
 
 PromptType = Literal["classic", "clarification", "failure", "repeat"]
 
@@ -59,18 +59,6 @@ class TrainingSettings(StrictModel):
     context_oversampling: int | None = Field(
         None, ge=1, description="Times context-dependent batches are seen per epoch; null: backend default."
     )
-    command_paraphrases: int = Field(
-        0,
-        ge=0,
-        description="Lexical paraphrases of each training command (confidence.synonyms and fillers); "
-        "each epoch trains on the command or one of them. 0: the commands as written.",
-    )
-    memory_variants: int = Field(
-        0,
-        ge=0,
-        description="Other memory states each classic training prompt is also shown in (states its plan "
-        "allows, so the plan stays right); each epoch trains on one prompt of them. 0: the prompts as built.",
-    )
     refit_with_validation: bool = Field(
         False,
         description="After the usual run, train again on the training and validation examples with the same "
@@ -80,9 +68,6 @@ class TrainingSettings(StrictModel):
 
 class GenerationSettings(StrictModel):
     max_new_tokens: int = Field(32, ge=1, description="Longest plan, in output tokens.")
-    num_beams: int = Field(
-        1, ge=1, le=1, description="Beam width. Both backends decode greedily, so only 1 is accepted for now."
-    )
 
 
 class ModelSpec(StrictModel):
@@ -97,8 +82,16 @@ class ModelSpec(StrictModel):
     backend_options: dict[str, Any] = Field(
         default_factory=dict,
         description="Keyword options of the backend's constructor (minilm-seq2seq: decoder_layers, "
-        "hide_command_tokens, ...; see docs/training.md).",
+        "hide_command_tokens, ...; see docs/training.md). A built-in backend's options are checked at load.",
     )
+
+    @field_validator("backend_options")
+    @classmethod
+    def _check_backend_options(cls, options: dict[str, Any], info: ValidationInfo) -> dict[str, Any]:
+        from .backend_options import check_backend_options
+
+        check_backend_options(str(info.data.get("backend", "")), options)
+        return options
 
 
 # --------------------------------------------------------------------------- operations

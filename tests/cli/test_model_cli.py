@@ -13,7 +13,7 @@ import pytest
 import yaml
 
 from mmframework.cli import main
-from mmframework.confidence.testing import LookupBackend
+from mmframework.testing.lookup import LookupBackend
 
 TOY_SPEC = Path(__file__).resolve().parents[1] / "confidence" / "toy_vehicle.yaml"
 
@@ -21,7 +21,7 @@ PLUGIN = f"""
 from pathlib import Path
 
 import mmframework
-from mmframework.confidence.testing import LookupBackend
+from mmframework.testing.lookup import LookupBackend
 
 
 @mmframework.hookimpl

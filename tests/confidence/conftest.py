@@ -7,11 +7,11 @@ from pathlib import Path
 import pytest
 
 import mmframework
-from mmframework.confidence.testing import LookupBackend
 from mmframework.hookspecs import RegisterBackend
 from mmframework.plugins import PluginHost
 from mmframework.spec import load_spec
 from mmframework.spec.models import VehicleSpec
+from mmframework.testing.lookup import LookupBackend
 
 TOY_SPEC = Path(__file__).with_name("toy_vehicle.yaml")
 

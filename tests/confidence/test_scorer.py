@@ -6,13 +6,13 @@ import pytest
 
 from mmframework.confidence.paraphrase import LexicalParaphraser, ModelParaphraser
 from mmframework.confidence.scorer import ConfidenceRequest, plan_command, score_confidence, score_confidence_batch
-from mmframework.confidence.testing import LookupPlanner
 from mmframework.errors import MmfError
 from mmframework.memory import MissionMemory
 from mmframework.planner.backend import OneOf, TagSequence
 from mmframework.plugins import PluginHost
 from mmframework.prompts import build_prompt
 from mmframework.spec.models import VehicleSpec
+from mmframework.testing.lookup import LookupPlanner
 
 
 class FixedParaphraser:

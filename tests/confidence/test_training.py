@@ -8,11 +8,11 @@ from pathlib import Path
 
 import pytest
 
-from mmframework.confidence.testing import LookupPlanner
 from mmframework.dataset import build_dataset
 from mmframework.errors import MmfError
 from mmframework.plugins import PluginHost
 from mmframework.spec.models import RequestMirror, VehicleSpec
+from mmframework.testing.lookup import LookupPlanner
 from mmframework.training import (
     TrainOverrides,
     TrainPlan,
@@ -59,9 +59,8 @@ def test_mirrors_change_the_hash_only_when_declared(toy_spec: VehicleSpec) -> No
     # Left empty, the later field is not hashed: the hash is the one of a spec without it.
     data = toy_spec.model_dump(mode="json", exclude={"confidence"})
     del data["dataset"]["mirrors"]
-    del data["model"]["training"]["command_paraphrases"]
     del data["model"]["training"]["refit_with_validation"]
-    del data["model"]["training"]["memory_variants"]
+    data["model"]["generation"]["num_beams"] = 1  # retired, hashed with its one value
     text = json.dumps(data, sort_keys=True, separators=(",", ":"), ensure_ascii=False)
     assert spec_hash(toy_spec) == hashlib.sha256(text.encode("utf-8")).hexdigest()
     mirror = RequestMirror(words={"go": "come"}, requests={"gate": "up"})
@@ -125,50 +124,6 @@ def test_tuning_confidence_keeps_the_model_but_training_settings_do_not(
     assert not again.trained and again.adapter_dir == first.adapter_dir
     retuned = with_training(toy_spec, learning_rate=1e-3)
     assert spec_hash(retuned) != spec_hash(toy_spec)
-
-
-def with_paraphrases(spec: VehicleSpec, count: int) -> VehicleSpec:
-    return with_training(spec, command_paraphrases=count)
-
-
-def test_command_paraphrases_hash_the_confidence_section_that_words_them(toy_spec: VehicleSpec) -> None:
-    paraphrased = with_paraphrases(toy_spec, 2)
-    assert spec_hash(paraphrased) != spec_hash(toy_spec)
-    fillers = toy_spec.confidence.model_copy(update={"fillers": ["kindly"]})
-    assert spec_hash(toy_spec.model_copy(update={"confidence": fillers})) == spec_hash(toy_spec)
-    reworded = paraphrased.model_copy(update={"confidence": fillers})
-    assert spec_hash(reworded) != spec_hash(paraphrased)
-
-
-def test_training_examples_carry_their_prompt_with_the_command_reworded(
-    toy_spec: VehicleSpec, host: PluginHost
-) -> None:
-    from mmframework.dataset import build_dataset
-    from mmframework.training import to_train_examples
-
-    spec = with_paraphrases(toy_spec, 3)
-    # Strong word dropout: training paraphrases must still keep every word no synonym replaces.
-    spec = spec.model_copy(update={"confidence": spec.confidence.model_copy(update={"word_dropout": 0.5})})
-    swappable = {w for k, v in spec.confidence.synonyms.items() for phrase in (k, *v) for w in phrase.split()}
-    data = build_dataset(spec, host=host)
-    examples = to_train_examples(data.train, spec, paraphrased=True)
-    assert all(not ex.variants for ex in to_train_examples(data.train, spec))  # validation keeps its prompts
-    assert all(not ex.variants for ex in to_train_examples(data.train, toy_spec, paraphrased=True))
-    reworded = plans = 0
-    for record, ex in zip(data.train, examples, strict=True):
-        if record.prompt_type == "self_reflection":
-            assert not ex.variants  # the command is judged as written
-            continue
-        assert len(ex.variants) <= 3 and len(set(ex.variants)) == len(ex.variants)
-        lines = record.prompt.splitlines()
-        for variant in ex.variants:
-            changed = [(a, b) for a, b in zip(lines, variant.splitlines(), strict=True) if a != b]
-            assert len(changed) == 1 and record.command in changed[0][0], (record.prompt, variant)
-            assert changed[0][1] != changed[0][0]
-            assert set(record.command.split()) - swappable <= set(changed[0][1].split())
-        reworded += bool(ex.variants)
-        plans += 1
-    assert reworded > plans * 0.8  # "surface" also names an operation: a command seen twice is left as is
 
 
 def test_examples_carry_the_request_of_their_batch_except_clarifications(

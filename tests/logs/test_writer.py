@@ -11,7 +11,6 @@ from rosbags.highlevel import AnyReader
 
 from mmframework.logs.errors import BagError
 from mmframework.logs.events import BagFormat, MissionEvent
-from mmframework.logs.failure_context import build_failure_context
 from mmframework.logs.reader import ingest_bag
 from mmframework.logs.writer import BagWriter
 
@@ -76,12 +75,6 @@ def test_round_trip(tmp_path: Path, fmt: BagFormat, name: str) -> None:
         ("make move black A", "FAILURE", 6 * SEC, "target buoy NOT found", 2, ("red", "white")),
     ]
     assert result.memory_update == {"buoys_found": ["red", "white"], "completed_missions": ["make move red A"]}
-    assert build_failure_context("make move black A", result.events, ["make move white A"]) == (
-        "Failure context: Mission 'make move black A' failed.\n"
-        "Mission 1 started. | Survey operations are underway. | "
-        "Mission FAILED - target buoy NOT found | The mission failed.\n"
-        "Remaining missions were: make move white A."
-    )
 
 
 @pytest.mark.parametrize(("fmt", "name"), TARGETS[:3], ids=[name for _, name in TARGETS[:3]])

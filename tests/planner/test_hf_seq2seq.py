@@ -7,9 +7,9 @@ from pathlib import Path
 
 import pytest
 
-from mmframework.planner import synthetic as syn
 from mmframework.planner.backend import OneOf, TagSequence, TrainSettings
 from mmframework.planner.errors import ModelNotFoundError
+from tests.planner import synthetic as syn
 
 pytest.importorskip("torch")
 
@@ -25,6 +25,7 @@ SETTINGS = TrainSettings(
     early_stopping_patience=0,
     output_tags=syn.TAGS,
     max_new_tokens=16,
+    seed=42,  # the seed these figures were written with
 )
 
 

@@ -1,4 +1,4 @@
-"""Package-level guarantees: cheap import, registry."""
+"""Package-level guarantees: cheap import, both built-in backends registered."""
 
 from __future__ import annotations
 
@@ -8,7 +8,8 @@ from pathlib import Path
 
 import pytest
 
-from mmframework.planner import BACKEND_NAMES, ModelBackend, get_backend
+from mmframework.planner import ModelBackend
+from mmframework.plugins import make_host
 
 
 def test_importing_planner_and_backend_does_not_import_torch() -> None:
@@ -23,11 +24,10 @@ def test_importing_planner_and_backend_does_not_import_torch() -> None:
     assert out.stdout.strip() == "False"
 
 
-def test_registry_knows_both_backends() -> None:
+def test_the_builtin_plugin_registers_both_backends() -> None:
     pytest.importorskip("torch")
-    assert set(BACKEND_NAMES) == {"minilm-seq2seq", "hf-seq2seq"}
-    for name in BACKEND_NAMES:
-        backend = get_backend(name)
+    backends = make_host().model_backends()
+    assert {"minilm-seq2seq", "hf-seq2seq"} <= set(backends.items)
+    for name in ("minilm-seq2seq", "hf-seq2seq"):
+        backend = backends.get(name)()
         assert isinstance(backend, ModelBackend) and backend.name == name
-    with pytest.raises(ValueError, match="unknown planner backend"):
-        get_backend("nope")

@@ -6,9 +6,8 @@ from pathlib import Path
 
 import pytest
 
-from mmframework.planner import synthetic as syn
 from mmframework.planner.backend import TagSequence, TrainSettings
-from mmframework.planner.registry import load_model
+from tests.planner import synthetic as syn
 
 pytest.importorskip("torch")
 
@@ -24,10 +23,10 @@ def test_default_backend_learns_context_dependent_plans(tmp_path: Path) -> None:
     val = syn.examples(6, hard=False, seed=6, cases=CASES)
     # unseen phrasings; classic prompts only (synthetic clarifications swap the command)
     test = [ex for ex in syn.examples(10, hard=True, seed=7, cases=CASES) if ex.prompt_type == "classic"]
-    settings = TrainSettings(epochs=5, frozen_encoder_epochs=3, output_tags=syn.TAGS, warmup_steps=10)
+    settings = TrainSettings(epochs=5, frozen_encoder_epochs=3, output_tags=syn.TAGS, warmup_steps=10, seed=42)
     result = MiniLMSeq2SeqBackend().train(train, val, settings, tmp_path / "model")
     assert result.history[-1].train_loss < result.history[0].train_loss
-    model = load_model(tmp_path / "model")
+    model = MiniLMSeq2SeqBackend().load(tmp_path / "model")
     outs = model.generate([ex.prompt for ex in test], constraint=TagSequence(syn.TAGS))
     accuracy = sum(o == ex.target for o, ex in zip(outs, test, strict=True)) / len(test)
     assert accuracy >= 0.6  # chance is 1/3; measured 0.7 including clarifications

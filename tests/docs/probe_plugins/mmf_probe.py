@@ -13,8 +13,8 @@ from py_trees.common import Status
 import mmframework
 from mmframework.bt.context import LeafContext
 from mmframework.bt.leaves import Step
-from mmframework.confidence.testing import LookupBackend
 from mmframework.hookspecs import RegisterBackend, RegisterBehaviour, RegisterParaphraser, RegisterVehicle
+from mmframework.testing.lookup import LookupBackend
 
 SPEC = Path(__file__).resolve().parents[1] / "probe_vehicle.yaml"
 CALLS: dict[str, list[Any]] = {}

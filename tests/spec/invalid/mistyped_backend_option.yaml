@@ -1,4 +1,4 @@
-# expect: :16: model\.generation\.num_beams: .*less than or equal to 1
+# expect: :16: model\.backend_options: lora_top_layers: Input should be a valid integer
 vehicle:
   name: demo
   description: A demo vehicle.
@@ -13,7 +13,7 @@ behavior_trees:
     type: sequence
     children:
       - {type: behaviour, behaviour: core.succeed}
-model: {generation: {num_beams: 4}}
+model: {backend_options: {lora_top_layers: many}}
 memory:
   - name: done
     type: bool

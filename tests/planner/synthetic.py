@@ -1,6 +1,6 @@
-"""A RAMI-like synthetic dataset for tests and benchmarks; torch-free.
+"""A RAMI-like synthetic dataset for the backend tests and benchmarks; torch-free.
 
-A stop-gap until ``mmframework.dataset`` lands: 22 plans, varied command phrasings,
+It needs no vehicle spec, so a backend can be trained and measured on its own: 22 plans, varied command phrasings,
 random mission-memory contexts consistent with each plan, 70/30 classic /
 clarification prompts, a separate "hard" phrasing set for testing, and optional
 self-reflection prompts.
