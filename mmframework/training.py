@@ -1,48 +1,45 @@
-"""From a vehicle spec to a trained planner: settings, the adapter cache, metadata, loading.
+"""From a vehicle spec to a trained planner in the model store: settings, overrides, metadata.
 
-A trained model lives in ``<cache root>/<vehicle>-<hash12>/`` where the hash covers the spec
-(canonical JSON of its ``model_dump``) and the dataset (``dataset_hash``), so editing either trains
-a new model and an unchanged pair is never trained twice. The cache root is ``$MMF_CACHE_DIR`` or
-``~/.cache/mmframework/adapters``. ``metadata.json`` is written last: a folder without it is an
-interrupted run, never mistaken for a trained model.
-
-Torch is imported only by the backend, when ``train_vehicle`` or ``load_planner`` actually runs it.
+Where a model lives and how it is found and loaded is ``mmframework.store``; its names are re-exported
+here for callers of the training API. Torch is imported only by the backend, when ``train_vehicle`` runs it.
 """
 
 from __future__ import annotations
 
-import hashlib
 import importlib.metadata
-import json
-import os
 import time
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from mmframework.confidence.scorer import output_tags
 from mmframework.errors import MmfError
 from mmframework.fileio import write_json_atomic
 from mmframework.planner.backend import (
     DEFAULT_ANSWER_OPTIONS,
     ModelBackend,
-    PlannerModel,
     ProgressCallback,
     TrainExample,
     TrainResult,
     TrainSettings,
 )
-from mmframework.planner.errors import ModelNotFoundError
+from mmframework.prompts import output_tags
+from mmframework.store import (
+    CACHE_ENV,
+    METADATA_FILE,
+    adapter_dir,
+    cache_root,
+    find_adapter,
+    load_planner,
+    read_metadata,
+    spec_hash,
+)
 
 if TYPE_CHECKING:
     from mmframework.dataset import Dataset, Record
     from mmframework.plugins import PluginHost
     from mmframework.spec.models import VehicleSpec
 
-METADATA_FILE = "metadata.json"
-CURVES_FILE = "training_curves.png"
-CACHE_ENV = "MMF_CACHE_DIR"
 VERSIONED_PACKAGES = ("torch", "transformers", "peft", "mmframework")
 
 
@@ -124,52 +121,6 @@ def train_settings(spec: VehicleSpec, host: PluginHost) -> TrainSettings:
     )
 
 
-UNTRAINED_SECTIONS = ("confidence",)
-"""Spec sections that only shape planning, never the dataset or the model: tuning them keeps the model."""
-
-
-LATER_OPTIONAL_FIELDS = (
-    ("dataset", "mirrors"),
-    ("model", "training", "refit_with_validation"),
-)
-"""Fields added to the spec later: left empty (or false), they are not hashed, so older models keep their folder."""
-
-RETIRED_FIELDS: dict[tuple[str, ...], Any] = {("model", "generation", "num_beams"): 1}
-"""Fields removed from the spec, each with the only value it could take: hashed as if still there, so the
-models trained while it existed keep their folder."""
-
-
-def spec_hash(spec: VehicleSpec) -> str:
-    """sha256 of the spec's canonical JSON (sorted keys, no spaces), without ``UNTRAINED_SECTIONS``."""
-    data = spec.model_dump(mode="json", exclude=set(UNTRAINED_SECTIONS))
-    # An empty field added after models were trained must not orphan them.
-    for *parents, name in LATER_OPTIONAL_FIELDS:
-        section = data
-        for key in parents:
-            section = section[key]
-        if not section[name]:
-            del section[name]
-    for (*parents, name), value in RETIRED_FIELDS.items():
-        section = data
-        for key in parents:
-            section = section[key]
-        section[name] = value
-    text = json.dumps(data, sort_keys=True, separators=(",", ":"), ensure_ascii=False)
-    return hashlib.sha256(text.encode("utf-8")).hexdigest()
-
-
-def cache_root() -> Path:
-    """``$MMF_CACHE_DIR`` or ``~/.cache/mmframework/adapters``."""
-    env = os.environ.get(CACHE_ENV)
-    return Path(env).expanduser() if env else Path.home() / ".cache" / "mmframework" / "adapters"
-
-
-def adapter_dir(spec: VehicleSpec, data_hash: str, root: Path | None = None) -> Path:
-    """``<root>/<vehicle>-<hash12>``, the hash covering the spec hash and the dataset hash."""
-    key = hashlib.sha256(f"{spec_hash(spec)}:{data_hash}".encode()).hexdigest()[:12]
-    return (root or cache_root()) / f"{spec.vehicle.name}-{key}"
-
-
 def to_train_examples(records: Sequence[Record], spec: VehicleSpec | None = None) -> list[TrainExample]:
     """Dataset records as backend examples; with ``spec``, each labelled with its command's request group.
 
@@ -197,15 +148,6 @@ def package_versions() -> dict[str, str]:
         except importlib.metadata.PackageNotFoundError:
             versions[name] = "-"
     return versions
-
-
-def read_metadata(directory: Path) -> dict[str, Any] | None:
-    """The ``metadata.json`` of an adapter folder, or None when absent or unreadable."""
-    try:
-        data = json.loads((directory / METADATA_FILE).read_text(encoding="utf-8"))
-    except (OSError, json.JSONDecodeError):
-        return None
-    return data if isinstance(data, dict) else None
 
 
 def trained_overrides(meta: Mapping[str, Any] | None) -> TrainOverrides:
@@ -236,14 +178,12 @@ class TrainOutcome:
         trained: False when a matching model already existed and nothing was trained.
         metadata: Content of ``metadata.json``.
         result: The backend's result; None when nothing was trained.
-        curves: The training-curves PNG, when written.
     """
 
     adapter_dir: Path
     trained: bool
     metadata: Mapping[str, Any]
     result: TrainResult | None = None
-    curves: Path | None = None
 
 
 @dataclass(frozen=True)
@@ -285,6 +225,7 @@ def train_vehicle(
     root: Path | None = None,
     dataset: Dataset | None = None,
     on_start: Callable[[TrainPlan], None] | None = None,
+    on_trained: Callable[[TrainOutcome], object] | None = None,
 ) -> TrainOutcome:
     """Build the dataset and fine-tune the spec's backend, unless a matching model is cached.
 
@@ -301,6 +242,8 @@ def train_vehicle(
         root: Cache root; default ``cache_root()``.
         dataset: A prebuilt dataset of the overridden spec (skips building it).
         on_start: Called when training is about to start (for a refit: before each of its two runs).
+        on_trained: Called with each run's outcome once its model is written (for a refit: both runs);
+            ``mmf train`` draws the training curves here (``evaluation.plots.draw_training_curves``).
 
     Returns:
         Where the model is, whether it was trained now, and its metadata.
@@ -333,6 +276,7 @@ def train_vehicle(
             root=root,
             dataset=data,
             on_start=on_start,
+            on_trained=on_trained,
         )
         refit = refit_metadata(chosen.adapter_dir, chosen.metadata)
         settings = replace(settings, keep_epoch=refit["kept_epoch"])
@@ -368,12 +312,10 @@ def train_vehicle(
     if refit:
         metadata["refit"] = refit
     write_json_atomic(target / METADATA_FILE, metadata)
-    curves = None
-    if result.history:
-        from mmframework.evaluation.plots import plot_training_curves
-
-        curves = plot_training_curves(result.history, target / CURVES_FILE, title=f"{spec.vehicle.name} training")
-    return TrainOutcome(target, True, metadata, result, curves)
+    outcome = TrainOutcome(target, True, metadata, result)
+    if on_trained is not None:
+        on_trained(outcome)
+    return outcome
 
 
 def refit_metadata(chosen_dir: Path, chosen: Mapping[str, Any]) -> dict[str, Any]:
@@ -386,57 +328,6 @@ def refit_metadata(chosen_dir: Path, chosen: Mapping[str, Any]) -> dict[str, Any
         "validation_sequence_accuracy": scores.get("sequence_accuracy"),
         "validation_plan_accuracy": scores.get("plan_accuracy"),
     }
-
-
-def find_adapter(spec: VehicleSpec, root: Path | None = None) -> Path | None:
-    """The newest trained model of this exact spec, else the newest trained from it with overrides."""
-    folder = root or cache_root()
-    if not folder.is_dir():
-        return None
-    wanted = spec_hash(spec)
-    exact: list[tuple[float, Path]] = []
-    derived: list[tuple[float, Path]] = []
-    for candidate in folder.glob(f"{spec.vehicle.name}-*"):
-        meta = read_metadata(candidate)
-        if meta is None or meta.get("vehicle") != spec.vehicle.name:
-            continue
-        created = float(meta.get("created", 0.0))
-        if meta.get("spec_hash") == wanted:
-            exact.append((created, candidate))
-        elif meta.get("source_spec_hash") == wanted:
-            derived.append((created, candidate))
-    for found in (exact, derived):
-        if found:
-            return max(found)[1]
-    return None
-
-
-def load_planner(
-    spec: VehicleSpec, host: PluginHost, *, adapter: Path | None = None, root: Path | None = None
-) -> PlannerModel:
-    """Load the trained planner of ``spec`` (or the model folder ``adapter``).
-
-    Raises:
-        MmfError: When no trained model matches: ``run `mmf train VEHICLE```.
-    """
-    directory = adapter or find_adapter(spec, root)
-    meta = read_metadata(directory) if directory is not None else None
-    if directory is None or meta is None:
-        where = adapter if adapter is not None else root or cache_root()
-        msg = (
-            f"no trained model for {spec.vehicle.name!r} in {where}: run `mmf train {spec.vehicle.name}` "
-            f"(or set {CACHE_ENV})"
-        )
-        raise MmfError(msg)
-    backend_name = str(meta.get("backend", spec.model.backend))
-    backend: ModelBackend = host.model_backends().get(backend_name)()
-    try:
-        return backend.load(directory)
-    except MmfError:
-        raise
-    except (ModelNotFoundError, OSError, KeyError, ValueError, RuntimeError) as exc:
-        msg = f"cannot load the model in {directory}: {type(exc).__name__}: {exc}"
-        raise MmfError(msg) from None
 
 
 __all__ = [
@@ -452,7 +343,6 @@ __all__ = [
     "find_adapter",
     "format_params",
     "load_planner",
-    "output_tags",
     "package_versions",
     "read_metadata",
     "refit_metadata",

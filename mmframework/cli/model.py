@@ -88,7 +88,8 @@ def train_command(
     seed: Annotated[int | None, typer.Option("--seed", help="Override model.training.seed.")] = None,
 ) -> None:
     """Fine-tune the vehicle's planner; a no-op when a model of the same spec and dataset exists."""
-    from mmframework.training import TrainOverrides, format_params, train_vehicle
+    from mmframework.evaluation.plots import draw_training_curves
+    from mmframework.training import TrainOutcome, TrainOverrides, format_params, train_vehicle
 
     h = host()
     spec = h.load_vehicle(vehicle)
@@ -113,9 +114,22 @@ def train_command(
             )
         echo(f"model folder: {plan.adapter_dir}")
 
+    curves: list[Path] = []
+
+    def trained(run: TrainOutcome) -> None:
+        if (drawn := draw_training_curves(run)) is not None:
+            curves.append(drawn)
+
     try:
         outcome = train_vehicle(
-            spec, h, force=force, resume=resume, progress=bar, overrides=overrides, on_start=started
+            spec,
+            h,
+            force=force,
+            resume=resume,
+            progress=bar,
+            overrides=overrides,
+            on_start=started,
+            on_trained=trained,
         )
     except KeyboardInterrupt:
         bar.close()
@@ -145,12 +159,12 @@ def train_command(
             f"{_share(refit['validation_sequence_accuracy'])}, plans {_share(refit['validation_plan_accuracy'])}); "
             "the validation columns above score examples this model trained on"
         )
-    if outcome.curves is not None:
-        echo(f"training curves: {outcome.curves}")
+    if curves and outcome.trained:
+        echo(f"training curves: {curves[-1]}")
 
 
 def _load(vehicle: str, adapter: Path | None) -> tuple[Any, Any, Any]:
-    from mmframework.training import load_planner
+    from mmframework.store import load_planner
 
     h = host()
     spec = h.load_vehicle(vehicle)

@@ -25,6 +25,7 @@ from mmframework.confidence.scores import (
     self_reflection_certainty,
 )
 from mmframework.planner.backend import DEFAULT_ANSWER_OPTIONS, OneOf, OutputConstraint, TagSequence
+from mmframework.prompts import output_tags
 
 if TYPE_CHECKING:
     from mmframework.memory import MissionMemory
@@ -123,13 +124,6 @@ def longest_tag_run(spec: VehicleSpec) -> int:
             run = run + 1 if tag == before else 1
             longest = max(longest, run)
     return longest
-
-
-def output_tags(spec: VehicleSpec, host: PluginHost) -> tuple[str, ...]:
-    """Tags the planner may emit: the prompt's available operations (spec, then plugins' extras)."""
-    from mmframework.prompts import available_operations
-
-    return tuple(available_operations(spec, host))
 
 
 def classic_prompt_for(spec: VehicleSpec, memory: MissionMemory, host: PluginHost) -> PromptForCommand:
@@ -333,7 +327,6 @@ __all__ = [
     "PromptForCommand",
     "ScoredPlan",
     "classic_prompt_for",
-    "output_tags",
     "plan_command",
     "plan_constraint",
     "reflection_prompt",

@@ -63,7 +63,7 @@ def evaluate_planner(
     progress: Progress | None = None,
 ) -> EvaluationReport:
     """Run the planner over ``items`` and build the report (see ``evaluate_items`` for the options)."""
-    from mmframework.confidence.scorer import output_tags
+    from mmframework.prompts import output_tags
 
     results = evaluate_items(
         spec,

@@ -17,6 +17,10 @@ if TYPE_CHECKING:
     from mmframework.confidence.calibration import CalibrationReport, GroupSummary
     from mmframework.evaluation.report import EvaluationReport
     from mmframework.planner.backend import EpochMetrics
+    from mmframework.training import TrainOutcome
+
+CURVES_FILE = "training_curves.png"
+"""The training curves' file in a model folder."""
 
 COLOURS = {"correct": "#4c72b0", "oc": "#55a868", "src": "#c44e52", "cs": "#8172b2"}
 
@@ -57,6 +61,17 @@ def plot_training_curves(history: Sequence[EpochMetrics], path: Path, *, title: 
     right.legend()
     fig.suptitle(title)
     return _save(fig, path)
+
+
+def draw_training_curves(outcome: TrainOutcome) -> Path | None:
+    """The curves of a run ``train_vehicle`` just trained, written into its model folder (``CURVES_FILE``).
+
+    Pass it as ``train_vehicle(..., on_trained=draw_training_curves)``; None when the run has no history.
+    """
+    if outcome.result is None or not outcome.result.history:
+        return None
+    title = f"{outcome.metadata.get('vehicle', 'model')} training"
+    return plot_training_curves(outcome.result.history, outcome.adapter_dir / CURVES_FILE, title=title)
 
 
 def _group_axes(axes: Sequence[Any], group: GroupSummary, title: str) -> None:
@@ -145,4 +160,11 @@ def plot_calibration(calibration: CalibrationReport, path: Path) -> Path:
     return _save(fig, path)
 
 
-__all__ = ["plot_batches", "plot_calibration", "plot_confidence_summary", "plot_training_curves"]
+__all__ = [
+    "CURVES_FILE",
+    "draw_training_curves",
+    "plot_batches",
+    "plot_calibration",
+    "plot_confidence_summary",
+    "plot_training_curves",
+]

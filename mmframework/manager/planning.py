@@ -6,7 +6,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, Protocol
 
-from mmframework.prompts import build_prompt
+from mmframework.prompts import build_prompt, output_tags
 from mmframework.prompts.inputs import Clarification, FailureContext, PromptKind, RepeatAnswer
 
 if TYPE_CHECKING:
@@ -113,8 +113,6 @@ class ModelPlanner:
         self.seed = seed
 
     def known_tags(self) -> Sequence[str]:
-        from mmframework.confidence.scorer import output_tags
-
         # Re-read at every call: a plugin's missions file may have gained a mission.
         return output_tags(self.spec, self.host)
 

@@ -68,7 +68,7 @@ def open_manager(
 
     spec = host.load_vehicle(vehicle)
     if planner is None:
-        from mmframework.training import load_planner
+        from mmframework.store import load_planner
 
         planner = ModelPlanner(spec, host, load_planner(spec, host), seed=seed)
     world = host.make_world(spec, scenario, seed)

@@ -5,7 +5,7 @@
 
 from __future__ import annotations
 
-from .build import available_operations, build_prompt, prompt_context, render_prompt
+from .build import available_operations, build_prompt, output_tags, prompt_context, render_prompt
 from .inputs import PLAN_SEPARATOR, PROMPT_KINDS, Clarification, FailureContext, PromptKind, RepeatAnswer, plan_text
 from .render import (
     clarification_prompt,
@@ -28,6 +28,7 @@ __all__ = [
     "clarification_prompt",
     "classic_prompt",
     "failure_prompt",
+    "output_tags",
     "paraphrase_prompt",
     "plan_text",
     "prompt_context",

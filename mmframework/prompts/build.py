@@ -28,6 +28,14 @@ def available_operations(spec: VehicleSpec, host: PluginHost | None = None) -> l
     return tags
 
 
+def output_tags(spec: VehicleSpec, host: PluginHost) -> tuple[str, ...]:
+    """Tags the planner may emit: the prompt's available operations (spec, then plugins' extras).
+
+    Training gives them to the backend as the plans' vocabulary, and planning constrains decoding to them.
+    """
+    return tuple(available_operations(spec, host))
+
+
 def prompt_context(
     spec: VehicleSpec,
     memory: MissionMemory | Mapping[str, Any],

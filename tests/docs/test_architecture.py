@@ -2,7 +2,8 @@
 
 Every top-level unit of ``mmframework`` (a subpackage or a module) has a layer; a unit may import only units of
 lower layers, whether at module level or lazily inside a function. Imports under ``if TYPE_CHECKING:`` are
-annotations only and are not counted. The framework never imports a plugin.
+annotations only and are not counted there. The online pipeline (bt, manager) and the offline one (dataset,
+training, evaluation) never import each other, not even for annotations. The framework never imports a plugin.
 """
 
 from __future__ import annotations
@@ -25,10 +26,10 @@ LAYERS: list[set[str]] = [
     {"memory"},
     {"plugins"},
     {"prompts", "planner"},
-    {"bt", "confidence", "dataset"},
+    {"confidence", "store"},
+    {"bt", "dataset"},
+    {"manager", "training"},
     {"evaluation"},
-    {"training"},
-    {"manager"},
     {"suggest", "docgen", "scaffold", "builtins", "testing"},
     {"cli"},
     {"__main__"},
@@ -38,6 +39,10 @@ EXCEPTIONS = {
     ("spec", "memory"): "spec checks memory templates at load time, lazily",
 }
 PLUGINS = ("rami_poc", "zeno_ros", "hull_inspector")
+# The two pipelines of docs/architecture.md ("One core, two pipelines"): neither imports the other, even for
+# annotations; both stand on the core below them.
+ONLINE = {"bt", "manager"}
+OFFLINE = {"dataset", "training", "evaluation"}
 
 
 def layer_of(unit: str) -> int:
@@ -56,15 +61,15 @@ def _type_checking_block(node: ast.AST) -> bool:
     return isinstance(node, ast.If) and "TYPE_CHECKING" in ast.unparse(node.test)
 
 
-def imported_modules(path: Path) -> Iterator[str]:
-    """Absolute names of the modules a file imports, outside ``if TYPE_CHECKING:`` blocks."""
+def imported_modules(path: Path, *, annotations: bool = False) -> Iterator[str]:
+    """Absolute names of the modules a file imports, outside ``if TYPE_CHECKING:`` blocks unless ``annotations``."""
     package = ["mmframework", *path.relative_to(PACKAGE).parent.parts]
     if path.name == "__init__.py":
         package = ["mmframework", *path.relative_to(PACKAGE).parent.parts]
 
     def walk(node: ast.AST) -> Iterator[ast.AST]:
         for child in ast.iter_child_nodes(node):
-            if _type_checking_block(child):
+            if _type_checking_block(child) and not annotations:
                 continue
             yield child
             yield from walk(child)
@@ -82,12 +87,12 @@ def imported_modules(path: Path) -> Iterator[str]:
                 yield node.module
 
 
-def edges() -> set[tuple[str, str, str]]:
+def edges(*, annotations: bool = False) -> set[tuple[str, str, str]]:
     """(importing unit, imported unit, file) for every framework-internal import across units."""
     found = set()
     for path in PACKAGE.rglob("*.py"):
         source = unit_of(path)
-        for module in imported_modules(path):
+        for module in imported_modules(path, annotations=annotations):
             parts = module.split(".")
             if parts[0] != "mmframework" or len(parts) < 2:
                 continue
@@ -137,3 +142,20 @@ def test_the_framework_never_imports_a_plugin() -> None:
     for path in PACKAGE.rglob("*.py"):
         for module in imported_modules(path):
             assert module.split(".")[0] not in PLUGINS, f"{path} imports the plugin {module}"
+
+
+def test_online_never_imports_offline_nor_offline_online() -> None:
+    crossing = sorted(
+        f"{file}: {source} imports {target}"
+        for source, target, file in edges(annotations=True)
+        if (source in ONLINE and target in OFFLINE) or (source in OFFLINE and target in ONLINE)
+    )
+    assert not crossing, "the online and offline pipelines reach into each other:\n" + "\n".join(crossing)
+
+
+def test_the_pipelines_are_the_ones_the_page_names() -> None:
+    text = ARCHITECTURE_MD.read_text(encoding="utf-8")
+    for name, units in (("online", ONLINE), ("offline", OFFLINE)):
+        rows = [line for line in text.splitlines() if line.startswith(f"| {name} |")]
+        assert rows, f"architecture.md has no row for the {name} pipeline"
+        assert set(re.findall(r"`([a-z_]+)`", rows[0])) == units, f"{name}: page and test disagree"

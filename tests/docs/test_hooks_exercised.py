@@ -113,8 +113,7 @@ def test_render_memory_context_replaces_the_keyword_filter(host: PluginHost) -> 
 
 
 def test_extra_operations_reach_the_prompt_and_the_output_vocabulary(host: PluginHost) -> None:
-    from mmframework.confidence.scorer import output_tags
-    from mmframework.prompts import available_operations
+    from mmframework.prompts import available_operations, output_tags
 
     spec = host.load_vehicle("probe_vehicle")
     assert available_operations(spec, host)[-1] == "probe extra"

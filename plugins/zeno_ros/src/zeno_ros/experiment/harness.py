@@ -84,6 +84,7 @@ def prepare_planner(
 ) -> tuple[PlannerModel, dict[str, Any], VehicleSpec, TrainOverrides]:
     """The trained planner (trained now when the cache has none), what the report says about it, and the
     spec and overrides it was trained with."""
+    from mmframework.evaluation.plots import draw_training_curves
     from mmframework.training import TrainOverrides, load_planner, train_vehicle
 
     overrides = quick_overrides() if quick else TrainOverrides()
@@ -92,7 +93,7 @@ def prepare_planner(
     def started(plan: Any) -> None:
         progress(f"training {VEHICLE} ({plan.train_examples} examples) into {plan.adapter_dir}")
 
-    outcome = train_vehicle(spec, host, overrides=overrides, on_start=started)
+    outcome = train_vehicle(spec, host, overrides=overrides, on_start=started, on_trained=draw_training_curves)
     info = model_info(spec, outcome.adapter_dir, outcome.metadata, trained_now=outcome.trained)
     return load_planner(spec, host, adapter=outcome.adapter_dir), info, spec, overrides
 

@@ -31,7 +31,7 @@ class TagPlanner:
         self.host = host
 
     def known_tags(self) -> Sequence[str]:
-        from mmframework.training import output_tags
+        from mmframework.prompts import output_tags
 
         return output_tags(self.spec, self.host)
 
