@@ -17,41 +17,11 @@ import typer
 from mmframework.errors import MmfError
 
 from .app import app, echo, host
+from .progress import StageProgress, TrainingProgress, duration
 
 if TYPE_CHECKING:
     from mmframework.planner.backend import EpochMetrics
     from mmframework.training import TrainPlan
-
-
-def _duration(seconds: float) -> str:
-    seconds = max(0, int(seconds + 0.5))
-    hours, rest = divmod(seconds, 3600)
-    minutes, secs = divmod(rest, 60)
-    return f"{hours}h{minutes:02d}m{secs:02d}s" if hours else f"{minutes}m{secs:02d}s"
-
-
-class ProgressBar:
-    """A one-line progress bar on stderr: ``[#####.....] step 12/100 loss 0.532 ETA 1m23s``."""
-
-    def __init__(self, width: int = 30) -> None:
-        self.width = width
-        self.started = time.perf_counter()
-        self.shown = False
-
-    def __call__(self, step: int, total: int, loss: float, eta: float) -> None:
-        filled = int(self.width * step / total) if total else self.width
-        bar = "#" * filled + "." * (self.width - filled)
-        sys.stderr.write(f"\r[{bar}] step {step}/{total} loss {loss:.4f} ETA {_duration(eta)}  ")
-        sys.stderr.flush()
-        self.shown = True
-
-    def close(self) -> None:
-        """End the bar's line; the next run's bar (a refit's second run) is timed from here."""
-        if self.shown:
-            sys.stderr.write(f"\n  done in {_duration(time.perf_counter() - self.started)}\n")
-            sys.stderr.flush()
-            self.shown = False
-        self.started = time.perf_counter()
 
 
 def epoch_table(history: Sequence[EpochMetrics] | Sequence[dict[str, Any]]) -> str:
@@ -96,7 +66,7 @@ def train_command(
     overrides = TrainOverrides(
         epochs=epochs, examples_per_batch=examples_per_batch, dataset_seed=dataset_seed, seed=seed
     )
-    bar = ProgressBar()
+    bar = TrainingProgress()
 
     def started(plan: TrainPlan) -> None:
         bar.close()  # a refit's usual run may have drawn a bar already
@@ -150,7 +120,7 @@ def train_command(
         echo("")
     echo(
         f"best epoch: {meta.get('best_epoch')}{' (stopped early)' if meta.get('stopped_early') else ''}; "
-        f"time {_duration(float(meta.get('seconds', 0.0)))}; peak RSS {float(meta.get('peak_rss_mb', 0.0)):.0f} MB"
+        f"time {duration(float(meta.get('seconds', 0.0)))}; peak RSS {float(meta.get('peak_rss_mb', 0.0)):.0f} MB"
     )
     refit = meta.get("refit")
     if refit:
@@ -257,11 +227,7 @@ def evaluate_command(
     if not items:
         raise MmfError("no test examples to evaluate")
 
-    def progress(stage: str, done: int, total: int) -> None:
-        sys.stderr.write(f"\r{stage}: {done}/{total}   ")
-        if done >= total:
-            sys.stderr.write("\n")
-        sys.stderr.flush()
+    progress = StageProgress()
 
     report = evaluate_planner(
         spec,
