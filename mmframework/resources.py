@@ -6,5 +6,6 @@ from pathlib import Path
 
 
 def templates_dir() -> Path:
-    """The top-level ``templates/`` folder of the checkout (the package is installed in editable mode)."""
-    return Path(__file__).resolve().parent.parent / "templates"
+    """The package's ``templates/`` folder (prompt templates and the scaffold), shipped in the wheel as package
+    data, so an installed framework finds it as a checkout does."""
+    return Path(__file__).resolve().parent / "templates"

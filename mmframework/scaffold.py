@@ -1,4 +1,4 @@
-"""`mmf new-vehicle`: renders templates/new_vehicle/ into a ready plugin package."""
+"""`mmf new-vehicle`: renders mmframework/templates/new_vehicle/ into a ready plugin package."""
 
 from __future__ import annotations
 
@@ -15,9 +15,10 @@ _NAME = re.compile(r"^[a-z][a-z0-9_]*$")
 _PLACEHOLDER = "__name__"
 
 
-def schema_uri() -> str:
-    """The committed JSON schema as a file URI, for the yaml-language-server comment."""
-    return (templates_dir().parent / "schemas" / "vehicle.schema.json").as_uri()
+SCHEMA_FILE = "vehicle.schema.json"
+"""The spec's JSON schema, written at the plugin's root so that it moves with the plugin."""
+SCHEMA_REF = f"../../{SCHEMA_FILE}"
+"""``$schema`` of ``src/<name>/vehicle.yaml``: relative, so it works wherever the plugin lives."""
 
 
 def scaffold_vehicle(name: str, parent: Path, *, force: bool = False) -> Path:
@@ -36,7 +37,9 @@ def scaffold_vehicle(name: str, parent: Path, *, force: bool = False) -> Path:
     if target.exists() and not force:
         raise MmfError(f"{target} already exists (use --force to overwrite)")
     source = templates_dir() / "new_vehicle"
-    values = {"name": name, "parent": str(parent), "schema_url": schema_uri()}
+    from mmframework.spec.schema import schema_text
+
+    values = {"name": name, "parent": str(parent), "schema_url": SCHEMA_REF, "schema_file": SCHEMA_FILE}
     parent.mkdir(parents=True, exist_ok=True)
     staging = Path(tempfile.mkdtemp(dir=parent, prefix=f".{name}."))
     try:
@@ -45,6 +48,7 @@ def scaffold_vehicle(name: str, parent: Path, *, force: bool = False) -> Path:
             out = staging / str(relative).replace(_PLACEHOLDER, name)
             out.parent.mkdir(parents=True, exist_ok=True)
             out.write_text(render_file(template, values) + "\n", encoding="utf-8")
+        (staging / SCHEMA_FILE).write_text(schema_text(), encoding="utf-8")
         if target.exists():
             shutil.rmtree(target)
         staging.rename(target)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import subprocess
 import sys
 from pathlib import Path
@@ -15,6 +16,12 @@ def test_scaffolded_vehicle_validates_and_its_tests_pass(tmp_path: Path, capsys:
     assert main(["new-vehicle", "reef_scout", "--dir", str(tmp_path)]) == 0
     root = tmp_path / "reef_scout"
     assert (root / "pyproject.toml").read_text().count('reef_scout = "reef_scout.plugin"') == 1
+    # The spec's $schema is relative and names the schema written beside the plugin: it moves with it.
+    spec_file = root / "src" / "reef_scout" / "vehicle.yaml"
+    first = spec_file.read_text().splitlines()[0]
+    assert first == "# yaml-language-server: $schema=../../vehicle.schema.json"
+    schema = json.loads((spec_file.parent / "../../vehicle.schema.json").resolve().read_text())
+    assert schema["$id"].endswith("vehicle.schema.json") and "operations" in schema["properties"]
     assert main(["--plugins-dir", str(tmp_path), "validate", "reef_scout"]) == 0
     assert "reef_scout: 3 operations" in capsys.readouterr().out
     out = tmp_path / "dataset"

@@ -1,7 +1,7 @@
 """One function per prompt type: typed inputs in, the prompt text out (thesis eq. 4-7, 4.4 and 6.5).
 
 Every function renders a jinja2 template (a vehicle's override from ``spec.prompts.templates``, else
-``templates/prompts/<kind>.j2``) in the sandboxed environment of ``mmframework.templating``. The
+``mmframework/templates/prompts/<kind>.j2``) in the sandboxed environment of ``mmframework.templating``. The
 templates receive:
 
 - ``labels``: the field labels of ``spec.prompts.labels`` (``labels.operations``, ``labels.task``...);

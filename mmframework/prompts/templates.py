@@ -1,4 +1,4 @@
-"""Where each prompt template comes from: a vehicle's override, else ``templates/prompts/<kind>.j2``."""
+"""Where each prompt template comes from: a vehicle's override, else ``mmframework/templates/prompts/<kind>.j2``."""
 
 from __future__ import annotations
 

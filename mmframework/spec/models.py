@@ -255,7 +255,7 @@ class PromptSpec(StrictModel):
     labels: PromptLabels = Field(default_factory=PromptLabels, description="Field labels.")
     templates: PromptTemplates = Field(
         default_factory=PromptTemplates,
-        description="Template overrides, paths relative to the spec file; null uses templates/prompts/.",
+        description="Template overrides, paths relative to the spec file; null uses mmframework/templates/prompts/.",
     )
 
 
