@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING, Any
 import pluggy
 
 if TYPE_CHECKING:
-    from mmframework.events import ManagerEvent
+    from mmframework.manager_events import ManagerEvent
     from mmframework.memory import MissionMemory
     from mmframework.spec.models import Operation, VehicleSpec
 

@@ -24,7 +24,7 @@ from mmframework import hookspecs
 from mmframework.errors import MmfError, PluginError
 
 if TYPE_CHECKING:
-    from mmframework.events import ManagerEvent
+    from mmframework.manager_events import ManagerEvent
     from mmframework.memory import MissionMemory
     from mmframework.spec.models import Operation, VehicleSpec
 

@@ -16,10 +16,10 @@ from .clock import MissionClock, SimulatedClock, WallClock
 from .context import MEMORY_NAMESPACE, LeafContext
 from .decorators import MissionTimeout
 from .errors import TaskError, TreeBuildError
-from .events import events_as_sentences, is_status_change, log_lines, status_change
 from .executor import DEFAULT_MAX_TICKS, Executor, TaskResult, TaskStatus
 from .leaves import Step
 from .render import render_ascii, render_dot
+from .task_events import events_as_sentences, is_status_change, log_lines, status_change
 
 __all__ = [
     "DEFAULT_MAX_TICKS",

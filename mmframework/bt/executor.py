@@ -27,10 +27,10 @@ from .builder import behaviour_registry, build_tree
 from .clock import MissionClock, SimulatedClock, WallClock
 from .context import LeafContext
 from .errors import TaskError
-from .events import LOG_TOPIC, log_event, memory_event, status_event
+from .task_events import LOG_TOPIC, log_event, memory_event, status_event
 
 if TYPE_CHECKING:
-    from mmframework.logs.events import MissionEvent
+    from mmframework.logs.mission_events import MissionEvent
     from mmframework.spec.models import Operation, VehicleSpec
 
 TaskStatus = Literal["SUCCESS", "FAILURE", "ABORTED"]
@@ -49,7 +49,7 @@ class TaskResult:
         tag: the operation tag, e.g. ``"pass through"``.
         status: ``SUCCESS``, ``FAILURE`` or ``ABORTED`` (stopped by ``should_stop`` before a tick).
         events: status changes, behaviour log lines and memory changes, in the order they happened, stamped
-            with mission time (``MissionEvent.time_ns``); see ``mmframework.bt.events`` for the topics.
+            with mission time (``MissionEvent.time_ns``); see ``mmframework.bt.task_events`` for the topics.
         ticks: how many times the tree was ticked.
         started: mission time of the first tick, in seconds.
         finished: mission time when the task ended (one tick period after its last tick), in seconds.

@@ -22,7 +22,7 @@ from .app import app, echo, host
 
 if TYPE_CHECKING:
     from mmframework.bt.executor import TaskResult
-    from mmframework.logs.events import BagFormat, IngestResult, MissionEvent
+    from mmframework.logs.mission_events import BagFormat, IngestResult, MissionEvent
     from mmframework.memory import MissionMemory
     from mmframework.plugins import PluginHost
     from mmframework.spec.models import Operation, VehicleSpec

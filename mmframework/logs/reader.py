@@ -19,8 +19,8 @@ from rosbags.serde import SerdeError
 from rosbags.typesys import TypesysError
 
 from mmframework.logs.errors import BagError
-from mmframework.logs.events import BagFormat, IngestResult, MissionEvent, MissionResult
 from mmframework.logs.levels import level_from_ros1, level_from_ros2
+from mmframework.logs.mission_events import BagFormat, IngestResult, MissionEvent, MissionResult
 from mmframework.logs.mission_status import MISSION_STATUS_TYPE, standard_typestore
 
 if TYPE_CHECKING:
@@ -297,7 +297,7 @@ def ingest_bag(path: str | PathLike[str]) -> IngestResult:
         path: The bag file or folder.
 
     Returns:
-        The extracted :class:`~mmframework.logs.events.IngestResult`.
+        The extracted :class:`~mmframework.logs.mission_events.IngestResult`.
 
     Raises:
         BagError: The path is missing, empty, truncated, not a bag, or has an

@@ -31,8 +31,8 @@ from rosbags.typesys.stores.ros2_humble import rcl_interfaces__msg__Log as Log2
 from rosbags.typesys.stores.ros2_humble import std_msgs__msg__Header as Header2
 
 from mmframework.logs.errors import BagError
-from mmframework.logs.events import BagFormat
 from mmframework.logs.levels import ROS1_LEVELS, ROS2_LEVELS, normalize_level
+from mmframework.logs.mission_events import BagFormat
 from mmframework.logs.mission_status import (
     MISSION_STATUS_TOPIC,
     MISSION_STATUS_TYPE,

@@ -14,7 +14,7 @@ import threading
 from collections.abc import Callable
 from typing import TextIO
 
-from mmframework.events import ManagerEvent
+from mmframework.manager_events import ManagerEvent
 
 from .manager import STOP_WORDS, MissionManager
 from .operator import Question

@@ -16,7 +16,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from mmframework.errors import MmfError
-from mmframework.events import ManagerEvent
+from mmframework.manager_events import ManagerEvent
 from mmframework.prompts.inputs import Clarification, FailureContext, RepeatAnswer
 
 from .operator import Operator, Question, is_affirmative, is_plain_confirmation
@@ -360,7 +360,7 @@ class MissionManager:
                 self.memory.update({field_name: [*done, tag]}, source="manager")
 
     def _replan_after_failure(self, task: PendingTask, result: TaskResult, outcome: CommandOutcome) -> None:
-        from mmframework.bt.events import events_as_sentences
+        from mmframework.bt.task_events import events_as_sentences
 
         remaining = [p.tag for p in self.pending]
         failure = FailureContext(task.tag, events_as_sentences(result), remaining)

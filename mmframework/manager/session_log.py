@@ -7,7 +7,7 @@ import os
 from pathlib import Path
 from typing import Any
 
-from mmframework.events import ManagerEvent
+from mmframework.manager_events import ManagerEvent
 
 
 class SessionLog:

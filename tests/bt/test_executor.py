@@ -12,8 +12,8 @@ from py_trees.common import Status
 
 from mmframework.bt.clock import SimulatedClock, WallClock
 from mmframework.bt.errors import TaskError
-from mmframework.bt.events import LOG_TOPIC, MEMORY_TOPIC, STATUS_TOPIC, events_as_sentences, status_change
 from mmframework.bt.executor import Executor, TaskResult
+from mmframework.bt.task_events import LOG_TOPIC, MEMORY_TOPIC, STATUS_TOPIC, events_as_sentences, status_change
 from mmframework.memory import MissionMemory
 from mmframework.spec.models import Operation
 

@@ -6,7 +6,7 @@ import json
 import subprocess
 import sys
 
-from mmframework.logs.events import IngestResult, MissionEvent, MissionResult
+from mmframework.logs.mission_events import IngestResult, MissionEvent, MissionResult
 
 
 def test_sentences_are_verbatim_apart_from_whitespace() -> None:
@@ -43,7 +43,7 @@ def test_to_dict_is_json_serialisable() -> None:
 
 def test_light_modules_do_not_import_rosbags() -> None:
     code = (
-        "import sys; import mmframework.logs, mmframework.logs.events, mmframework.logs.errors, "
+        "import sys; import mmframework.logs, mmframework.logs.mission_events, mmframework.logs.errors, "
         "mmframework.logs.levels; "
         "print(sorted(m for m in sys.modules if m.split('.')[0] == 'rosbags'))"
     )

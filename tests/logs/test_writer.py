@@ -10,7 +10,7 @@ import pytest
 from rosbags.highlevel import AnyReader
 
 from mmframework.logs.errors import BagError
-from mmframework.logs.events import BagFormat, MissionEvent
+from mmframework.logs.mission_events import BagFormat, MissionEvent
 from mmframework.logs.reader import ingest_bag
 from mmframework.logs.writer import BagWriter
 

@@ -9,8 +9,8 @@ from typing import Any
 import pytest
 from rami_poc.world import World, scenario_path
 
-from mmframework.bt.events import LOG_TOPIC
 from mmframework.bt.executor import Executor, TaskResult
+from mmframework.bt.task_events import LOG_TOPIC
 from mmframework.memory import MissionMemory
 from mmframework.plugins import PluginHost
 from mmframework.spec.models import VehicleSpec

@@ -12,7 +12,7 @@ from collections.abc import Callable
 import pytest
 from py_trees.common import Status
 
-from mmframework.bt.events import events_as_sentences
+from mmframework.bt.task_events import events_as_sentences
 from mmframework.spec.models import VehicleSpec
 
 from .conftest import Mission, lines

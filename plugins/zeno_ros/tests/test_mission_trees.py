@@ -13,7 +13,7 @@ import pytest
 from zeno_ros.sim.geodesy import NE
 from zeno_ros.sim.scenario import default_scenario_path
 
-from mmframework.bt.events import is_status_change
+from mmframework.bt.task_events import is_status_change
 
 from .conftest import WorldFactory, texts
 

@@ -112,7 +112,7 @@ def make_world(spec: Any, scenario: Path | None, seed: int) -> Any:
 
 @mmframework.hookimpl
 def ingest_logs(path: Path, vehicle: str | None) -> Any:
-    from mmframework.logs.events import IngestResult
+    from mmframework.logs.mission_events import IngestResult
 
     record("ingest_logs", path, vehicle)
     return IngestResult(path=str(path), format="ros1", notes=("read by the probe plugin",))

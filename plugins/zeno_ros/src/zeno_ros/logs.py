@@ -7,7 +7,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
-    from mmframework.logs.events import IngestResult
+    from mmframework.logs.mission_events import IngestResult
 
 MEMORY_FIELDS = ("buoys_found", "completed_missions")
 

@@ -14,7 +14,7 @@ import mmframework
 from mmframework.hookspecs import RegisterBehaviour, RegisterVehicle
 
 if TYPE_CHECKING:
-    from mmframework.logs.events import IngestResult
+    from mmframework.logs.mission_events import IngestResult
     from mmframework.spec.models import Operation, VehicleSpec
 
     from .missions import MissionsFile

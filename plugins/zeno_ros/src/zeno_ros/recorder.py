@@ -8,7 +8,7 @@ from typing import TYPE_CHECKING, Protocol
 from .sim.vehicle import VehicleState
 
 if TYPE_CHECKING:
-    from mmframework.logs.events import BagFormat
+    from mmframework.logs.mission_events import BagFormat
     from mmframework.logs.writer import BagWriter
 
 ODOM_FRAME = "world_ned"

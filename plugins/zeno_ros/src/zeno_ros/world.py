@@ -24,7 +24,7 @@ from .sim.simulator import RunReport, Simulator, TrackPoint
 from .simm import MissionType, SetInfoMissionManager
 
 if TYPE_CHECKING:
-    from mmframework.logs.events import BagFormat
+    from mmframework.logs.mission_events import BagFormat
 
 BT_NODE = "/bt_manager"
 GUIDANCE_NODE = "/guidance_manager"

@@ -59,8 +59,8 @@ def record_failure(
     Raises:
         AssertionError: a command of ``before`` did not succeed, or ``command`` did not fail.
     """
-    from mmframework.events import ManagerEvent
     from mmframework.manager.session import open_manager
+    from mmframework.manager_events import ManagerEvent
 
     from .tag_planner import TagPlanner
 

@@ -17,7 +17,7 @@ from .operator import TaskOperator
 from .resources import ResourceSampler, ResourceUsage
 
 if TYPE_CHECKING:
-    from mmframework.events import ManagerEvent
+    from mmframework.manager_events import ManagerEvent
     from mmframework.planner.backend import PlannerModel
     from mmframework.plugins import PluginHost
     from mmframework.spec.models import VehicleSpec

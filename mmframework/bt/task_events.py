@@ -10,8 +10,8 @@ from __future__ import annotations
 from collections.abc import Iterable
 from typing import TYPE_CHECKING
 
-from mmframework.logs.events import MissionEvent
 from mmframework.logs.levels import level_rank, normalize_level
+from mmframework.logs.mission_events import MissionEvent
 
 if TYPE_CHECKING:
     from .executor import TaskResult
