@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 
 class MmfError(Exception):
     """Base of every error the CLI reports as one line with exit code 1."""
@@ -32,10 +34,10 @@ class SpecError(MmfError):
     def _format(self) -> str:
         where = ""
         if self.file:
-            where = self.file + (f":{self.line}" if self.line else "") + ": "
-        field = f"{self.field}: " if self.field else ""
-        hint = f" (hint: {self.hint})" if self.hint else ""
-        return f"{where}{field}{self.reason}{hint}"
+            where = _clip_spec_text(self.file, 300) + (f":{self.line}" if self.line else "") + ": "
+        field = f"{_clip_spec_text(self.field, 200)}: " if self.field else ""
+        hint = f" (hint: {_clip_spec_text(self.hint, 300)})" if self.hint else ""
+        return f"{where}{field}{_clip_spec_text(self.reason, 1000)}{hint}"
 
 
 class PluginError(MmfError):
@@ -44,3 +46,15 @@ class PluginError(MmfError):
 
 class DatasetError(MmfError):
     """A dataset or external test file that cannot be built or read."""
+
+
+# A quoted value in a spec error: a 10 MB vehicle.name must still give a short line.
+_LONG_QUOTED = re.compile(r"(['\"])([^'\"\n]{200})([^'\"\n]{20,})\1")
+_LONG_WORD = re.compile(r"([^\s'\"]{200})[^\s'\"]{20,}")
+
+
+def _clip_spec_text(text: str, limit: int) -> str:
+    """``text`` with every quoted value cut to 200 characters, then cut to ``limit`` characters."""
+    text = _LONG_QUOTED.sub(lambda m: f"{m[1]}{m[2]}...{m[1]} ({len(m[2]) + len(m[3]):,} characters)", text)
+    text = _LONG_WORD.sub(lambda m: f"{m[1]}... ({len(m[0]):,} characters)", text)
+    return text if len(text) <= limit else f"{text[:limit]}... ({len(text):,} characters)"

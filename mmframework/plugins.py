@@ -73,6 +73,7 @@ class PluginHost:
         self.failures: list[PluginFailure] = []
         self._registries: dict[str, Registry] = {}
         self._versions: dict[str, str] = {}
+        self._checked_specs: dict[int, VehicleSpec] = {}  # id -> spec whose plugin names resolved
 
     # ------------------------------------------------------------------ discovery
 
@@ -248,10 +249,21 @@ class PluginHost:
         return path
 
     def load_vehicle(self, name_or_path: str) -> VehicleSpec:
-        """Load and validate a vehicle spec by vehicle name or file path."""
-        from mmframework.spec import load_spec
+        """Load and validate a vehicle spec by vehicle name or file path.
 
-        return load_spec(self.spec_path(name_or_path))
+        Besides the spec's own checks, every name it gives the plugins must resolve (``spec.plugin_names``).
+        """
+        from mmframework.spec import load_spec
+        from mmframework.spec.plugin_names import check_plugin_names
+
+        path = self.spec_path(name_or_path)
+        spec = load_spec(path)
+        # Specs are cached frozen objects: check each one once per host (the checks call plugin hooks).
+        if self._checked_specs.get(id(spec)) is not spec:
+            registered_as = None if Path(path) == Path(name_or_path) else name_or_path
+            check_plugin_names(spec, self, Path(path), registered_as=registered_as)
+            self._checked_specs[id(spec)] = spec
+        return spec
 
 
 def _same_file(module: ModuleType, file: Path) -> bool:

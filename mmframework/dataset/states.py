@@ -63,7 +63,7 @@ class StateSampler:
             values = self.thawed(state)
             try:
                 known = self._all is None or bool(self._all(**values))
-            except (jinja2.UndefinedError, jinja2.exceptions.SecurityError):
+            except Exception:  # noqa: BLE001 - the single checks below name the failing constraint
                 known = all(_check(check, values, i) for i, check in enumerate(self._constraints))
             self._valid[state] = known
         return known
@@ -188,3 +188,5 @@ def _check(check: Callable[..., Any], values: dict[str, Any], index: int) -> boo
         raise DatasetError(f"dataset.constraints.{index}: {exc.message} (names available: memory fields)") from None
     except jinja2.exceptions.SecurityError as exc:
         raise DatasetError(f"dataset.constraints.{index}: refused by the sandbox: {exc}") from None
+    except Exception as exc:  # noqa: BLE001 - a user expression can raise whatever Python raises
+        raise DatasetError(f"dataset.constraints.{index}: {type(exc).__name__}: {exc}") from None

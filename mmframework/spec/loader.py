@@ -13,12 +13,13 @@ from mmframework.errors import SpecError
 
 from .models import VehicleSpec
 from .positions import line_of, node_lines
+from .yaml_guard import check_node_graph, read_spec_text
 
 
 def _location(path: Path) -> str:
     try:
         return str(path.resolve().relative_to(Path.cwd()))
-    except ValueError:
+    except (ValueError, OSError, RuntimeError):  # outside the cwd, or a symlink loop
         return str(path)
 
 
@@ -29,17 +30,13 @@ _SafeLoader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 def read_yaml(path: Path) -> tuple[Any, dict[tuple[str, ...], int]]:
     """Parse a YAML file with ``safe_load`` and return its data and the line of every node path."""
     where = _location(path)
+    text = read_spec_text(path, where)
     try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise SpecError("file not found", file=where) from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise SpecError(f"cannot read file: {exc}", file=where) from None
-    try:
-        # One parse: compose the node tree (for line numbers), then construct plain data from it.
+        # One parse: compose the node tree (for line numbers), check it, then construct plain data from it.
         loader = _SafeLoader(text)
         try:
             node = loader.get_single_node()
+            check_node_graph(node, where)
             data = loader.construct_document(node) if node is not None else None
         finally:
             loader.dispose()
@@ -55,6 +52,8 @@ def read_yaml(path: Path) -> tuple[Any, dict[tuple[str, ...], int]]:
         raise SpecError(f"YAML syntax error: {problem}", file=where, line=line, hint=hint) from None
     except yaml.YAMLError as exc:
         raise SpecError(f"YAML error: {exc}", file=where) from None
+    except RecursionError:
+        raise SpecError("YAML nested too deeply", file=where) from None
     return data, lines
 
 

@@ -25,7 +25,9 @@ class StrictModel(BaseModel):
 
 class VehicleInfo(StrictModel):
     name: str = Field(
-        description="Vehicle name, also the plugin's vehicle id (letters, digits, _).", pattern=r"^[a-z][a-z0-9_]*$"
+        description="Vehicle name, also the plugin's vehicle id (letters, digits, _).",
+        pattern=r"^[a-z][a-z0-9_]*$",
+        max_length=64,
     )
     description: str = Field(description="One or two sentences on what the vehicle does.")
 
@@ -34,8 +36,8 @@ class VehicleInfo(StrictModel):
 
 
 class LoraSettings(StrictModel):
-    r: int = Field(8, ge=1, description="LoRA rank (thesis 4.3.2: 8).")
-    alpha: int = Field(16, ge=1, description="LoRA alpha; alpha/r scales the adapter update.")
+    r: int = Field(8, ge=1, le=1024, strict=True, description="LoRA rank (thesis 4.3.2: 8).")
+    alpha: int = Field(16, ge=1, le=4096, strict=True, description="LoRA alpha; alpha/r scales the adapter update.")
     dropout: float = Field(0.1, ge=0.0, lt=1.0, description="Dropout on the LoRA path.")
     target_modules: list[str] | None = Field(
         None, description="Module names LoRA wraps; null lets the backend choose all its linear layers."
@@ -43,45 +45,70 @@ class LoraSettings(StrictModel):
 
 
 class TrainingSettings(StrictModel):
-    epochs: int = Field(10, ge=1, description="Maximum number of epochs.")
-    batch_size: int = Field(8, ge=1, description="Examples per optimiser micro-batch.")
-    gradient_accumulation: int = Field(2, ge=1, description="Micro-batches per optimiser step.")
-    learning_rate: float = Field(5e-4, gt=0, description="Peak learning rate after warm-up.")
-    warmup_steps: int = Field(50, ge=0, description="Linear warm-up steps, then linear decay to zero.")
-    early_stopping_patience: int = Field(3, ge=1, description="Epochs the loss may stay flat before stopping.")
-    early_stopping_threshold: float = Field(
-        0.05, ge=0, description="A loss change below this share of the previous loss counts as flat for early stopping."
+    epochs: int = Field(10, ge=1, le=1000, strict=True, description="Maximum number of epochs.")
+    batch_size: int = Field(8, ge=1, le=4096, strict=True, description="Examples per optimiser micro-batch.")
+    gradient_accumulation: int = Field(2, ge=1, le=1024, strict=True, description="Micro-batches per optimiser step.")
+    learning_rate: float = Field(5e-4, gt=0, le=1, allow_inf_nan=False, description="Peak learning rate after warm-up.")
+    warmup_steps: int = Field(
+        50, ge=0, le=1_000_000, strict=True, description="Linear warm-up steps, then linear decay to zero."
     )
-    seed: int = Field(13, description="Seed for initialisation and shuffling.")
+    early_stopping_patience: int = Field(
+        3, ge=1, le=1000, strict=True, description="Epochs the loss may stay flat before stopping."
+    )
+    early_stopping_threshold: float = Field(
+        0.05,
+        ge=0,
+        le=1,
+        allow_inf_nan=False,
+        description="A loss change below this share of the previous loss counts as flat for early stopping.",
+    )
+    seed: int = Field(13, strict=True, description="Seed for initialisation and shuffling.")
     frozen_encoder_epochs: int | None = Field(
-        None, ge=0, description="Leading epochs training the decoder on cached encoder outputs; null: backend default."
+        None,
+        ge=0,
+        le=1000,
+        strict=True,
+        description="Leading epochs training the decoder on cached encoder outputs; null: backend default.",
     )
     context_oversampling: int | None = Field(
-        None, ge=1, description="Times context-dependent batches are seen per epoch; null: backend default."
+        None,
+        ge=1,
+        le=100,
+        strict=True,
+        description="Times context-dependent batches are seen per epoch; null: backend default.",
     )
     command_paraphrases: int = Field(
         0,
         ge=0,
+        le=100,
+        strict=True,
         description="Lexical paraphrases of each training command (confidence.synonyms and fillers); "
         "each epoch trains on the command or one of them. 0: the commands as written.",
     )
     memory_variants: int = Field(
         0,
         ge=0,
+        le=100,
+        strict=True,
         description="Other memory states each classic training prompt is also shown in (states its plan "
         "allows, so the plan stays right); each epoch trains on one prompt of them. 0: the prompts as built.",
     )
     refit_with_validation: bool = Field(
         False,
+        strict=True,
         description="After the usual run, train again on the training and validation examples with the same "
         "schedule, and keep the epoch the usual run chose by validation (docs/training.md, Refit).",
     )
 
 
 class GenerationSettings(StrictModel):
-    max_new_tokens: int = Field(32, ge=1, description="Longest plan, in output tokens.")
+    max_new_tokens: int = Field(32, ge=1, le=1024, strict=True, description="Longest plan, in output tokens.")
     num_beams: int = Field(
-        1, ge=1, le=1, description="Beam width. Both backends decode greedily, so only 1 is accepted for now."
+        1,
+        ge=1,
+        le=1,
+        strict=True,
+        description="Beam width. Both backends decode greedily, so only 1 is accepted for now.",
     )
 
 
@@ -93,7 +120,9 @@ class ModelSpec(StrictModel):
     lora: LoraSettings = Field(default_factory=LoraSettings, description="LoRA adapter settings.")
     training: TrainingSettings = Field(default_factory=TrainingSettings, description="Training schedule.")
     generation: GenerationSettings = Field(default_factory=GenerationSettings, description="Decoding settings.")
-    constrained_decoding: bool = Field(True, description="Only declared tags separated by ', ' can be generated.")
+    constrained_decoding: bool = Field(
+        True, strict=True, description="Only declared tags separated by ', ' can be generated."
+    )
     backend_options: dict[str, Any] = Field(
         default_factory=dict,
         description="Keyword options of the backend's constructor (minilm-seq2seq: decoder_layers, "
@@ -143,7 +172,7 @@ class CompositeNode(StrictModel):
         description="Sequence (all succeed), selector (first success) or parallel."
     )
     name: str | None = Field(None, description="Node name shown in trees and events.")
-    memory: bool = Field(True, description="Sequence/selector: resume from the running child.")
+    memory: bool = Field(True, strict=True, description="Sequence/selector: resume from the running child.")
     policy: Literal["success_on_all", "success_on_one"] = Field(
         "success_on_all", description="Parallel only: when the parallel succeeds."
     )
@@ -162,8 +191,12 @@ class DecoratorNode(StrictModel):
         "repeat",
     ] = Field(description="Decorator kind.")
     name: str | None = Field(None, description="Node name shown in trees.")
-    attempts: int = Field(3, ge=1, description="retry: failures allowed; repeat: successes required.")
-    duration: float = Field(10.0, gt=0, description="timeout: seconds of mission time before failure.")
+    attempts: int = Field(
+        3, ge=1, le=10_000, strict=True, description="retry: failures allowed; repeat: successes required."
+    )
+    duration: float = Field(
+        10.0, gt=0, le=1e7, allow_inf_nan=False, description="timeout: seconds of mission time before failure."
+    )
     child: TreeNode = Field(description="The decorated node.")
 
 
@@ -181,8 +214,8 @@ class MemoryField(StrictModel):
     )
     type: Literal["bool", "int", "str", "list"] = Field(description="Value type.")
     default: Any = Field(description="Value at mission start.")
-    minimum: int | None = Field(None, description="int only: smallest value.")
-    maximum: int | None = Field(None, description="int only: largest value.")
+    minimum: int | None = Field(None, strict=True, description="int only: smallest value.")
+    maximum: int | None = Field(None, strict=True, description="int only: largest value.")
     choices: list[str] | None = Field(None, description="str: allowed values; list: allowed items.")
     render: str = Field(
         description="jinja2 template of the context sentence; 'value' is this field, "
@@ -199,7 +232,7 @@ class MemoryField(StrictModel):
 
 
 class KeywordFilters(StrictModel):
-    enabled: bool = Field(True, description="False puts the whole memory in every prompt (thesis 7.1).")
+    enabled: bool = Field(True, strict=True, description="False puts the whole memory in every prompt (thesis 7.1).")
     fields: dict[str, list[str]] = Field(
         default_factory=dict,
         description="Memory field to the keywords that select it (whole words, case-insensitive). "
@@ -225,14 +258,27 @@ class PromptTemplates(StrictModel):
         context = info.context if isinstance(info.context, dict) else {}
         if context.get("spec_dir") is not None:
             self._spec_dir = Path(context["spec_dir"])
+            for kind, rel in self.model_dump().items():
+                if rel is not None:
+                    self._contained(kind, rel)
         return self
 
+    def _contained(self, kind: str, rel: str) -> Path:
+        from .paths import contained_file
+
+        assert self._spec_dir is not None
+        return contained_file(self._spec_dir, rel, field=f"prompts.templates.{kind}")
+
     def override(self, kind: str) -> Path | None:
-        """The override file of a prompt kind, resolved against the spec's folder; None when not overridden."""
+        """The override file of a prompt kind, resolved against the spec's folder; None when not overridden.
+
+        Raises:
+            SpecError: the file lies outside the spec's folder and plugin package.
+        """
         rel: str | None = getattr(self, kind)
         if rel is None:
             return None
-        return self._spec_dir / rel if self._spec_dir is not None else Path(rel)
+        return self._contained(kind, rel) if self._spec_dir is not None else Path(rel)
 
 
 class PromptLabels(StrictModel):
@@ -304,9 +350,11 @@ class DatasetPlan(StrictModel):
         default_factory=list, description="Wrong previous responses and texts correcting them."
     )
     context_dependent: bool | None = Field(
-        None, description="Whether the plan depends on memory; null derives it from the request group."
+        None, strict=True, description="Whether the plan depends on memory; null derives it from the request group."
     )
-    examples: int | None = Field(None, ge=1, description="Examples in this batch; null uses examples_per_batch.")
+    examples: int | None = Field(
+        None, ge=1, le=10_000, strict=True, description="Examples in this batch; null uses examples_per_batch."
+    )
     clarification_ratio: float | None = Field(None, ge=0, le=1, description="Override of the batch ratio.")
 
 
@@ -333,16 +381,21 @@ class RequestMirror(StrictModel):
 
 
 class DatasetSpec(StrictModel):
-    examples_per_batch: int = Field(100, ge=1, description="Examples per output plan (thesis: 100).")
+    examples_per_batch: int = Field(
+        100, ge=1, le=10_000, strict=True, description="Examples per output plan (thesis: 100)."
+    )
     clarification_ratio: float = Field(0.3, ge=0, le=1, description="Share of clarification examples (70/30).")
-    validation_fraction: float = Field(0.2, gt=0, lt=1, description="Share of the shuffled set for validation.")
+    validation_fraction: float = Field(
+        0.2, gt=0, lt=1, allow_inf_nan=False, description="Share of the shuffled set for validation."
+    )
     test_fraction: float = Field(0.1, gt=0, le=1, description="Test set size relative to the training set.")
     self_reflection_per_batch: int = Field(
-        20, ge=0, description="Self-reflection examples per batch (not counted in the batch)."
+        20, ge=0, le=10_000, strict=True, description="Self-reflection examples per batch (not counted in the batch)."
     )
-    seed: int = Field(13, description="Seed of the dataset builder.")
+    seed: int = Field(13, strict=True, description="Seed of the dataset builder.")
     confirmations: list[str] = Field(
         default_factory=lambda: ["yes, that is correct", "confirmed", "yes, go ahead"],
+        min_length=1,
         description="Operator texts that confirm a correct previous response.",
     )
     context_corrections: list[str] = Field(
@@ -382,15 +435,21 @@ class DatasetSpec(StrictModel):
 
 
 class ConfidenceSpec(StrictModel):
-    n_oc: int = Field(7, ge=1, description="Command variants for Observed Consistency.")
-    oc_temperature: float = Field(0.9, ge=0, description="Paraphrase temperature for OC variants.")
+    n_oc: int = Field(7, ge=1, le=100, strict=True, description="Command variants for Observed Consistency.")
+    oc_temperature: float = Field(
+        0.9, ge=0, le=10, allow_inf_nan=False, description="Paraphrase temperature for OC variants."
+    )
     oc_plan_temperature: float = Field(
         1.0,
         ge=0,
+        le=10,
+        allow_inf_nan=False,
         description="Sampling temperature of the OC variants' plans; 0 plans them greedily like the thesis.",
     )
-    n_src: int = Field(5, ge=1, description="Command variants for Self-reflection Certainty.")
-    src_temperature: float = Field(0.3, ge=0, description="Paraphrase temperature for SRC variants.")
+    n_src: int = Field(5, ge=1, le=100, strict=True, description="Command variants for Self-reflection Certainty.")
+    src_temperature: float = Field(
+        0.3, ge=0, le=10, allow_inf_nan=False, description="Paraphrase temperature for SRC variants."
+    )
     beta: float = Field(0.8, ge=0, le=1, description="CS = beta*OC + (1-beta)*SRC.")
     threshold: float = Field(50.0, ge=0, le=100, description="CS below this (percent) asks for clarification.")
     paraphraser: str = Field("lexical", description="Registered paraphraser name.")
@@ -417,10 +476,12 @@ class ConfidenceSpec(StrictModel):
 
 
 class ManagerSpec(StrictModel):
-    max_clarification_rounds: int = Field(3, ge=1, description="Dialogue rounds before asking to rephrase.")
-    max_replans: int = Field(2, ge=0, description="Automatic re-plans after failures per command.")
+    max_clarification_rounds: int = Field(
+        3, ge=1, le=100, strict=True, description="Dialogue rounds before asking to rephrase."
+    )
+    max_replans: int = Field(2, ge=0, le=100, strict=True, description="Automatic re-plans after failures per command.")
     skip_tag: str = Field("skip", description="Tag that does nothing.")
-    repeat_check: bool = Field(True, description="Ask before repeating a completed task.")
+    repeat_check: bool = Field(True, strict=True, description="Ask before repeating a completed task.")
     repeat_check_tags: list[str] | None = Field(
         None, description="Tags the repeat check watches; null watches every tag."
     )

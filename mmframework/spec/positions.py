@@ -8,9 +8,14 @@ import yaml
 def node_lines(root: yaml.Node | None) -> dict[tuple[str, ...], int]:
     """Map each key path (mapping keys and list indexes as strings) to its 1-based line."""
     lines: dict[tuple[str, ...], int] = {}
+    # An aliased node is walked once: following every alias would multiply the paths (an alias bomb).
+    walked: set[int] = set()
 
     def walk(node: yaml.Node, path: tuple[str, ...]) -> None:
         lines.setdefault(path, node.start_mark.line + 1)
+        if id(node) in walked:
+            return
+        walked.add(id(node))
         if isinstance(node, yaml.MappingNode):
             for key, value in node.value:
                 child = (*path, str(key.value))

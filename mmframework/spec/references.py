@@ -48,6 +48,9 @@ def check_references(spec: VehicleSpec) -> None:
             field="manager.completed_field",
         )
     _check_dataset(spec, fields)
+    from .bounds import check_bounds
+
+    check_bounds(spec)
 
 
 def _check_unique(spec: VehicleSpec) -> None:

@@ -66,8 +66,12 @@ def test_rebuild_replaces_the_folder(tmp_path: Path, capsys: pytest.CaptureFixtu
     ("dataset", "message"),
     [
         ({"constraints": ["buoys > 5"]}, r"^error: dataset\.plans\.0\.memory\.0: no memory state satisfies"),
-        ({"constraints": ["buoys >"]}, r"^error: dataset\.constraints\.0: syntax error in 'buoys >'"),
-        ({"constraints": ["nonsense"]}, r"^error: dataset\.constraints\.0: 'nonsense' is undefined"),
+        # Constraints compile at load time, so the error names the spec's file and line.
+        ({"constraints": ["buoys >"]}, r"^error: \S*toy\.yaml:\d+: dataset\.constraints\.0: syntax error"),
+        (
+            {"constraints": ["nonsense"]},
+            r"^error: \S*toy\.yaml:\d+: dataset\.constraints\.0: .*nonsense. is undefined",
+        ),
     ],
 )
 def test_bad_input_is_one_line_and_writes_nothing(

@@ -36,6 +36,8 @@ LAYERS: list[set[str]] = [
 # Imports against the direction that the architecture page names, each with its reason.
 EXCEPTIONS = {
     ("spec", "memory"): "spec checks memory templates at load time, lazily",
+    ("spec", "prompts"): "spec renders prompt-template overrides once at load time, lazily",
+    ("spec", "templating"): "spec compiles the constraints and correction texts at load time, lazily",
 }
 PLUGINS = ("rami_poc", "zeno_ros", "hull_inspector")
 

@@ -122,9 +122,9 @@ def test_template_override_is_relative_to_the_spec_file(tmp_path: Path) -> None:
 
 def test_override_with_an_undefined_name_names_the_file(tmp_path: Path) -> None:
     (tmp_path / "bad.j2").write_text("{{ no_such_name }}")
-    spec = write_spec(tmp_path, prompts={"templates": {"paraphrase": "bad.j2"}})
+    # Loading renders every override once with sample values, so `mmf validate` already reports it.
     with pytest.raises(SpecError, match=r"bad\.j2: prompts\.templates\.paraphrase: .*undefined"):
-        paraphrase_prompt("go", spec=spec)
+        write_spec(tmp_path, prompts={"templates": {"paraphrase": "bad.j2"}})
 
 
 def test_override_removed_after_loading_is_reported(tmp_path: Path) -> None:
