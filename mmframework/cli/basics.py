@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 from typing import Annotated
 
@@ -32,7 +33,8 @@ def validate_command(
     """Validate a vehicle spec: types, unknown keys, cross-references and templates."""
     h = host()
     names = [target]
-    if not Path(target).exists() and target not in h.vehicles().items:
+    # lexists: a symlink loop or a broken link is a path to report on, not an unknown vehicle name.
+    if not os.path.lexists(target) and target not in h.vehicles().items:
         owned = [v for v, owner in h.vehicles().owners.items() if owner == target]
         if not owned:
             known = ", ".join(sorted(h.vehicles().items)) or "none"

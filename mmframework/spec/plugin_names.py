@@ -180,6 +180,7 @@ def _check_behaviour(path: str, behaviour: str, params: dict[str, Any], host: Pl
                 f"unknown parameter {key!r} of behaviour {behaviour!r} (known: {_known(known)})",
                 field=f"{path}.params.{key}",
             )
+        _check_type(accepted[key], params[key], f"{path}.params.{key}")
     for key, parameter in accepted.items():
         if key not in _LEAF_ARGUMENTS and parameter.default is inspect.Parameter.empty and key not in params:
             raise SpecError(f"behaviour {behaviour!r} needs parameter {key!r}", field=f"{path}.params")
