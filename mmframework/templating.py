@@ -178,10 +178,11 @@ def _checked_filter(name: str, original: Callable[..., Any]) -> Callable[..., An
             msg = "format width or precision too large"
             raise TemplateLimitError(msg)
         elif name == "join" and values and not isinstance(values[0], str):
-            items = list(values[0])
+            items = values[0] if isinstance(values[0], (list, tuple)) else list(values[0])
             separator = values[1] if len(values) > 1 else kwargs.get("d", "")
             _check_size(len(str(separator)) * len(items), "joined text")
-            args = tuple(items if a is values[0] else a for a in args)
+            if items is not values[0]:  # an iterator, read once: hand the filter the list
+                args = tuple(items if a is values[0] else a for a in args)
         elif name == "replace" and len(values) >= 3:
             _check_size(len(str(values[0])) * (len(str(values[2])) + 1), "replaced text")
         result = original(*args, **kwargs)
