@@ -2,6 +2,26 @@
 
 from __future__ import annotations
 
+QUOTE_LIMIT = 200
+"""The most characters of an offending value an error message quotes."""
+
+
+def quote(value: object, limit: int = QUOTE_LIMIT) -> str:
+    """``repr(value)`` cut to about ``limit`` characters, saying how long it was: a 10 MB name stays one short line.
+
+    Use it wherever an error quotes a value the user gave (a name, a field, a line of a file).
+    """
+    text = value if isinstance(value, str) else repr(value)
+    if len(text) <= limit:
+        return repr(text) if isinstance(value, str) else text
+    head = repr(text[:limit]) if isinstance(value, str) else text[:limit]
+    return f"{head}... ({len(text):,} characters)"
+
+
+def shorten(text: str, limit: int = QUOTE_LIMIT) -> str:
+    """``text`` cut to ``limit`` characters with a note of its length (for messages quoting a value unquoted)."""
+    return text if len(text) <= limit else f"{text[:limit]}... ({len(text):,} characters)"
+
 
 class MmfError(Exception):
     """Base of every error the CLI reports as one line with exit code 1."""

@@ -11,6 +11,8 @@ from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
 
+from mmframework.errors import MmfError
+
 
 def write_text_atomic(path: Path, text: str) -> None:
     """Write ``text`` through a temporary file in the same folder, then rename."""
@@ -61,3 +63,130 @@ def write_folder_atomic(directory: Path, write: Callable[[Path], None]) -> None:
     """Run ``write`` into a sibling temp folder, then put it in place of ``directory``."""
     with replace_folder_atomic(directory) as tmp:
         write(tmp)
+
+
+# ---------------------------------------------------------------- folders a command owns
+
+OWNER_MANIFEST = ".mmf-manifest.json"
+"""The file a command writes into each folder it creates: who wrote it and which files are its own."""
+
+
+def owned_folder_problem(directory: Path, owner: str) -> str | None:
+    """Why ``owner`` may not replace ``directory``, or None when it may (missing, empty, or its own output).
+
+    A folder is its own when it holds ``OWNER_MANIFEST`` naming ``owner`` and nothing but the files listed there.
+    """
+    if not str(directory) or directory.name in ("", ".", ".."):
+        return "is the current folder, one above it or the root: name a new folder"
+    try:
+        resolved = directory.resolve()
+        here = Path.cwd().resolve()
+    except (OSError, RuntimeError) as exc:
+        return f"cannot be resolved ({_reason(exc)})"
+    if resolved == here or resolved in here.parents or resolved.parent == resolved:
+        return "is the current folder, one above it or the root: name a new folder"
+    if not directory.exists():
+        if directory.is_symlink():
+            return "is a dangling symlink"
+        ancestor = next((p for p in directory.parents if p.exists()), None)
+        if ancestor is not None and not ancestor.is_dir():
+            return f"cannot be created: {ancestor} is a file, not a folder"
+        return None
+    if not directory.is_dir():
+        return "exists and is not a folder"
+    try:
+        if not any(directory.iterdir()):
+            return None
+        listed = _manifest_files(directory, owner)
+        if listed is None:  # refused before walking it: the folder may be a whole home folder
+            return (
+                f"is not empty and was not written by `mmf {owner}` (no {OWNER_MANIFEST}): choose a new or empty folder"
+            )
+        present = _tree(directory)
+    except OSError as exc:
+        return f"cannot be listed ({_reason(exc)})"
+    allowed = set(listed) | {OWNER_MANIFEST}
+    for name in listed:
+        allowed.update(str(p) for p in Path(name).parents if str(p) != ".")
+    foreign = sorted(present - allowed)
+    if foreign:
+        shown = ", ".join(foreign[:5]) + (f" and {len(foreign) - 5} more" if len(foreign) > 5 else "")
+        return f"holds files `mmf {owner}` did not write ({shown}): move them or choose another folder"
+    return None
+
+
+def write_owned_folder(
+    directory: Path, owner: str, write: Callable[[Path], None], *, error: type[MmfError] | None = None
+) -> None:
+    """Run ``write`` into a fresh sibling folder, then put it in place of ``directory`` in one rename.
+
+    Only a missing or empty folder, or one this owner wrote before (see ``owned_folder_problem``), is replaced;
+    anything else is refused before a file is written. A failing ``write`` leaves ``directory`` as it was.
+
+    Raises:
+        MmfError: (or ``error``) the folder is not this owner's, or cannot be written.
+    """
+    fail = error or MmfError
+    problem = owned_folder_problem(directory, owner)
+    if problem is not None:
+        raise fail(f"{directory}: {problem}")
+    try:
+        directory.parent.mkdir(parents=True, exist_ok=True)
+        staging = Path(tempfile.mkdtemp(dir=directory.parent, prefix=f".{directory.name}.", suffix=".tmp"))
+        staging.chmod(0o777 & ~current_umask())  # mkdtemp makes it private (0700); outputs get the usual mode
+    except OSError as exc:
+        raise fail(f"{directory}: cannot create a folder in {directory.parent} ({_reason(exc, path=False)})") from None
+    try:
+        write(staging)
+        files = sorted(str(p.relative_to(staging)) for p in staging.rglob("*") if not p.is_dir())
+        manifest = {"written_by": f"mmf {owner}", "owner": owner, "files": files}
+        (staging / OWNER_MANIFEST).write_text(json.dumps(manifest, indent=2) + "\n", encoding="utf-8")
+        _swap_in(staging, directory)
+    except OSError as exc:
+        raise fail(f"{directory}: cannot write the folder ({_reason(exc)})") from None
+    finally:
+        shutil.rmtree(staging, ignore_errors=True)
+
+
+def current_umask() -> int:
+    """The process umask (reading it means setting it; it is set straight back)."""
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+def _swap_in(new: Path, directory: Path) -> None:
+    if not directory.exists() or not any(directory.iterdir()):
+        os.replace(new, directory)  # rename(2) replaces a missing or empty folder in one step
+        return
+    # A non-empty folder cannot be renamed over: park the old one inside a hidden sibling, then drop it.
+    parking = Path(tempfile.mkdtemp(dir=directory.parent, prefix=f".{directory.name}.", suffix=".old"))
+    try:
+        os.replace(directory, parking / directory.name)
+        try:
+            os.replace(new, directory)
+        except BaseException:
+            os.replace(parking / directory.name, directory)
+            raise
+    finally:
+        shutil.rmtree(parking, ignore_errors=True)
+
+
+def _tree(directory: Path) -> set[str]:
+    return {str(p.relative_to(directory)) for p in directory.rglob("*")}
+
+
+def _manifest_files(directory: Path, owner: str) -> list[str] | None:
+    try:
+        data = json.loads((directory / OWNER_MANIFEST).read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return None
+    if not isinstance(data, dict) or data.get("owner") != owner or not isinstance(data.get("files"), list):
+        return None
+    return [str(f) for f in data["files"]]
+
+
+def _reason(exc: BaseException, *, path: bool = True) -> str:
+    if isinstance(exc, OSError) and exc.strerror:
+        return exc.strerror + (f": {exc.filename}" if exc.filename and path else "")
+    return str(exc) or type(exc).__name__

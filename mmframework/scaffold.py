@@ -2,17 +2,22 @@
 
 from __future__ import annotations
 
+import importlib.util
+import keyword
 import re
-import shutil
-import tempfile
+import sys
+from collections.abc import Collection
 from pathlib import Path
 
-from mmframework.errors import MmfError
+from mmframework.errors import MmfError, quote
+from mmframework.fileio import write_owned_folder
 from mmframework.resources import templates_dir
 from mmframework.templating import render_file
 
 _NAME = re.compile(r"^[a-z][a-z0-9_]*$")
 _PLACEHOLDER = "__name__"
+OWNER = "new-vehicle"
+MAX_NAME = 64
 
 
 def schema_uri() -> str:
@@ -20,35 +25,63 @@ def schema_uri() -> str:
     return (templates_dir().parent / "schemas" / "vehicle.schema.json").as_uri()
 
 
-def scaffold_vehicle(name: str, parent: Path, *, force: bool = False) -> Path:
+def name_problem(name: str, taken: Collection[str] = ()) -> str | None:
+    """Why ``name`` cannot name a new vehicle package, or None.
+
+    The name becomes a Python package, an entry point and a folder: it must be an identifier that is no
+    keyword, short enough for any file system, and must not shadow an installed module or a loaded vehicle
+    or plugin (``import os`` in the new plugin would find the plugin).
+    """
+    if len(name) > MAX_NAME:
+        return f"vehicle name {quote(name)} is {len(name)} characters long (at most {MAX_NAME})"
+    if not _NAME.match(name):
+        return f"vehicle name {quote(name)} must be lowercase letters, digits and _, starting with a letter"
+    if keyword.iskeyword(name) or keyword.issoftkeyword(name):
+        return f"vehicle name {name!r} is a Python keyword: the plugin package could not be imported"
+    if name in taken:
+        return f"vehicle name {name!r} is taken by a loaded vehicle or plugin"
+    if name in sys.stdlib_module_names or name in sys.builtin_module_names or _importable(name):
+        return f"vehicle name {name!r} shadows the installed Python module {name!r}: choose another"
+    return None
+
+
+def _importable(name: str) -> bool:
+    try:
+        found = importlib.util.find_spec(name)
+    except (ImportError, ValueError):
+        return True  # something by that name is on the path and fails to load: still a clash
+    # A bare folder on the path (a namespace package, such as an earlier scaffold in the current folder) is none.
+    return found is not None and found.origin is not None
+
+
+def scaffold_vehicle(name: str, parent: Path, *, force: bool = False, taken: Collection[str] = ()) -> Path:
     """Create ``parent/name/`` from the scaffold templates and return it.
 
     The package is rendered in a temporary folder and moved into place at the end, so a failure leaves
-    nothing behind.
+    nothing behind. ``force`` replaces only a folder that new-vehicle wrote and that holds no other file
+    (its ``.mmf-manifest.json`` lists its files); anything else is refused, never deleted.
 
     Raises:
-        MmfError: a bad name, or an existing folder without ``force``.
+        MmfError: a bad name (see ``name_problem``), or an existing folder without ``force`` or not
+            new-vehicle's own.
     """
-    if not _NAME.match(name):
-        msg = f"vehicle name {name!r} must be lowercase letters, digits and _, starting with a letter"
-        raise MmfError(msg)
+    problem = name_problem(name, taken)
+    if problem is not None:
+        raise MmfError(problem)
     target = parent / name
     if target.exists() and not force:
-        raise MmfError(f"{target} already exists (use --force to overwrite)")
+        raise MmfError(f"{target} already exists (use --force to overwrite a folder new-vehicle wrote)")
     source = templates_dir() / "new_vehicle"
     values = {"name": name, "parent": str(parent), "schema_url": schema_uri()}
-    parent.mkdir(parents=True, exist_ok=True)
-    staging = Path(tempfile.mkdtemp(dir=parent, prefix=f".{name}."))
-    try:
+
+    def write(staging: Path) -> None:
         for template in sorted(source.rglob("*.j2")):
             relative = template.relative_to(source).with_suffix("")
             out = staging / str(relative).replace(_PLACEHOLDER, name)
             out.parent.mkdir(parents=True, exist_ok=True)
             out.write_text(render_file(template, values) + "\n", encoding="utf-8")
-        if target.exists():
-            shutil.rmtree(target)
-        staging.rename(target)
-    except BaseException:
-        shutil.rmtree(staging, ignore_errors=True)
-        raise
+
+    if parent.exists() and not parent.is_dir():
+        raise MmfError(f"--dir {parent}: exists and is not a folder")
+    write_owned_folder(target, OWNER, write)
     return target

@@ -72,11 +72,15 @@ def schema_command(
 def new_vehicle_command(
     name: Annotated[str, typer.Argument(help="Vehicle name (lowercase letters, digits, _).")],
     directory: Annotated[Path, typer.Option("--dir", help="Parent folder of the new plugin.")] = Path("."),
-    force: Annotated[bool, typer.Option(help="Overwrite an existing folder.")] = False,
+    force: Annotated[
+        bool, typer.Option(help="Replace a folder an earlier new-vehicle wrote (one holding other files is refused).")
+    ] = False,
 ) -> None:
     """Scaffold a ready vehicle plugin package: spec, behaviour leaf, pyproject and a passing test."""
     from mmframework.scaffold import scaffold_vehicle
 
-    target = scaffold_vehicle(name, directory, force=force)
+    h = host()
+    taken = {*h.vehicles().items, *h.plugin_names()}
+    target = scaffold_vehicle(name, directory, force=force, taken=taken)
     echo(f"created {target}")
     echo(f"next: mmf --plugins-dir {directory} validate {name}")

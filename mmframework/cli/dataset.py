@@ -17,7 +17,10 @@ def build_dataset_command(
     vehicle: Annotated[str, typer.Argument(help="A registered vehicle name or a spec YAML file.")],
     out: Annotated[
         Path | None,
-        typer.Option("--out", help="Output folder, replaced as a whole [default: ./datasets/<vehicle>/]."),
+        typer.Option(
+            "--out",
+            help="New, empty or earlier build-dataset folder [default: ./datasets/<vehicle>/].",
+        ),
     ] = None,
     seed: Annotated[int | None, typer.Option("--seed", help="Random seed [default: the spec's dataset.seed].")] = None,
     filtering: Annotated[
@@ -27,14 +30,21 @@ def build_dataset_command(
 ) -> None:
     """Build train.jsonl, val.jsonl, test.jsonl and stats.json from a vehicle's dataset section.
 
-    The folder is written atomically: on any error nothing is written.
+    The folder is written atomically: on any error nothing is written. A folder holding files that
+    build-dataset did not write is refused, never emptied.
     """
     from mmframework.dataset import build_dataset, format_summary, write_dataset
+    from mmframework.dataset.writer import OWNER
+    from mmframework.errors import DatasetError
+    from mmframework.fileio import owned_folder_problem
 
     plugins = host()
     spec = plugins.load_vehicle(vehicle)
-    dataset = build_dataset(spec, seed=seed, filtering=filtering, host=plugins)
     target = out if out is not None else DEFAULT_OUT / spec.vehicle.name
+    problem = owned_folder_problem(target, OWNER)  # refused before the build, which can take a while
+    if problem is not None:
+        raise DatasetError(f"{target}: {problem}")
+    dataset = build_dataset(spec, seed=seed, filtering=filtering, host=plugins)
     write_dataset(dataset, target)
     echo(format_summary(dataset.stats))
     echo()

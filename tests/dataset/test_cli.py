@@ -29,7 +29,13 @@ def test_rami_poc_prints_the_thesis_summary(tmp_path: Path, capsys: pytest.Captu
         "- Total examples: 1320 (1.0 528, 0.5 264, 0.0 528)",
     ):
         assert line in printed.splitlines(), line
-    assert sorted(p.name for p in out.iterdir()) == ["stats.json", "test.jsonl", "train.jsonl", "val.jsonl"]
+    assert sorted(p.name for p in out.iterdir()) == [
+        ".mmf-manifest.json",
+        "stats.json",
+        "test.jsonl",
+        "train.jsonl",
+        "val.jsonl",
+    ]
 
 
 def test_options_reach_the_builder(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
@@ -51,15 +57,27 @@ def test_default_out_is_datasets_vehicle_under_cwd(
     assert "wrote datasets/toy/" in capsys.readouterr().out
 
 
-def test_rebuild_replaces_the_folder(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+def test_rebuild_replaces_its_own_folder(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     spec = write_spec(tmp_path)
     out = tmp_path / "toy"
     assert main(["build-dataset", str(spec), "--out", str(out), "--seed", "1"]) == 0
-    (out / "stale.txt").write_text("old")
     assert main(["build-dataset", str(spec), "--out", str(out), "--seed", "2"]) == 0
-    assert not (out / "stale.txt").exists()
     assert json.loads((out / "stats.json").read_text(encoding="utf-8"))["seed"] == 2
     assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".")] == []
+
+
+def test_rebuild_refuses_a_folder_holding_a_file_it_did_not_write(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    spec = write_spec(tmp_path)
+    out = tmp_path / "toy"
+    assert main(["build-dataset", str(spec), "--out", str(out), "--seed", "1"]) == 0
+    (out / "notes.txt").write_text("mine")
+    capsys.readouterr()
+    assert main(["build-dataset", str(spec), "--out", str(out), "--seed", "2"]) == 1
+    assert "holds files `mmf build-dataset` did not write (notes.txt)" in capsys.readouterr().err
+    assert (out / "notes.txt").read_text() == "mine"
+    assert json.loads((out / "stats.json").read_text(encoding="utf-8"))["seed"] == 1
 
 
 @pytest.mark.parametrize(

@@ -235,7 +235,7 @@ def test_write_failure_leaves_nothing(toy_spec: VehicleSpec, tmp_path: Path, mon
         raise OSError("disk full")
 
     monkeypatch.setattr("mmframework.dataset.writer.to_jsonl", broken)
-    with pytest.raises(OSError, match="disk full"):
+    with pytest.raises(DatasetError, match="disk full"):
         write_dataset(dataset, tmp_path / "out")
     assert list(tmp_path.iterdir()) == [tmp_path / "toy.yaml"]
 

@@ -1,0 +1,59 @@
+"""Helpers for the reliability tests: run the CLI in-process and check that nothing else changed."""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+from pathlib import Path
+
+import pytest
+
+from mmframework.cli import main
+
+FIXTURE_BAGS = Path(__file__).resolve().parents[2].parent / "shared" / "fixtures" / "bags"
+
+
+@dataclass(frozen=True)
+class CliResult:
+    """Exit code and output of one in-process `mmf` call."""
+
+    code: int
+    out: str
+    err: str
+
+
+def run_cli(capsys: pytest.CaptureFixture[str], *args: str) -> CliResult:
+    """Run `mmf ARGS` in this process (any exception escaping main() fails the test by itself)."""
+    capsys.readouterr()
+    code = main(list(args))
+    captured = capsys.readouterr()
+    return CliResult(code, captured.out, captured.err)
+
+
+def snapshot(root: Path) -> dict[str, tuple[int, int, int]]:
+    """Every entry under ``root`` (symlinks not followed) with its mode, size and modification time."""
+    seen: dict[str, tuple[int, int, int]] = {}
+    for folder, dirs, files in os.walk(root, followlinks=False):
+        for name in [*dirs, *files]:
+            path = Path(folder, name)
+            info = path.lstat()
+            seen[str(path.relative_to(root))] = (info.st_mode, info.st_size, info.st_mtime_ns)
+    return seen
+
+
+def assert_one_error_line(result: CliResult, *, contains: str = "") -> None:
+    """A refused input: exit code 1 (or 2 for a usage error), one line on stderr, no traceback."""
+    assert result.code in (1, 2), result
+    lines = result.err.strip().splitlines()
+    assert len(lines) == 1, result.err[:2000]
+    assert "Traceback" not in result.err
+    assert len(lines[0]) < 1000, lines[0][:300]
+    assert contains in lines[0], lines[0]
+
+
+@pytest.fixture
+def fixture_bags() -> Path:
+    """The folder of real ROS bags recorded by other projects; skip when absent."""
+    if not FIXTURE_BAGS.is_dir():
+        pytest.skip(reason=f"fixture bags not found at {FIXTURE_BAGS}")
+    return FIXTURE_BAGS
