@@ -9,15 +9,17 @@ import sys
 from typer import Abort, Exit
 from typer._click import ClickException
 
-from mmframework.errors import MmfError
+from mmframework.errors import MmfError, shorten
 
 # Each module registers its commands on import; they import nothing heavy at module level.
 from . import basics, dataset, experiment, logs, model, runtime, suggest, tree  # noqa: F401
 from .app import OPTIONS, app
 
+MESSAGE_LIMIT = 4000
+
 
 def main(argv: list[str] | None = None) -> int:
-    """Run `mmf`; MmfError becomes one line on stderr and exit code 1 (``--traceback`` shows the trace)."""
+    """Run `mmf`; any error becomes one line on stderr and exit code 1 (``--traceback`` shows the trace)."""
     args = sys.argv[1:] if argv is None else argv
     try:
         # Outside standalone mode click returns the code of ctx.exit(code) / typer.Exit instead of raising.
@@ -27,7 +29,8 @@ def main(argv: list[str] | None = None) -> int:
     except MmfError as exc:
         if OPTIONS.traceback or "--traceback" in args:
             raise
-        print(f"error: {exc}", file=sys.stderr)
+        # A net under the 200-character quotes (errors.quote): no message floods the terminal.
+        print(f"error: {shorten(str(exc), MESSAGE_LIMIT)}", file=sys.stderr)
         return 1
     except Abort:
         print("aborted", file=sys.stderr)
@@ -40,7 +43,21 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
         return 130
+    except Exception as exc:  # any other failure is still one line, not a traceback (a bug to report)
+        if OPTIONS.traceback or "--traceback" in args:
+            raise
+        print(f"error: {unexpected_message(exc)}", file=sys.stderr)
+        return 1
     return 0
+
+
+def unexpected_message(exc: BaseException) -> str:
+    """One line for an exception that is not an MmfError: its kind, its words cut short, and where to look."""
+    if isinstance(exc, OSError) and exc.strerror:
+        where = f"{exc.filename}: " if exc.filename else ""
+        return f"{where}{exc.strerror}"
+    words = " ".join(str(exc).split()) or "no message"
+    return f"{type(exc).__name__}: {shorten(words)} (an unexpected failure: rerun with --traceback to see where)"
 
 
 if __name__ == "__main__":

@@ -30,7 +30,11 @@ def experiment_command(
     h = host()
     h.vehicles().get(vehicle)  # an unknown vehicle is an error naming the known ones
     folder = out or Path("reports") / vehicle / "experiment"
-    report = h.run_experiment(vehicle, folder, quick, sessions, adapter)
+    from mmframework.locks import hold_lock
+
+    # Two experiments into one report folder would replace each other's session logs mid-run.
+    with hold_lock(folder.parent / f".{folder.name}.lock", f"experiment folder {folder}"):
+        report = h.run_experiment(vehicle, folder, quick, sessions, adapter)
     if report is None:
         raise MmfError(f"vehicle {vehicle!r} has no experiment harness (no plugin implements run_experiment for it)")
     echo(f"report written to {report}")

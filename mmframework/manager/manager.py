@@ -116,6 +116,8 @@ class MissionManager:
         self.pending: deque[PendingTask] = deque()
         self._stop = threading.Event()
         self.stop_after_ticks: int | None = None
+        # Run by close() after the log: open_manager releases the session's lock file here.
+        self.on_close: list[Callable[[], None]] = []
 
     # ------------------------------------------------------------------ events and state
 
@@ -154,9 +156,11 @@ class MissionManager:
         self.emit("resume", memory=state.memory, completed=state.completed, pending=[p.tag for p in state.pending])
 
     def close(self) -> None:
-        """Close the session log."""
+        """Close the session log, then run ``on_close`` (each once)."""
         if self.log is not None:
             self.log.close()
+        while self.on_close:
+            self.on_close.pop()()
 
     def __enter__(self) -> MissionManager:
         return self

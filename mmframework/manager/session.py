@@ -7,6 +7,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from mmframework.locks import FileLock
+
 from .manager import MissionManager
 from .operator import Operator, ScriptedOperator
 from .planning import ModelPlanner, Planner
@@ -35,6 +37,10 @@ class SessionPaths:
     def report(self) -> Path:
         return self.root / "report.json"
 
+    @property
+    def lock(self) -> Path:
+        return self.root / "session.lock"
+
 
 def open_manager(
     host: PluginHost,
@@ -62,7 +68,35 @@ def open_manager(
         resume: restore memory, completed tasks and the queue saved in ``session_dir``.
         score: compute confidence.
         realtime: pace the executor in wall-clock time.
+
+    Raises:
+        InUseError: another process holds the session folder (its ``session.lock``); the lock is released
+            by ``close()`` or when the process ends, however it ends.
     """
+    paths = SessionPaths(session_dir)
+    # One process per session folder: a second `mmf run --resume` would interleave the log and the state.
+    lock = FileLock(paths.lock, f"session {session_dir}").acquire()
+    try:
+        manager = _assemble(host, vehicle, paths, operator, planner, scenario, seed, resume, score, realtime)
+    except BaseException:
+        lock.release()
+        raise
+    manager.on_close.append(lock.release)
+    return manager
+
+
+def _assemble(
+    host: PluginHost,
+    vehicle: str,
+    paths: SessionPaths,
+    operator: Operator | None,
+    planner: Planner | None,
+    scenario: Path | None,
+    seed: int,
+    resume: bool,
+    score: bool,
+    realtime: bool,
+) -> MissionManager:
     from mmframework.bt.executor import Executor
     from mmframework.memory import MissionMemory
 
@@ -74,7 +108,6 @@ def open_manager(
     world = host.make_world(spec, scenario, seed)
     memory = MissionMemory(spec)
     executor = Executor(spec, host, world, memory, realtime=realtime)
-    paths = SessionPaths(session_dir)
     saved = ManagerState.load(paths.state) if resume else None
     if not resume and paths.log.exists():
         # A new session starts a new log; the old one is kept beside it.
