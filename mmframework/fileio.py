@@ -3,9 +3,11 @@
 from __future__ import annotations
 
 import contextlib
+import errno
 import json
 import os
 import shutil
+import stat
 import tempfile
 from collections.abc import Callable, Iterator
 from pathlib import Path
@@ -190,3 +192,101 @@ def _reason(exc: BaseException, *, path: bool = True) -> str:
     if isinstance(exc, OSError) and exc.strerror:
         return exc.strerror + (f": {exc.filename}" if exc.filename and path else "")
     return str(exc) or type(exc).__name__
+
+
+# ---------------------------------------------------------------- input files the CLI reads
+
+MAX_INPUT_BYTES = 64 * 1024 * 1024
+"""The largest test file, memory file, session script, state file or report the CLI reads (64 MiB)."""
+
+
+def input_problem(path: Path, what: str, *, folder_ok: bool = False, limit: int = MAX_INPUT_BYTES) -> str | None:
+    """Why ``path`` cannot be read as ``what``, or None. Looks without opening: a FIFO or device never blocks.
+
+    Refuses a missing path, a symlink loop, a folder (unless ``folder_ok``), anything that is not a regular
+    file (FIFOs, devices, sockets) and a file over ``limit`` bytes.
+    """
+    try:
+        info = path.stat()
+    except FileNotFoundError:
+        return f"{what} not found" if not path.is_symlink() else f"{what} is a symlink to nothing (dangling)"
+    except OSError as exc:
+        if exc.errno == errno.ELOOP:
+            return f"{what} is a symlink loop"
+        return f"cannot read the {what} ({_reason(exc, path=False)})"
+    kind = stat.S_IFMT(info.st_mode)
+    if kind == stat.S_IFDIR:
+        return None if folder_ok else f"{what} is a folder, not a file"
+    if kind != stat.S_IFREG:
+        return f"{what} is {_KINDS.get(kind, 'not a regular file')}, not a regular file"
+    if info.st_size > limit:
+        return f"{what} is {info.st_size:,} bytes, more than the {limit:,} allowed"
+    return None
+
+
+def check_input(path: Path, what: str, *, folder_ok: bool = False, error: type[MmfError] | None = None) -> Path:
+    """``path`` when ``input_problem`` finds nothing wrong, else the problem as one error line.
+
+    Raises:
+        MmfError: (or ``error``) the path cannot be read as ``what``.
+    """
+    problem = input_problem(path, what, folder_ok=folder_ok)
+    if problem is not None:
+        raise (error or MmfError)(f"{path}: {problem}")
+    return path
+
+
+def read_input_text(path: Path, what: str, *, limit: int = MAX_INPUT_BYTES, error: type[MmfError] | None = None) -> str:
+    """The UTF-8 text of the regular file ``path`` (at most ``limit`` bytes), named ``what`` in errors.
+
+    Raises:
+        MmfError: (or ``error``) not a readable regular file, too large, or not UTF-8 (the line is named).
+    """
+    fail = error or MmfError
+    problem = input_problem(path, what, limit=limit)
+    if problem is not None:
+        raise fail(f"{path}: {problem}")
+    try:
+        # O_NONBLOCK: should the path turn into a FIFO after the check, opening it still does not hang.
+        fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK | os.O_CLOEXEC)
+        with os.fdopen(fd, "rb") as handle:
+            if not stat.S_ISREG(os.fstat(handle.fileno()).st_mode):
+                raise fail(f"{path}: {what} is not a regular file")
+            data = handle.read(limit + 1)
+    except OSError as exc:
+        raise fail(f"{path}: cannot read the {what} ({_reason(exc, path=False)})") from None
+    if len(data) > limit:
+        raise fail(f"{path}: {what} is more than the {limit:,} bytes allowed")
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        line = data.count(b"\n", 0, exc.start) + 1
+        column = exc.start - (data.rfind(b"\n", 0, exc.start) + 1) + 1
+        byte = data[exc.start]
+        raise fail(f"{path}:{line}: {what} is not UTF-8 text (byte 0x{byte:02x} at column {column})") from None
+
+
+def parse_json(
+    text: str, where: str, what: str, *, line: int | None = None, error: type[MmfError] | None = None
+) -> Any:
+    """``json.loads(text)`` with errors as one line naming ``where`` (a file) and the line (``line`` for JSON lines).
+
+    Raises:
+        MmfError: (or ``error``) not JSON, or nested too deeply to read.
+    """
+    fail = error or MmfError
+    try:
+        return json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise fail(f"{where}:{line or exc.lineno}: invalid JSON: {exc.msg} (column {exc.colno})") from None
+    except RecursionError:
+        at = f"{where}:{line}" if line else where
+        raise fail(f"{at}: the {what} is nested too deeply to read") from None
+
+
+_KINDS = {
+    stat.S_IFIFO: "a named pipe (FIFO)",
+    stat.S_IFCHR: "a character device",
+    stat.S_IFBLK: "a block device",
+    stat.S_IFSOCK: "a socket",
+}

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 import re
 from collections.abc import Iterable, Mapping
 from functools import lru_cache
@@ -117,12 +116,9 @@ class MissionMemory:
     @classmethod
     def load(cls, spec: VehicleSpec, path: Path) -> MissionMemory:
         """Read a memory JSON file (a mapping of field to value; missing fields keep defaults)."""
-        try:
-            data = json.loads(path.read_text(encoding="utf-8"))
-        except FileNotFoundError:
-            raise MmfError(f"{path}: memory file not found") from None
-        except json.JSONDecodeError as exc:
-            raise MmfError(f"{path}:{exc.lineno}: invalid JSON: {exc.msg}") from None
+        from mmframework.fileio import parse_json, read_input_text
+
+        data = parse_json(read_input_text(path, "memory file"), str(path), "memory file")
         if not isinstance(data, dict):
             raise MmfError(f"{path}: memory file must hold a JSON object of field to value")
         return cls(spec, data)

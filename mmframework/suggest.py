@@ -19,7 +19,6 @@ A person reviews the file before copying anything into the spec; this module nev
 
 from __future__ import annotations
 
-import json
 import re
 import statistics
 from collections.abc import Iterable, Mapping, Sequence
@@ -30,6 +29,7 @@ from typing import TYPE_CHECKING, Any
 import yaml
 
 from mmframework.errors import MmfError
+from mmframework.fileio import check_input, parse_json, read_input_text
 
 if TYPE_CHECKING:
     from mmframework.dataset.batches import Batch, PlanEntry
@@ -134,12 +134,10 @@ class Suggestions:
 def read_report(path: Path) -> dict[str, Any]:
     """A ``report.json`` (or the folder ``mmf evaluate --out`` wrote it to)."""
     file = path / "report.json" if path.is_dir() else path
-    try:
-        data = json.loads(file.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise SuggestError(f"{file}: no evaluation report (run `mmf evaluate VEHICLE --out DIR` first)") from None
-    except json.JSONDecodeError as exc:
-        raise SuggestError(f"{file}:{exc.lineno}: not JSON: {exc.msg}") from None
+    if not file.exists() and not file.is_symlink():
+        raise SuggestError(f"{file}: no evaluation report (run `mmf evaluate VEHICLE --out DIR` first)")
+    text = read_input_text(file, "evaluation report", error=SuggestError)
+    data = parse_json(text, str(file), "evaluation report", error=SuggestError)
     if not isinstance(data, dict) or not isinstance(data.get("results"), list):
         raise SuggestError(f"{file}: not an evaluation report (expected an object with a 'results' list)")
     return data
@@ -175,8 +173,9 @@ def read_session(path: Path) -> list[dict[str, Any]]:
     from mmframework.manager.session_log import read_session_log
 
     file = path / "session.jsonl" if path.is_dir() else path
-    if not file.is_file():
+    if not file.exists() and not file.is_symlink():
         raise SuggestError(f"{file}: no session log (`mmf run VEHICLE` writes sessions/VEHICLE/session.jsonl)")
+    check_input(file, "session log", error=SuggestError)
     return read_session_log(file)
 
 

@@ -171,9 +171,13 @@ def plan_command(
     """Plan one command with the trained model (and, with --confidence, say whether to ask back)."""
     from mmframework.confidence.scorer import plan_command as make_plan
     from mmframework.memory import MissionMemory
+    from mmframework.training import load_planner
 
-    h, spec, planner = _load(vehicle, adapter)
+    h = host()
+    spec = h.load_vehicle(vehicle)
+    # The memory file is read before the model loads: a bad file fails in a moment, not after seconds.
     mission = MissionMemory.load(spec, memory) if memory is not None else MissionMemory.defaults(spec)
+    planner = load_planner(spec, h, adapter=adapter)
     started = time.perf_counter()
     result = make_plan(spec, planner, mission, command, host=h, confidence=confidence, seed=seed)
     elapsed = time.perf_counter() - started
@@ -234,6 +238,11 @@ def evaluate_command(
     from mmframework.evaluation import evaluate_planner, render_markdown, test_items, write_report
     from mmframework.training import apply_overrides, find_adapter, read_metadata, trained_overrides
 
+    if test_file is not None:
+        from mmframework.errors import DatasetError
+        from mmframework.fileio import check_input
+
+        check_input(test_file, "test file", error=DatasetError)  # before the model loads
     h, spec, planner = _load(vehicle, adapter)
     folder = adapter or find_adapter(spec)
     meta = read_metadata(folder) if folder is not None else None

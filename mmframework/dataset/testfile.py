@@ -5,13 +5,13 @@ Plugins' ``build_extra_examples`` cases use the same format and the same checks.
 
 from __future__ import annotations
 
-import json
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, cast
 
 from mmframework.errors import DatasetError
+from mmframework.fileio import parse_json, read_input_text
 from mmframework.memory import MissionMemory
 from mmframework.prompts import PROMPT_KINDS, Clarification, FailureContext, PromptKind, RepeatAnswer, build_prompt
 from mmframework.spec.values import check_memory_value
@@ -68,22 +68,14 @@ def read_test_file(path: Path | str, spec: VehicleSpec, *, host: PluginHost | No
             ``cases.jsonl:3: expected.1: unknown tag 'pass thru' (known: ...)``.
     """
     path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise DatasetError(f"{path}: test file not found") from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise DatasetError(f"{path}: cannot read test file: {exc}") from None
+    text = read_input_text(path, "test file", error=DatasetError)
     tags = known_tags(spec, host)
     cases = []
     for number, line in enumerate(text.splitlines(), start=1):
         if not line.strip():
             continue
         where = f"{path}:{number}"
-        try:
-            data = json.loads(line)
-        except json.JSONDecodeError as exc:
-            raise DatasetError(f"{where}: invalid JSON: {exc.msg} (column {exc.colno})") from None
+        data = parse_json(line, str(path), "test file", line=number, error=DatasetError)
         cases.append(parse_case(data, spec, where=where, tags=tags))
     return cases
 

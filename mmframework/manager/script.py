@@ -47,9 +47,11 @@ class SessionScript(BaseModel):
 
 def load_script(path: Path) -> SessionScript:
     """Read a session script; problems are one-line errors naming file and line."""
+    from mmframework.fileio import check_input
     from mmframework.spec.loader import _clean_loc, read_yaml
     from mmframework.spec.positions import line_of
 
+    check_input(path, "session script")  # read_yaml would block on a FIFO and read /dev/zero forever
     data, lines = read_yaml(path)
     try:
         return SessionScript.model_validate(data)

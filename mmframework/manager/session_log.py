@@ -32,10 +32,14 @@ class SessionLog:
 
 def read_session_log(path: Path) -> list[dict[str, Any]]:
     """Every complete line of a session log (a torn last line from a kill is skipped)."""
+    from mmframework.fileio import read_input_text
+
     events = []
-    for line in path.read_text(encoding="utf-8").splitlines():
+    for line in read_input_text(path, "session log").splitlines():
         try:
-            events.append(json.loads(line))
-        except json.JSONDecodeError:
+            event = json.loads(line)
+        except (json.JSONDecodeError, RecursionError):
             continue
+        if isinstance(event, dict):  # a line that is JSON but no event is as unreadable as a torn one
+            events.append(event)
     return events

@@ -7,8 +7,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from mmframework.errors import MmfError
-from mmframework.fileio import write_text_atomic
+from mmframework.errors import MmfError, shorten
+from mmframework.fileio import parse_json, read_input_text, write_text_atomic
 
 
 @dataclass
@@ -44,15 +44,15 @@ class ManagerState:
     @classmethod
     def load(cls, path: Path) -> ManagerState:
         """Read a state file written by ``save``."""
+        if not path.exists() and not path.is_symlink():
+            raise MmfError(f"{path}: no saved session to resume")
+        data = parse_json(read_input_text(path, "state file"), str(path), "state file")
         try:
-            data = json.loads(path.read_text(encoding="utf-8"))
             return cls(
                 memory=dict(data["memory"]),
                 completed=list(data["completed"]),
                 pending=[PendingTask(p["tag"], p["command"], dict(p.get("params", {}))) for p in data["pending"]],
                 world=data.get("world"),
             )
-        except FileNotFoundError:
-            raise MmfError(f"{path}: no saved session to resume") from None
-        except (json.JSONDecodeError, KeyError, TypeError) as exc:
-            raise MmfError(f"{path}: broken state file ({exc})") from None
+        except (KeyError, TypeError, ValueError, AttributeError) as exc:
+            raise MmfError(f"{path}: broken state file ({type(exc).__name__}: {shorten(str(exc))})") from None

@@ -149,5 +149,5 @@ def test_missing_file(tmp_path: Path, toy_spec: VehicleSpec) -> None:
 def test_undecodable_file(tmp_path: Path, toy_spec: VehicleSpec) -> None:
     path = tmp_path / "latin.jsonl"
     path.write_bytes(b'{"command": "caf\xe9"}\n')
-    with pytest.raises(DatasetError, match=r"latin\.jsonl: cannot read test file"):
+    with pytest.raises(DatasetError, match=r"latin\.jsonl:1: test file is not UTF-8 text \(byte 0xe9 at column 17\)"):
         read_test_file(path, toy_spec)

@@ -172,7 +172,7 @@ def test_nothing_wrong_says_so(spec: VehicleSpec) -> None:
     ("content", "match"),
     [
         (None, "no evaluation report"),
-        ("{not json", "not JSON"),
+        ("{not json", "invalid JSON"),
         ('{"results": 3}', "not an evaluation report"),
     ],
 )
