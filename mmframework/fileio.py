@@ -22,13 +22,30 @@ def write_text_atomic(path: Path, text: str) -> None:
 
 
 def write_bytes_atomic(path: Path, data: bytes) -> None:
-    """Write ``data`` through a temporary file in the same folder, then rename."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    """Write ``data`` through a temporary file in the same folder, then rename; the file gets the usual mode.
+
+    Raises:
+        MmfError: the file cannot be written there (one line naming the path and the reason).
+    """
+    if path.is_dir():
+        raise MmfError(f"{path}: is a folder: name a file to write")
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    except OSError as exc:
+        ancestor = next((p for p in path.parents if p.exists()), None)
+        if ancestor is not None and not ancestor.is_dir():
+            raise MmfError(f"{path}: cannot be written: {ancestor} is a file, not a folder") from None
+        raise MmfError(f"{path}: cannot write a file in {path.parent} ({_reason(exc, path=False)})") from None
     try:
         with os.fdopen(fd, "wb") as handle:
             handle.write(data)
+            # mkstemp makes the file private (0600); what we write is as readable as any file the user makes.
+            os.fchmod(handle.fileno(), 0o666 & ~current_umask())
         os.replace(tmp, path)
+    except OSError as exc:
+        Path(tmp).unlink(missing_ok=True)
+        raise MmfError(f"{path}: cannot be written ({_reason(exc, path=False)})") from None
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
@@ -290,3 +307,33 @@ _KINDS = {
     stat.S_IFBLK: "a block device",
     stat.S_IFSOCK: "a socket",
 }
+
+
+def output_problem(path: Path, what: str) -> str | None:
+    """Why a file ``what`` cannot be written at ``path``, or None; checked before slow work so it fails at once."""
+    if not str(path) or path.name in ("", ".", ".."):
+        return f"is not a file name for the {what}"
+    if path.is_dir():
+        return f"is a folder: name a file for the {what}"
+    ancestor = next((p for p in path.parents if p.exists()), None)
+    if ancestor is None:
+        return None
+    if not ancestor.is_dir():
+        return f"cannot be written: {ancestor} is a file, not a folder"
+    if not os.access(ancestor, os.W_OK | os.X_OK):
+        return f"cannot be written: {ancestor} is not writable"
+    if path.exists() and not os.access(path, os.W_OK) and not os.access(path.parent, os.W_OK):
+        return "is not writable"
+    return None
+
+
+def check_output(path: Path, what: str) -> Path:
+    """``path`` when ``output_problem`` finds nothing wrong.
+
+    Raises:
+        MmfError: one line naming the path and the problem.
+    """
+    problem = output_problem(path, what)
+    if problem is not None:
+        raise MmfError(f"{path}: {problem}")
+    return path

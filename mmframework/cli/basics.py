@@ -32,6 +32,10 @@ def validate_command(
     """Validate a vehicle spec: types, unknown keys, cross-references and templates."""
     h = host()
     names = [target]
+    if Path(target).is_symlink() and not Path(target).exists():
+        from mmframework.fileio import input_problem
+
+        raise MmfError(f"{target}: {input_problem(Path(target), 'spec file')}")  # a loop or a dangling link
     if not Path(target).exists() and target not in h.vehicles().items:
         owned = [v for v, owner in h.vehicles().owners.items() if owner == target]
         if not owned:
@@ -53,18 +57,19 @@ def schema_command(
     check: Annotated[bool, typer.Option("--check", help="Fail if the file is stale instead of writing.")] = False,
 ) -> None:
     """Write the JSON schema of the vehicle spec (editors complete and check YAML with it)."""
+    from mmframework.fileio import check_output, read_input_text
     from mmframework.spec.schema import schema_text
 
     text = schema_text()
     if check:
-        current = out.read_text(encoding="utf-8") if out.exists() else ""
+        current = read_input_text(out, "schema file") if out.exists() else ""
         if current != text:
             raise MmfError(f"{out} is stale: run `make schemas`")
         echo(f"{out}: up to date")
         return
     from mmframework.fileio import write_text_atomic
 
-    write_text_atomic(out, text)
+    write_text_atomic(check_output(out, "schema"), text)
     echo(f"wrote {out}")
 
 

@@ -123,6 +123,13 @@ def _bag_format(path: Path, given: str | None) -> BagFormat:
         chosen: BagFormat = given  # type: ignore[assignment]
         return chosen
     suffix = path.suffix.lower()
+    if suffix not in ("", ".bag", ".db3", ".mcap"):
+        # Without this, x.txt would silently become a ROS 2 bag folder named x.txt/.
+        msg = (
+            f"--bag {path}: a bag is a .bag, .mcap or .db3 file, or a folder name without a suffix "
+            f"(give --bag-format ros2-mcap to record a bag folder named {path.name})"
+        )
+        raise MmfError(msg)
     return "ros1" if suffix == ".bag" else "ros2-sqlite3" if suffix == ".db3" else "ros2-mcap"
 
 
@@ -145,6 +152,16 @@ def send_command(
 
     Exits with code 1 when a mission did not succeed (after printing every mission's events).
     """
+    from mmframework.fileio import check_input, check_output
+
+    # Every path is checked before the world starts: a run of minutes must not fail at its last step.
+    if scenario is not None:
+        check_input(scenario, "scenario file")
+    if plot is not None:
+        check_output(plot, "map PNG")
+    if bag is not None:
+        check_output(bag, "bag")
+        _bag_format(bag, bag_format)
     h = host()
     spec = h.load_vehicle(vehicle)
     world = h.make_world(spec, scenario, seed)
@@ -262,5 +279,8 @@ def plot_world(world: Any, path: Path) -> None:
     if draw is None:
         echo(f"this vehicle's world has no map to plot; {path} not written")
         return
-    draw(path)
+    try:
+        draw(path)
+    except OSError as exc:
+        raise MmfError(f"{path}: cannot write the map ({exc.strerror or exc})") from None
     echo(f"map written to {path}")

@@ -33,9 +33,16 @@ def run_command(
     realtime: Annotated[bool, typer.Option(help="Pace the simulation in wall-clock time.")] = False,
 ) -> None:
     """Run the mission manager: plan requests, ask when unsure, execute behavior trees, re-plan failures."""
+    from mmframework.fileio import check_input, check_output
     from mmframework.manager.script import load_script, run_script
     from mmframework.manager.session import SessionPaths, open_manager
 
+    # Inputs and output paths are checked before the model loads and the session starts.
+    if scenario is not None:
+        check_input(scenario, "scenario file")
+    for output, what in ((report, "session report"), (plot, "map PNG")):
+        if output is not None:
+            check_output(output, what)
     h = host()
     loaded = load_script(script) if script is not None else None
     if loaded is not None and scenario is None and loaded.scenario is not None:

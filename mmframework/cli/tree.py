@@ -25,6 +25,10 @@ def tree_command(
     from mmframework.bt.context import LeafContext
     from mmframework.bt.render import render_ascii, render_dot
 
+    if dot is not None:
+        from mmframework.fileio import check_output
+
+        check_output(dot, "dot file")
     h = host()
     spec = h.load_vehicle(vehicle)
     operations = [*spec.operations, *h.extra_operations(spec)]
