@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import heapq
 import re
+import struct
 from contextlib import ExitStack
 from dataclasses import dataclass, field
 from functools import partial
@@ -18,6 +19,8 @@ from rosbags.rosbag2 import ReaderError as ReaderError2
 from rosbags.serde import SerdeError
 from rosbags.typesys import TypesysError
 
+from mmframework.errors import shorten
+from mmframework.fileio import input_problem
 from mmframework.logs.errors import BagError
 from mmframework.logs.events import BagFormat, IngestResult, MissionEvent, MissionResult
 from mmframework.logs.levels import level_from_ros1, level_from_ros2
@@ -38,6 +41,9 @@ ROS2_LOG_TYPE = "rcl_interfaces/msg/Log"
 _LOG_TYPES = frozenset({ROS1_LOG_TYPE, ROS2_LOG_TYPE})
 _STORAGE_FORMATS: dict[str, BagFormat] = {".mcap": "ros2-mcap", ".db3": "ros2-sqlite3"}
 _STORAGE_IDS: dict[str, BagFormat] = {"mcap": "ros2-mcap", "sqlite3": "ros2-sqlite3"}
+MAX_BAG_BYTES = 16 * 1024**3
+"""The largest bag file read (16 GiB): far above a mission's log, far below /dev/zero."""
+
 _STORAGE_ID_RE = re.compile(r"^\s*storage_identifier:\s*['\"]?(\w+)", re.MULTILINE)
 
 # rosbags reports unreadable files with its own errors, but corrupt input can
@@ -242,8 +248,13 @@ def _folder_format(folder: Path, storage: Sequence[Path]) -> BagFormat:
 
 def _resolve(path: Path) -> _Source:
     """Check ``path`` and decide how to open it."""
-    if not path.exists():
+    if not path.exists() and not path.is_symlink():
         msg = f"Bag not found: {path}"
+        raise BagError(msg)
+    # Looked at without opening: a FIFO would block the reader forever, /dev/zero would never end.
+    problem = input_problem(path, "bag", folder_ok=True, limit=MAX_BAG_BYTES)
+    if problem is not None:
+        msg = f"{path}: {problem}"
         raise BagError(msg)
     if path.is_dir():
         storage = tuple(sorted(p for p in path.iterdir() if p.is_file() and p.suffix in _STORAGE_FORMATS))
@@ -272,6 +283,29 @@ def _resolve(path: Path) -> _Source:
         msg = f"Bag file is empty (0 bytes): {path}"
         raise BagError(msg)
     return _Source(fmt, (path,))
+
+
+def describe_reader_error(err: BaseException) -> str:
+    """Words for a reader error: rosbags' tuple-wrapped causes unwrapped, codec errors explained, cut short."""
+    if isinstance(err, UnicodeDecodeError):
+        return f"a name or text field in the bag is not UTF-8 (byte 0x{err.object[err.start]:02x})"
+    inner = err.args[0] if len(err.args) == 1 else None
+    if isinstance(inner, BaseException):
+        return describe_reader_error(inner)
+    if isinstance(inner, tuple) and len(inner) == 1:
+        inner = inner[0]
+    text = str(inner) if isinstance(inner, str) else str(err)
+    # rosbags formats some causes as f"...: {exc.args}", which prints "('Could not read uint32.',)".
+    text = _TUPLE_ARGS_RE.sub(lambda m: m.group(1), text)
+    words = " ".join(text.split())
+    if not words:
+        return type(err).__name__
+    if isinstance(err, (struct.error, TypeError, AssertionError, IndexError, KeyError, ValueError)):
+        words = f"{type(err).__name__}: {words}"
+    return shorten(words)
+
+
+_TUPLE_ARGS_RE = re.compile(r"""\(['"](.*?)['"],\)""")
 
 
 def _memory_update(results: Sequence[MissionResult]) -> dict[str, object]:
@@ -314,9 +348,13 @@ def ingest_bag(path: str | PathLike[str]) -> IngestResult:
             note = f"metadata.yaml yielded {acc.read_count} of {acc.declared_count} messages; read {names} directly"
             acc = _collect(source, source.storage_files)
             acc.notes.insert(0, note)
+    except BagError:
+        raise
     except _INGEST_ERRORS as err:
-        detail = " ".join(str(err).split()) or type(err).__name__
-        msg = f"Cannot read bag {given}: {detail}"
+        msg = f"Cannot read bag {given}: {describe_reader_error(err)}"
+        raise BagError(msg) from None
+    except Exception as err:  # noqa: BLE001  (rosbags and its decompressors raise many kinds on a damaged file)
+        msg = f"Cannot read bag {given}: the file is truncated or damaged ({describe_reader_error(err)})"
         raise BagError(msg) from None
 
     results = tuple(r for _, _, r in sorted(acc.results, key=lambda item: item[:2]))
