@@ -24,7 +24,7 @@ from typing import TYPE_CHECKING, Any
 
 from mmframework.confidence.scorer import output_tags
 from mmframework.errors import MmfError
-from mmframework.fileio import write_json_atomic
+from mmframework.fileio import read_input_text, write_json_atomic
 from mmframework.locks import hold_lock
 from mmframework.planner.backend import (
     DEFAULT_ANSWER_OPTIONS,
@@ -271,8 +271,8 @@ def package_versions() -> dict[str, str]:
 def read_metadata(directory: Path) -> dict[str, Any] | None:
     """The ``metadata.json`` of an adapter folder, or None when absent or unreadable."""
     try:
-        data = json.loads((directory / METADATA_FILE).read_text(encoding="utf-8"))
-    except (OSError, json.JSONDecodeError):
+        data = json.loads(read_input_text(directory / METADATA_FILE, "model metadata"))
+    except (MmfError, json.JSONDecodeError, RecursionError):
         return None
     return data if isinstance(data, dict) else None
 
@@ -488,6 +488,19 @@ def load_planner(
     Raises:
         MmfError: When no trained model matches: ``run `mmf train VEHICLE```.
     """
+    if adapter is not None and read_metadata(adapter) is None:
+        # MMF_CACHE_DIR is beside the point here: the folder given is not a model folder.
+        state = (
+            "does not exist"
+            if not adapter.exists()
+            else "is not a folder"
+            if not adapter.is_dir()
+            else (f"holds no {METADATA_FILE}, so it is no finished model folder")
+        )
+        cached = find_adapter(spec, root)
+        hint = f"e.g. {cached}" if cached is not None else f"run `mmf train {spec.vehicle.name}` to make one"
+        msg = f"--adapter {adapter}: {state}; give a folder `mmf train` wrote (it prints 'model folder: ...'; {hint})"
+        raise MmfError(msg)
     directory = adapter or find_adapter(spec, root)
     meta = read_metadata(directory) if directory is not None else None
     if directory is None or meta is None:

@@ -10,6 +10,7 @@ messages that run no tree), ``stop_requested()`` (the executor's ``should_stop``
 
 from __future__ import annotations
 
+import dataclasses
 import json
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated, Any
@@ -59,7 +60,17 @@ def _ingest(path: Path, vehicle: str | None) -> IngestResult:
     h = host()
     h.vehicles().get(vehicle)  # an unknown vehicle is an error, not a silent generic read
     result: IngestResult | None = h.ingest_logs(path, vehicle)
-    return result if result is not None else ingest_bag(path)
+    if result is not None:
+        return result
+    # The generic reader knows buoys_found and completed_missions; a vehicle gets only the fields it has.
+    generic = ingest_bag(path)
+    fields = {f.name for f in h.load_vehicle(vehicle).memory}
+    kept = {name: value for name, value in generic.memory_update.items() if name in fields}
+    dropped = sorted(set(generic.memory_update) - fields)
+    notes = generic.notes
+    if dropped:
+        notes = (*notes, f"{vehicle} has no memory field {', '.join(dropped)}: not part of its update")
+    return dataclasses.replace(generic, memory_update=kept, notes=notes)
 
 
 def describe_ingest(result: IngestResult) -> list[str]:

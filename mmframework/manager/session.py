@@ -101,6 +101,7 @@ def _assemble(
     from mmframework.memory import MissionMemory
 
     spec = host.load_vehicle(vehicle)
+    saved = ManagerState.load(paths.state) if resume else None  # a broken state file fails before the model loads
     if planner is None:
         from mmframework.training import load_planner
 
@@ -108,7 +109,6 @@ def _assemble(
     world = host.make_world(spec, scenario, seed)
     memory = MissionMemory(spec)
     executor = Executor(spec, host, world, memory, realtime=realtime)
-    saved = ManagerState.load(paths.state) if resume else None
     if not resume and paths.log.exists():
         # A new session starts a new log; the old one is kept beside it.
         paths.log.rename(paths.root / f"session-{int(time.time())}.jsonl")
