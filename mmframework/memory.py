@@ -11,7 +11,7 @@ from typing import Any
 import jinja2
 import jinja2.meta
 
-from mmframework.errors import MmfError, SpecError
+from mmframework.errors import MmfError, SpecError, quote
 from mmframework.fileio import write_json_atomic
 from mmframework.spec.models import VehicleSpec
 from mmframework.spec.values import check_memory_value
@@ -77,7 +77,7 @@ class MissionMemory:
                 field = self.spec.memory_field(name)
             except KeyError:
                 known = ", ".join(f.name for f in self.spec.memory)
-                raise MmfError(f"{source}: unknown memory field {name!r} (known: {known})") from None
+                raise MmfError(f"{source}: unknown memory field {quote(name)} (known: {known})") from None
             try:
                 check_memory_value(field, value, where=f"{source}.{name}")
             except ValueError as exc:

@@ -10,7 +10,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, cast
 
-from mmframework.errors import DatasetError
+from mmframework.errors import DatasetError, quote, shorten
 from mmframework.fileio import parse_json, read_input_text
 from mmframework.memory import MissionMemory
 from mmframework.prompts import PROMPT_KINDS, Clarification, FailureContext, PromptKind, RepeatAnswer, build_prompt
@@ -106,7 +106,7 @@ def parse_case(data: Any, spec: VehicleSpec, *, where: str, tags: Sequence[str] 
         raise DatasetError(f"{where}: a case must be a JSON object, got {_kind(data)}")
     for key in data:
         if key not in CASE_KEYS:
-            raise DatasetError(f"{where}: unknown key {key!r} (known: {', '.join(CASE_KEYS)})")
+            raise DatasetError(f"{where}: unknown key {quote(key)} (known: {', '.join(CASE_KEYS)})")
     for key in ("command", "expected"):
         if key not in data:
             raise DatasetError(f"{where}: {key}: missing required key")
@@ -114,7 +114,7 @@ def parse_case(data: Any, spec: VehicleSpec, *, where: str, tags: Sequence[str] 
     expected = _plan(data["expected"], where, "expected", tags)
     prompt_type = data.get("prompt_type", "classic")
     if prompt_type not in PROMPT_KINDS:
-        raise DatasetError(f"{where}: prompt_type: {prompt_type!r} is not one of {', '.join(PROMPT_KINDS)}")
+        raise DatasetError(f"{where}: prompt_type: {quote(prompt_type)} is not one of {', '.join(PROMPT_KINDS)}")
     kind = cast("PromptKind", prompt_type)
     required = _REQUIRED_BY_TYPE[kind]
     for key in ("previous_response", "clarification", "failure", "repeat"):
@@ -186,7 +186,7 @@ def _plan(value: Any, where: str, key: str, tags: Sequence[str] | None) -> tuple
         if not isinstance(tag, str):
             raise DatasetError(f"{where}: {key}.{i}: a tag must be a string, got {_kind(tag)}")
         if tags is not None and tag not in tags:
-            raise DatasetError(f"{where}: {key}.{i}: unknown tag {tag!r} (known: {', '.join(tags)})")
+            raise DatasetError(f"{where}: {key}.{i}: unknown tag {quote(tag)} (known: {', '.join(tags)})")
     return tuple(value)
 
 
@@ -196,7 +196,9 @@ def _memory(value: Any, spec: VehicleSpec, where: str) -> dict[str, Any]:
     names = [f.name for f in spec.memory]
     for name, item in value.items():
         if name not in names:
-            raise DatasetError(f"{where}: memory.{name}: unknown memory field (known: {', '.join(names) or 'none'})")
+            raise DatasetError(
+                f"{where}: memory.{shorten(name)}: unknown memory field (known: {', '.join(names) or 'none'})"
+            )
         try:
             check_memory_value(spec.memory_field(name), item, where="value")
         except ValueError as exc:
@@ -217,7 +219,7 @@ def _failure(value: Any, where: str, tags: Sequence[str] | None) -> FailureConte
     if not isinstance(task, str):
         raise DatasetError(f"{where}: failure.task: must be a tag string, got {_kind(task)}")
     if tags is not None and task not in tags:
-        raise DatasetError(f"{where}: failure.task: unknown tag {task!r} (known: {', '.join(tags)})")
+        raise DatasetError(f"{where}: failure.task: unknown tag {quote(task)} (known: {', '.join(tags)})")
     events = value["events"]
     if not isinstance(events, list) or not all(isinstance(e, str) for e in events):
         raise DatasetError(f"{where}: failure.events: must be an array of sentences")
