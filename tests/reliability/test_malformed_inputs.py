@@ -71,7 +71,7 @@ READERS = {
     "session_log": Reader(("suggest-examples", "toy_gate", "--from-session", "{}", "--out", "s.yaml"), ("s.yaml",)),
 }
 
-Maker = Callable[[Path], None]  # writes (or makes) the input at the given path
+Maker = Callable[[Path], object]  # writes (or makes) the input at the given path
 
 
 def _text(text: str) -> Maker:
