@@ -3,6 +3,10 @@
 from __future__ import annotations
 
 import os
+import signal
+import subprocess
+import sys
+import time
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -49,6 +53,32 @@ def assert_one_error_line(result: CliResult, *, contains: str = "") -> None:
     assert "Traceback" not in result.err
     assert len(lines[0]) < 1000, lines[0][:300]
     assert contains in lines[0], lines[0]
+
+
+def start_paused(args: list[str], env: dict[str, str], marker: Path) -> subprocess.Popen[bytes]:
+    """Start `python -m mmframework ARGS`; return once its plugin touched ``marker`` (its pause point)."""
+    child = subprocess.Popen(
+        [sys.executable, "-m", "mmframework", *args],
+        env={**os.environ, **env, "MMF_TEST_PAUSE": str(marker)},
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.PIPE,
+    )
+    deadline = time.monotonic() + 120
+    while not marker.exists() and child.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.02)
+    if not marker.exists():
+        child.kill()
+        _, err = child.communicate()
+        pytest.fail(f"the child never reached its pause point: {err.decode()[-2000:]}")
+    return child
+
+
+def kill_child(child: subprocess.Popen[bytes]) -> None:
+    """SIGKILL: no handler, no cleanup; the kernel drops the child's flocks."""
+    os.kill(child.pid, signal.SIGKILL)
+    child.wait(timeout=30)
+    assert child.stderr is not None
+    child.stderr.close()
 
 
 @pytest.fixture

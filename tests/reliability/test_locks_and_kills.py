@@ -7,8 +7,6 @@ test acts while it holds its lock, then SIGKILLs it: the kernel drops the flock 
 from __future__ import annotations
 
 import json
-import os
-import signal
 import subprocess
 import sys
 import time
@@ -16,7 +14,7 @@ from pathlib import Path
 
 import pytest
 
-from .conftest import assert_one_error_line, run_cli
+from .conftest import assert_one_error_line, kill_child, run_cli, start_paused
 
 TOY_SPEC = Path(__file__).resolve().parents[1] / "confidence" / "toy_vehicle.yaml"
 TESTS = Path(__file__).resolve().parents[1]
@@ -50,30 +48,6 @@ def register_model_backends(register):
 """
 
 
-def _start_paused(args: list[str], env: dict[str, str], marker: Path) -> subprocess.Popen[bytes]:
-    child = subprocess.Popen(
-        [sys.executable, "-m", "mmframework", *args],
-        env={**os.environ, **env, "MMF_TEST_PAUSE": str(marker)},
-        stdout=subprocess.DEVNULL,
-        stderr=subprocess.PIPE,
-    )
-    deadline = time.monotonic() + 120
-    while not marker.exists() and child.poll() is None and time.monotonic() < deadline:
-        time.sleep(0.02)
-    if not marker.exists():
-        child.kill()
-        _, err = child.communicate()
-        pytest.fail(f"the child never reached its pause point: {err.decode()[-2000:]}")
-    return child
-
-
-def _kill(child: subprocess.Popen[bytes]) -> None:
-    os.kill(child.pid, signal.SIGKILL)
-    child.wait(timeout=30)
-    assert child.stderr is not None
-    child.stderr.close()
-
-
 @pytest.fixture
 def toy_env(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> dict[str, str]:
     plugins = tmp_path / "plugins"
@@ -100,13 +74,13 @@ def test_second_train_is_refused_and_a_killed_train_reruns_to_the_same_model(
     toy_env: dict[str, str], tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
 ) -> None:
     args = ["train", "toy_gate", "--epochs", "1", "--examples-per-batch", "6"]
-    child = _start_paused(args, toy_env, tmp_path / "paused")
+    child = start_paused(args, toy_env, tmp_path / "paused")
     try:
         second = run_cli(capsys, *args)
         assert_one_error_line(second, contains=f"is in use by PID {child.pid}")
         assert "model folder" in second.err
     finally:
-        _kill(child)
+        kill_child(child)
     cache = tmp_path / "cache"
     assert not list(cache.glob("*/metadata.json"))  # killed before the model was complete: none claims to be
     assert run_cli(capsys, *args).code == 0
@@ -163,7 +137,7 @@ def test_second_run_resume_on_a_held_session_is_refused_until_the_holder_dies(
             assert_one_error_line(result, contains=f"session {session} is in use by PID {child.pid}")
         assert (session / "state.json").read_bytes() == state_before
     finally:
-        _kill(child)
+        kill_child(child)
 
     monkeypatch.syspath_prepend(str(TESTS / "manager"))
     from rule_model import RuleModel

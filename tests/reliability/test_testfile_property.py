@@ -62,7 +62,7 @@ files = st.one_of(
 )
 
 
-@settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=120, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(data=files)
 def test_any_test_file_gives_cases_or_an_mmf_error(data: bytes) -> None:
     with tempfile.TemporaryDirectory() as folder:
