@@ -24,8 +24,7 @@ from typing import TYPE_CHECKING, Any
 
 from mmframework.confidence.scorer import output_tags
 from mmframework.errors import MmfError
-from mmframework.fileio import read_input_text, write_json_atomic
-from mmframework.locks import hold_lock
+from mmframework.fileio import hold_lock, read_input_text, write_json_atomic
 from mmframework.planner.backend import (
     DEFAULT_ANSWER_OPTIONS,
     ModelBackend,

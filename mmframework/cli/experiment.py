@@ -30,7 +30,7 @@ def experiment_command(
     h = host()
     h.vehicles().get(vehicle)  # an unknown vehicle is an error naming the known ones
     folder = out or Path("reports") / vehicle / "experiment"
-    from mmframework.locks import hold_lock
+    from mmframework.fileio import hold_lock
 
     # Two experiments into one report folder would replace each other's session logs mid-run.
     with hold_lock(folder.parent / f".{folder.name}.lock", f"experiment folder {folder}"):

@@ -7,7 +7,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from mmframework.locks import FileLock
+from mmframework.fileio import FileLock
 
 from .manager import MissionManager
 from .operator import Operator, ScriptedOperator

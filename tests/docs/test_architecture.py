@@ -36,6 +36,7 @@ LAYERS: list[set[str]] = [
 # Imports against the direction that the architecture page names, each with its reason.
 EXCEPTIONS = {
     ("spec", "memory"): "spec checks memory templates at load time, lazily",
+    ("fileio", "errors"): "fileio's input, output and lock checks raise MmfError (both in layer 0)",
 }
 PLUGINS = ("rami_poc", "zeno_ros", "hull_inspector")
 
