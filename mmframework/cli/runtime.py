@@ -47,6 +47,8 @@ def run_command(
     loaded = load_script(script) if script is not None else None
     if loaded is not None and scenario is None and loaded.scenario is not None:
         scenario = (script.parent / loaded.scenario) if script is not None else None
+        if scenario is not None:
+            check_input(scenario, "scenario file (named by the script)")
     folder = session_dir or _default_session_dir(Path(vehicle).stem if vehicle.endswith(".yaml") else vehicle)
     manager = open_manager(
         h, vehicle, session_dir=folder, scenario=scenario, seed=seed, resume=resume, score=confidence, realtime=realtime
