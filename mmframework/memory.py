@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 import re
 from collections.abc import Iterable, Mapping
 from functools import lru_cache
@@ -12,7 +11,7 @@ from typing import Any
 import jinja2
 import jinja2.meta
 
-from mmframework.errors import MmfError, SpecError
+from mmframework.errors import MmfError, SpecError, quote
 from mmframework.fileio import write_json_atomic
 from mmframework.spec.models import VehicleSpec
 from mmframework.spec.values import check_memory_value
@@ -78,7 +77,7 @@ class MissionMemory:
                 field = self.spec.memory_field(name)
             except KeyError:
                 known = ", ".join(f.name for f in self.spec.memory)
-                raise MmfError(f"{source}: unknown memory field {name!r} (known: {known})") from None
+                raise MmfError(f"{source}: unknown memory field {quote(name)} (known: {known})") from None
             try:
                 check_memory_value(field, value, where=f"{source}.{name}")
             except ValueError as exc:
@@ -117,12 +116,9 @@ class MissionMemory:
     @classmethod
     def load(cls, spec: VehicleSpec, path: Path) -> MissionMemory:
         """Read a memory JSON file (a mapping of field to value; missing fields keep defaults)."""
-        try:
-            data = json.loads(path.read_text(encoding="utf-8"))
-        except FileNotFoundError:
-            raise MmfError(f"{path}: memory file not found") from None
-        except json.JSONDecodeError as exc:
-            raise MmfError(f"{path}:{exc.lineno}: invalid JSON: {exc.msg}") from None
+        from mmframework.fileio import parse_json, read_input_text
+
+        data = parse_json(read_input_text(path, "memory file"), str(path), "memory file")
         if not isinstance(data, dict):
             raise MmfError(f"{path}: memory file must hold a JSON object of field to value")
         return cls(spec, data)

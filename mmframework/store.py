@@ -19,6 +19,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from mmframework.errors import MmfError
+from mmframework.fileio import read_input_text
 from mmframework.planner.backend import ModelBackend, PlannerModel
 from mmframework.planner.errors import ModelNotFoundError
 
@@ -79,8 +80,8 @@ def adapter_dir(spec: VehicleSpec, data_hash: str, root: Path | None = None) -> 
 def read_metadata(directory: Path) -> dict[str, Any] | None:
     """The ``metadata.json`` of an adapter folder, or None when absent or unreadable."""
     try:
-        data = json.loads((directory / METADATA_FILE).read_text(encoding="utf-8"))
-    except (OSError, json.JSONDecodeError):
+        data = json.loads(read_input_text(directory / METADATA_FILE, "model metadata"))
+    except (MmfError, json.JSONDecodeError, RecursionError):
         return None
     return data if isinstance(data, dict) else None
 
@@ -116,6 +117,18 @@ def load_planner(
     Raises:
         MmfError: When no trained model matches: ``run `mmf train VEHICLE```.
     """
+    if adapter is not None and read_metadata(adapter) is None:
+        # MMF_CACHE_DIR is beside the point here: the folder given is not a model folder.
+        if not adapter.exists():
+            state = "does not exist"
+        elif not adapter.is_dir():
+            state = "is not a folder"
+        else:
+            state = f"holds no {METADATA_FILE}, so it is no finished model folder"
+        cached = find_adapter(spec, root)
+        hint = f"e.g. {cached}" if cached is not None else f"run `mmf train {spec.vehicle.name}` to make one"
+        msg = f"--adapter {adapter}: {state}; give a folder `mmf train` wrote (it prints 'model folder: ...'; {hint})"
+        raise MmfError(msg)
     directory = adapter or find_adapter(spec, root)
     meta = read_metadata(directory) if directory is not None else None
     if directory is None or meta is None:

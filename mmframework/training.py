@@ -14,7 +14,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from mmframework.errors import MmfError
-from mmframework.fileio import write_json_atomic
+from mmframework.fileio import hold_lock, read_input_text, write_json_atomic
 from mmframework.planner.backend import (
     DEFAULT_ANSWER_OPTIONS,
     ModelBackend,
@@ -251,7 +251,41 @@ def train_vehicle(
     Raises:
         KeyboardInterrupt: Propagated; the backend leaves no half-written model folder and
             ``resume=True`` continues from the last finished epoch.
+        InUseError: Another process trains into the same model folder.
     """
+    from mmframework.dataset import build_dataset, dataset_hash
+
+    effective = apply_overrides(spec, overrides or TrainOverrides())
+    data = dataset or build_dataset(effective, host=host)
+    target = adapter_dir(effective, dataset_hash(data), root)
+    # A second `mmf train` into the same model folder stops here instead of writing beside the first.
+    with hold_lock(target.with_name(f".{target.name}.lock"), f"model folder {target}"):
+        return _train_unlocked(
+            spec,
+            host,
+            force=force,
+            resume=resume,
+            progress=progress,
+            overrides=overrides,
+            root=root,
+            dataset=data,
+            on_start=on_start,
+        )
+
+
+def _train_unlocked(
+    spec: VehicleSpec,
+    host: PluginHost,
+    *,
+    force: bool = False,
+    resume: bool = False,
+    progress: ProgressCallback | None = None,
+    overrides: TrainOverrides | None = None,
+    root: Path | None = None,
+    dataset: Dataset | None = None,
+    on_start: Callable[[TrainPlan], None] | None = None,
+) -> TrainOutcome:
+    """``train_vehicle`` under its lock."""
     from mmframework.dataset import build_dataset, dataset_hash
 
     overrides = overrides or TrainOverrides()

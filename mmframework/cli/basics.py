@@ -33,8 +33,11 @@ def validate_command(
     """Validate a vehicle spec: types, unknown keys, cross-references and templates."""
     h = host()
     names = [target]
-    # lexists: a symlink loop or a broken link is a path to report on, not an unknown vehicle name.
-    if not os.path.lexists(target) and target not in h.vehicles().items:
+    if Path(target).is_symlink() and not Path(target).exists():
+        from mmframework.fileio import input_problem
+
+        raise MmfError(f"{target}: {input_problem(Path(target), 'spec file')}")  # a loop or a dangling link
+    if not Path(target).exists() and target not in h.vehicles().items:
         owned = [v for v, owner in h.vehicles().owners.items() if owner == target]
         if not owned:
             known = ", ".join(sorted(h.vehicles().items)) or "none"
@@ -55,18 +58,19 @@ def schema_command(
     check: Annotated[bool, typer.Option("--check", help="Fail if the file is stale instead of writing.")] = False,
 ) -> None:
     """Write the JSON schema of the vehicle spec (editors complete and check YAML with it)."""
+    from mmframework.fileio import check_output, read_input_text
     from mmframework.spec.schema import schema_text
 
     text = schema_text()
     if check:
-        current = out.read_text(encoding="utf-8") if out.exists() else ""
+        current = read_input_text(out, "schema file") if out.exists() else ""
         if current != text:
             raise MmfError(f"{out} is stale: run `make schemas`")
         echo(f"{out}: up to date")
         return
     from mmframework.fileio import write_text_atomic
 
-    write_text_atomic(out, text)
+    write_text_atomic(check_output(out, "schema"), text)
     echo(f"wrote {out}")
 
 
@@ -74,11 +78,15 @@ def schema_command(
 def new_vehicle_command(
     name: Annotated[str, typer.Argument(help="Vehicle name (lowercase letters, digits, _).")],
     directory: Annotated[Path, typer.Option("--dir", help="Parent folder of the new plugin.")] = Path("."),
-    force: Annotated[bool, typer.Option(help="Overwrite an existing folder.")] = False,
+    force: Annotated[
+        bool, typer.Option(help="Replace a folder an earlier new-vehicle wrote (one holding other files is refused).")
+    ] = False,
 ) -> None:
     """Scaffold a ready vehicle plugin package: spec, behaviour leaf, pyproject and a passing test."""
     from mmframework.scaffold import scaffold_vehicle
 
-    target = scaffold_vehicle(name, directory, force=force)
+    h = host()
+    taken = {*h.vehicles().items, *h.plugin_names()}
+    target = scaffold_vehicle(name, directory, force=force, taken=taken)
     echo(f"created {target}")
     echo(f"next: mmf --plugins-dir {directory} validate {name}")

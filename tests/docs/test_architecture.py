@@ -39,6 +39,7 @@ EXCEPTIONS = {
     ("spec", "memory"): "spec checks memory templates at load time, lazily",
     ("spec", "prompts"): "spec renders prompt-template overrides once at load time, lazily",
     ("spec", "templating"): "spec compiles the constraints and correction texts at load time, lazily",
+    ("fileio", "errors"): "fileio's input, output and lock checks raise MmfError (both in layer 0)",
 }
 PLUGINS = ("rami_poc", "zeno_ros", "hull_inspector")
 # The two pipelines of docs/architecture.md ("One core, two pipelines"): neither imports the other, even for
