@@ -129,11 +129,18 @@ class ExampleMaker:
         return {r: CommandDeck(self.spec.dataset.requests[r].test, rng) for r in requests}
 
     def _situation(self, entry: PlanEntry, decks: dict[str, CommandDeck], rng: random.Random) -> _Situation:
+        k, state = self.draw_state(entry, rng)
+        return _Situation(entry, entry.plan.memory[k], self._memory(state), decks[entry.plan.request].draw())
+
+    def draw_state(self, entry: PlanEntry, rng: random.Random) -> tuple[int, dict[str, Any]]:
+        """One of ``entry``'s assignments (its index) and a full memory state drawn for it, as an example gets.
+
+        Sibling plans' special cases are excluded, so ``entry``'s plan is the right one in that state.
+        """
         k = rng.randrange(len(entry.plan.memory))
-        assignment = entry.plan.memory[k]
         excluded = self._excluded(entry, k)
-        state = self.sampler.sample(rng, assignment, excluded=excluded, where=f"{entry.where}.memory.{k}")
-        return _Situation(entry, assignment, self._memory(state), decks[entry.plan.request].draw())
+        state = self.sampler.sample(rng, entry.plan.memory[k], excluded=excluded, where=f"{entry.where}.memory.{k}")
+        return k, state
 
     def _excluded(self, entry: PlanEntry, k: int) -> list[dict[str, Any]]:
         """The sibling assignments whose states ``entry.plan.memory[k]`` must not take (computed once)."""

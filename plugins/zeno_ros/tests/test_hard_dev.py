@@ -4,6 +4,9 @@ from __future__ import annotations
 
 from importlib.resources import as_file, files
 
+import zeno_ros.devsets
+from zeno_ros.devsets import OUT_OF_DOMAIN_FILE
+
 from mmframework.confidence.paraphrase import normalise_command
 from mmframework.dataset import Case, read_test_file
 from mmframework.plugins import PluginHost
@@ -41,3 +44,29 @@ def test_each_case_holds_a_session_state_of_its_plan(spec: VehicleSpec, plugin_h
     states = {tuple(entry.plan): entry.memory for entry in spec.dataset.plans if entry.prompt_type == "classic"}
     for case in hard_dev_cases(spec, plugin_host):
         assert case.memory in states[tuple(case.expected)], case.command
+
+
+def test_out_of_domain_file_is_what_the_seeded_build_makes(spec: VehicleSpec) -> None:
+    """hard_dev_ood.jsonl comes from the writer's text and the seed alone: nothing was edited by hand."""
+    from mmframework.dataset.devsets import to_jsonl
+
+    assert OUT_OF_DOMAIN_FILE.read_text(encoding="utf-8") == to_jsonl(zeno_ros.devsets.build(spec).cases)
+
+
+def test_out_of_domain_cases_expect_skip_in_session_states(spec: VehicleSpec, plugin_host: PluginHost) -> None:
+    cases = read_test_file(OUT_OF_DOMAIN_FILE, spec, host=plugin_host)
+    assert len(cases) >= 100
+    skip = next(p for p in spec.dataset.plans if p.prompt_type == "classic" and p.plan == ["skip"])
+    for case in cases:
+        assert case.expected == ("skip",)
+        assert case.memory in skip.memory, case.command
+
+
+def test_out_of_domain_requests_are_new(spec: VehicleSpec, plugin_host: PluginHost) -> None:
+    """Not a train or test phrasing, nor a hard_dev command, nor each other's."""
+    from mmframework.dataset.devsets import command_key, seen_commands
+
+    seen = seen_commands(spec) | {command_key(case.command) for case in hard_dev_cases(spec, plugin_host)}
+    commands = [command_key(case.command) for case in read_test_file(OUT_OF_DOMAIN_FILE, spec, host=plugin_host)]
+    assert len(set(commands)) == len(commands)
+    assert not seen & set(commands)
