@@ -22,7 +22,6 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from mmframework.confidence.paraphrase import normalise_command
 from mmframework.errors import DatasetError
 from mmframework.spec.mirrors import training_variations
 
@@ -57,8 +56,12 @@ class DevSet:
 
 
 def command_key(text: str) -> str:
-    """What two commands are compared by: whitespace collapsed (``normalise_command``), case folded."""
-    return normalise_command(text).casefold()
+    """What two commands are compared by: whitespace collapsed, case folded.
+
+    The paraphraser's ``normalise_command`` collapses whitespace the same way; the confidence layer sits
+    beside this one, so it is not imported.
+    """
+    return " ".join(text.split()).casefold()
 
 
 def seen_commands(spec: VehicleSpec) -> set[str]:
