@@ -148,6 +148,7 @@ def spec_hash(spec: VehicleSpec) -> str:
     """
     untrained = set() if spec.model.training.command_paraphrases else set(UNTRAINED_SECTIONS)
     data = spec.model_dump(mode="json", exclude=untrained)
+    drop_manager_only_fields(data)
     # An empty field added after models were trained must not orphan them.
     for *parents, name in LATER_OPTIONAL_FIELDS:
         section = data
@@ -157,6 +158,13 @@ def spec_hash(spec: VehicleSpec) -> str:
             del section[name]
     text = json.dumps(data, sort_keys=True, separators=(",", ":"), ensure_ascii=False)
     return hashlib.sha256(text.encode("utf-8")).hexdigest()
+
+
+def drop_manager_only_fields(data: dict[str, Any]) -> None:
+    """Remove fields that only steer the manager's decision from a spec dump, so they never change the hash."""
+    for operation in data.get("operations", []):
+        operation.pop("confirm", None)
+    data.get("confidence", {}).pop("decision", None)
 
 
 def cache_root() -> Path:
@@ -432,6 +440,9 @@ def train_vehicle(
     }
     if refit:
         metadata["refit"] = refit
+    from mmframework.confidence.novelty import write_novelty_index
+
+    write_novelty_index(target, data.train)  # before the metadata, which marks the folder complete
     write_json_atomic(target / METADATA_FILE, metadata)
     curves = None
     if result.history:

@@ -157,6 +157,35 @@ def _load(vehicle: str, adapter: Path | None) -> tuple[Any, Any, Any]:
     return h, spec, load_planner(spec, h, adapter=adapter)
 
 
+def _model_folder(spec: Any, adapter: Path | None) -> Path:
+    """The folder of the loaded model (``_load`` raised already when there is none)."""
+    from mmframework.training import find_adapter
+
+    folder = adapter or find_adapter(spec)
+    if folder is None:
+        raise MmfError(f"no trained model for {spec.vehicle.name!r}: run `mmf train {spec.vehicle.name}`")
+    return folder
+
+
+def _with_scheme(spec: Any, scheme: str | None) -> Any:
+    """``spec`` with ``confidence.decision`` replaced by the command line's ``--decision``."""
+    if scheme is None:
+        return spec
+    if scheme not in ("thesis", "fitted"):
+        raise MmfError(f"--decision: expected 'thesis' or 'fitted', got {scheme!r}")
+    return spec.model_copy(update={"confidence": spec.confidence.model_copy(update={"decision": scheme})})
+
+
+DecisionOption = Annotated[
+    str | None,
+    typer.Option(
+        "--decision",
+        help="Decision scheme instead of the spec's confidence.decision: 'thesis' (CS against the threshold) "
+        "or 'fitted' (the model's `mmf calibrate` fit).",
+    ),
+]
+
+
 @app.command("plan")
 def plan_command(
     vehicle: Annotated[str, typer.Argument(help="Registered vehicle name or spec file.")],
@@ -167,23 +196,49 @@ def plan_command(
     confidence: Annotated[bool, typer.Option("--confidence", help="Also compute OC, SRC and CS.")] = False,
     seed: Annotated[int, typer.Option("--seed", help="Seed of the paraphrases and of the sampled OC plans.")] = 0,
     adapter: Annotated[Path | None, typer.Option("--adapter", help="Model folder instead of the cache.")] = None,
+    decision_scheme: DecisionOption = None,
 ) -> None:
-    """Plan one command with the trained model (and, with --confidence, say whether to ask back)."""
+    """Plan one command with the trained model and say what the manager would decide (execute, clarify, skip)."""
+    from mmframework.confidence.decision import decide, policy_for
+    from mmframework.confidence.scorer import output_tags
     from mmframework.confidence.scorer import plan_command as make_plan
+    from mmframework.manager.session import model_novelty
     from mmframework.memory import MissionMemory
 
     h, spec, planner = _load(vehicle, adapter)
+    spec = _with_scheme(spec, decision_scheme)
+    folder = _model_folder(spec, adapter)
+    policy = policy_for(spec, folder)
+    novelty = model_novelty(spec, h, folder)
     mission = MissionMemory.load(spec, memory) if memory is not None else MissionMemory.defaults(spec)
     started = time.perf_counter()
     result = make_plan(spec, planner, mission, command, host=h, confidence=confidence, seed=seed)
+    similarity = novelty.similarity([result.command])[0]
     elapsed = time.perf_counter() - started
+    tags = [t for t in result.plan.split(", ") if t]
+    known = set(output_tags(spec, h))
+    c = result.confidence
+    decision = decide(
+        tags,
+        [t for t in tags if t not in known],
+        policy,
+        oc=c.oc if c is not None else None,
+        src=c.src if c is not None else None,
+        similarity=similarity,
+    )
     if as_json:
         data: dict[str, Any] = {
             "vehicle": spec.vehicle.name,
             "command": result.command,
             "plan": result.plan,
-            "tags": [t for t in result.plan.split(", ") if t],
+            "tags": tags,
             "seconds": round(elapsed, 4),
+            "similarity": similarity,
+            "decision": decision.action,
+            "reasons": [{"code": r.code, "text": r.text} for r in decision.reasons],
+            "decision_score": decision.score,
+            "decision_threshold": decision.threshold,
+            "decision_scheme": decision.scheme,
         }
         if verbose:
             data["prompt"] = result.prompt
@@ -204,10 +259,15 @@ def plan_command(
         echo(result.prompt)
         echo("")
     echo(f"plan: {result.plan}")
+    why = f" ({decision.explain()})" if decision.reasons else ""
+    echo(f"decision: {decision.action}{why}")
+    echo(f"similarity to the training commands: {similarity:.3f}")
     if result.confidence is not None:
         c = result.confidence
-        verdict = "needs clarification" if c.needs_clarification else "accepted"
-        echo(f"OC {c.oc:.1f}  SRC {c.src:.1f}  CS {c.cs:.1f}  (threshold {c.threshold:g}: {verdict})")
+        echo(
+            f"OC {c.oc:.1f}  SRC {c.src:.1f}  CS {c.cs:.1f}  "
+            f"({decision.scheme} score {decision.score or 0.0:.1f}, threshold {decision.threshold:g})"
+        )
         if verbose:
             for variant, plan in zip(c.oc_variants, c.oc_plans, strict=True):
                 echo(f"  OC  {variant!r} -> {plan}")
@@ -229,14 +289,20 @@ def evaluate_command(
     ] = 0.05,
     seed: Annotated[int, typer.Option("--seed", help="Seed of the paraphrases and of the sampled OC plans.")] = 0,
     adapter: Annotated[Path | None, typer.Option("--adapter", help="Model folder instead of the cache.")] = None,
+    decision_scheme: DecisionOption = None,
 ) -> None:
-    """Evaluate the trained model: the thesis's detailed metrics report plus confidence calibration."""
+    """Evaluate the trained model: the thesis's detailed metrics report, confidence calibration and decisions."""
+    from mmframework.confidence.decision import policy_for
     from mmframework.evaluation import evaluate_planner, render_markdown, test_items, write_report
-    from mmframework.training import apply_overrides, find_adapter, read_metadata, trained_overrides
+    from mmframework.manager.session import model_novelty
+    from mmframework.training import apply_overrides, read_metadata, trained_overrides
 
     h, spec, planner = _load(vehicle, adapter)
-    folder = adapter or find_adapter(spec)
-    meta = read_metadata(folder) if folder is not None else None
+    spec = _with_scheme(spec, decision_scheme)
+    folder = _model_folder(spec, adapter)
+    policy = policy_for(spec, folder)
+    novelty = model_novelty(spec, h, folder)
+    meta = read_metadata(folder)
     overrides = trained_overrides(meta)
     data_spec = apply_overrides(spec, overrides)  # the test split of the dataset the model was trained on
     items, source = test_items(data_spec, h, test_file=test_file)
@@ -260,7 +326,88 @@ def evaluate_command(
         target_error=target_error,
         seed=seed,
         progress=progress,
+        policy=policy,
+        novelty=novelty,
     )
     written = write_report(report, out or Path("reports") / spec.vehicle.name)
     echo(render_markdown(report))
     echo(f"wrote {written.json}, {written.markdown}, " + ", ".join(str(p) for p in written.figures))
+
+
+@app.command("calibrate")
+def calibrate_command(
+    vehicle: Annotated[str, typer.Argument(help="Registered vehicle name or spec file.")],
+    dev: Annotated[
+        Path | None,
+        typer.Option(
+            "--dev", help="Development cases (JSONL; out-of-domain ones expect skip); default the validation split."
+        ),
+    ] = None,
+    target_error: Annotated[
+        float,
+        typer.Option("--target-error", min=0.0, max=1.0, help="Largest share of wrong plans among executed ones."),
+    ] = 0.01,
+    novel_share: Annotated[
+        float,
+        typer.Option(
+            "--novel-share", min=0.0, max=1.0, help="Share of right plans the novelty limit may send to clarification."
+        ),
+    ] = 0.02,
+    seed: Annotated[int, typer.Option("--seed", help="Seed of the paraphrases and of the sampled OC plans.")] = 0,
+    adapter: Annotated[Path | None, typer.Option("--adapter", help="Model folder instead of the cache.")] = None,
+) -> None:
+    """Fit the decision (logistic of OC, SRC and novelty, threshold, novelty limit) and store it with the model.
+
+    `confidence.decision: fitted` in the spec (or `--decision fitted` on plan and evaluate) then uses it.
+    """
+    from mmframework.evaluation.calibrate import calibrate_planner, fitting_items
+    from mmframework.manager.session import model_novelty
+    from mmframework.training import apply_overrides, read_metadata, trained_overrides
+
+    h, spec, planner = _load(vehicle, adapter)
+    folder = _model_folder(spec, adapter)
+    data_spec = apply_overrides(spec, trained_overrides(read_metadata(folder)))
+    items, source = fitting_items(data_spec, h, dev_file=dev)
+    if not items:
+        raise MmfError(f"no examples to fit the decision on in {source}")
+    novelty = model_novelty(spec, h, folder)
+
+    def progress(stage: str, done: int, total: int) -> None:
+        sys.stderr.write(f"\r{stage}: {done}/{total}   ")
+        if done >= total:
+            sys.stderr.write("\n")
+        sys.stderr.flush()
+
+    fitted = calibrate_planner(
+        spec,
+        planner,
+        items,
+        host=h,
+        novelty=novelty,
+        source=source,
+        target_error=target_error,
+        novel_share=novel_share,
+        seed=seed,
+        progress=progress,
+    )
+    path = fitted.save(folder)
+    f = fitted.figures
+    names = ("bias", "oc", "src", "similarity")
+    weights = ", ".join(f"{n} {w:+.3f}" for n, w in zip(names, fitted.weights, strict=True))
+    limit = "none" if fitted.novelty_limit is None else f"{fitted.novelty_limit:.3f}"
+    echo(f"fitted on {fitted.examples} plans that would run, of {len(items)} cases in {source}")
+    echo(f"weights: {weights}")
+    echo(f"threshold {fitted.threshold:.1f} (target error {fitted.target_error:.1%}), novelty limit {limit}")
+    echo(
+        f"on its own data: {f['executed']} executed, {f['executed_wrong']} of them wrong, "
+        f"{f['right_sent_to_clarification']} right plans sent to clarification"
+    )
+    echo(
+        f"AUROC fitted {_auroc(f['auroc_fitted'])}, CS {_auroc(f['auroc_cs'])}, "
+        f"similarity {_auroc(f['auroc_similarity'])}"
+    )
+    echo(f"wrote {path}; `confidence.decision: fitted` (or --decision fitted) uses it")
+
+
+def _auroc(value: float | None) -> str:
+    return "n/a" if value is None else f"{value:.3f}"

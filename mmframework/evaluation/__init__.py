@@ -15,6 +15,8 @@ from mmframework.evaluation.runner import EvalItem, Progress, evaluate_items, it
 from mmframework.fileio import write_text_atomic
 
 if TYPE_CHECKING:
+    from mmframework.confidence.decision import DecisionPolicy
+    from mmframework.confidence.novelty import NoveltyIndex
     from mmframework.planner.backend import PlannerModel
     from mmframework.plugins import PluginHost
     from mmframework.spec.models import VehicleSpec
@@ -61,8 +63,14 @@ def evaluate_planner(
     target_error: float = 0.05,
     seed: int = 0,
     progress: Progress | None = None,
+    policy: DecisionPolicy | None = None,
+    novelty: NoveltyIndex | None = None,
 ) -> EvaluationReport:
-    """Run the planner over ``items`` and build the report (see ``evaluate_items`` for the options)."""
+    """Run the planner over ``items`` and build the report (see ``evaluate_items`` for the options).
+
+    With ``policy`` every plan is decided as the manager would (``report.decisions``); with ``novelty``
+    every command's similarity to the training commands is measured first.
+    """
     from mmframework.confidence.scorer import output_tags
 
     results = evaluate_items(
@@ -75,6 +83,7 @@ def evaluate_planner(
         constrained=constrained,
         seed=seed,
         progress=progress,
+        novelty=novelty,
     )
     enabled = spec.model.constrained_decoding if constrained is None else constrained
     settings: dict[str, Any] = {"decoding": "constrained" if enabled else "unconstrained", "seed": seed}
@@ -95,6 +104,7 @@ def evaluate_planner(
         threshold=spec.confidence.threshold,
         target_error=target_error,
         settings=settings,
+        policy=policy,
     )
 
 

@@ -74,6 +74,11 @@ class ExampleResult:
         oc: Observed Consistency (percent); None without confidence.
         src: Self-reflection Certainty (percent); None without confidence.
         cs: Confidence score (percent); None without confidence.
+        similarity: Nearest-neighbour similarity of the command to the training commands; None without
+            a novelty index.
+        decision: The manager's decision on the plan (``execute``, ``clarify``, ``skip``); None until decided.
+        decision_reasons: The reason codes of the decision.
+        decision_score: The decision score (CS or the fitted probability, percent); None without confidence.
     """
 
     batch_id: str
@@ -88,6 +93,10 @@ class ExampleResult:
     oc: float | None = None
     src: float | None = None
     cs: float | None = None
+    similarity: float | None = None
+    decision: str | None = None
+    decision_reasons: tuple[str, ...] = ()
+    decision_score: float | None = None
 
     @property
     def correct(self) -> bool:

@@ -10,9 +10,10 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import asdict, dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from mmframework.confidence.calibration import CalibrationReport, ScoredExample, calibration_report
+from mmframework.evaluation.decisions import DecisionSummary, decision_lines, summarise_decisions, with_decision
 from mmframework.evaluation.metrics import (
     BatchAccuracy,
     Confusion,
@@ -27,6 +28,9 @@ from mmframework.evaluation.metrics import (
     prompt_type_split,
     summary_stats,
 )
+
+if TYPE_CHECKING:
+    from mmframework.confidence.decision import DecisionPolicy
 
 
 @dataclass(frozen=True)
@@ -48,7 +52,8 @@ class EvaluationReport:
         invented: Invented tags with the constraint on and off.
         calibration: Confidence report; None when confidence was off.
         settings: How the run was made (decoding, paraphraser, seed, ...).
-        results: Every example.
+        results: Every example, with its decision when a policy was given.
+        decisions: The decision counts and the risk-coverage table; None without a policy.
     """
 
     vehicle: str
@@ -66,6 +71,7 @@ class EvaluationReport:
     calibration: CalibrationReport | None
     settings: dict[str, Any] = field(default_factory=dict)
     results: list[ExampleResult] = field(default_factory=list)
+    decisions: DecisionSummary | None = None
 
     @property
     def accuracy(self) -> float:
@@ -82,8 +88,13 @@ def build_report(
     threshold: float = 50.0,
     target_error: float = 0.05,
     settings: dict[str, Any] | None = None,
+    policy: DecisionPolicy | None = None,
 ) -> EvaluationReport:
-    """Compute every metric of the report from the example results."""
+    """Compute every metric of the report from the example results; with ``policy``, decide every plan."""
+    decisions = None
+    if policy is not None:
+        results = [with_decision(r, policy, known_tags) for r in results]
+        decisions = summarise_decisions(results, policy, known_tags)
     losses = [r.loss for r in results if r.loss is not None]
     scored = [r for r in results if r.cs is not None and r.oc is not None and r.src is not None]
     calibration = None
@@ -109,6 +120,7 @@ def build_report(
         calibration=calibration,
         settings=dict(settings or {}),
         results=list(results),
+        decisions=decisions,
     )
 
 
@@ -222,6 +234,8 @@ def render_markdown(report: EvaluationReport) -> str:
     lines += ["", *_confusion_lines(report.confusion)]
     if report.calibration is not None:
         lines += ["", *_calibration_lines(report.calibration)]
+    if report.decisions is not None:
+        lines += ["", *decision_lines(report.decisions)]
     return "\n".join(lines).rstrip() + "\n"
 
 

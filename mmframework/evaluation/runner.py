@@ -15,6 +15,7 @@ from mmframework.confidence.scorer import ConfidenceRequest, plan_constraint, sc
 from mmframework.evaluation.metrics import ExampleResult
 
 if TYPE_CHECKING:
+    from mmframework.confidence.novelty import NoveltyIndex
     from mmframework.confidence.paraphrase import Paraphraser
     from mmframework.dataset import Case, Record
     from mmframework.planner.backend import OutputConstraint, PlannerModel
@@ -147,6 +148,7 @@ def evaluate_items(
     batch_size: int = 32,
     confidence_batch: int = 8,
     progress: Progress | None = None,
+    novelty: NoveltyIndex | None = None,
 ) -> list[ExampleResult]:
     """Plan every item and, on request, score its confidence and plan it again with the constraint off.
 
@@ -164,6 +166,7 @@ def evaluate_items(
         batch_size: Prompts per plan ``generate`` call.
         confidence_batch: Requests per confidence scoring batch.
         progress: Called after each batch.
+        novelty: The model's novelty index: each command's similarity to the training commands.
     """
     constraint = plan_constraint(spec, host, constrained)
     main_constrained = constraint is not None
@@ -198,6 +201,9 @@ def evaluate_items(
                 scores[i] = (c.oc, c.src, c.cs)
             if progress:
                 progress("confidence", chunk.stop, n)
+    similarities: list[float | None] = [None] * n
+    if novelty is not None and n:
+        similarities = list(novelty.similarity([item.command for item in items]))
     out = []
     for i, item in enumerate(items):
         s = scores[i]
@@ -215,6 +221,7 @@ def evaluate_items(
                 oc=s[0] if s else None,
                 src=s[1] if s else None,
                 cs=s[2] if s else None,
+                similarity=similarities[i],
             )
         )
     return out

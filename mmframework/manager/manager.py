@@ -1,13 +1,16 @@
 """The manager loop of thesis figure 3.
 
-A command is planned with the filtered context; the plan is checked (only declared tags reach the executor);
-a low confidence starts the clarification dialogue; a plan that repeats a completed task asks first; ``skip``
-does nothing; queued tasks run on the behavior-tree executor, and a failed task re-plans automatically with
-the failure context. Every step goes to the session log and to the plugins' ``observe_manager_event`` hook.
+A command is planned with the filtered context; the decision (``confidence.decision``) says whether the plan
+runs, asks or is skipped: undeclared tags, a low confidence or a novel request start the clarification
+dialogue; a plan that repeats a completed task asks first; ``skip`` does nothing; an operation declared
+``confirm`` asks right before it runs; queued tasks run on the behavior-tree executor, and a failed task
+re-plans automatically with the failure context. Every step goes to the session log and to the plugins'
+``observe_manager_event`` hook.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import threading
 from collections import deque
 from collections.abc import Callable
@@ -15,6 +18,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from mmframework.confidence.decision import Decision, DecisionPolicy, decide, thesis_policy
 from mmframework.errors import MmfError
 from mmframework.events import ManagerEvent
 from mmframework.prompts.inputs import Clarification, FailureContext, RepeatAnswer
@@ -48,6 +52,8 @@ class CommandOutcome:
         repeat_asked: whether the repeat-mission question was asked.
         replans: automatic re-plans after failures.
         tasks: results of the tasks run, in order.
+        plans: every plan made for the command, with its decision.
+        declined: confirm-always tasks the operator said no to (dropped).
     """
 
     command: str
@@ -59,6 +65,12 @@ class CommandOutcome:
     replans: int = 0
     tasks: list[TaskResult] = field(default_factory=list)
     plans: list[PlanOutcome] = field(default_factory=list)
+    declined: list[str] = field(default_factory=list)
+
+    @property
+    def decision(self) -> Decision | None:
+        """The decision on the last plan of the command's dialogue (None before any plan)."""
+        return self.plans[-1].decision if self.plans else None
 
     def to_dict(self) -> dict[str, Any]:
         return {
@@ -70,6 +82,8 @@ class CommandOutcome:
             "repeat_asked": self.repeat_asked,
             "replans": self.replans,
             "tasks": [{"tag": t.tag, "status": t.status, "reason": t.reason} for t in self.tasks],
+            "decisions": [p.decision.action for p in self.plans if p.decision is not None],
+            "declined": list(self.declined),
         }
 
 
@@ -86,6 +100,7 @@ class MissionManager:
         state_path: where memory, completed tasks and the queue are saved after every task.
         on_event: also called with every event (the terminal chat prints from it).
         score: compute confidence (OC, SRC, CS); off treats every declared plan as confident.
+        policy: how plans are decided; default the thesis's scheme with the spec's beta and threshold.
     """
 
     def __init__(
@@ -100,8 +115,10 @@ class MissionManager:
         state_path: Path | None = None,
         on_event: Callable[[ManagerEvent], None] | None = None,
         score: bool = True,
+        policy: DecisionPolicy | None = None,
     ) -> None:
         self.spec = spec
+        self.policy = policy or thesis_policy(spec)
         self.planner = planner
         self.executor = executor
         self.operator = operator
@@ -220,6 +237,10 @@ class MissionManager:
         outcome = outcome if outcome is not None else CommandOutcome(self.pending[0].command if self.pending else "")
         while self.pending:
             task = self.pending[0]
+            if task.tag in self.policy.confirm_tags and not self._confirm(task, outcome):
+                self.pending.popleft()
+                self.save_state()
+                continue
             result = self._run(task)
             outcome.tasks.append(result)
             self.pending.popleft()
@@ -247,14 +268,32 @@ class MissionManager:
 
     def _plan(self, request: PlanRequest, outcome: CommandOutcome) -> PlanOutcome:
         planned = self.planner.plan(self.memory, request, score=self.score)
+        decision = decide(
+            planned.tags,
+            planned.unknown_tags,
+            self.policy,
+            oc=planned.oc,
+            src=planned.src,
+            similarity=planned.similarity,
+        )
+        planned = dataclasses.replace(planned, decision=decision)
         outcome.plans.append(planned)
         self.emit("plan", prompt_kind=request.kind, command=request.command, **planned.to_dict())
         return planned
 
     def _is_confident(self, planned: PlanOutcome) -> bool:
-        if planned.unknown_tags or not planned.tags:
-            return False
-        return planned.cs is None or planned.cs >= self.spec.confidence.threshold
+        return planned.decision is not None and planned.decision.action != "clarify"
+
+    def _confirm(self, task: PendingTask, outcome: CommandOutcome) -> bool:
+        """Ask before a confirm-always operation; a yes runs it, anything else drops it."""
+        description = self.spec.operation(task.tag).description
+        question = Question("confirm", f"About to run '{task.tag}' ({description}). Run it?", (task.tag,))
+        answer = self.operator.answer(question)
+        approved = is_affirmative(answer)
+        if not approved:
+            outcome.declined.append(task.tag)
+        self.emit("confirm", question=question.text, answer=answer, tag=task.tag, run=approved)
+        return approved
 
     def _plan_with_dialogue(self, command: str, outcome: CommandOutcome) -> PlanOutcome | None:
         request = PlanRequest(command)
@@ -276,13 +315,7 @@ class MissionManager:
                 return planned
             if asked == rounds:
                 break
-            why = (
-                f"unknown tags {', '.join(planned.unknown_tags)}"
-                if planned.unknown_tags
-                else f"confidence {planned.cs:.0f}%"
-                if planned.cs is not None
-                else "empty plan"
-            )
+            why = planned.decision.explain() if planned.decision is not None else "not decided"
             question = Question(
                 "clarify",
                 f"I would run: {planned.text or '(nothing)'} ({why}). Confirm, or tell me more.",

@@ -9,7 +9,7 @@ from typing import Literal, Protocol
 
 from mmframework.errors import MmfError
 
-QuestionKind = Literal["clarify", "repeat", "rephrase"]
+QuestionKind = Literal["clarify", "repeat", "rephrase", "confirm"]
 
 _YES = {
     "y",
@@ -36,7 +36,8 @@ class Question:
     """What the manager asks.
 
     Attributes:
-        kind: ``clarify`` (low confidence), ``repeat`` (task already completed) or ``rephrase`` (rounds used up).
+        kind: ``clarify`` (the decision asks: low confidence, novel request, unknown tags), ``repeat`` (task
+            already completed), ``rephrase`` (rounds used up) or ``confirm`` (a confirm-always operation).
         text: the question as shown to the operator.
         plan: the plan in question.
         confidence: its confidence score, when known.

@@ -10,6 +10,8 @@ from mmframework.prompts import build_prompt
 from mmframework.prompts.inputs import Clarification, FailureContext, PromptKind, RepeatAnswer
 
 if TYPE_CHECKING:
+    from mmframework.confidence.decision import Decision
+    from mmframework.confidence.novelty import NoveltyIndex
     from mmframework.confidence.paraphrase import Paraphraser
     from mmframework.memory import MissionMemory
     from mmframework.planner.backend import PlannerModel
@@ -41,6 +43,9 @@ class PlanOutcome:
         src: Self-reflection Certainty in percent.
         cs: confidence score in percent.
         seconds: planning plus scoring time.
+        details: the confidence variants and their answers.
+        similarity: nearest-neighbour similarity of the command to the training commands (None: no novelty index).
+        decision: what the manager decided for this plan (set by the manager).
     """
 
     prompt: str
@@ -52,6 +57,8 @@ class PlanOutcome:
     cs: float | None = None
     seconds: float = 0.0
     details: dict[str, Any] = field(default_factory=dict)
+    similarity: float | None = None
+    decision: Decision | None = None
 
     def to_dict(self) -> dict[str, Any]:
         """JSON form for the session log."""
@@ -63,6 +70,8 @@ class PlanOutcome:
             "oc": self.oc,
             "src": self.src,
             "cs": self.cs,
+            "similarity": self.similarity,
+            "decision": self.decision.as_dict() if self.decision is not None else None,
             "seconds": round(self.seconds, 4),
         }
 
@@ -93,6 +102,7 @@ class ModelPlanner:
         model: the loaded planner model.
         paraphraser: command variants for confidence; default the spec's paraphraser.
         seed: paraphrase seed; each call advances it so repeated commands get fresh variants.
+        novelty: the model's novelty index; None leaves ``similarity`` unknown.
     """
 
     def __init__(
@@ -103,6 +113,7 @@ class ModelPlanner:
         *,
         paraphraser: Paraphraser | None = None,
         seed: int = 0,
+        novelty: NoveltyIndex | None = None,
     ) -> None:
         from mmframework.confidence.paraphrase import make_paraphraser
 
@@ -111,6 +122,16 @@ class ModelPlanner:
         self.model = model
         self.paraphraser = paraphraser or make_paraphraser(spec, host, model)
         self.seed = seed
+        self.novelty = novelty
+        self._similarity: dict[str, float] = {}
+
+    def similarity(self, command: str) -> float | None:
+        """Similarity of ``command`` to the training commands (each command embedded once)."""
+        if self.novelty is None:
+            return None
+        if command not in self._similarity:
+            self._similarity[command] = self.novelty.similarity([command])[0]
+        return self._similarity[command]
 
     def known_tags(self) -> Sequence[str]:
         from mmframework.confidence.scorer import output_tags
@@ -142,8 +163,11 @@ class ModelPlanner:
         tags = split_plan(text)
         known = set(self.known_tags())
         unknown = tuple(t for t in tags if t not in known)
+        similarity = self.similarity(request.command)
         if not score:
-            return PlanOutcome(prompt, text, tags, unknown, seconds=time.perf_counter() - started)
+            return PlanOutcome(
+                prompt, text, tags, unknown, seconds=time.perf_counter() - started, similarity=similarity
+            )
         self.seed += 1
         snapshot = memory.as_dict()
 
@@ -174,4 +198,5 @@ class ModelPlanner:
                 "oc_plans": list(conf.oc_plans),
                 "src_answers": list(conf.src_answers),
             },
+            similarity=similarity,
         )

@@ -5,7 +5,7 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 from .manager import MissionManager
 from .operator import Operator, ScriptedOperator
@@ -14,7 +14,10 @@ from .session_log import SessionLog
 from .state import ManagerState
 
 if TYPE_CHECKING:
+    from mmframework.confidence.decision import DecisionPolicy
+    from mmframework.confidence.novelty import NoveltyIndex
     from mmframework.plugins import PluginHost
+    from mmframework.spec.models import VehicleSpec
 
 
 @dataclass(frozen=True)
@@ -36,6 +39,23 @@ class SessionPaths:
         return self.root / "report.json"
 
 
+def model_novelty(spec: VehicleSpec, host: PluginHost, folder: Path) -> NoveltyIndex:
+    """The novelty index of the model in ``folder``; a model trained before novelty existed gets it now.
+
+    Its training split is rebuilt as the model was trained (the overrides in its metadata), so the index is
+    the one training would have stored.
+    """
+    from mmframework.confidence.novelty import novelty_index_for
+    from mmframework.dataset import build_dataset
+    from mmframework.training import apply_overrides, read_metadata, trained_overrides
+
+    def training_records() -> list[Any]:
+        trained = apply_overrides(spec, trained_overrides(read_metadata(folder)))
+        return list(build_dataset(trained, host=host).train)
+
+    return novelty_index_for(folder, training_records)
+
+
 def open_manager(
     host: PluginHost,
     vehicle: str,
@@ -48,6 +68,7 @@ def open_manager(
     resume: bool = False,
     score: bool = True,
     realtime: bool = False,
+    policy: DecisionPolicy | None = None,
 ) -> MissionManager:
     """A manager over the vehicle's world, ready for commands.
 
@@ -62,15 +83,27 @@ def open_manager(
         resume: restore memory, completed tasks and the queue saved in ``session_dir``.
         score: compute confidence.
         realtime: pace the executor in wall-clock time.
+        policy: how plans are decided; default what the spec's ``confidence.decision`` selects (for the
+            trained planner, its model folder's fitted decision and novelty index).
     """
     from mmframework.bt.executor import Executor
     from mmframework.memory import MissionMemory
 
     spec = host.load_vehicle(vehicle)
     if planner is None:
-        from mmframework.training import load_planner
+        from mmframework.confidence.decision import policy_for
+        from mmframework.training import find_adapter, load_planner
 
-        planner = ModelPlanner(spec, host, load_planner(spec, host), seed=seed)
+        folder = find_adapter(spec)
+        model = load_planner(spec, host, adapter=folder)
+        assert folder is not None  # load_planner found the folder, or raised
+        novelty = model_novelty(spec, host, folder)
+        planner = ModelPlanner(spec, host, model, seed=seed, novelty=novelty)
+        policy = policy or policy_for(spec, folder)
+    elif policy is None:
+        from mmframework.confidence.decision import policy_for
+
+        policy = policy_for(spec, None)
     world = host.make_world(spec, scenario, seed)
     memory = MissionMemory(spec)
     executor = Executor(spec, host, world, memory, realtime=realtime)
@@ -88,6 +121,7 @@ def open_manager(
         log=SessionLog(paths.log),
         state_path=paths.state,
         score=score,
+        policy=policy,
     )
     if saved is not None:
         try:

@@ -120,6 +120,11 @@ class Operation(StrictModel):
         None, description="Behavior tree run for this tag; null for tags handled by the manager (skip)."
     )
     parameters: list[OperationParameter] = Field(default_factory=list, description="Optional parameters.")
+    confirm: bool = Field(
+        False,
+        description="The manager asks the operator before running it, however confident the plan: "
+        "a yes runs it, a no drops it (for operations hard to undo). Manager-only: not in the model hash.",
+    )
 
 
 # --------------------------------------------------------------------------- behavior trees
@@ -393,6 +398,12 @@ class ConfidenceSpec(StrictModel):
     src_temperature: float = Field(0.3, ge=0, description="Paraphrase temperature for SRC variants.")
     beta: float = Field(0.8, ge=0, le=1, description="CS = beta*OC + (1-beta)*SRC.")
     threshold: float = Field(50.0, ge=0, le=100, description="CS below this (percent) asks for clarification.")
+    decision: Literal["thesis", "fitted"] = Field(
+        "thesis",
+        description="How the manager decides to run a plan: 'thesis' holds CS against threshold; 'fitted' uses "
+        "the logistic calibration of OC, SRC and novelty that `mmf calibrate` stored with the model, with its "
+        "own threshold and novelty limit (docs/confidence.md).",
+    )
     paraphraser: str = Field("lexical", description="Registered paraphraser name.")
     synonyms: dict[str, list[str]] = Field(default_factory=dict, description="Word or phrase to alternatives.")
     fillers: list[str] = Field(

@@ -55,6 +55,17 @@ def test_overrides_change_the_hash(toy_spec: VehicleSpec) -> None:
     assert spec_hash(toy_spec) == spec_hash(toy_spec.model_copy())
 
 
+def test_manager_only_fields_keep_the_model(toy_spec: VehicleSpec) -> None:
+    # `confirm` and `confidence.decision` steer the manager, not training: a cached model stays valid.
+    first = toy_spec.operations[0].model_copy(update={"confirm": True})
+    asking = toy_spec.model_copy(update={"operations": [first, *toy_spec.operations[1:]]})
+    fitted = toy_spec.model_copy(update={"confidence": toy_spec.confidence.model_copy(update={"decision": "fitted"})})
+    paraphrased = with_training(toy_spec, command_paraphrases=2)
+    paraphrased_fitted = with_training(fitted, command_paraphrases=2)
+    assert spec_hash(asking) == spec_hash(toy_spec) == spec_hash(fitted)
+    assert spec_hash(paraphrased_fitted) == spec_hash(paraphrased)
+
+
 def test_mirrors_change_the_hash_only_when_declared(toy_spec: VehicleSpec) -> None:
     # Left empty, the later field is not hashed: the hash is the one of a spec without it.
     data = toy_spec.model_dump(mode="json", exclude={"confidence"})
@@ -62,6 +73,8 @@ def test_mirrors_change_the_hash_only_when_declared(toy_spec: VehicleSpec) -> No
     del data["model"]["training"]["command_paraphrases"]
     del data["model"]["training"]["refit_with_validation"]
     del data["model"]["training"]["memory_variants"]
+    for operation in data["operations"]:
+        del operation["confirm"]  # manager-only: never hashed
     text = json.dumps(data, sort_keys=True, separators=(",", ":"), ensure_ascii=False)
     assert spec_hash(toy_spec) == hashlib.sha256(text.encode("utf-8")).hexdigest()
     mirror = RequestMirror(words={"go": "come"}, requests={"gate": "up"})

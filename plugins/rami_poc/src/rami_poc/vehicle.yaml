@@ -3,7 +3,7 @@ vehicle:
   name: rami_poc
   description: Proof-of-concept vehicle for the RAMI 2025 tasks (thesis section 5).
 
-# The 12 operations of thesis 5.1.1, plus `clear memory` and `skip`.
+# The 12 operations of thesis 5.1.1, plus `clear memory` (which always asks first) and `skip`.
 operations:
   - tag: acquire target
     description: activates the receiver and processes the received waypoint
@@ -46,6 +46,7 @@ operations:
   - tag: clear memory
     description: resets the mission memory to its defaults
     subtree: clear_memory
+    confirm: true  # erases what the mission has found: the manager always asks before it runs
   - tag: skip
     description: does nothing; the request cannot be served
     subtree: null

@@ -1,0 +1,114 @@
+"""Fit the decision on validation or development data: a logistic calibration of OC, SRC and novelty.
+
+Plain numpy (Newton's method on the L2-regularised log-likelihood): a three-feature logistic needs no
+new dependency. The threshold is the lowest decision score whose executed plans are wrong at most
+``target_error`` of the time on the fitting data (``calibration.suggest_threshold``); the novelty
+limit is the similarity below which only ``novel_share`` of the right plans fall.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+import numpy.typing as npt
+
+from mmframework.confidence.calibration import auroc, suggest_threshold
+from mmframework.confidence.decision import FittedDecision
+from mmframework.confidence.scores import confidence_score
+from mmframework.errors import MmfError
+
+DEFAULT_TARGET_ERROR = 0.01
+DEFAULT_NOVEL_SHARE = 0.02
+_L2 = 0.1  # keeps the weights finite when the fitting plans are all right (a separable fit)
+
+
+@dataclass(frozen=True)
+class FitExample:
+    """One fitting example: a plan that would run (not skip, no unknown tag), its signals and its truth."""
+
+    oc: float
+    src: float
+    similarity: float
+    correct: bool
+
+
+def features(examples: Sequence[FitExample]) -> npt.NDArray[np.float64]:
+    """The design matrix: a column of ones, then OC and SRC as shares and the similarity."""
+    rows = [(1.0, e.oc / 100.0, e.src / 100.0, e.similarity) for e in examples]
+    return np.asarray(rows, dtype=np.float64).reshape(len(examples), 4)
+
+
+def fit_logistic(x: npt.NDArray[np.float64], y: npt.NDArray[np.float64], l2: float = _L2) -> npt.NDArray[np.float64]:
+    """Weights of ``P(y=1) = sigmoid(x @ w)``; the first column is the (unpenalised) bias."""
+    weights = np.zeros(x.shape[1])
+    penalty = np.full(x.shape[1], l2)
+    penalty[0] = 1e-6
+    for _ in range(100):
+        p = 1.0 / (1.0 + np.exp(-np.clip(x @ weights, -60, 60)))
+        gradient = x.T @ (p - y) + penalty * weights
+        hessian = (x * (p * (1 - p))[:, None]).T @ x + np.diag(penalty)
+        step = np.linalg.solve(hessian, gradient)
+        weights -= step
+        if float(np.abs(step).max()) < 1e-8:
+            break
+    return weights
+
+
+def novelty_limit(examples: Sequence[FitExample], novel_share: float) -> float | None:
+    """The similarity below which ``novel_share`` of the right plans lie (None: no right plan, or share 0)."""
+    right = sorted(e.similarity for e in examples if e.correct)
+    if not right or novel_share <= 0:
+        return None
+    return float(np.quantile(np.asarray(right), novel_share, method="lower"))
+
+
+def fit_decision(
+    examples: Sequence[FitExample],
+    *,
+    fitted_on: str,
+    target_error: float = DEFAULT_TARGET_ERROR,
+    novel_share: float = DEFAULT_NOVEL_SHARE,
+    beta: float = 0.8,
+) -> FittedDecision:
+    """Fit the logistic, then the novelty limit, then the threshold, on ``examples``.
+
+    Args:
+        examples: Plans that would run, with their OC, SRC, similarity and whether each is right.
+        fitted_on: Where the examples came from (stored with the fit).
+        target_error: The share of wrong plans among executed ones the threshold must not exceed.
+        novel_share: The share of right plans the novelty limit may send to clarification.
+        beta: The thesis's beta, for the CS AUROC the fit is compared with.
+
+    Raises:
+        MmfError: With no examples.
+    """
+    if not examples:
+        msg = f"no plans to fit the decision on in {fitted_on} (every plan was skip or had unknown tags)"
+        raise MmfError(msg)
+    x = features(examples)
+    y = np.asarray([e.correct for e in examples], dtype=np.float64)
+    weights = fit_logistic(x, y)
+    limit = novelty_limit(examples, novel_share)
+    draft = FittedDecision(tuple(float(w) for w in weights), 0.0, limit, fitted_on, len(examples), target_error)
+    scores = [100.0 * draft.probability(e.oc, e.src, e.similarity) for e in examples]
+    labels = [e.correct for e in examples]
+    kept = [i for i, e in enumerate(examples) if limit is None or e.similarity >= limit]
+    chosen = suggest_threshold([scores[i] for i in kept], [labels[i] for i in kept], target_error) if kept else None
+    threshold = chosen.threshold if chosen is not None else 100.0
+    executed = {i for i in kept if scores[i] >= threshold}
+    cs = [confidence_score(e.oc, e.src, beta) for e in examples]
+    figures = {
+        "share_correct": float(y.mean()),
+        "auroc_fitted": auroc(scores, labels),
+        "auroc_cs": auroc(cs, labels),
+        "auroc_similarity": auroc([e.similarity for e in examples], labels),
+        "executed": len(executed),
+        "executed_wrong": sum(not labels[i] for i in executed),
+        "right_sent_to_clarification": sum(labels[i] for i in range(len(examples)) if i not in executed),
+    }
+    return FittedDecision(draft.weights, threshold, limit, fitted_on, len(examples), target_error, figures)
+
+
+__all__ = ["DEFAULT_NOVEL_SHARE", "DEFAULT_TARGET_ERROR", "FitExample", "features", "fit_decision", "fit_logistic"]

@@ -1,0 +1,150 @@
+"""Novelty of a request: how far its command lies from every command the vehicle was trained on.
+
+The signal is the cosine similarity of the command's sentence embedding to its nearest training
+command (1.0: a training phrasing; near 0: unrelated). The embedding is the packaged
+all-MiniLM-L6-v2, a sentence-embedding model, mean-pooled and L2-normalised, whatever the planner's
+backend: its own fine-tuned encoder reads prompts, not bare commands, and a shared embedding keeps
+the signal comparable between backends.
+
+The training commands' embeddings are stored in the model folder (``novelty.npz``) when the model is
+trained; a folder without the file (a model trained before it existed) gets it computed from its
+dataset on first use and cached there. Torch and transformers are imported only to embed.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import io
+from collections.abc import Callable, Iterable, Sequence
+from dataclasses import dataclass
+from functools import lru_cache
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+import numpy.typing as npt
+
+from mmframework.confidence.paraphrase import normalise_command
+from mmframework.fileio import write_bytes_atomic
+
+if TYPE_CHECKING:
+    from mmframework.dataset import Record
+
+NOVELTY_FILE = "novelty.npz"
+ENCODER_NAME = "all-MiniLM-L6-v2 (packaged), mean pooling"
+_EMBED_BATCH = 64
+
+
+@lru_cache(maxsize=1)
+def _sentence_encoder() -> tuple[Any, Any]:
+    """The packaged MiniLM and its tokenizer, loaded once per process."""
+    from transformers import AutoTokenizer
+
+    from mmframework.planner.minilm_seq2seq import default_encoder_path, load_encoder
+
+    folder = default_encoder_path()
+    tokenizer = AutoTokenizer.from_pretrained(str(folder), local_files_only=True)
+    encoder = load_encoder(folder)
+    encoder.train(False)  # inference: no dropout
+    return tokenizer, encoder
+
+
+def embed_commands(commands: Sequence[str]) -> npt.NDArray[np.float32]:
+    """Mean-pooled, L2-normalised sentence embeddings of ``commands``, shape ``(n, 384)``."""
+    import torch
+
+    tokenizer, model = _sentence_encoder()
+    out: list[npt.NDArray[np.float32]] = []
+    with torch.inference_mode():
+        for start in range(0, len(commands), _EMBED_BATCH):
+            batch = [normalise_command(c) for c in commands[start : start + _EMBED_BATCH]]
+            enc = tokenizer(batch, padding=True, truncation=True, max_length=128, return_tensors="pt")
+            hidden = model(**enc).last_hidden_state
+            mask = enc["attention_mask"].unsqueeze(-1).to(hidden.dtype)
+            pooled = (hidden * mask).sum(1) / mask.sum(1).clamp(min=1.0)
+            out.append(torch.nn.functional.normalize(pooled, dim=-1).numpy().astype(np.float32))
+    if not out:
+        return np.zeros((0, 384), dtype=np.float32)
+    return np.concatenate(out)
+
+
+def training_commands(records: Iterable[Record]) -> list[str]:
+    """The distinct commands of the plan records (self-reflection records repeat their plan's command)."""
+    seen = dict.fromkeys(
+        normalise_command(r.command).lower() for r in records if r.prompt_type != "self_reflection" and r.command
+    )
+    return [c for c in seen if c]
+
+
+@dataclass(frozen=True)
+class NoveltyIndex:
+    """The training commands' embeddings, and the nearest-neighbour similarity of new commands to them."""
+
+    vectors: npt.NDArray[np.float32]
+
+    @classmethod
+    def build(cls, commands: Sequence[str]) -> NoveltyIndex:
+        """Embed ``commands`` (the training commands)."""
+        return cls(embed_commands(commands))
+
+    def similarity(self, commands: Sequence[str]) -> list[float]:
+        """Cosine similarity of each command to its nearest training command (0.0 with no training command)."""
+        if not commands:
+            return []
+        if len(self.vectors) == 0:
+            return [0.0] * len(commands)
+        queries = embed_commands(commands)
+        nearest = (queries @ self.vectors.T.astype(np.float32)).max(axis=1)
+        return [float(min(1.0, max(-1.0, s))) for s in nearest]
+
+    def save(self, directory: Path) -> Path:
+        """Write ``novelty.npz`` (float16: a few hundred kB for thousands of commands) atomically."""
+        buffer = io.BytesIO()
+        np.savez_compressed(buffer, vectors=self.vectors.astype(np.float16), encoder=np.array(ENCODER_NAME))
+        path = directory / NOVELTY_FILE
+        write_bytes_atomic(path, buffer.getvalue())
+        return path
+
+    @classmethod
+    def load(cls, directory: Path) -> NoveltyIndex | None:
+        """The stored index of a model folder, or None when absent or unreadable (then it is rebuilt)."""
+        path = directory / NOVELTY_FILE
+        try:
+            with np.load(path) as data:
+                if str(data["encoder"]) != ENCODER_NAME:
+                    return None
+                return cls(data["vectors"].astype(np.float32))
+        except (OSError, KeyError, ValueError):
+            return None
+
+
+def write_novelty_index(directory: Path, records: Iterable[Record]) -> Path:
+    """Embed the training commands of ``records`` and store them in the model folder (at training time)."""
+    return NoveltyIndex.build(training_commands(records)).save(directory)
+
+
+def novelty_index_for(directory: Path, training_records: Callable[[], Iterable[Record]]) -> NoveltyIndex:
+    """The novelty index stored in a model folder, else built from ``training_records()`` and cached there.
+
+    Args:
+        directory: The model folder.
+        training_records: Rebuilds the training split the model was trained on (called only when the
+            folder has no index: a model trained before novelty existed).
+    """
+    found = NoveltyIndex.load(directory)
+    if found is not None:
+        return found
+    index = NoveltyIndex.build(training_commands(training_records()))
+    with contextlib.suppress(OSError):  # a read-only model folder: use the index, rebuild it next time
+        index.save(directory)
+    return index
+
+
+__all__ = [
+    "NOVELTY_FILE",
+    "NoveltyIndex",
+    "embed_commands",
+    "novelty_index_for",
+    "training_commands",
+    "write_novelty_index",
+]

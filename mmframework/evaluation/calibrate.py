@@ -1,0 +1,94 @@
+"""``mmf calibrate``: fit the decision of a trained model on its validation split or a development set.
+
+The planner plans and scores every fitting example as ``mmf evaluate`` does (constrained decoding, full
+confidence, novelty); the plans that would run (not skip, no undeclared tag) fit the logistic of
+``confidence.fitting``, and the fit is stored in the model folder as ``decision.json``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+from mmframework.confidence.fitting import DEFAULT_NOVEL_SHARE, DEFAULT_TARGET_ERROR, FitExample, fit_decision
+from mmframework.evaluation.metrics import ExampleResult, plan_tags
+
+if TYPE_CHECKING:
+    from mmframework.confidence.decision import FittedDecision
+    from mmframework.confidence.novelty import NoveltyIndex
+    from mmframework.evaluation.runner import EvalItem, Progress
+    from mmframework.planner.backend import PlannerModel
+    from mmframework.plugins import PluginHost
+    from mmframework.spec.models import VehicleSpec
+
+
+def fitting_items(spec: VehicleSpec, host: PluginHost, *, dev_file: Path | None = None) -> tuple[list[EvalItem], str]:
+    """The development cases of ``dev_file``, else the validation split of the built dataset, and where from.
+
+    Args:
+        spec: The spec the model was trained from, with its training overrides applied.
+        host: Plugin host.
+        dev_file: A JSONL file of cases (``docs/test-file-format.md``); out-of-domain cases expect ``skip``.
+    """
+    from mmframework.evaluation.runner import items_from_cases, items_from_records
+
+    if dev_file is not None:
+        from mmframework.dataset import read_test_file
+
+        return items_from_cases(spec, read_test_file(dev_file, spec, host=host), host), str(dev_file)
+    from mmframework.dataset import build_dataset
+
+    data = build_dataset(spec, host=host)
+    return items_from_records(spec, data.val, host), f"validation split of the built dataset (seed {spec.dataset.seed})"
+
+
+def fit_examples(results: Sequence[ExampleResult], known_tags: Sequence[str], skip_tag: str) -> list[FitExample]:
+    """The scored results whose plan would run: not only skip, every tag declared."""
+    known = set(known_tags)
+    examples = []
+    for r in results:
+        tags = plan_tags(r.predicted)
+        if r.oc is None or r.src is None or not tags or any(t not in known for t in tags):
+            continue
+        if all(t == skip_tag for t in tags):
+            continue
+        examples.append(FitExample(r.oc, r.src, 1.0 if r.similarity is None else r.similarity, r.correct))
+    return examples
+
+
+def calibrate_planner(
+    spec: VehicleSpec,
+    planner: PlannerModel,
+    items: Sequence[EvalItem],
+    *,
+    host: PluginHost,
+    novelty: NoveltyIndex,
+    source: str,
+    target_error: float = DEFAULT_TARGET_ERROR,
+    novel_share: float = DEFAULT_NOVEL_SHARE,
+    seed: int = 0,
+    progress: Progress | None = None,
+) -> FittedDecision:
+    """Plan and score ``items``, then fit the decision on the plans that would run (not saved here)."""
+    from mmframework.confidence.scorer import output_tags
+    from mmframework.evaluation.runner import evaluate_items
+
+    results = evaluate_items(
+        spec,
+        planner,
+        items,
+        host=host,
+        confidence=True,
+        unconstrained=False,
+        seed=seed,
+        progress=progress,
+        novelty=novelty,
+    )
+    examples = fit_examples(results, output_tags(spec, host), spec.manager.skip_tag)
+    return fit_decision(
+        examples, fitted_on=source, target_error=target_error, novel_share=novel_share, beta=spec.confidence.beta
+    )
+
+
+__all__ = ["calibrate_planner", "fit_examples", "fitting_items"]
