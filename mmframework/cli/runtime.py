@@ -8,6 +8,8 @@ from typing import Annotated
 
 import typer
 
+from mmframework.errors import MmfError
+
 from .app import app, echo, host
 
 
@@ -31,18 +33,34 @@ def run_command(
     report: Annotated[Path | None, typer.Option(help="Where to write the session report JSON.")] = None,
     plot: Annotated[Path | None, typer.Option(help="Draw the mission map to this PNG (vehicles with a map).")] = None,
     realtime: Annotated[bool, typer.Option(help="Pace the simulation in wall-clock time.")] = False,
+    decision: Annotated[
+        str | None,
+        typer.Option(
+            help="Decision scheme instead of the spec's confidence.decision: 'thesis' or 'fitted' (`mmf calibrate`)."
+        ),
+    ] = None,
 ) -> None:
     """Run the mission manager: plan requests, ask when unsure, execute behavior trees, re-plan failures."""
     from mmframework.manager.script import load_script, run_script
     from mmframework.manager.session import SessionPaths, open_manager
 
+    if decision not in (None, "thesis", "fitted"):
+        raise MmfError(f"--decision: expected 'thesis' or 'fitted', got {decision!r}")
     h = host()
     loaded = load_script(script) if script is not None else None
     if loaded is not None and scenario is None and loaded.scenario is not None:
         scenario = (script.parent / loaded.scenario) if script is not None else None
     folder = session_dir or _default_session_dir(Path(vehicle).stem if vehicle.endswith(".yaml") else vehicle)
     manager = open_manager(
-        h, vehicle, session_dir=folder, scenario=scenario, seed=seed, resume=resume, score=confidence, realtime=realtime
+        h,
+        vehicle,
+        session_dir=folder,
+        scenario=scenario,
+        seed=seed,
+        resume=resume,
+        score=confidence,
+        realtime=realtime,
+        decision_scheme="fitted" if decision == "fitted" else "thesis" if decision == "thesis" else None,
     )
     try:
         if loaded is None:

@@ -47,7 +47,11 @@ def describe(event: ManagerEvent) -> str | None:
     d = event.data
     if event.kind == "plan":
         cs = f"  (OC {d['oc']:.0f}  SRC {d['src']:.0f}  CS {d['cs']:.0f})" if d.get("cs") is not None else ""
-        return f"plan [{d['prompt_kind']}]: {d['text']}{cs}"
+        decision = d.get("decision") or {}
+        action = f"  -> {decision['action']}" if decision.get("action") else ""
+        return f"plan [{d['prompt_kind']}]: {d['text']}{cs}{action}"
+    if event.kind == "confirm" and not d.get("run"):
+        return f"'{d['tag']}' dropped: not confirmed"
     if event.kind == "task_start":
         return f"> {d['tag']} ..."
     if event.kind == "task_result":

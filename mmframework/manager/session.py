@@ -14,7 +14,7 @@ from .session_log import SessionLog
 from .state import ManagerState
 
 if TYPE_CHECKING:
-    from mmframework.confidence.decision import DecisionPolicy
+    from mmframework.confidence.decision import DecisionPolicy, Scheme
     from mmframework.confidence.novelty import NoveltyIndex
     from mmframework.plugins import PluginHost
     from mmframework.spec.models import VehicleSpec
@@ -69,6 +69,7 @@ def open_manager(
     score: bool = True,
     realtime: bool = False,
     policy: DecisionPolicy | None = None,
+    decision_scheme: Scheme | None = None,
 ) -> MissionManager:
     """A manager over the vehicle's world, ready for commands.
 
@@ -85,11 +86,14 @@ def open_manager(
         realtime: pace the executor in wall-clock time.
         policy: how plans are decided; default what the spec's ``confidence.decision`` selects (for the
             trained planner, its model folder's fitted decision and novelty index).
+        decision_scheme: replaces the spec's ``confidence.decision`` (``mmf run --decision``).
     """
     from mmframework.bt.executor import Executor
     from mmframework.memory import MissionMemory
 
     spec = host.load_vehicle(vehicle)
+    if decision_scheme is not None:
+        spec = spec.model_copy(update={"confidence": spec.confidence.model_copy(update={"decision": decision_scheme})})
     if planner is None:
         from mmframework.confidence.decision import policy_for
         from mmframework.training import find_adapter, load_planner

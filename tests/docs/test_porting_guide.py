@@ -1,6 +1,6 @@
 """Every `mmf` command of docs/porting-guide.md exists with the options it uses; the fast ones really run.
 
-The slow ones (train, evaluate, run, suggest-examples) run with the same arguments, on the same example, in
+The slow ones (train, evaluate, calibrate, run, suggest-examples) run with the same arguments, on the same example, in
 tests/examples/test_hull_inspector_end_to_end.py.
 """
 
@@ -23,7 +23,7 @@ from mmframework.cli.app import app
 ROOT = Path(__file__).resolve().parents[2]
 GUIDE = ROOT / "docs" / "porting-guide.md"
 FAST = {"new-vehicle", "validate", "tree", "send", "build-dataset"}
-SLOW = {"train", "evaluate", "run", "suggest-examples"}
+SLOW = {"train", "evaluate", "run", "suggest-examples", "calibrate"}
 
 
 def guide_commands() -> list[list[str]]:

@@ -43,6 +43,12 @@ def test_hull_inspector_from_dataset_to_session(
     report = json.loads((tmp_path / "reports" / "hull_inspector" / "report.json").read_text())
     assert report["vehicle"] == "hull_inspector" and report["count"] == 12
 
+    assert "threshold" in mmf("calibrate", "hull_inspector", "--target-error", "0.01")
+    mmf("evaluate", "hull_inspector", "--decision", "fitted", "--out", "reports/hull_inspector-fitted")
+    fitted = json.loads((tmp_path / "reports" / "hull_inspector-fitted" / "report.json").read_text())
+    assert fitted["decisions"]["policy"]["scheme"] == "fitted"
+    assert all(r["decision"] in {"execute", "clarify", "skip"} for r in fitted["results"])
+
     out = mmf("run", "hull_inspector", "--script", str(SCRIPT), "--session-dir", "sessions/hull_inspector")
     assert "SESSION REPORT: hull inspection" in out
     session = json.loads((tmp_path / "sessions" / "hull_inspector" / "report.json").read_text())
