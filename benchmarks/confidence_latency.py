@@ -1,4 +1,4 @@
-"""Latency of one plan with full confidence (1 plan + 7 OC plans + 5 SRC answers, 3 generate calls).
+"""Latency of one plan with full confidence (1 plan + 7 OC plans + 5 SRC answers, 3 generate calls) and novelty.
 
 Run alone (other torch processes on the 2 cores distort every number):
 
@@ -6,8 +6,10 @@ Run alone (other torch processes on the 2 cores distort every number):
 
 Uses the vehicle's trained model when one is cached; otherwise trains a small one of the toy test
 vehicle with the embedded default backend (``--epochs``, ``--examples-per-batch``) into a temporary
-cache. Prints median and p95 latency with and without confidence, generate calls per request and
-peak RSS.
+cache. Prints median and p95 latency of the plan alone, with confidence, and with confidence, the
+novelty signal (the command's MiniLM embedding against the training commands) and the manager's decision,
+plus generate calls per request and peak RSS. The target of issue 26 is a median of at most 300 ms for the
+last row.
 """
 
 from __future__ import annotations
@@ -59,7 +61,9 @@ def main() -> int:
     import torch
 
     torch.set_num_threads(args.threads)
-    from mmframework.confidence.scorer import plan_command
+    from mmframework.confidence.decision import decide, thesis_policy
+    from mmframework.confidence.scorer import output_tags, plan_command
+    from mmframework.manager.session import model_novelty
     from mmframework.memory import MissionMemory
     from mmframework.plugins import make_host
     from mmframework.training import TrainOverrides, backend_for, find_adapter, load_planner, train_vehicle
@@ -80,6 +84,10 @@ def main() -> int:
                 spec, host, overrides=TrainOverrides(epochs=args.epochs, examples_per_batch=args.examples_per_batch)
             )
     inner = backend_for(spec, host).load(args.adapter) if args.adapter else load_planner(spec, host)
+    folder = args.adapter or find_adapter(spec)
+    novelty = model_novelty(spec, host, folder)  # computed and cached once when the folder lacks it
+    policy = thesis_policy(spec)
+    known = set(output_tags(spec, host))
     planner = CountingPlanner(inner)
     from mmframework.dataset import build_dataset
 
@@ -91,14 +99,21 @@ def main() -> int:
     # warm-up: first calls allocate buffers and load kernels
     for r in requests[:3]:
         plan_command(spec, planner, MissionMemory(spec, dict(r.memory)), r.command, host=host)
+        novelty.similarity([r.command])
     rows = {}
-    for label, confidence in (("plan only", False), ("plan + confidence", True)):
+    modes = (("plan only", False, False), ("plan + confidence", True, False), ("+ novelty, decision", True, True))
+    for label, confidence, with_novelty in modes:
         times = []
         planner.calls = 0
         for i, r in enumerate(requests):
             memory = MissionMemory(spec, dict(r.memory))
             started = time.perf_counter()
-            plan_command(spec, planner, memory, r.command, host=host, confidence=confidence, seed=i)
+            scored = plan_command(spec, planner, memory, r.command, host=host, confidence=confidence, seed=i)
+            if with_novelty and scored.confidence is not None:
+                similarity = novelty.similarity([scored.command])[0]
+                tags = [t for t in scored.plan.split(", ") if t]
+                c = scored.confidence
+                decide(tags, [t for t in tags if t not in known], policy, oc=c.oc, src=c.src, similarity=similarity)
             times.append(1000 * (time.perf_counter() - started))
         rows[label] = (statistics.median(times), percentile(times, 0.95), planner.calls / len(requests))
     rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
@@ -106,9 +121,10 @@ def main() -> int:
         f"vehicle {spec.vehicle.name}, backend {spec.model.backend}, {args.requests} requests, "
         f"{torch.get_num_threads()} torch threads"
     )
-    print(f"{'':<20}{'median ms':>10}{'p95 ms':>10}{'generate calls':>16}")
+    print(f"training commands in the novelty index: {len(novelty.vectors)}")
+    print(f"{'':<22}{'median ms':>10}{'p95 ms':>10}{'generate calls':>16}")
     for label, (median, p95, calls) in rows.items():
-        print(f"{label:<20}{median:>10.1f}{p95:>10.1f}{calls:>16.1f}")
+        print(f"{label:<22}{median:>10.1f}{p95:>10.1f}{calls:>16.1f}")
     print(f"peak RSS {rss:.0f} MB")
     return 0
 

@@ -164,7 +164,8 @@ def drop_manager_only_fields(data: dict[str, Any]) -> None:
     """Remove fields that only steer the manager's decision from a spec dump, so they never change the hash."""
     for operation in data.get("operations", []):
         operation.pop("confirm", None)
-    data.get("confidence", {}).pop("decision", None)
+    for name in ("decision", "fit_on"):
+        data.get("confidence", {}).pop(name, None)
 
 
 def cache_root() -> Path:

@@ -87,7 +87,8 @@ def train_command(
     ] = None,
     seed: Annotated[int | None, typer.Option("--seed", help="Override model.training.seed.")] = None,
 ) -> None:
-    """Fine-tune the vehicle's planner; a no-op when a model of the same spec and dataset exists."""
+    """Fine-tune the vehicle's planner (and fit its decision when the spec asks); a no-op when it is cached."""
+    from mmframework.confidence.decision import DECISION_FILE
     from mmframework.training import TrainOverrides, format_params, train_vehicle
 
     h = host()
@@ -147,6 +148,13 @@ def train_command(
         )
     if outcome.curves is not None:
         echo(f"training curves: {outcome.curves}")
+    if spec.confidence.decision == "fitted" and not (outcome.adapter_dir / DECISION_FILE).is_file():
+        from mmframework.training import load_planner
+
+        echo("")
+        echo("confidence.decision is 'fitted': fitting the decision (mmf calibrate)")
+        planner = load_planner(spec, h, adapter=outcome.adapter_dir)
+        _fit_and_report(h, spec, planner, outcome.adapter_dir, _spec_dev_set(h, vehicle, spec))
 
 
 def _load(vehicle: str, adapter: Path | None) -> tuple[Any, Any, Any]:
@@ -340,7 +348,9 @@ def calibrate_command(
     dev: Annotated[
         Path | None,
         typer.Option(
-            "--dev", help="Development cases (JSONL; out-of-domain ones expect skip); default the validation split."
+            "--dev",
+            help="Development cases (JSONL; out-of-domain ones expect skip); default the spec's "
+            "confidence.fit_on, else the validation split.",
         ),
     ] = None,
     target_error: Annotated[
@@ -360,12 +370,36 @@ def calibrate_command(
 
     `confidence.decision: fitted` in the spec (or `--decision fitted` on plan and evaluate) then uses it.
     """
+    h, spec, planner = _load(vehicle, adapter)
+    folder = _model_folder(spec, adapter)
+    dev = dev or _spec_dev_set(h, vehicle, spec)
+    _fit_and_report(h, spec, planner, folder, dev, target_error=target_error, novel_share=novel_share, seed=seed)
+
+
+def _spec_dev_set(h: Any, vehicle: str, spec: Any) -> Path | None:
+    """The spec's ``confidence.fit_on``, relative to the spec file (None: fit on the validation split)."""
+    if spec.confidence.fit_on is None:
+        return None
+    path: Path = h.spec_path(vehicle).parent / spec.confidence.fit_on
+    return path
+
+
+def _fit_and_report(
+    h: Any,
+    spec: Any,
+    planner: Any,
+    folder: Path,
+    dev: Path | None,
+    *,
+    target_error: float = 0.01,
+    novel_share: float = 0.02,
+    seed: int = 0,
+) -> None:
+    """Fit the decision of the model in ``folder``, write ``decision.json`` there and print what it does."""
     from mmframework.evaluation.calibrate import calibrate_planner, fitting_items
     from mmframework.manager.session import model_novelty
     from mmframework.training import apply_overrides, read_metadata, trained_overrides
 
-    h, spec, planner = _load(vehicle, adapter)
-    folder = _model_folder(spec, adapter)
     data_spec = apply_overrides(spec, trained_overrides(read_metadata(folder)))
     items, source = fitting_items(data_spec, h, dev_file=dev)
     if not items:

@@ -404,6 +404,11 @@ class ConfidenceSpec(StrictModel):
         "the logistic calibration of OC, SRC and novelty that `mmf calibrate` stored with the model, with its "
         "own threshold and novelty limit (docs/confidence.md).",
     )
+    fit_on: str | None = Field(
+        None,
+        description="Development cases (JSONL, relative to the spec file) the fitted decision is fitted on by "
+        "`mmf calibrate` and, with decision 'fitted', after `mmf train`; null fits on the validation split.",
+    )
     paraphraser: str = Field("lexical", description="Registered paraphraser name.")
     synonyms: dict[str, list[str]] = Field(default_factory=dict, description="Word or phrase to alternatives.")
     fillers: list[str] = Field(

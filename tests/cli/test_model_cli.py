@@ -186,3 +186,54 @@ def test_the_epoch_table_shows_plan_accuracy_and_a_dash_for_older_histories() ->
     lines = epoch_table([{**row, "plan_accuracy": 0.875}, {**row, "epoch": 2}]).splitlines()
     assert lines[0].split()[-2:] == ["Plan", "Accuracy"]
     assert lines[1].split()[-2:] == ["0.8000", "0.8750"] and lines[2].split()[-2:] == ["0.8000", "-"]
+
+
+def test_plan_json_shows_the_decision_and_its_reasons(mmf) -> None:  # type: ignore[no-untyped-def]
+    assert mmf("train", "toy_gate")[0] == 0
+    code, out, _ = mmf("plan", "toy_gate", "surface", "--confidence", "--json")
+    assert code == 0
+    data = json.loads(out)
+    assert data["decision"] in {"execute", "clarify", "skip"}
+    assert data["decision_scheme"] == "thesis" and data["decision_threshold"] == 50.0
+    assert data["decision_score"] == pytest.approx(data["cs"])
+    assert all({"code", "text"} == set(r) for r in data["reasons"])
+    assert 0.99 <= data["similarity"] <= 1.0  # "surface" is a training command
+    code, out, _ = mmf("plan", "toy_gate", "what is the weather like tomorrow", "--json")
+    assert json.loads(out)["similarity"] < 0.6
+
+
+def test_calibrate_stores_the_fit_that_plan_and_evaluate_use(mmf, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    assert mmf("train", "toy_gate")[0] == 0
+    code, _, err = mmf("plan", "toy_gate", "surface", "--decision", "fitted")
+    assert code == 1 and "run `mmf calibrate toy_gate`" in err
+    code, out, _ = mmf("calibrate", "toy_gate")
+    assert code == 0, out
+    assert "fitted on" in out and "validation split" in out and "decision.json" in out
+    (folder,) = (tmp_path / "cache").glob("toy_gate-*")
+    fit = json.loads((folder / "decision.json").read_text())
+    assert fit["features"] == ["oc", "src", "similarity"] and len(fit["weights"]) == 4
+    code, out, _ = mmf("plan", "toy_gate", "surface", "--confidence", "--json", "--decision", "fitted")
+    assert code == 0 and json.loads(out)["decision_threshold"] == pytest.approx(fit["threshold"])
+    code, _, _ = mmf("evaluate", "toy_gate", "--decision", "fitted", "--out", str(tmp_path / "report"))
+    report = json.loads((tmp_path / "report" / "report.json").read_text())
+    assert code == 0 and report["decisions"]["policy"]["scheme"] == "fitted"
+    assert all(r["decision"] in {"execute", "clarify", "skip"} for r in report["results"])
+    assert "## DECISIONS" in (tmp_path / "report" / "report.md").read_text()
+
+
+def test_train_fits_the_decision_when_the_spec_asks(mmf, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    data = yaml.safe_load(TOY_SPEC.read_text())
+    data["confidence"] |= {"decision": "fitted", "fit_on": "dev.jsonl"}
+    spec = tmp_path / "fitted_toy.yaml"
+    spec.write_text(yaml.safe_dump(data))
+    dev = [
+        {"command": "surface", "expected": ["surface"]},
+        {"command": "catch the ring", "expected": ["catch ring"]},
+        {"command": "tell me a joke", "expected": ["skip"]},
+    ]
+    (tmp_path / "dev.jsonl").write_text("".join(json.dumps(c) + "\n" for c in dev))
+    code, out, err = mmf("train", str(spec))
+    assert code == 0, err
+    assert "fitting the decision" in out and "dev.jsonl" in out
+    code, out, _ = mmf("plan", str(spec), "surface", "--confidence", "--json")
+    assert code == 0 and json.loads(out)["decision_scheme"] == "fitted"
