@@ -49,6 +49,7 @@ models trained while it existed keep their folder."""
 def spec_hash(spec: VehicleSpec) -> str:
     """sha256 of the spec's canonical JSON (sorted keys, no spaces), without ``UNTRAINED_SECTIONS``."""
     data = spec.model_dump(mode="json", exclude=set(UNTRAINED_SECTIONS))
+    drop_manager_only_fields(data)
     # An empty field added after models were trained must not orphan them.
     for *parents, name in LATER_OPTIONAL_FIELDS:
         section = data
@@ -63,6 +64,14 @@ def spec_hash(spec: VehicleSpec) -> str:
         section[name] = value
     text = json.dumps(data, sort_keys=True, separators=(",", ":"), ensure_ascii=False)
     return hashlib.sha256(text.encode("utf-8")).hexdigest()
+
+
+def drop_manager_only_fields(data: dict[str, Any]) -> None:
+    """Remove fields that only steer the manager's decision from a spec dump, so they never change the hash."""
+    for operation in data.get("operations", []):
+        operation.pop("confirm", None)
+    for name in ("decision", "fit_on"):
+        data.get("confidence", {}).pop(name, None)
 
 
 def cache_root() -> Path:

@@ -36,6 +36,7 @@ from mmframework.store import (
 )
 
 if TYPE_CHECKING:
+    from mmframework.confidence.novelty import NoveltyIndex
     from mmframework.dataset import Dataset, Record
     from mmframework.plugins import PluginHost
     from mmframework.spec.models import VehicleSpec
@@ -295,6 +296,7 @@ def _train_unlocked(
     target = adapter_dir(effective, digest, root)
     existing = read_metadata(target)
     if existing is not None and not force:
+        model_novelty(spec, host, target)  # a model trained before novelty existed gets its index now
         return TrainOutcome(target, False, existing)
     settings = train_settings(effective, host)
     records = data.train
@@ -345,6 +347,9 @@ def _train_unlocked(
     }
     if refit:
         metadata["refit"] = refit
+    from mmframework.confidence.novelty import write_novelty_index
+
+    write_novelty_index(target, data.train)  # before the metadata, which marks the folder complete
     write_json_atomic(target / METADATA_FILE, metadata)
     outcome = TrainOutcome(target, True, metadata, result)
     if on_trained is not None:
@@ -387,3 +392,19 @@ __all__ = [
     "trained_overrides",
     "with_training",
 ]
+
+
+def model_novelty(spec: VehicleSpec, host: PluginHost, folder: Path) -> NoveltyIndex:
+    """The novelty index of the model in ``folder``; a model trained before novelty existed gets it now.
+
+    Its training split is rebuilt as the model was trained (the overrides in its metadata), so the index is
+    the one training would have stored.
+    """
+    from mmframework.confidence.novelty import novelty_index_for
+    from mmframework.dataset import build_dataset
+
+    def training_records() -> list[Record]:
+        trained = apply_overrides(spec, trained_overrides(read_metadata(folder)))
+        return list(build_dataset(trained, host=host).train)
+
+    return novelty_index_for(folder, training_records)

@@ -5,7 +5,7 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 from mmframework.fileio import FileLock
 
@@ -16,7 +16,10 @@ from .session_log import SessionLog
 from .state import ManagerState
 
 if TYPE_CHECKING:
+    from mmframework.confidence.decision import DecisionPolicy, Scheme
+    from mmframework.confidence.novelty import NoveltyIndex
     from mmframework.plugins import PluginHost
+    from mmframework.spec.models import VehicleSpec
 
 
 @dataclass(frozen=True)
@@ -54,6 +57,8 @@ def open_manager(
     resume: bool = False,
     score: bool = True,
     realtime: bool = False,
+    policy: DecisionPolicy | None = None,
+    decision_scheme: Scheme | None = None,
 ) -> MissionManager:
     """A manager over the vehicle's world, ready for commands.
 
@@ -68,6 +73,9 @@ def open_manager(
         resume: restore memory, completed tasks and the queue saved in ``session_dir``.
         score: compute confidence.
         realtime: pace the executor in wall-clock time.
+        policy: how plans are decided; default what the spec's ``confidence.decision`` selects (for the
+            trained planner, its model folder's fitted decision and novelty index).
+        decision_scheme: replaces the spec's ``confidence.decision`` (``mmf run --decision``).
 
     Raises:
         InUseError: another process holds the session folder (its ``session.lock``); the lock is released
@@ -77,7 +85,9 @@ def open_manager(
     # One process per session folder: a second `mmf run --resume` would interleave the log and the state.
     lock = FileLock(paths.lock, f"session {session_dir}").acquire()
     try:
-        manager = _assemble(host, vehicle, paths, operator, planner, scenario, seed, resume, score, realtime)
+        manager = _assemble(
+            host, vehicle, paths, operator, planner, scenario, seed, resume, score, realtime, policy, decision_scheme
+        )
     except BaseException:
         lock.release()
         raise
@@ -96,16 +106,31 @@ def _assemble(
     resume: bool,
     score: bool,
     realtime: bool,
+    policy: DecisionPolicy | None,
+    decision_scheme: Scheme | None,
 ) -> MissionManager:
     from mmframework.bt.executor import Executor
     from mmframework.memory import MissionMemory
 
     spec = host.load_vehicle(vehicle)
+    if decision_scheme is not None:
+        spec = spec.model_copy(update={"confidence": spec.confidence.model_copy(update={"decision": decision_scheme})})
     saved = ManagerState.load(paths.state) if resume else None  # a broken state file fails before the model loads
     if planner is None:
-        from mmframework.store import load_planner
+        from mmframework.confidence.decision import policy_for
+        from mmframework.confidence.novelty import stored_novelty_index
+        from mmframework.store import find_adapter, load_planner
 
-        planner = ModelPlanner(spec, host, load_planner(spec, host), seed=seed)
+        folder = find_adapter(spec)
+        model = load_planner(spec, host, adapter=folder)
+        assert folder is not None  # load_planner found the folder, or raised
+        novelty = stored_novelty_index(folder, spec.vehicle.name)
+        planner = ModelPlanner(spec, host, model, seed=seed, novelty=novelty)
+        policy = policy or policy_for(spec, folder)
+    elif policy is None:
+        from mmframework.confidence.decision import policy_for
+
+        policy = policy_for(spec, None)
     world = host.make_world(spec, scenario, seed)
     memory = MissionMemory(spec)
     executor = Executor(spec, host, world, memory, realtime=realtime)
@@ -121,6 +146,7 @@ def _assemble(
         log=SessionLog(paths.log),
         state_path=paths.state,
         score=score,
+        policy=policy,
     )
     if saved is not None:
         try:

@@ -19,7 +19,7 @@ import os, time
 from pathlib import Path
 
 import mmframework
-from mmframework.confidence.testing import LookupBackend
+from mmframework.testing.lookup import LookupBackend
 
 
 @mmframework.hookimpl
@@ -37,7 +37,7 @@ def observe_manager_event(event):
 
 
 def _lookup_model(folder: Path, plugins: Path) -> Path:
-    from mmframework.confidence.testing import LookupBackend
+    from mmframework.testing.lookup import LookupBackend
     from mmframework.dataset import build_dataset
     from mmframework.plugins import make_host
     from mmframework.training import spec_hash, to_train_examples, train_settings

@@ -25,7 +25,7 @@ import os, time
 from pathlib import Path
 
 import mmframework
-from mmframework.confidence.testing import LookupBackend
+from mmframework.testing.lookup import LookupBackend
 
 
 class PausingLookup(LookupBackend):

@@ -28,7 +28,7 @@ PLUGIN = f"""
 from pathlib import Path
 
 import mmframework
-from mmframework.confidence.testing import LookupBackend
+from mmframework.testing.lookup import LookupBackend
 
 
 @mmframework.hookimpl

@@ -3,7 +3,7 @@ vehicle:
   name: rami_poc
   description: Proof-of-concept vehicle for the RAMI 2025 tasks (thesis section 5).
 
-# The 12 operations of thesis 5.1.1, plus `clear memory` and `skip`.
+# The 12 operations of thesis 5.1.1, plus `clear memory` (which always asks first) and `skip`.
 operations:
   - tag: acquire target
     description: activates the receiver and processes the received waypoint
@@ -46,6 +46,7 @@ operations:
   - tag: clear memory
     description: resets the mission memory to its defaults
     subtree: clear_memory
+    confirm: true  # erases what the mission has found: the manager always asks before it runs
   - tag: skip
     description: does nothing; the request cannot be served
     subtree: null
@@ -207,6 +208,19 @@ dataset:
         - "I would like the vehicle at the destination point"
         - "can you bring the AUV to the target location"
         - "the waypoint has to be reached before anything else, so head there now"
+        # Issue 26: a blind writer's phrasings (docs/train-phrasings-brief.md), filtered
+        - "Go to the waypoint the drone just sent."
+        - "head to the target coordinates from the UAV"
+        - "Please navigate to the received destination."
+        - "The UAV has transmitted a goal position, could you drive there?"
+        - "waypoint received, go"
+        - "Move to the coordinates we got from the receiver."
+        - "can u pls go to the target the drone gaev us"
+        - "Reach the waypoint."
+        - "The aerial drone spotted something and sent us its coordinates, take the robot to that destination."
+        - "Proceed to the goal point provided by the receiver, please."
+        - "navigate to teh waypoint from the drone asap"
+        - "We just got new target coordinates over the radio link, head over there and wait."
       test:
         - acquire the externally transmitted coordinates and then bring the vehicle to that exact spot
         - the destination has been broadcast by the surface team, proceed there without delay
@@ -262,6 +276,19 @@ dataset:
         - "cruise through the gate"
         - "slip through the buoy gate"
         - "execute the pass through the gate"
+        # Issue 26: a blind writer's phrasings (docs/train-phrasings-brief.md), filtered
+        - "Pass through the gate."
+        - "Go between the two yellow buoys."
+        - "Cross the gate, please."
+        - "Could you swim through the gate made of the yellow buoys?"
+        - "drive thru the gate"
+        - "Navigate between the yellow buoys to the other side."
+        - "The gate is right ahead of you, go across it."
+        - "pass betwen the two yellow buoys"
+        - "Thread the robot through the middle of the buoy gate."
+        - "Once you're lined up, go straight through the gate and keep going."
+        - "gate crossing now pls"
+        - "Head through the opening between both buoys of the gate."
       test:
         - execute gate transit with both reference positions maintained in visual acquisition
         - proceed through the gate aperture maintaining equidistant spacing from the flanking posts
@@ -315,6 +342,19 @@ dataset:
         - "we have to know where the gate is, so locate the yellow buoys that define it"
         - "find the yellow buoy pair"
         - "go and find the gate buoys"
+        # Issue 26: a blind writer's phrasings (docs/train-phrasings-brief.md), filtered
+        - "Find the gate buoys but don't cross yet."
+        - "Locate the two yellow buoys of the gate."
+        - "Just look for the gate, do not pass through it."
+        - "where are the yellow buoys? find them"
+        - "Search for the gate's buoys and report back."
+        - "Could you spot the two yellow buoys forming the gate? Stay on this side."
+        - "detect the gate, no crossing"
+        - "Identify where the gate buoys are, we'll decide on crossing later."
+        - "find the yelow buoys of teh gate"
+        - "Before anything else, I just want to know the position of the gate."
+        - "Look around for the gate's two buoys and hold position once you see them."
+        - "Scan for the yellow buoys only."
       test:
         - before any crossing is attempted, establish where the two yellow buoys of the gate are
         - the gate posts are yellow floats, I need both of them located but do not go through
@@ -368,6 +408,19 @@ dataset:
         - "go exploring around"
         - "scout the surroundings"
         - "survey the surroundings to pick up points of interest"
+        # Issue 26: a blind writer's phrasings (docs/train-phrasings-brief.md), filtered
+        - "Look around for anything interesting."
+        - "Survey your surroundings."
+        - "Do a general survey and tell me what objects you see."
+        - "scan around and report interesting stuff"
+        - "Could you take a look around and see if there's anything worth checking?"
+        - "Explore the surroundings for interesting objects, please."
+        - "look arund"
+        - "Perform a generic survey of the environment."
+        - "We don't know what's down there yet, so do a sweep of the surroundings and flag any objects of interest."
+        - "Check what's around you."
+        - "survey nearby for intresting objects"
+        - "Have a look at the surroundings and note anything unusual."
       test:
         - conduct a broad sweep of the surroundings and note anything that looks interesting
         - perform a generic reconnaissance pattern, collecting points of interest as you go
@@ -423,6 +476,19 @@ dataset:
         - "sketch a map of the area with the coloured buoys"
         - "map the buoy area so we know where each coloured buoy is"
         - "map the area containing the coloured buoys"
+        # Issue 26: a blind writer's phrasings (docs/train-phrasings-brief.md), filtered
+        - "Map the buoy area."
+        - "Go through the buoy area and verify each potential buoy."
+        - "Check every potential buoy in the area and react to it."
+        - "map buoys"
+        - "Please map the area with the buoys and confirm which ones are real."
+        - "Visit each candidate buoy the survey found and verify it."
+        - "The survey found some potential buoys, go verify them one by one."
+        - "Could you map out the buoy area for me?"
+        - "map teh buoy area"
+        - "Inspect the buoy area and deal with each buoy you confirm."
+        - "verify all the potential buoys in the area pls"
+        - "Head to the buoy area, check each object the survey flagged, and respond acordingly."
       test:
         - the buoy area needs to be charted in detail, classify every potential buoy you come across
         - put together a map of the zone where the buoys are expected to be
@@ -476,6 +542,19 @@ dataset:
         - "please search for the pipeline we were assigned"
         - "look for the pipeline whose console shows the given id"
         - "pinpoint the pipeline"
+        # Issue 26: a blind writer's phrasings (docs/train-phrasings-brief.md), filtered
+        - "Find the pipeline."
+        - "Locate the pipeline structure with ID 4."
+        - "Look for pipeline number 7 and stop there."
+        - "find pipeline id 12"
+        - "Please search for the pipeline with the ID on the console marker, nothing else."
+        - "Can you find the pipeline structure with the ID we gave you?"
+        - "Locate pipeline 3, just find it, no inspection."
+        - "where is the pipeline? go find it"
+        - "Search the course for the pipeline labelled 21."
+        - "fnd the pipeline with identifier 5"
+        - "We need pipeline 9, find it and hold position next to it."
+        - "Just get me to the pipeline structure, don't touch anything."
       test:
         - somewhere on the seabed there is a pipeline structure, get it located
         - the pipeline with the assigned id must be found before anything else
@@ -529,6 +608,19 @@ dataset:
         - "find the damage on the yellow pipes"
         - "run the yellow pipe check"
         - "verify whether one of the pipes is damaged"
+        # Issue 26: a blind writer's phrasings (docs/train-phrasings-brief.md), filtered
+        - "Inspect the yellow pipes for damage."
+        - "Check the pipes."
+        - "Look over each yellow pipe and find the damaged one."
+        - "which pipe is damaged? check them"
+        - "Please inspect all the pipes of the pipeline and report the damage."
+        - "Find the pipe with the red marker."
+        - "check pipes for damage"
+        - "Could you go along the yellow pipes and tell me which one is broken?"
+        - "Examine the pipeline's pipes to locate the damaged section."
+        - "insepct the yellow pipes"
+        - "Look for damage on the pipes."
+        - "We've reached the structure, now check every yellow pipe and identify the damaged one."
       test:
         - are any of the yellow pipes broken? look them over for the red damage marker
         - give the pipes of the structure a careful once-over for signs of damage
@@ -582,6 +674,18 @@ dataset:
         - "shut the valve now"
         - "we have to isolate the damaged pipe, so close its valve while staying in contact with it"
         - "twist the valve off"
+        # Issue 26: a blind writer's phrasings (docs/train-phrasings-brief.md), filtered
+        - "Close the valve."
+        - "Shut the valve on the damaged pipe."
+        - "Please turn the valve off."
+        - "Could you close the valve of the broken pipe?"
+        - "Turn the valve until it's closed."
+        - "Shut off the valve on the pipe with the red marker."
+        - "The damaged pipe is leaking, close its valve now."
+        - "clsoe the valve pls"
+        - "Rotate the valve to the closed position."
+        - "Go to the valve and shut it."
+        - "Once you're at the damaged pipe, close the valve there."
       test:
         - the valve must be shut, do it on the pipe that carries the damage
         - I want that valve closed right away so the leak stops
@@ -635,6 +739,18 @@ dataset:
         - "detach the ring from its housing"
         - "snag the ring"
         - "catch the ring next to the damaged pipe"
+        # Issue 26: a blind writer's phrasings (docs/train-phrasings-brief.md), filtered
+        - "Catch the ring."
+        - "Remove the ring from the damaged pipe."
+        - "Grab the ring but stay underwater."
+        - "take the ring off the pipe"
+        - "Please pick up the ring from the damaged pipe and hold position."
+        - "Could you catch the ring? Don't surface yet."
+        - "Remove the ring and remain at depth."
+        - "Detach the ring from the pipe with the red marker."
+        - "grab teh ring, stay down"
+        - "Take the ring off the broken pipe but keep the robot submerged."
+        - "Pull the ring off the pipe."
       test:
         - the ring sitting on the damaged pipe, I want it in your gripper
         - go and get hold of that ring, remove it from its housing
@@ -688,6 +804,19 @@ dataset:
         - "take the ring and float up"
         - "we need the ring on the surface, so catch it and ascend"
         - "bring the ring back to the surface with you"
+        # Issue 26: a blind writer's phrasings (docs/train-phrasings-brief.md), filtered
+        - "Bring the ring to the surface."
+        - "Catch the ring and surface with it."
+        - "Get the ring and come up."
+        - "ring to surface"
+        - "Please remove the ring from the damaged pipe and bring it up."
+        - "Could you grab the ring and emerge with it?"
+        - "Bring the ring up."
+        - "Retrieve the ring and return it to the surface."
+        - "take the ring and surfcae"
+        - "Pick up the ring off the pipe and carry it up to us."
+        - "Fetch the ring and bring it topside."
+        - "Once you've got the ring off the broken pipe, bring it up to the surface."
       test:
         - I want the ring up here with me on the boat
         - ring to the top, please, and do not drop it on the way
@@ -741,6 +870,17 @@ dataset:
         - "resurface now"
         - "get back to the surface"
         - "time to surface"
+        # Issue 26: a blind writer's phrasings (docs/train-phrasings-brief.md), filtered
+        - "Surface."
+        - "Come up to the surface."
+        - "Emerge, please."
+        - "Return to the surface now."
+        - "Could you surface the robot?"
+        - "Ascend to the surface."
+        - "Mission's over, come back up."
+        - "surfce now"
+        - "Bring the robot up to the surface."
+        - "We need to see you, please surface."
       test:
         - time to come up for air, end the dive
         - I want you topside now
@@ -794,6 +934,19 @@ dataset:
         - "detect the markers on the main pipe"
         - "inspect the main pipe from one end to the other"
         - "we need to know the state of the main pipe, so follow it and check every marker"
+        # Issue 26: a blind writer's phrasings (docs/train-phrasings-brief.md), filtered
+        - "Inspect the main pipe."
+        - "Check the main pipe and read the markers."
+        - "Read the coloured markers on the main pipe."
+        - "main pipe check"
+        - "Please go along the main pipe and tell me the marker colours."
+        - "Could you inspect the main pipe?"
+        - "What colours are the markers on the main pipe?"
+        - "Follow the main pipe and read its markers."
+        - "inspcet the main pipe"
+        - "Survey the main pipe and report each marker."
+        - "Look at the main pipe's markers."
+        - "Head over to the main pipe, inspect it and read off the markers in order."
       test:
         - how is the main pipe doing? follow it and read its coloured marker
         - give the main pipe an inspection from one end to the other
@@ -842,6 +995,19 @@ dataset:
         - "we are starting a new run, so clear the memory and forget all previous findings"
         - "reinitialize the memory"
         - "discard the current memory"
+        # Issue 26: a blind writer's phrasings (docs/train-phrasings-brief.md), filtered
+        - "Clear the memory."
+        - "Reset the mission memory."
+        - "Wipe your memory."
+        - "reset"
+        - "Please clear the robot's mission memory."
+        - "Could you forget all previous missions?"
+        - "Erase the mission memory and start fresh."
+        - "clear memroy"
+        - "Start over from scratch, reset your memory."
+        - "Delete everything stored in the mission memory."
+        - "Flush the memory."
+        - "Forget what you've done so far."
       test:
         - start again from a blank memory
         - forget what you know so far
@@ -896,6 +1062,146 @@ dataset:
         - "translate this message into french"
         - "tow the boat back to the harbour"
         - "please open the hatch"
+        # Issue 26: a blind writer's requests of six kinds (docs/train-phrasings-brief.md), filtered
+        - "How's the weather today?"
+        - "Tell me a joke."
+        - "Are you happy down there?"
+        - "Did you see the football match last night?"
+        - "What's in the news today?"
+        - "Do you ever get lonely underwater?"
+        - "How are you feeling?"
+        - "Is it going to rain this afternoon?"
+        - "What's your favourite colour?"
+        - "Who won the election?"
+        - "Do robots dream?"
+        - "I had a terrible coffee this morning."
+        - "What do you think about the new season of that series?"
+        - "Are you cold in the water?"
+        - "tell me something funny"
+        - "What's the temperature outside?"
+        - "my cat knocked my laptop off the desk again lol"
+        - "Are you tired after all that work?"
+        - "what time is it in Tokyo"
+        - "Can you sing me a song?"
+        - "Honestly, do you enjoy your job?"
+        - "Is it windy up on deck?"
+        - "Any plans for the weekend, RAMI?"
+        - "Do you have a name you like better than RAMI?"
+        - "thanks"
+        - "hello"
+        - "okay cool"
+        - "thank you very much"
+        - "hi there"
+        - "uh"
+        - "sure"
+        - "alright"
+        - "good morning"
+        - "great job"
+        - "cheers"
+        - "fine"
+        - "one sec"
+        - "nice"
+        - "bye"
+        - "oh well"
+        - "ok ok I see"
+        - "Drone, fly higher and take another picture."
+        - "Tell the surface boat to return to the harbour."
+        - "Crane operator, lift the container onto the deck."
+        - "Roomba, vacuum the living room."
+        - "Start the car and warm up the engine."
+        - "Ask the crew to prepare lunch."
+        - "Print the mission report on the office printer."
+        - "UAV, land on the platform."
+        - "Have the support vessel move 50 metres north."
+        - "Turn on the lights in the control room."
+        - "Captain, please steer the ship to port."
+        - "Let the diver know it's time to come back."
+        - "Boat, drop the anchor."
+        - "Fridge, order more milk."
+        - "Email the results to the team leader."
+        - "Drone, scan the shoreline for the next ten minutes."
+        - "dishwasher start the eco program"
+        - "Can the other team's AUV move out of our way?"
+        - "Set the thermostat to 21 degrees."
+        - "Ask the ROV pilot to switch cameras."
+        - "Hey smart speaker, play some music."
+        - "Deckhand, coil the tether rope."
+        - "Tell the ship's crane to lower the recovery cage."
+        - "Call the harbour master and ask about the tide."
+        - "Make the UAV hover over the gate and stream video to the laptop."
+        - "Take a water sample at 5 metres depth."
+        - "Dock at the charging station."
+        - "Tow the broken kayak back to shore."
+        - "Collect sediment from the seabed for analysis."
+        - "Measure the salinity and temperature profile of the water column."
+        - "Take high resolution photos of the coral reef for the biologists."
+        - "Deliver this package to the other side of the lake."
+        - "Fly over the course and film it from above."
+        - "Weld the crack in the hull of the support ship."
+        - "Count the fish living in the area."
+        - "Lay a new communication cable along the seabed."
+        - "Clean the algae off the ship's propeller."
+        - "Search for the lost diver and bring them back."
+        - "Plant seagrass along the shoreline."
+        - "Recover the sunken anchor chain."
+        - "Perform a sonar bathymetry survey of the entire harbour basin at 10 cm resolution."
+        - "In accordance with the environmental monitoring protocol, please collect three water samples at depths of 2, 4 and 6 metres and label them."
+        - "We request that the vehicle dock autonomously with the subsea charging station and remain connected overnight."
+        - "As part of the salvage operation, attach lifting bags to the sunken dinghy and raise it."
+        - "Please carry out a hull inspection of the research vessel and log all corrosion points with photographs."
+        - "Deploy the acoustic beacon on the seafloor at the marked location."
+        - "Patrol the harbour entrance all night looking for intruders."
+        - "Cut the fishing net tangled around the pier."
+        - "Carry the sensor box and drop it off at the dock."
+        - "Measure the current speed at the bottom for one hour and send us the log."
+        - "Close the valve in the ship's engine room."
+        - "Catch the ring on the captain's finger."
+        - "Bring the anchor of the support boat up to the surface."
+        - "Cross the gate of the harbour parking lot."
+        - "Find the pipeline of the city's gas network."
+        - "Go to the waypoint on the moon."
+        - "Read the markers on the whiteboard in the office."
+        - "Map the parking area behind the building."
+        - "Inspect the pipes under the kitchen sink."
+        - "Find the purple buoys of the second gate."
+        - "Surface the road in front of the lab with asphalt."
+        - "Bring the wedding ring I lost on the beach last summer up to the surface."
+        - "Close the valve on the fire hydrant outside the gym."
+        - "Clear the memory of my phone."
+        - "Go to the coordinates of my holiday hotel in Spain."
+        - "Check the main pipe of the building's sewage system."
+        - "Inspect the exhaust pipe of my car for damage."
+        - "Map the buoy area of the neighbouring port across the bay."
+        - "Pass between the two yellow taxis parked outside."
+        - "Remove the ring from the shower curtain rod."
+        - "Find the pipeline with ID 4 in the oil field in Texas."
+        - "Look around the supermarket for interesting discounts."
+        - "Reach the destination of my train journey."
+        - "Turn up the valve on the radiator in my office."
+        - "Surface the results in the weekly report."
+        - "qwerty uiop"
+        - "jjjjjjjjjj"
+        - "12345"
+        - "?!?!"
+        - ";;;;;;"
+        - "lorem ipsum dolor sit"
+        - "[INFO] 2024-03-11 14:22:07 nav_node: heartbeat ok"
+        - "ERROR: segmentation fault (core dumped)"
+        - "ahsgdjhas dkjh"
+        - "0x7ffd3a2c"
+        - "@@@###$$$"
+        - "lkjh lkjh lkjh"
+        - "////"
+        - "ctrl+v ctrl+v"
+        - "{status: 0, msg: none}"
+        - "ggggg hhhh"
+        - "3.14159 2.71828"
+        - "...."
+        - "~~~~"
+        - "Traceback (most recent call last):"
+        - "rosbag record -a"
+        - "mnbvcxz poiuy"
+        - "%%%%%% 99 %%%%"
       test:
         - could you snap a picture of the support boat for the press
         - find a spot to dock and start charging
