@@ -7,7 +7,12 @@ export PIP_DISABLE_PIP_VERSION_CHECK := 1
 
 .PHONY: setup test lint typecheck schemas docs demo clean
 
-setup: $(STAMP)
+setup: $(STAMP) setup-ros
+
+# ROS 1 from Debian (roscore, rospy, rosbag, message packages), importable in .venv; see docs/ros.md.
+.PHONY: setup-ros
+setup-ros: $(STAMP)
+	@bash tools/setup-ros.sh $(VENV)
 
 # torch==2.13.0 first: it is the local CPU wheel; any other torch spec would download a CUDA build.
 $(STAMP): pyproject.toml plugins/rami_poc/pyproject.toml plugins/zeno_ros/pyproject.toml

@@ -140,12 +140,25 @@ def send_command(
     seed: Annotated[int, typer.Option(help="World seed (fault injection, noise).")] = 0,
     keep_going: Annotated[bool, typer.Option(help="Run the remaining missions after a failure.")] = False,
     verbose: Annotated[bool, typer.Option(help="Also print DEBUG lines and tree status changes.")] = False,
+    ros: Annotated[bool, typer.Option("--ros", help="Send to the live vehicle through ROS_MASTER_URI.")] = False,
+    link: Annotated[
+        Path | None, typer.Option(help="With --ros: link file [default: ros_link.yaml by the spec].")
+    ] = None,
 ) -> None:
     """Dispatch missions by name tag to the vehicle's behavior trees and print what each one did.
 
     Exits with code 1 when a mission did not succeed (after printing every mission's events).
     """
     h = host()
+    if ros:
+        from .live import send_over_link
+
+        sent = send_over_link(h, vehicle, tags, link=link, keep_going=keep_going)
+        if failed_live := [f"{r.tag}: {r.status}" for r in sent if not r.succeeded]:
+            raise MissionFailedError(
+                f"{len(failed_live)} of {len(sent)} missions did not succeed ({'; '.join(failed_live)})"
+            )
+        return
     spec = h.load_vehicle(vehicle)
     world = h.make_world(spec, scenario, seed)
     if world is None:

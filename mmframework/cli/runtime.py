@@ -31,6 +31,10 @@ def run_command(
     report: Annotated[Path | None, typer.Option(help="Where to write the session report JSON.")] = None,
     plot: Annotated[Path | None, typer.Option(help="Draw the mission map to this PNG (vehicles with a map).")] = None,
     realtime: Annotated[bool, typer.Option(help="Pace the simulation in wall-clock time.")] = False,
+    ros: Annotated[bool, typer.Option("--ros", help="Run on the live vehicle through ROS_MASTER_URI.")] = False,
+    link: Annotated[
+        Path | None, typer.Option(help="With --ros: link file [default: ros_link.yaml by the spec].")
+    ] = None,
 ) -> None:
     """Run the mission manager: plan requests, ask when unsure, execute behavior trees, re-plan failures."""
     from mmframework.manager.script import load_script, run_script
@@ -41,8 +45,21 @@ def run_command(
     if loaded is not None and scenario is None and loaded.scenario is not None:
         scenario = (script.parent / loaded.scenario) if script is not None else None
     folder = session_dir or _default_session_dir(Path(vehicle).stem if vehicle.endswith(".yaml") else vehicle)
+    runner = None
+    if ros:
+        from .live import open_link_executor
+
+        runner = open_link_executor(h, vehicle, link)
     manager = open_manager(
-        h, vehicle, session_dir=folder, scenario=scenario, seed=seed, resume=resume, score=confidence, realtime=realtime
+        h,
+        vehicle,
+        session_dir=folder,
+        scenario=scenario,
+        seed=seed,
+        resume=resume,
+        score=confidence,
+        realtime=realtime,
+        runner=runner,
     )
     try:
         if loaded is None:
@@ -61,6 +78,8 @@ def run_command(
             echo(f"\nreport written to {out}; session log {SessionPaths(folder).log}")
     finally:
         manager.close()
+        if runner is not None:
+            runner.link.close()
     if plot is not None:
         from .logs import plot_world
 

@@ -25,10 +25,11 @@ from .state import ManagerState, PendingTask
 from .world import WorldHooks
 
 if TYPE_CHECKING:
-    from mmframework.bt.executor import Executor, TaskResult
+    from mmframework.bt.executor import TaskResult
     from mmframework.plugins import PluginHost
     from mmframework.spec.models import VehicleSpec
 
+    from .runner import TaskRunner
     from .session_log import SessionLog
 
 STOP_WORDS = frozenset({"stop", "abort"})
@@ -92,7 +93,7 @@ class MissionManager:
         self,
         spec: VehicleSpec,
         planner: Planner,
-        executor: Executor,
+        executor: TaskRunner,
         operator: Operator,
         *,
         host: PluginHost | None = None,

@@ -16,6 +16,8 @@ from .state import ManagerState
 if TYPE_CHECKING:
     from mmframework.plugins import PluginHost
 
+    from .runner import TaskRunner
+
 
 @dataclass(frozen=True)
 class SessionPaths:
@@ -48,6 +50,7 @@ def open_manager(
     resume: bool = False,
     score: bool = True,
     realtime: bool = False,
+    runner: TaskRunner | None = None,
 ) -> MissionManager:
     """A manager over the vehicle's world, ready for commands.
 
@@ -62,6 +65,8 @@ def open_manager(
         resume: restore memory, completed tasks and the queue saved in ``session_dir``.
         score: compute confidence.
         realtime: pace the executor in wall-clock time.
+        runner: run the tasks on this instead of an in-process world and executor (e.g. a ``LinkExecutor``
+            to a live vehicle); its memory is the mission memory.
     """
     from mmframework.bt.executor import Executor
     from mmframework.memory import MissionMemory
@@ -71,9 +76,12 @@ def open_manager(
         from mmframework.training import load_planner
 
         planner = ModelPlanner(spec, host, load_planner(spec, host), seed=seed)
-    world = host.make_world(spec, scenario, seed)
-    memory = MissionMemory(spec)
-    executor = Executor(spec, host, world, memory, realtime=realtime)
+    executor: TaskRunner
+    if runner is not None:
+        executor = runner
+    else:
+        world = host.make_world(spec, scenario, seed)
+        executor = Executor(spec, host, world, MissionMemory(spec), realtime=realtime)
     paths = SessionPaths(session_dir)
     saved = ManagerState.load(paths.state) if resume else None
     if not resume and paths.log.exists():

@@ -14,6 +14,7 @@ from typing import TYPE_CHECKING, Any, Literal
 
 from .errors import ZenoError
 from .journal import ActiveMission, Mark, mark_from_json, mission_from_json, mission_to_json
+from .live import SinkRecorder, live_objects, world_shapes
 from .missions import MissionsConfig, MissionsFile
 from .objects import FoundBuoy, MissionObjects
 from .recorder import BagRecorder, NullRecorder, Recorder
@@ -24,6 +25,7 @@ from .sim.simulator import RunReport, Simulator, TrackPoint
 from .simm import MissionType, SetInfoMissionManager
 
 if TYPE_CHECKING:
+    from mmframework.link.live import Shape, VehicleSink
     from mmframework.logs.events import BagFormat
 
 BT_NODE = "/bt_manager"
@@ -93,6 +95,8 @@ class ZenoWorld:
         self._bag: BagRecorder | None = None
         self._queue_position = 0
         self._stop_requested = False
+        self._live: VehicleSink | None = None
+        self._incoming: tuple[str, SetInfoMissionManager] | None = None
 
     # ------------------------------------------------------------------ missions file
 
@@ -127,7 +131,8 @@ class ZenoWorld:
             UnknownMissionError: the tag is not a mission in the file.
             ZenoError: the tag is a stop message (it has no tree).
         """
-        simm = self.reload().resolve(tag)
+        incoming, self._incoming = self._incoming, None
+        simm = incoming[1] if incoming is not None and incoming[0] == tag else self.reload().resolve(tag)
         if simm.mission_tag is MissionType.STOP:
             msg = f"{tag!r} is a stop message: dispatch it with stop(), it runs no tree"
             raise ZenoError(msg)
@@ -193,9 +198,50 @@ class ZenoWorld:
         return self._stop_requested
 
     def _status(self, mission: ActiveMission) -> None:
+        if self._live is not None:  # objects first: a manager reading the final status has them already
+            self._live.objects(self.sim.time, mission.tag, mission.simm.mission_id, live_objects(self))
         self.recorder.mission_status(
             self.sim.time, mission.tag, mission.simm.mission_id, mission.status, mission.reason, self.objects.colors()
         )
+
+    # ------------------------------------------------------------------ served live (LiveWorld)
+
+    def attach(self, sink: VehicleSink | None) -> None:
+        """Send logs, statuses, objects and odometry to a live sink (``mmf vehicle zeno_ros --ros``)."""
+        self._live = sink
+        self.recorder = SinkRecorder(sink) if sink is not None else NullRecorder()
+
+    def accept_start(self, tag: str, fields: Mapping[str, Any]) -> None:
+        """The next mission of ``tag`` runs the SIMM message received, not the missions file's row.
+
+        Raises:
+            ZenoError: the fields are not a valid SIMM message.
+        """
+        from pydantic import ValidationError
+
+        try:
+            simm = SetInfoMissionManager.model_validate(dict(fields))
+        except ValidationError as exc:
+            first = exc.errors()[0]
+            msg = f"SIMM for {tag!r}: {'.'.join(map(str, first['loc']))}: {first['msg']}"
+            raise ZenoError(msg) from None
+        self._incoming = (tag, simm)
+
+    def publish_state(self) -> None:
+        """Send the current odometry to the live sink."""
+        if self._live is not None:
+            s = self.sim.state
+            self._live.odometry(self.sim.time, s.north, s.east, s.yaw, s.speed, s.yaw_rate)
+
+    def shapes(self) -> list[Shape]:
+        """The map for RViz."""
+        return world_shapes(self)
+
+    def set_pace(self, speed: float) -> None:
+        """Simulated seconds per wall second; 0 runs as fast as possible."""
+        self.sim.realtime = speed > 0
+        if speed > 0:
+            self.sim.speed = speed
 
     def adopt_memory(self, values: Mapping[str, Any]) -> None:
         """Follow a memory changed outside the tasks (the executor calls this before every task).
@@ -288,6 +334,8 @@ class ZenoWorld:
             buoy = FoundBuoy(detection.buoy.id, detection.buoy.color, detection.position, detection.time, tag)
             if self.objects.add(buoy):
                 added.append(buoy)
+        if added and self._live is not None and self.mission is not None:
+            self._live.objects(self.sim.time, tag, self.mission.simm.mission_id, live_objects(self))
         return report, added
 
     # ------------------------------------------------------------------ logs

@@ -62,6 +62,8 @@ class Simulator:
         self.scenario = scenario
         self.dt = scenario.time_step
         self.realtime = realtime
+        self.speed = 1.0
+        """With ``realtime``: simulated seconds per wall second (a live vehicle side run faster for tests)."""
         self.steps = 0
         start = scenario.start
         self.vehicle = ZenoVehicle(scenario.limits, VehicleState(start.north, start.east, start.yaw))
@@ -149,10 +151,11 @@ class Simulator:
 
     def _pace(self) -> None:
         now = _time.perf_counter()
-        if self._wall_anchor is None or now - self._wall_anchor[0] > 1.0 + self.time - self._wall_anchor[1]:
+        speed = self.speed
+        if self._wall_anchor is None or now - self._wall_anchor[0] > 1.0 + (self.time - self._wall_anchor[1]) / speed:
             # First call, or the caller paused (e.g. between missions): re-anchor instead of racing.
             self._wall_anchor = (now, self.time)
         wall_start, sim_start = self._wall_anchor
-        ahead = (self.time - sim_start) - (now - wall_start)
+        ahead = (self.time - sim_start) / speed - (now - wall_start)
         if ahead > 0:
             _time.sleep(ahead)

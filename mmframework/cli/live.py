@@ -1,0 +1,134 @@
+"""Live vehicles over a link: `mmf vehicle VEHICLE --ros` (the vehicle side) and the `--ros` paths of send and run."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import TYPE_CHECKING, Annotated
+
+import typer
+
+from mmframework.errors import MmfError
+
+from .app import app, echo, host
+
+if TYPE_CHECKING:
+    from mmframework.bt.executor import TaskResult
+    from mmframework.link.executor import LinkExecutor
+    from mmframework.link.spec import LinkSpec
+    from mmframework.plugins import PluginHost
+    from mmframework.spec.models import VehicleSpec
+
+
+def load_vehicle_link(h: PluginHost, vehicle: str, link: Path | None) -> tuple[VehicleSpec, LinkSpec]:
+    """The vehicle's spec and its link file (``ros_link.yaml`` beside the spec unless ``link`` names one)."""
+    from mmframework.link.spec import link_path_for, load_link
+
+    spec = h.load_vehicle(vehicle)
+    return spec, load_link(link_path_for(h.spec_path(vehicle), link))
+
+
+def open_link_executor(h: PluginHost, vehicle: str, link: Path | None) -> LinkExecutor:
+    """A ``LinkExecutor`` over an opened ROS 1 link to the live vehicle (``ROS_MASTER_URI``)."""
+    from mmframework.link.executor import LinkExecutor
+    from mmframework.link.ros1.manager_link import Ros1MissionLink
+
+    spec, link_spec = load_vehicle_link(h, vehicle, link)
+    ros_link = Ros1MissionLink(link_spec)
+    ros_link.open()
+    return LinkExecutor(spec, link_spec, ros_link)
+
+
+@app.command("vehicle")
+def vehicle_command(
+    vehicle: Annotated[str, typer.Argument(help="Vehicle name or spec path.")],
+    ros: Annotated[
+        bool, typer.Option("--ros", help="Serve over ROS 1 (ROS_MASTER_URI); the only transport today.")
+    ] = False,
+    link: Annotated[Path | None, typer.Option(help="Link file [default: ros_link.yaml beside the spec].")] = None,
+    scenario: Annotated[Path | None, typer.Option(help="World scenario file.")] = None,
+    seed: Annotated[int, typer.Option(help="World seed.")] = 0,
+    speed: Annotated[
+        float, typer.Option(help="Simulated seconds per wall second (1 real time, 0 as fast as possible).")
+    ] = 1.0,
+) -> None:
+    """Run the vehicle side live: its world, perception, safe area and behavior trees as a ROS node.
+
+    Missions start from the link's start messages (zeno: SIMM on /zeno/simm); statuses, objects, /rosout
+    lines, odometry and RViz markers (/mmf/markers) are published until Ctrl-C.
+    """
+    if not ros:
+        raise MmfError("mmf vehicle needs a transport: --ros (ROS 1 through ROS_MASTER_URI)")
+    if speed < 0:
+        raise MmfError(f"--speed must be 0 or more, got {speed}")
+    from mmframework.bt.executor import Executor
+    from mmframework.link.ros1.env import require_master, require_rospy
+    from mmframework.link.ros1.vehicle_side import VehicleServer
+    from mmframework.memory import MissionMemory
+
+    from .logs import effective_operations
+
+    h = host()
+    spec, link_spec = load_vehicle_link(h, vehicle, link)
+    require_rospy()
+    uri = require_master()
+    world = h.make_world(spec, scenario, seed)
+    if world is None:
+        raise MmfError(f"vehicle {spec.vehicle.name!r} has no world to serve (no make_world for it)")
+    run_spec = spec.model_copy(update={"operations": effective_operations(h, spec)})
+    executor = Executor(run_spec, h, world=world, memory=MissionMemory(run_spec))
+    server = VehicleServer(link_spec, world, executor, speed=speed, node_name=f"{spec.vehicle.name}_vehicle")
+    topic = link_spec.file.start.topic
+    server.serve(
+        ready=lambda: echo(
+            f"vehicle {spec.vehicle.name} serving on {uri}: missions on {topic}",
+        )
+    )
+
+
+def send_over_link(
+    h: PluginHost, vehicle: str, tags: list[str], *, link: Path | None, keep_going: bool
+) -> list[TaskResult]:
+    """`mmf send --ros`: each tag as a start message to the live vehicle, its events printed as they ended."""
+    from .logs import _event_line
+
+    executor = open_link_executor(h, vehicle, link)
+    completed_field = executor.spec.manager.completed_field
+    results: list[TaskResult] = []
+    try:
+        queue = executor.world.expand(list(tags))
+        for tag in queue:
+            if tag not in executor.link_spec.table:
+                raise MmfError(f"unknown mission {tag!r} (known: {', '.join(executor.link_spec.table)})")
+        for i, tag in enumerate(queue):
+            echo(f"== {tag}")
+            if executor.world.is_stop(tag):
+                executor.world.stop(f"'{tag}' received")
+                echo("  stop sent")
+                continue
+            result = executor.run_task(tag)
+            results.append(result)
+            for event in result.events:
+                if event.topic == "/rosout" and event.level != "DEBUG":
+                    echo(f"  {_event_line(event)}")
+            for note in executor.link.notes():
+                echo(f"  note: {note}")
+            latency = (
+                f", started {executor.latencies[-1] * 1000:.1f} ms after sending"
+                if result.events and executor.latencies
+                else ""
+            )
+            reason = f" ({result.reason})" if result.reason else ""
+            echo(f"  -> {result.status}{latency}{reason}")
+            if result.succeeded and completed_field is not None:
+                done = [t for t in executor.memory[completed_field] if t != tag]
+                executor.memory.update({completed_field: [*done, tag]})
+            if not result.succeeded and not keep_going:
+                if rest := queue[i + 1 :]:
+                    echo(f"Remaining missions were: {', '.join(rest)}.")
+                break
+    finally:
+        executor.link.close()
+    for name, value in executor.memory.as_dict().items():
+        shown = ", ".join(map(str, value)) if isinstance(value, list) else str(value)
+        echo(f"memory {name}: {shown or 'none'}")
+    return results

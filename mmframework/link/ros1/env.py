@@ -1,0 +1,50 @@
+"""Where rospy comes from and whether a master answers: the checks that turn a missing ROS into one line."""
+
+from __future__ import annotations
+
+import os
+import socket
+import xmlrpc.client
+from typing import Any
+
+from mmframework.link.errors import LinkError
+
+DEFAULT_MASTER = "http://localhost:11311"
+
+
+def master_uri() -> str:
+    """``ROS_MASTER_URI``, or the ROS default."""
+    return os.environ.get("ROS_MASTER_URI") or DEFAULT_MASTER
+
+
+def require_rospy() -> None:
+    """Raises ``LinkError`` when rospy cannot be imported (``make setup-ros``)."""
+    try:
+        import rospy  # noqa: F401
+    except ImportError as exc:
+        msg = f"ROS 1 is not importable here ({exc}); run `make setup-ros` (Debian: apt-get install python3-rospy)"
+        raise LinkError(msg) from None
+
+
+def require_master(timeout: float = 2.0) -> str:
+    """The master URI after checking that a master answers there.
+
+    Raises:
+        LinkError: nothing answers at ``ROS_MASTER_URI`` (one line naming it).
+    """
+    uri = master_uri()
+    previous = socket.getdefaulttimeout()
+    socket.setdefaulttimeout(timeout)
+    try:
+        answer: Any = xmlrpc.client.ServerProxy(uri).getPid("/mmf_probe")
+        code = answer[0]
+    except (OSError, xmlrpc.client.Error, ValueError) as exc:
+        reason = exc.strerror if isinstance(exc, OSError) and exc.strerror else type(exc).__name__
+        msg = f"no ROS master at ROS_MASTER_URI={uri} ({reason}); start roscore or point ROS_MASTER_URI at the vehicle"
+        raise LinkError(msg) from None
+    finally:
+        socket.setdefaulttimeout(previous)
+    if code != 1:
+        msg = f"the ROS master at ROS_MASTER_URI={uri} did not answer getPid"
+        raise LinkError(msg)
+    return uri

@@ -1,0 +1,22 @@
+"""What the manager runs its tasks on: the in-process ``Executor``, or a ``LinkExecutor`` over a live vehicle."""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+from typing import TYPE_CHECKING, Any, Protocol
+
+if TYPE_CHECKING:
+    from mmframework.bt.executor import TaskResult
+    from mmframework.memory import MissionMemory
+
+
+class TaskRunner(Protocol):
+    """Runs one task to its end and keeps the mission memory; ``world`` offers the ``WorldHooks`` methods."""
+
+    memory: MissionMemory
+    world: Any
+
+    def run_task(
+        self, tag: str, params: Mapping[str, Any] | None = None, *, should_stop: Callable[[], bool] = ...
+    ) -> TaskResult:
+        """Run ``tag`` until it succeeds, fails or is stopped."""
