@@ -91,7 +91,12 @@ class LinkExecutor:
         fields = self.link_spec.fields_of(tag)
         before = self.memory.as_dict()
         start = self.link.start(tag, fields)
-        outcome = self.link.wait(start, should_stop)
+        try:
+            outcome = self.link.wait(start, should_stop)
+        except KeyboardInterrupt:
+            # Ctrl-C is the operator's abort: the vehicle must stop too, and its ABORTED status ends the task.
+            self.link.stop("interrupted by the operator")
+            outcome = self.link.wait(start, lambda: False)
         events = list(outcome.events)
         if outcome.start_latency is not None:
             self.latencies.append(outcome.start_latency)

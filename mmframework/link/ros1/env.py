@@ -36,7 +36,8 @@ def require_master(timeout: float = 2.0) -> str:
     previous = socket.getdefaulttimeout()
     socket.setdefaulttimeout(timeout)
     try:
-        answer: Any = xmlrpc.client.ServerProxy(uri).getPid("/mmf_probe")
+        with xmlrpc.client.ServerProxy(uri) as proxy:
+            answer: Any = proxy.getPid("/mmf_probe")
         code = answer[0]
     except (OSError, xmlrpc.client.Error, ValueError) as exc:
         reason = exc.strerror if isinstance(exc, OSError) and exc.strerror else type(exc).__name__

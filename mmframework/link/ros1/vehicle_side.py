@@ -170,6 +170,7 @@ class VehicleServer:
         self._queue: queue.Queue[Any] = queue.Queue()
         self._stop = threading.Event()
         self._sink: RosSink | None = None
+        self._aborted = False
 
     def serve(self, *, ready: Any = None) -> None:
         """Run until the node is shut down (SIGINT/SIGTERM)."""
@@ -212,10 +213,12 @@ class VehicleServer:
             self._queue.put(msg)
 
     def _handle_stop(self) -> bool:
+        # Only a stop received during this mission ends it: the world's flag may still be set by the last abort.
         if self._stop.is_set():
             self._stop.clear()
             self.world.stop("stop message received")
-        return self.world.stop_requested()
+            self._aborted = True
+        return self._aborted
 
     def _run(self, msg: Any) -> None:
         start = self.link_spec.file.start
@@ -225,6 +228,7 @@ class VehicleServer:
         sink = self._sink
         assert sink is not None
         self._stop.clear()
+        self._aborted = False
         try:
             self.world.accept_start(tag, fields)
             result = self.executor.run_task(tag, should_stop=self._handle_stop)
