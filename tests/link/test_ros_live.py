@@ -1,4 +1,4 @@
-"""The live ROS 1 link against a real roscore: both sides as separate processes (`mmf vehicle --ros`, `mmf send --ros`)."""
+"""The live ROS 1 link against a real roscore: both sides as separate processes (`mmf vehicle`, `mmf send`)."""
 
 from __future__ import annotations
 
