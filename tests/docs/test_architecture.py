@@ -26,7 +26,7 @@ LAYERS: list[set[str]] = [
     {"plugins"},
     {"prompts", "planner"},
     {"bt", "confidence", "dataset"},
-    {"evaluation"},
+    {"evaluation", "link"},
     {"training"},
     {"manager"},
     {"suggest", "docgen", "scaffold", "builtins", "testing"},
