@@ -73,7 +73,7 @@ def test_no_master_is_one_line_naming_ros_master_uri(ros_graph: RosGraph) -> Non
 
 
 def test_vehicle_killed_mid_mission_then_restarted(ros_graph: RosGraph) -> None:
-    vehicle = ros_graph.start_vehicle("--speed", "1", name="vehicle-killed")
+    vehicle = ros_graph.start_vehicle("--speed", "4", name="vehicle-killed")
     manager = ros_graph.spawn(
         [*MMF, "send", "zeno_ros", "--ros", "go to NW goal", "map buoy area A"],
         "manager-killed.log",

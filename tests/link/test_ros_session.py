@@ -67,7 +67,7 @@ def test_tbm1_session_over_ros_matches_in_process_and_its_rosbag(ros_graph: RosG
 
 
 def test_status_for_an_unknown_mission_id_is_ignored_and_noted(ros_graph: RosGraph) -> None:
-    vehicle = ros_graph.start_vehicle("--speed", "1", name="vehicle-stray")
+    vehicle = ros_graph.start_vehicle("--speed", "2", name="vehicle-stray")
     try:
         manager = ros_graph.spawn([*MMF, "send", "zeno_ros", "--ros", "go to NW goal"], "manager-stray.log")
         time.sleep(3.0)

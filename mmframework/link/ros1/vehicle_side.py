@@ -213,14 +213,27 @@ class VehicleServer:
             self._queue.put(msg)
 
     def _handle_stop(self) -> bool:
-        # Only a stop received during this mission ends it: the world's flag may still be set by the last abort.
+        """A stop received while idle: the world stops its guidance (the main thread owns the simulator)."""
         if self._stop.is_set():
             self._stop.clear()
             self.world.stop("stop message received")
+        return False
+
+    def _mission_should_stop(self) -> bool:
+        # Only a stop received during this mission ends it: the world's flag may still be set by the last abort.
+        # A node shut down (Ctrl-C, SIGTERM) ends the running mission too, rather than finishing it unseen.
+        import rospy
+
+        if not self._aborted and (self._stop.is_set() or rospy.is_shutdown()):
+            self._stop.clear()
             self._aborted = True
+            if not rospy.is_shutdown():
+                self.world.stop("stop message received")
         return self._aborted
 
     def _run(self, msg: Any) -> None:
+        import rospy
+
         start = self.link_spec.file.start
         fields = {name: getattr(msg, name) for name in msg.__slots__ if name not in ("header", start.tag_field)}
         tag = str(getattr(msg, start.tag_field)) if start.tag_field else ""
@@ -231,10 +244,11 @@ class VehicleServer:
         self._aborted = False
         try:
             self.world.accept_start(tag, fields)
-            result = self.executor.run_task(tag, should_stop=self._handle_stop)
+            result = self.executor.run_task(tag, should_stop=self._mission_should_stop)
         except MmfError as exc:
             sink.log(0.0, "ERROR", f"/{self.node_name}", f"Mission '{tag}' refused: {exc}")
             sink.mission_status(0.0, tag, mission_id, "FAILURE", str(exc), [])
             return
-        if mission_id not in sink.finals:  # a tree that ended without reporting (or one that never began)
+        # A tree that ended without reporting its final status (or one that never began).
+        if mission_id not in sink.finals and not rospy.is_shutdown():
             sink.mission_status(0.0, tag, mission_id, result.status, result.reason, [])
