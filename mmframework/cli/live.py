@@ -89,6 +89,8 @@ def send_over_link(
     h: PluginHost, vehicle: str, tags: list[str], *, link: Path | None, keep_going: bool
 ) -> list[TaskResult]:
     """`mmf send --ros`: each tag as a start message to the live vehicle, its events printed as they ended."""
+    from mmframework.link.executor import LINK_TOPIC
+
     from .logs import _event_line
 
     executor = open_link_executor(h, vehicle, link)
@@ -110,8 +112,9 @@ def send_over_link(
             for event in result.events:
                 if event.topic == "/rosout" and event.level != "DEBUG":
                     echo(f"  {_event_line(event)}")
-            for note in executor.link.notes():
-                echo(f"  note: {note}")
+            for event in result.events:
+                if event.topic == LINK_TOPIC and event.level == "WARN":
+                    echo(f"  note: {event.text}")
             latency = (
                 f", started {executor.latencies[-1] * 1000:.1f} ms after sending"
                 if result.events and executor.latencies

@@ -106,6 +106,8 @@ class LinkExecutor:
                     events, "DEBUG", f"Mission started {outcome.start_latency * 1000:.1f} ms after it was sent."
                 ),
             )
+        # Ignored statuses and the like go to the session log with the task, off the failure context's topic.
+        events += [_link_event(events, "WARN", note) for note in self.link.notes()]
         if outcome.link_lost:
             # On the log topic, so the failure context the manager re-plans with says the link was lost.
             events.append(_link_event(events, "ERROR", outcome.reason, LOG_TOPIC))
