@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated
 
@@ -109,9 +110,11 @@ def send_over_link(
                 continue
             result = executor.run_task(tag)
             results.append(result)
+            first = result.events[0].time_ns if result.events else 0
             for event in result.events:
                 if event.topic == "/rosout" and event.level != "DEBUG":
-                    echo(f"  {_event_line(event)}")
+                    # Vehicle stamps are ROS wall time: shown from the mission's first event.
+                    echo(f"  {_event_line(dataclasses.replace(event, time_ns=event.time_ns - first))}")
             for event in result.events:
                 if event.topic == LINK_TOPIC and event.level == "WARN":
                     echo(f"  note: {event.text}")
