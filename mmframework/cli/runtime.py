@@ -39,6 +39,10 @@ def run_command(
             help="Decision scheme instead of the spec's confidence.decision: 'thesis' or 'fitted' (`mmf calibrate`)."
         ),
     ] = None,
+    ros: Annotated[bool, typer.Option("--ros", help="Run on the live vehicle through ROS_MASTER_URI.")] = False,
+    link: Annotated[
+        Path | None, typer.Option(help="With --ros: link file [default: ros_link.yaml by the spec].")
+    ] = None,
 ) -> None:
     """Run the mission manager: plan requests, ask when unsure, execute behavior trees, re-plan failures."""
     from mmframework.fileio import check_input, check_output
@@ -60,6 +64,11 @@ def run_command(
         if scenario is not None:
             check_input(scenario, "scenario file (named by the script)")
     folder = session_dir or _default_session_dir(Path(vehicle).stem if vehicle.endswith(".yaml") else vehicle)
+    runner = None
+    if ros:
+        from .live import open_link_executor
+
+        runner = open_link_executor(h, vehicle, link)
     manager = open_manager(
         h,
         vehicle,
@@ -70,6 +79,7 @@ def run_command(
         score=confidence,
         realtime=realtime,
         decision_scheme="fitted" if decision == "fitted" else "thesis" if decision == "thesis" else None,
+        runner=runner,
     )
     try:
         if loaded is None:
@@ -88,6 +98,8 @@ def run_command(
             echo(f"\nreport written to {out}; session log {SessionPaths(folder).log}")
     finally:
         manager.close()
+        if runner is not None:
+            runner.link.close()
     if plot is not None:
         from .logs import plot_world
 

@@ -21,6 +21,8 @@ if TYPE_CHECKING:
     from mmframework.plugins import PluginHost
     from mmframework.spec.models import VehicleSpec
 
+    from .runner import TaskRunner
+
 
 @dataclass(frozen=True)
 class SessionPaths:
@@ -59,6 +61,7 @@ def open_manager(
     realtime: bool = False,
     policy: DecisionPolicy | None = None,
     decision_scheme: Scheme | None = None,
+    runner: TaskRunner | None = None,
 ) -> MissionManager:
     """A manager over the vehicle's world, ready for commands.
 
@@ -76,6 +79,8 @@ def open_manager(
         policy: how plans are decided; default what the spec's ``confidence.decision`` selects (for the
             trained planner, its model folder's fitted decision and novelty index).
         decision_scheme: replaces the spec's ``confidence.decision`` (``mmf run --decision``).
+        runner: run the tasks on this instead of an in-process world and executor (e.g. a ``LinkExecutor``
+            to a live vehicle); its memory is the mission memory.
 
     Raises:
         InUseError: another process holds the session folder (its ``session.lock``); the lock is released
@@ -86,7 +91,7 @@ def open_manager(
     lock = FileLock(paths.lock, f"session {session_dir}").acquire()
     try:
         manager = _assemble(
-            host, vehicle, paths, operator, planner, scenario, seed, resume, score, realtime, policy, decision_scheme
+            host, vehicle, paths, operator, planner, scenario, seed, resume, score, realtime, policy, decision_scheme, runner
         )
     except BaseException:
         lock.release()
@@ -108,6 +113,7 @@ def _assemble(
     realtime: bool,
     policy: DecisionPolicy | None,
     decision_scheme: Scheme | None,
+    runner: TaskRunner | None,
 ) -> MissionManager:
     from mmframework.bt.executor import Executor
     from mmframework.memory import MissionMemory
@@ -131,9 +137,12 @@ def _assemble(
         from mmframework.confidence.decision import policy_for
 
         policy = policy_for(spec, None)
-    world = host.make_world(spec, scenario, seed)
-    memory = MissionMemory(spec)
-    executor = Executor(spec, host, world, memory, realtime=realtime)
+    executor: TaskRunner
+    if runner is not None:
+        executor = runner
+    else:
+        world = host.make_world(spec, scenario, seed)
+        executor = Executor(spec, host, world, MissionMemory(spec), realtime=realtime)
     if not resume and paths.log.exists():
         # A new session starts a new log; the old one is kept beside it.
         paths.log.rename(paths.root / f"session-{int(time.time())}.jsonl")

@@ -28,7 +28,7 @@ LAYERS: list[set[str]] = [
     {"prompts", "planner"},
     {"confidence", "store"},
     {"bt", "dataset"},
-    {"manager", "training"},
+    {"manager", "link", "training"},
     {"evaluation"},
     {"suggest", "docgen", "scaffold", "builtins", "testing"},
     {"cli"},
@@ -44,7 +44,7 @@ EXCEPTIONS = {
 PLUGINS = ("rami_poc", "zeno_ros", "hull_inspector")
 # The two pipelines of docs/architecture.md ("One core, two pipelines"): neither imports the other, even for
 # annotations; both stand on the core below them.
-ONLINE = {"bt", "manager"}
+ONLINE = {"bt", "link", "manager"}
 OFFLINE = {"dataset", "training", "evaluation"}
 
 
