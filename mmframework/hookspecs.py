@@ -16,6 +16,7 @@ import pluggy
 if TYPE_CHECKING:
     from mmframework.events import ManagerEvent
     from mmframework.memory import MissionMemory
+    from mmframework.scene import Scene
     from mmframework.spec.models import Operation, VehicleSpec
 
 hookspec = pluggy.HookspecMarker("mmframework")
@@ -100,4 +101,14 @@ def run_experiment(vehicle: str, out: Path, quick: bool, sessions: int | None, a
         sessions: sessions per set of experiments; None lets the plugin choose.
         adapter: a trained model folder to run instead of the spec's cached model (never with ``quick``);
             an implementation that does not take it ignores it.
+    """
+
+
+@hookspec(firstresult=True)
+def describe_scene(spec: VehicleSpec, world: Any) -> Scene | None:
+    """The world's current state as a ``Scene`` (the web console's map, ``--plot``); first non-None result wins.
+
+    Args:
+        spec: the vehicle spec; return None for another vehicle's.
+        world: the world ``make_world`` made, as it is now (called on the manager's thread).
     """

@@ -26,6 +26,7 @@ from mmframework.errors import MmfError, PluginError
 if TYPE_CHECKING:
     from mmframework.events import ManagerEvent
     from mmframework.memory import MissionMemory
+    from mmframework.scene import Scene
     from mmframework.spec.models import Operation, VehicleSpec
 
 ENTRY_POINT_GROUP = "mmframework"
@@ -235,6 +236,11 @@ class PluginHost:
         result: Path | None = self.pm.hook.run_experiment(
             vehicle=vehicle, out=out, quick=quick, sessions=sessions, adapter=adapter
         )
+        return result
+
+    def describe_scene(self, spec: VehicleSpec, world: Any) -> Scene | None:
+        """The world's current scene from the first plugin that draws it; None when none does."""
+        result: Scene | None = self.pm.hook.describe_scene(spec=spec, world=world)
         return result
 
     # ------------------------------------------------------------------ vehicles

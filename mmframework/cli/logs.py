@@ -249,18 +249,26 @@ def dispatch_missions(
             if written is not None:
                 echo(f"bag written to {written}")
         if plot is not None:
-            plot_world(world, plot)
+            plot_world(h, spec, world, plot)
     for name, value in memory.as_dict().items():
         shown = ", ".join(map(str, value)) if isinstance(value, list) else str(value)
         echo(f"memory {name}: {shown or 'none'}")
     return results
 
 
-def plot_world(world: Any, path: Path) -> None:
-    """Draw the world's mission map to ``path`` when the world can plot itself."""
-    draw = getattr(world, "plot", None)
-    if draw is None:
+def plot_world(h: PluginHost, spec: VehicleSpec, world: Any, path: Path) -> None:
+    """Draw the world's scene (the ``describe_scene`` hook, as the web console shows it) to ``path``.
+
+    A world without a scene that still has its own ``plot(path)`` is drawn by that.
+    """
+    scene = h.describe_scene(spec, world)
+    if scene is not None:
+        from mmframework.scene.plot import draw_scene
+
+        draw_scene(scene, path)
+    elif callable(getattr(world, "plot", None)):
+        world.plot(path)
+    else:
         echo(f"this vehicle's world has no map to plot; {path} not written")
         return
-    draw(path)
     echo(f"map written to {path}")

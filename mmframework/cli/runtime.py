@@ -64,4 +64,4 @@ def run_command(
     if plot is not None:
         from .logs import plot_world
 
-        plot_world(manager.executor.world, plot)
+        plot_world(h, manager.spec, manager.executor.world, plot)

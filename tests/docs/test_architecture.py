@@ -21,7 +21,7 @@ ARCHITECTURE_MD = ROOT / "docs" / "architecture.md"
 # The layers of docs/architecture.md ("Dependency direction"), lowest first.
 LAYERS: list[set[str]] = [
     {"errors", "resources", "fileio", "events", "hookspecs", "__init__"},
-    {"templating", "spec", "logs"},
+    {"templating", "spec", "logs", "scene"},
     {"memory"},
     {"plugins"},
     {"prompts", "planner"},
@@ -29,7 +29,7 @@ LAYERS: list[set[str]] = [
     {"evaluation"},
     {"training"},
     {"manager"},
-    {"suggest", "docgen", "scaffold", "builtins", "testing"},
+    {"suggest", "docgen", "scaffold", "builtins", "testing", "web"},
     {"cli"},
     {"__main__"},
 ]

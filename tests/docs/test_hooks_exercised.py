@@ -175,6 +175,22 @@ def test_run_experiment_returns_the_report(host: PluginHost, tmp_path: Path) -> 
     ]
 
 
+def test_describe_scene_is_the_map_send_plots(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    from mmframework.scene import Marker
+
+    host = make_host(PROBE_DIR, entry_points=False)
+    spec = host.load_vehicle("probe_vehicle")
+    world = host.make_world(spec, None, 0)
+    world.pings = 2
+    scene = host.describe_scene(spec, world)
+    assert scene is not None and scene.title == "2 pings"
+    assert isinstance(scene.shapes[0], Marker) and scene.shapes[0].at == (2.0, 0.0)
+    png = tmp_path / "map.png"
+    assert main(["--plugins-dir", str(PROBE_DIR), "send", "probe_vehicle", "ping", "--plot", str(png)]) == 0
+    assert png.read_bytes().startswith(b"\x89PNG") and f"map written to {png}" in capsys.readouterr().out
+    assert ("probe_vehicle",) in calls(host, "describe_scene")
+
+
 class _StubPlanner:
     """Plans every command as ``ping``, confidently."""
 

@@ -83,3 +83,18 @@ def test_another_vehicles_world_is_not_made_here(host: PluginHost) -> None:
     from hull_inspector.plugin import make_world
 
     assert make_world(host.load_vehicle("rami_poc"), None, 0) is None
+
+
+def test_the_scene_shows_what_the_transect_found(host: PluginHost) -> None:
+    from mmframework.scene import Marker
+
+    spec = host.load_vehicle("hull_inspector")
+    world = host.make_world(spec, None, 0)
+    before = host.describe_scene(spec, world)
+    world.dive(5.0)
+    world.transect()
+    after = host.describe_scene(spec, world)
+    assert before is not None and after is not None
+    anomalies = [s for s in after.shapes if isinstance(s, Marker) and s.legend == "anomaly found"]
+    assert len(anomalies) == len(world.found) > 0
+    assert not [s for s in before.shapes if isinstance(s, Marker) and s.legend == "anomaly found"]

@@ -111,6 +111,16 @@ def make_world(spec: Any, scenario: Path | None, seed: int) -> Any:
 
 
 @mmframework.hookimpl
+def describe_scene(spec: Any, world: Any) -> Any:
+    from mmframework.scene import Marker, Scene
+
+    record("describe_scene", spec.vehicle.name)
+    if spec.vehicle.name != "probe_vehicle":
+        return None
+    return Scene(title=f"{world.pings} pings", shapes=[Marker(at=(float(world.pings), 0.0), label="probe")])
+
+
+@mmframework.hookimpl
 def ingest_logs(path: Path, vehicle: str | None) -> Any:
     from mmframework.logs.events import IngestResult
 

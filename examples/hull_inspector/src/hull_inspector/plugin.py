@@ -9,6 +9,7 @@ import mmframework
 from mmframework.hookspecs import RegisterBehaviour, RegisterVehicle
 
 if TYPE_CHECKING:
+    from mmframework.scene import Scene
     from mmframework.spec.models import VehicleSpec
 
 VEHICLE = "hull_inspector"
@@ -33,3 +34,12 @@ def make_world(spec: VehicleSpec, scenario: Path | None, seed: int) -> Any:
     from .world import make_world as make_hull_world
 
     return make_hull_world(scenario, seed=seed)
+
+
+@mmframework.hookimpl
+def describe_scene(spec: VehicleSpec, world: Any) -> Scene | None:
+    if spec.vehicle.name != VEHICLE:
+        return None
+    from .scene import hull_scene
+
+    return hull_scene(world)

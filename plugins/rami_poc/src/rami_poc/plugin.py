@@ -10,6 +10,7 @@ import mmframework
 from mmframework.hookspecs import RegisterBehaviour, RegisterVehicle
 
 if TYPE_CHECKING:
+    from mmframework.scene import Scene
     from mmframework.spec.models import VehicleSpec
 
 VEHICLE = "rami_poc"
@@ -40,3 +41,12 @@ def make_world(spec: VehicleSpec, scenario: Path | None, seed: int) -> Any:
     from .world import make_world as make_rami_world
 
     return make_rami_world(scenario, seed=seed)
+
+
+@mmframework.hookimpl
+def describe_scene(spec: VehicleSpec, world: Any) -> Scene | None:
+    if spec.vehicle.name != VEHICLE:
+        return None
+    from .scene import rami_scene
+
+    return rami_scene(world)

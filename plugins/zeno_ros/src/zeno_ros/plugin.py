@@ -15,6 +15,7 @@ from mmframework.hookspecs import RegisterBehaviour, RegisterVehicle
 
 if TYPE_CHECKING:
     from mmframework.logs.events import IngestResult
+    from mmframework.scene import Scene
     from mmframework.spec.models import Operation, VehicleSpec
 
     from .missions import MissionsFile
@@ -51,6 +52,15 @@ def make_world(spec: VehicleSpec, scenario: Path | None, seed: int) -> Any:
     from .world import make_zeno_world
 
     return make_zeno_world(scenario, seed=seed)
+
+
+@mmframework.hookimpl
+def describe_scene(spec: VehicleSpec, world: Any) -> Scene | None:
+    if spec.vehicle.name != VEHICLE:
+        return None
+    from .scene import zeno_scene
+
+    return zeno_scene(world)
 
 
 @mmframework.hookimpl
