@@ -246,6 +246,11 @@ class Executor:
 
     # ------------------------------------------------------------------ running
 
+    @property
+    def running_events(self) -> tuple[MissionEvent, ...]:
+        """The events of the task running now (or the last one), so far: a live view for consoles."""
+        return tuple(self._events)
+
     def run_task(
         self,
         tag: str,

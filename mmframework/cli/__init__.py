@@ -12,7 +12,7 @@ from typer._click import ClickException
 from mmframework.errors import MmfError
 
 # Each module registers its commands on import; they import nothing heavy at module level.
-from . import basics, dataset, experiment, logs, model, runtime, suggest, tree  # noqa: F401
+from . import basics, dataset, experiment, logs, model, runtime, serve, suggest, tree  # noqa: F401
 from .app import OPTIONS, app
 
 

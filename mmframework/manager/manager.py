@@ -116,6 +116,8 @@ class MissionManager:
         self.pending: deque[PendingTask] = deque()
         self._stop = threading.Event()
         self.stop_after_ticks: int | None = None
+        # Called on the manager's thread before every tick of a running task (the web console's live view).
+        self.on_tick: Callable[[], None] | None = None
 
     # ------------------------------------------------------------------ events and state
 
@@ -344,6 +346,8 @@ class MissionManager:
         def should_stop() -> bool:
             nonlocal ticks
             ticks += 1
+            if self.on_tick is not None:
+                self.on_tick()
             limit = self.stop_after_ticks
             return self._stop.is_set() or self.world.stop_requested() or (limit is not None and ticks > limit)
 

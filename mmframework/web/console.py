@@ -1,0 +1,238 @@
+"""The manager side of the web console: the manager's thread, the web operator and the live state.
+
+The manager runs on its own thread and takes commands from a bounded queue. Its events, the state after each
+(memory, tasks, the map) and, while a task runs, a few progress updates a second go to the hub. The web
+operator blocks the manager's thread on a question until the browser in control answers, as the terminal
+chat does on stdin.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import queue
+import threading
+import time
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any
+
+from mmframework.errors import MmfError
+from mmframework.manager.manager import STOP_WORDS
+from mmframework.manager.operator import Question
+
+from .hub import ConsoleHub
+
+if TYPE_CHECKING:
+    from mmframework.events import ManagerEvent
+    from mmframework.manager.manager import MissionManager
+    from mmframework.plugins import PluginHost
+
+MAX_TEXT = 500
+"""Longest command or answer, in characters."""
+MAX_WAITING = 16
+"""Commands that may wait while the manager is busy."""
+PROGRESS_PERIOD = 0.25
+"""Seconds between live updates while a task runs."""
+
+# The buttons offered for each kind of question; any other kind (e.g. a confirmation) gets yes / no.
+CHOICES: dict[str, list[str]] = {
+    "clarify": ["yes", "no"],
+    "repeat": ["yes, repeat it", "no"],
+    "rephrase": ["ok"],
+}
+
+
+class ConsoleError(MmfError):
+    """A browser's request the console refuses (too long, no control, queue full)."""
+
+
+class _Shutdown(Exception):
+    """The console is closing while the manager waits for an answer."""
+
+
+class WebOperator:
+    """Answers the manager's questions from the browser in control; blocks the manager thread until then."""
+
+    def __init__(self, hub: ConsoleHub, closing: threading.Event) -> None:
+        self.hub = hub
+        self.closing = closing
+        self._answers: queue.Queue[str] = queue.Queue(maxsize=1)
+        self._asking = threading.Event()
+
+    def answer(self, question: Question) -> str:
+        while not self._answers.empty():  # an answer to an earlier question that came too late
+            self._answers.get_nowait()
+        self.hub.publish(
+            {
+                "type": "question",
+                "question": {
+                    "kind": question.kind,
+                    "text": question.text,
+                    "plan": list(question.plan),
+                    "confidence": question.confidence,
+                    "choices": CHOICES.get(question.kind, ["yes", "no"]),
+                },
+            }
+        )
+        self._asking.set()
+        try:
+            while True:
+                if self.closing.is_set():
+                    raise _Shutdown
+                try:
+                    return self._answers.get(timeout=0.2)
+                except queue.Empty:
+                    continue
+        finally:
+            self._asking.clear()
+            self.hub.publish({"type": "question", "question": None})
+
+    def give(self, text: str) -> None:
+        """The operator's answer, from the browser."""
+        if not self._asking.is_set():
+            raise ConsoleError("no question is waiting for an answer")
+        try:
+            self._answers.put_nowait(text)
+        except queue.Full:
+            raise ConsoleError("the question is answered already") from None
+
+
+@dataclass
+class _Progress:
+    tag: str | None = None
+    sent_events: int = 0
+    last: float = field(default=0.0)
+
+
+class ConsoleSession:
+    """Runs ``manager`` on its own thread and keeps ``hub`` up to date.
+
+    Args:
+        manager: an open manager (``open_manager``); the session sets its operator and event callbacks.
+        host: the plugin host, for the vehicle's scene.
+        hub: where browsers get the session from; its history should hold the session log so far.
+    """
+
+    def __init__(self, manager: MissionManager, host: PluginHost, hub: ConsoleHub) -> None:
+        self.manager = manager
+        self.host = host
+        self.hub = hub
+        self.closing = threading.Event()
+        self.operator = WebOperator(hub, self.closing)
+        self._commands: queue.Queue[str | None] = queue.Queue(maxsize=MAX_WAITING)
+        self._waiting: list[str] = []
+        self._waiting_lock = threading.Lock()
+        self._busy = False
+        self._progress = _Progress()
+        self._thread = threading.Thread(target=self._run, name="mmf-manager", daemon=True)
+        manager.operator = self.operator
+        manager.on_event = self._on_event
+        manager.on_tick = self._on_tick
+
+    # ------------------------------------------------------------------ browser side (any thread)
+
+    def start(self) -> None:
+        """Publish the first state and start the manager thread."""
+        self.hub.publish({"type": "state", "state": self.snapshot()})
+        self._thread.start()
+
+    def submit(self, text: object) -> None:
+        """Queue an operator command; ``stop`` and ``abort`` also interrupt the running task at once."""
+        text = _checked(text, "command")
+        if text.lower() in STOP_WORDS:
+            self.manager.request_stop()
+        with self._waiting_lock:
+            try:
+                self._commands.put_nowait(text)
+            except queue.Full:
+                raise ConsoleError(f"{MAX_WAITING} commands are waiting already; try again later") from None
+            self._waiting.append(text)
+
+    def answer(self, text: object) -> None:
+        """The operator's answer to the question the manager is asking."""
+        self.operator.give(_checked(text, "answer", allow_empty=True))
+
+    def close(self, timeout: float = 5.0) -> None:
+        """Stop the manager thread (the running task is interrupted) and wait for it."""
+        self.closing.set()
+        self.manager.request_stop()
+        with contextlib.suppress(queue.Full):
+            self._commands.put_nowait(None)
+        self._thread.join(timeout)
+
+    # ------------------------------------------------------------------ manager thread
+
+    def _run(self) -> None:
+        try:
+            if self.manager.pending:
+                self._serve(self.manager.run_pending)
+            while not self.closing.is_set():
+                text = self._commands.get()
+                if text is None:
+                    return
+                with self._waiting_lock:
+                    if self._waiting:
+                        self._waiting.pop(0)
+                self._serve(lambda t=text: self.manager.handle(t))
+        except _Shutdown:
+            return
+
+    def _serve(self, work: Any) -> None:
+        self._busy = True
+        try:
+            outcome = work()
+            status = outcome if isinstance(outcome, str) else outcome.status
+            self.hub.publish({"type": "outcome", "status": status})
+        except _Shutdown:
+            raise
+        except MmfError as exc:  # a task or plan error ends this command, not the console
+            self.hub.publish({"type": "error", "text": str(exc)})
+        finally:
+            self._busy = False
+            self._progress = _Progress()
+            self.hub.publish({"type": "state", "state": self.snapshot()})
+
+    def _on_event(self, event: ManagerEvent) -> None:
+        self.hub.publish({"type": "event", "event": event.to_dict()})
+        if event.kind == "task_start":
+            self._progress = _Progress(tag=str(event.data.get("tag")))
+        self.hub.publish({"type": "state", "state": self.snapshot()})
+
+    def _on_tick(self) -> None:
+        now = time.monotonic()
+        if now - self._progress.last < PROGRESS_PERIOD:
+            return
+        self._progress.last = now
+        events = self.manager.executor.running_events
+        fresh = [e.to_dict() for e in events[self._progress.sent_events :]]
+        self._progress.sent_events = len(events)
+        self.hub.publish({"type": "progress", "tag": self._progress.tag, "events": fresh})
+        self.hub.publish({"type": "state", "state": self.snapshot()})
+
+    def snapshot(self) -> dict[str, Any]:
+        """Memory, tasks and the map now (called on the manager's thread, or before it starts)."""
+        manager = self.manager
+        scene = self.host.describe_scene(manager.spec, manager.executor.world)
+        with self._waiting_lock:
+            waiting = list(self._waiting)
+        return {
+            "vehicle": manager.spec.vehicle.name,
+            "memory": manager.memory.as_dict(),
+            "completed": list(manager.completed),
+            "pending": [p.tag for p in manager.pending],
+            "running": self._progress.tag,
+            "busy": self._busy,
+            "waiting": waiting,
+            "threshold": manager.spec.confidence.threshold,
+            "scene": scene.to_json_dict() if scene is not None else None,
+        }
+
+
+def _checked(raw: object, what: str, *, allow_empty: bool = False) -> str:
+    if not isinstance(raw, str):
+        raise ConsoleError(f"the {what} must be text")
+    text = raw.strip()
+    if len(text) > MAX_TEXT:
+        raise ConsoleError(f"the {what} is {len(text)} characters long; at most {MAX_TEXT} are allowed")
+    if not text and not allow_empty:
+        raise ConsoleError(f"the {what} is empty")
+    return text

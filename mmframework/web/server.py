@@ -1,0 +1,108 @@
+"""Starts the console: binds the socket, prints the one URL with its token, and runs uvicorn."""
+
+from __future__ import annotations
+
+import socket
+import threading
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+from mmframework.errors import MmfError
+
+from .app import make_app, new_token
+from .console import ConsoleSession
+from .hub import ConsoleHub
+
+if TYPE_CHECKING:
+    import uvicorn
+
+    from mmframework.manager.manager import MissionManager
+    from mmframework.plugins import PluginHost
+
+LOOPBACK = "127.0.0.1"
+WS_MAX_SIZE = 16 * 1024
+"""uvicorn closes a WebSocket whose message is larger (the app's own limit is lower)."""
+
+
+@dataclass
+class Console:
+    """A console ready to run: its URL (with the token) and the uvicorn server behind it."""
+
+    url: str
+    token: str
+    session: ConsoleSession
+    hub: ConsoleHub
+    server: uvicorn.Server
+    sock: socket.socket
+
+    def run(self) -> None:
+        """Serve until interrupted (Ctrl-C) or ``stop``; the manager thread stops with it."""
+        try:
+            self.server.run(sockets=[self.sock])
+        finally:
+            self.sock.close()
+
+    def start_in_thread(self) -> threading.Thread:
+        """Serve on a background thread (tests, benchmarks); returns once the server accepts connections."""
+        thread = threading.Thread(target=self.run, name="mmf-console", daemon=True)
+        thread.start()
+        started = threading.Event()
+
+        def wait() -> None:
+            while not self.server.started and thread.is_alive():
+                started.wait(0.02)
+
+        wait()
+        if not self.server.started:
+            raise MmfError("the console server did not start")
+        return thread
+
+    def stop(self) -> None:
+        """Ask the server to shut down (the manager thread stops in its lifespan exit)."""
+        self.server.should_exit = True
+
+
+def open_console(
+    manager: MissionManager,
+    host: PluginHost,
+    history: list[dict[str, object]],
+    *,
+    bind: str = LOOPBACK,
+    port: int = 0,
+    log: Callable[[str], None] | None = None,
+) -> Console:
+    """A console over ``manager``, bound to ``bind:port`` (0 picks a free port).
+
+    Args:
+        manager: an open manager; the console takes over its operator and event callbacks.
+        host: the plugin host, for the vehicle's scene.
+        history: the session log so far, which a reload or a second browser shows.
+        bind: the address to listen on; loopback unless the operator asks for another.
+        port: the TCP port; 0 for any free one.
+        log: where uvicorn's access and error lines go; None keeps only warnings.
+    """
+    import uvicorn
+
+    try:
+        sock = socket.socket(socket.AF_INET6 if ":" in bind else socket.AF_INET, socket.SOCK_STREAM)
+        sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+        sock.bind((bind, port))
+    except OSError as exc:
+        raise MmfError(f"cannot listen on {bind}:{port}: {exc.strerror or exc}") from None
+    actual = sock.getsockname()[1]
+    token = new_token()
+    hub = ConsoleHub(history)
+    session = ConsoleSession(manager, host, hub)
+    app = make_app(session, hub, token=token, port=actual)
+    config = uvicorn.Config(
+        app,
+        log_level="info" if log is not None else "warning",
+        access_log=log is not None,
+        ws_max_size=WS_MAX_SIZE,
+        ws="websockets-sansio",
+        lifespan="on",
+    )
+    shown = f"[{bind}]" if ":" in bind else bind
+    url = f"http://{shown}:{actual}/?token={token}"
+    return Console(url, token, session, hub, uvicorn.Server(config), sock)
