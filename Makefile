@@ -7,7 +7,7 @@ export PIP_DISABLE_PIP_VERSION_CHECK := 1
 
 .PHONY: setup test lint typecheck schemas docs demo clean
 
-setup: $(STAMP)
+setup: $(STAMP) setup-browser
 
 # torch==2.13.0 first: it is the local CPU wheel; any other torch spec would download a CUDA build.
 $(STAMP): pyproject.toml plugins/rami_poc/pyproject.toml plugins/zeno_ros/pyproject.toml
@@ -15,6 +15,16 @@ $(STAMP): pyproject.toml plugins/rami_poc/pyproject.toml plugins/zeno_ros/pyproj
 	$(BIN)/pip install -q torch==2.13.0
 	$(BIN)/pip install -q -e '.[dev]' -e plugins/rami_poc -e plugins/zeno_ros
 	touch $(STAMP)
+
+# Debian's chromium for the web console's browser tests (Playwright's own browser download is not reachable).
+# Installed where apt-get and root are at hand; otherwise the browser tests skip, and fail under CI=true.
+.PHONY: setup-browser
+setup-browser:
+	@command -v chromium >/dev/null 2>&1 || { [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1 \
+		&& apt-get update -qq && apt-get install -y -qq chromium >/dev/null; } \
+		|| echo "setup-browser: chromium is not installed; the browser tests will skip"
+	@if [ "$${CI:-}" = true ] && ! command -v chromium >/dev/null 2>&1; then \
+		echo "setup-browser: CI=true and no chromium: the browser tests cannot run"; exit 1; fi
 
 lint: setup
 	$(BIN)/ruff check .

@@ -1,0 +1,148 @@
+"""Fixtures for the web console: a running console over a real manager, and a real headless browser.
+
+Zeno's consoles plan with the real ``ModelPlanner`` (prompts, constrained decoding, OC/SRC/CS) over the
+torch-free lookup model of ``mmframework.confidence.testing``, which maps commands to tags like the thesis's
+rule-based manager; the model path on a really trained model is RAMI's (``rami_model``, trained once).
+"""
+
+from __future__ import annotations
+
+import os
+import threading
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+from mmframework.confidence.testing import LookupPlanner
+from mmframework.manager.manager import MissionManager
+from mmframework.manager.planning import ModelPlanner
+from mmframework.manager.session import open_manager
+from mmframework.plugins import PluginHost, make_host
+from mmframework.web.server import Console, open_console
+
+ROOT = Path(__file__).resolve().parents[2]
+CHROMIUM = Path(os.environ.get("MMF_CHROMIUM", "/usr/bin/chromium"))
+CHROMIUM_ARGS = [
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    "--no-first-run",
+]
+SCREENSHOTS = ROOT / "out" / "browser-tests"
+"""Where the browser tests leave their screenshots (ignored by git)."""
+GOAL_AND_GATE = "go to the goal and cross the gate"
+
+
+@dataclass
+class Running:
+    """A console serving on a background thread."""
+
+    console: Console
+    manager: MissionManager
+    session_dir: Path
+    thread: threading.Thread
+
+    @property
+    def url(self) -> str:
+        return self.console.url
+
+    @property
+    def base(self) -> str:
+        return self.console.url.split("/?", 1)[0]
+
+
+ServeFactory = Callable[..., Running]
+
+
+def zeno_planner(host: PluginHost, *, confident: bool) -> ModelPlanner:
+    """The real planner over a lookup model; ``confident`` plans every paraphrase alike (no question asked)."""
+    spec = host.load_vehicle("zeno_ros")
+    plan = "go to received goal, cross gate"
+    model = LookupPlanner(plans={GOAL_AND_GATE: plan}, default_plan=plan if confident else "skip")
+    return ModelPlanner(spec, host, model)
+
+
+@pytest.fixture
+def serve(tmp_path: Path) -> Iterator[ServeFactory]:
+    """``serve(vehicle, planner=...)`` -> a running console; all are stopped at the end of the test."""
+    started: list[Running] = []
+
+    def factory(vehicle: str = "zeno_ros", *, planner: Any = None, host: PluginHost | None = None) -> Running:
+        host = host or make_host()
+        if planner is None:
+            planner = zeno_planner(host, confident=False)
+        folder = tmp_path / f"session-{len(started)}"
+        manager = open_manager(host, vehicle, session_dir=folder, planner=planner)
+        console = open_console(manager, host, [], port=0)
+        thread = console.start_in_thread()
+        running = Running(console, manager, folder, thread)
+        started.append(running)
+        return running
+
+    yield factory
+    for running in started:
+        running.console.stop()
+        running.thread.join(10)
+        running.manager.close()
+
+
+def missing_browser(reason: str) -> None:
+    """Skip, or fail under CI=true, where the browser tests must run."""
+    if os.environ.get("CI") == "true":
+        pytest.fail(f"{reason}; CI=true needs the browser tests (make setup-browser)")
+    pytest.skip(f"{reason} (make setup-browser installs it)")
+
+
+@pytest.fixture(scope="session")
+def browser() -> Iterator[Any]:
+    """Debian's headless chromium, driven by Playwright (its own browser download is not reachable here)."""
+    try:
+        from playwright.sync_api import sync_playwright
+    except ImportError:
+        missing_browser("playwright is not installed")
+    if not CHROMIUM.is_file():
+        missing_browser(f"no chromium at {CHROMIUM}")
+    with sync_playwright() as playwright:
+        launched = playwright.chromium.launch(executable_path=str(CHROMIUM), args=CHROMIUM_ARGS)
+        yield launched
+        launched.close()
+
+
+@pytest.fixture(scope="session")
+def rami_cache(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A small, really trained RAMI model (the end-to-end test's schedule), trained once per session."""
+    from mmframework.cli import main
+
+    cache = tmp_path_factory.mktemp("rami-cache")
+    before = os.environ.get("MMF_CACHE_DIR")
+    os.environ["MMF_CACHE_DIR"] = str(cache)
+    try:
+        assert main(["train", "rami_poc", "--epochs", "1", "--examples-per-batch", "6"]) == 0
+    finally:
+        if before is None:
+            os.environ.pop("MMF_CACHE_DIR", None)
+        else:
+            os.environ["MMF_CACHE_DIR"] = before
+    return cache
+
+
+@pytest.fixture(scope="session")
+def rami_model(rami_cache: Path) -> Any:
+    """The trained RAMI planner model, loaded once and shared by the tests' managers."""
+    from mmframework.training import load_planner
+
+    host = make_host()
+    before = os.environ.get("MMF_CACHE_DIR")
+    os.environ["MMF_CACHE_DIR"] = str(rami_cache)
+    try:
+        return load_planner(host.load_vehicle("rami_poc"), host)
+    finally:
+        if before is None:
+            os.environ.pop("MMF_CACHE_DIR", None)
+        else:
+            os.environ["MMF_CACHE_DIR"] = before
