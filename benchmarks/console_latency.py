@@ -1,0 +1,180 @@
+"""The web console's figures: page interactive after load, mission event to page, plan latency under watchers.
+
+    .venv/bin/python benchmarks/console_latency.py [--loads 10] [--commands 6] [--watchers 10]
+
+Serves real consoles on loopback and drives them with Debian's headless chromium (Playwright), as the browser
+tests do. Three figures:
+
+- **interactive after load**: from ``page.goto`` to the page having drawn the session from its ``hello``
+  (``body[data-ready]``), over ``--loads`` loads of a Zeno console after one mission (median and max);
+- **event to page**: wall-clock ms from a manager event (``ManagerEvent.time``, set when the manager records
+  it) to the page's handling of it, over every live event of a Zeno mission (median, p95, max);
+- **plan latency with watchers**: the ``seconds`` of each plan event on RAMI's trained model (``mmf train
+  rami_poc`` into ``$MMF_CACHE_DIR`` first; any cached schedule), with no browser and with ``--watchers``
+  pages watching, in alternating rounds so drift of the machine's load hits both alike (median of each,
+  and the ratio).
+
+Zeno's consoles plan with the real planner over the lookup model (as in tests/web/conftest.py), so the
+mission is known; the question it asks is answered by an operator that always says yes.
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import tempfile
+import time
+from pathlib import Path
+from typing import Any
+
+from mmframework.confidence.testing import LookupPlanner
+from mmframework.manager.operator import Question
+from mmframework.manager.planning import ModelPlanner
+from mmframework.manager.session import open_manager
+from mmframework.plugins import PluginHost, make_host
+from mmframework.web.server import Console, open_console
+
+CHROMIUM_ARGS = [
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    "--no-first-run",
+]
+GOAL_AND_GATE = "go to the goal and cross the gate"
+RAMI_COMMANDS = [
+    "receive the waypoint and move to it",
+    "find the yellow buoys and pass through the gate",
+    "survey the area and map the buoys",
+    "find the given pipeline and check the yellow pipe",
+    "close the valve",
+    "surface",
+]
+
+
+class AlwaysYes:
+    """The operator of a benchmark: confirms every question at once."""
+
+    def answer(self, question: Question) -> str:
+        return "yes"
+
+
+def percentile(values: list[float], share: float) -> float:
+    ordered = sorted(values)
+    return ordered[min(len(ordered) - 1, max(0, round(share * len(ordered)) - 1))]
+
+
+def start(host: PluginHost, vehicle: str, planner: Any, folder: Path) -> tuple[Console, Any]:
+    manager = open_manager(host, vehicle, session_dir=folder, planner=planner)
+    console = open_console(manager, host, [], port=0)
+    console.start_in_thread()
+    manager.operator = AlwaysYes()  # after the console set its web operator
+    return console, manager
+
+
+def wait_idle(console: Console, timeout: float = 600) -> None:
+    deadline = time.monotonic() + timeout
+    time.sleep(0.3)
+    while time.monotonic() < deadline:
+        state = console.hub.state
+        if not state.get("busy") and not state.get("waiting"):
+            return
+        time.sleep(0.05)
+    raise TimeoutError("the manager did not become idle")
+
+
+def zeno_planner(host: PluginHost) -> ModelPlanner:
+    model = LookupPlanner(plans={GOAL_AND_GATE: "go to received goal, cross gate"})
+    return ModelPlanner(host.load_vehicle("zeno_ros"), host, model)
+
+
+def measure_zeno(browser: Any, loads: int, folder: Path) -> tuple[list[float], list[float]]:
+    host = make_host()
+    console, manager = start(host, "zeno_ros", zeno_planner(host), folder / "zeno")
+    try:
+        page = browser.new_page(viewport={"width": 1400, "height": 900})
+        page.goto(console.url)
+        page.wait_for_selector("body[data-ready='1']")
+        console.session.submit(GOAL_AND_GATE)
+        wait_idle(console)
+        time.sleep(0.5)
+        latencies = [float(v) for v in page.evaluate("window.mmfConsole.latencies")]
+        load_times = []
+        for _ in range(loads):
+            started = time.perf_counter()
+            page.goto(console.url)
+            page.wait_for_selector("body[data-ready='1']")
+            load_times.append(time.perf_counter() - started)
+        page.close()
+        return load_times, latencies
+    finally:
+        console.stop()
+        time.sleep(0.5)
+        manager.close()
+
+
+def measure_watchers(browser: Any, commands: int, watchers: int, rounds: int, folder: Path) -> dict[str, list[float]]:
+    from mmframework.training import load_planner
+
+    host = make_host()
+    spec = host.load_vehicle("rami_poc")
+    model = load_planner(spec, host)
+    console, manager = start(host, "rami_poc", ModelPlanner(spec, host, model), folder / "rami")
+    seconds: dict[str, list[float]] = {"none": [], "watched": []}
+    try:
+        for round_index in range(rounds * 2):
+            watched = round_index % 2 == 1
+            contexts = [browser.new_context() for _ in range(watchers if watched else 0)]
+            for context in contexts:
+                page = context.new_page()
+                page.goto(console.url)
+                page.wait_for_selector("body[data-ready='1']")
+            before = len(console.hub.history)
+            for command in RAMI_COMMANDS[:commands]:
+                console.session.submit(command)
+                wait_idle(console)
+            plans = [e for e in console.hub.history[before:] if e["kind"] == "plan"]
+            seconds["watched" if watched else "none"] += [float(e["seconds"]) for e in plans]
+            for context in contexts:
+                context.close()
+    finally:
+        console.stop()
+        time.sleep(0.5)
+        manager.close()
+    return seconds
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--loads", type=int, default=10)
+    parser.add_argument("--commands", type=int, default=6, help="RAMI commands per round")
+    parser.add_argument("--watchers", type=int, default=10)
+    parser.add_argument("--rounds", type=int, default=2, help="rounds of each condition, alternating")
+    parser.add_argument("--chromium", default="/usr/bin/chromium")
+    args = parser.parse_args()
+    from playwright.sync_api import sync_playwright
+
+    with tempfile.TemporaryDirectory() as tmp, sync_playwright() as playwright:
+        browser = playwright.chromium.launch(executable_path=args.chromium, args=CHROMIUM_ARGS)
+        folder = Path(tmp)
+        loads, latencies = measure_zeno(browser, args.loads, folder)
+        print(
+            f"interactive after load: median {statistics.median(loads) * 1000:.0f} ms, max {max(loads) * 1000:.0f} ms"
+        )
+        print(
+            f"event to page ({len(latencies)} events): median {statistics.median(latencies):.1f} ms, "
+            f"p95 {percentile(latencies, 0.95):.1f} ms, max {max(latencies):.1f} ms"
+        )
+        seconds = measure_watchers(browser, args.commands, args.watchers, args.rounds, folder)
+        none, watched = statistics.median(seconds["none"]), statistics.median(seconds["watched"])
+        print(
+            f"plan latency: no browser median {none:.3f} s ({len(seconds['none'])} plans), "
+            f"{args.watchers} watching median {watched:.3f} s ({len(seconds['watched'])} plans), "
+            f"ratio {watched / none:.3f}"
+        )
+        browser.close()
+
+
+if __name__ == "__main__":
+    main()
