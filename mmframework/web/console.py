@@ -57,10 +57,15 @@ class WebOperator:
         self.closing = closing
         self._answers: queue.Queue[str] = queue.Queue(maxsize=1)
         self._asking = threading.Event()
+        self.stopping: str | None = None
 
     def answer(self, question: Question) -> str:
+        if self.stopping is not None:
+            return self.stopping
         while not self._answers.empty():  # an answer to an earlier question that came too late
             self._answers.get_nowait()
+        # Asking before the question is out: a browser may answer the moment it sees it.
+        self._asking.set()
         self.hub.publish(
             {
                 "type": "question",
@@ -73,18 +78,24 @@ class WebOperator:
                 },
             }
         )
-        self._asking.set()
         try:
             while True:
                 if self.closing.is_set():
                     raise _Shutdown
+                if self.stopping is not None:
+                    return self.stopping
                 try:
-                    return self._answers.get(timeout=0.2)
+                    return self._answers.get(timeout=0.1)
                 except queue.Empty:
                     continue
         finally:
             self._asking.clear()
             self.hub.publish({"type": "question", "question": None})
+
+    @property
+    def asking(self) -> bool:
+        """Whether the manager is waiting for an answer."""
+        return self._asking.is_set()
 
     def give(self, text: str) -> None:
         """The operator's answer, from the browser."""
@@ -140,6 +151,9 @@ class ConsoleSession:
         text = _checked(text, "command")
         if text.lower() in STOP_WORDS:
             self.manager.request_stop()
+            # A stop while the manager asks answers this command's questions with it (as the terminal chat's
+            # next line would), so the command ends; its stop flag keeps anything it still plans from running.
+            self.operator.stopping = text
         with self._waiting_lock:
             try:
                 self._commands.put_nowait(text)
@@ -172,6 +186,7 @@ class ConsoleSession:
                 with self._waiting_lock:
                     if self._waiting:
                         self._waiting.pop(0)
+                self.operator.stopping = None
                 self._serve(lambda t=text: self.manager.handle(t))
         except _Shutdown:
             return

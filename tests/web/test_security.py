@@ -122,3 +122,19 @@ def test_a_burst_of_messages_is_rate_limited(serve: ServeFactory) -> None:
         errors = [receive(socket, "error")["text"] for _ in range(MESSAGE_BURST + 5)]
     assert sum("too many messages" in e for e in errors) >= 4
     assert sum("unknown type" in e for e in errors) <= MESSAGE_BURST + 1
+
+
+def test_stop_while_the_manager_asks_answers_the_question_and_nothing_runs(serve: ServeFactory) -> None:
+    running = serve()
+    with open_socket(running, running.console.token) as socket:
+        receive(socket, "hello")
+        socket.send(json.dumps({"type": "command", "text": "go to the goal and cross the gate"}))
+        while receive(socket, "question")["question"] is None:
+            pass
+        socket.send(json.dumps({"type": "command", "text": "stop"}))
+        assert receive(socket, "outcome")["status"] == "rephrase"  # every later question got the stop too
+        assert receive(socket, "outcome")["status"] == "stopped"  # then the stop command itself
+    kinds = [e["kind"] for e in running.console.hub.history]
+    assert "task_start" not in kinds and kinds[-2:] == ["command", "stop"]
+    clarify = [e for e in running.console.hub.history if e["kind"] == "clarify"]
+    assert clarify and all(e["answer"] == "stop" for e in clarify)
