@@ -17,9 +17,10 @@ SCRIPT = ROOT / "plugins" / "rami_poc" / "scenarios" / "tbm1_faults.yaml"
 
 @pytest.mark.slow
 def test_tbm1_with_faults_on_a_small_trained_model(
-    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str], rami_cache: Path
 ) -> None:
-    monkeypatch.setenv("MMF_CACHE_DIR", str(tmp_path / "cache"))
+    # The session's small model (tests/conftest.py); training it again is a no-op that must succeed.
+    monkeypatch.setenv("MMF_CACHE_DIR", str(rami_cache))
     assert main(["train", "rami_poc", "--epochs", "1", "--examples-per-batch", "6"]) == 0
     capsys.readouterr()
     session = tmp_path / "session"

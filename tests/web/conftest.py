@@ -114,29 +114,6 @@ def browser() -> Iterator[Any]:
 
 
 @pytest.fixture(scope="session")
-def rami_cache(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    """A small, really trained RAMI model (the end-to-end test's schedule), trained once per session.
-
-    ``MMF_TEST_RAMI_CACHE`` names a cache folder to train into and reuse across runs (training is skipped when
-    the model there is current), for developers rerunning these tests.
-    """
-    from mmframework.cli import main
-
-    reused = os.environ.get("MMF_TEST_RAMI_CACHE")
-    cache = Path(reused) if reused else tmp_path_factory.mktemp("rami-cache")
-    before = os.environ.get("MMF_CACHE_DIR")
-    os.environ["MMF_CACHE_DIR"] = str(cache)
-    try:
-        assert main(["train", "rami_poc", "--epochs", "1", "--examples-per-batch", "6"]) == 0
-    finally:
-        if before is None:
-            os.environ.pop("MMF_CACHE_DIR", None)
-        else:
-            os.environ["MMF_CACHE_DIR"] = before
-    return cache
-
-
-@pytest.fixture(scope="session")
 def rami_model(rami_cache: Path) -> Any:
     """The trained RAMI planner model, loaded once and shared by the tests' managers."""
     from mmframework.training import load_planner

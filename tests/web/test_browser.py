@@ -181,6 +181,7 @@ def test_mmf_serve_prints_one_url_and_warns_when_bound_beyond_loopback(rami_cach
         assert httpx.get(local, timeout=10).status_code == 200
         assert httpx.get(local.split("?", 1)[0], timeout=10).status_code == 401
     finally:
-        process.send_signal(signal.SIGINT)
-        process.wait(30)
-    assert process.returncode == 0
+        process.send_signal(signal.SIGINT)  # the operator's Ctrl-C
+        rest = process.communicate(timeout=30)[0]
+    # uvicorn shuts down, then hands the interrupt on: mmf's usual exit for Ctrl-C, without a traceback.
+    assert process.returncode == 130 and "Traceback" not in rest
