@@ -1,6 +1,6 @@
 """The web console's figures: page interactive after load, mission event to page, plan latency under watchers.
 
-    .venv/bin/python benchmarks/console_latency.py [--loads 10] [--commands 6] [--watchers 10]
+    .venv/bin/python benchmarks/console_latency.py [--loads 10] [--missions 3] [--commands 6] [--watchers 10]
 
 Serves real consoles on loopback and drives them with Debian's headless chromium (Playwright), as the browser
 tests do. Three figures:
@@ -89,17 +89,19 @@ def zeno_planner(host: PluginHost) -> ModelPlanner:
     return ModelPlanner(host.load_vehicle("zeno_ros"), host, model)
 
 
-def measure_zeno(browser: Any, loads: int, folder: Path) -> tuple[list[float], list[float]]:
+def measure_zeno(browser: Any, loads: int, missions: int, folder: Path) -> tuple[list[float], list[float], list[float]]:
     host = make_host()
     console, manager = start(host, "zeno_ros", zeno_planner(host), folder / "zeno")
     try:
         page = browser.new_page(viewport={"width": 1400, "height": 900})
         page.goto(console.url)
         page.wait_for_selector("body[data-ready='1']")
-        console.session.submit(GOAL_AND_GATE)
-        wait_idle(console)
+        for _ in range(missions):  # the repeat question is confirmed: the same missions again
+            console.session.submit(GOAL_AND_GATE)
+            wait_idle(console)
         time.sleep(0.5)
         latencies = [float(v) for v in page.evaluate("window.mmfConsole.latencies")]
+        recorded = [float(v) for v in page.evaluate("window.mmfConsole.recorded")]
         load_times = []
         for _ in range(loads):
             started = time.perf_counter()
@@ -107,7 +109,7 @@ def measure_zeno(browser: Any, loads: int, folder: Path) -> tuple[list[float], l
             page.wait_for_selector("body[data-ready='1']")
             load_times.append(time.perf_counter() - started)
         page.close()
-        return load_times, latencies
+        return load_times, latencies, recorded
     finally:
         console.stop()
         time.sleep(0.5)
@@ -130,6 +132,7 @@ def measure_watchers(browser: Any, commands: int, watchers: int, rounds: int, fo
                 page = context.new_page()
                 page.goto(console.url)
                 page.wait_for_selector("body[data-ready='1']")
+            time.sleep(3 if watched else 0)  # watchers that have settled, not ones still starting up
             before = len(console.hub.history)
             for command in RAMI_COMMANDS[:commands]:
                 console.session.submit(command)
@@ -148,6 +151,7 @@ def measure_watchers(browser: Any, commands: int, watchers: int, rounds: int, fo
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--loads", type=int, default=10)
+    parser.add_argument("--missions", type=int, default=3, help="Zeno commands whose events are timed")
     parser.add_argument("--commands", type=int, default=6, help="RAMI commands per round")
     parser.add_argument("--watchers", type=int, default=10)
     parser.add_argument("--rounds", type=int, default=2, help="rounds of each condition, alternating")
@@ -158,13 +162,18 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as tmp, sync_playwright() as playwright:
         browser = playwright.chromium.launch(executable_path=args.chromium, args=CHROMIUM_ARGS)
         folder = Path(tmp)
-        loads, latencies = measure_zeno(browser, args.loads, folder)
+        loads, latencies, recorded = measure_zeno(browser, args.loads, args.missions, folder)
         print(
             f"interactive after load: median {statistics.median(loads) * 1000:.0f} ms, max {max(loads) * 1000:.0f} ms"
         )
         print(
-            f"event to page ({len(latencies)} events): median {statistics.median(latencies):.1f} ms, "
-            f"p95 {percentile(latencies, 0.95):.1f} ms, max {max(latencies):.1f} ms"
+            f"event to page ({len(latencies)} events), from the event's creation: median "
+            f"{statistics.median(latencies):.1f} ms, p95 {percentile(latencies, 0.95):.1f} ms, "
+            f"max {max(latencies):.1f} ms"
+        )
+        print(
+            f"event to page, from the session log having it: median {statistics.median(recorded):.1f} ms, "
+            f"p95 {percentile(recorded, 0.95):.1f} ms, max {max(recorded):.1f} ms"
         )
         seconds = measure_watchers(browser, args.commands, args.watchers, args.rounds, folder)
         none, watched = statistics.median(seconds["none"]), statistics.median(seconds["watched"])

@@ -134,6 +134,7 @@ class ConsoleSession:
         self._waiting_lock = threading.Lock()
         self._busy = False
         self._progress = _Progress()
+        self._last_state: dict[str, Any] | None = None
         self._thread = threading.Thread(target=self._run, name="mmf-manager", daemon=True)
         manager.operator = self.operator
         manager.on_event = self._on_event
@@ -143,7 +144,7 @@ class ConsoleSession:
 
     def start(self) -> None:
         """Publish the first state and start the manager thread."""
-        self.hub.publish({"type": "state", "state": self.snapshot()})
+        self._publish_state()
         self._thread.start()
 
     def submit(self, text: object) -> None:
@@ -204,13 +205,22 @@ class ConsoleSession:
         finally:
             self._busy = False
             self._progress = _Progress()
-            self.hub.publish({"type": "state", "state": self.snapshot()})
+            self._publish_state()
 
     def _on_event(self, event: ManagerEvent) -> None:
-        self.hub.publish({"type": "event", "event": event.to_dict()})
+        # The prompt stays in the session log: the page never shows it, and it is most of a plan event's size.
+        shown = {k: v for k, v in event.to_dict().items() if k != "prompt"}
+        self.hub.publish({"type": "event", "event": shown})
         if event.kind == "task_start":
             self._progress = _Progress(tag=str(event.data.get("tag")))
-        self.hub.publish({"type": "state", "state": self.snapshot()})
+        self._publish_state()
+
+    def _publish_state(self) -> None:
+        # Only a state that changed goes out: most manager steps change no memory, task or map.
+        state = self.snapshot()
+        if state != self._last_state:
+            self._last_state = state
+            self.hub.publish({"type": "state", "state": state})
 
     def _on_tick(self) -> None:
         now = time.monotonic()
@@ -220,8 +230,9 @@ class ConsoleSession:
         events = self.manager.executor.running_events
         fresh = [e.to_dict() for e in events[self._progress.sent_events :]]
         self._progress.sent_events = len(events)
-        self.hub.publish({"type": "progress", "tag": self._progress.tag, "events": fresh})
-        self.hub.publish({"type": "state", "state": self.snapshot()})
+        if fresh:
+            self.hub.publish({"type": "progress", "tag": self._progress.tag, "events": fresh})
+        self._publish_state()
 
     def snapshot(self) -> dict[str, Any]:
         """Memory, tasks and the map now (called on the manager's thread, or before it starts)."""

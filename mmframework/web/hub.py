@@ -87,7 +87,8 @@ class ConsoleHub:
                 self.state = message["state"]
             elif kind == "question":
                 self.question = message["question"]
-            text = json.dumps({**message, "seq": seq}, default=str)
+            # ``sent``: when the hub had it, after the session log did (benchmarks/console_latency.py).
+            text = json.dumps({**message, "seq": seq, "sent": time.time()}, default=str)
             loop = self._loop
         if loop is not None and not loop.is_closed():
             loop.call_soon_threadsafe(self._fan_out, seq, text)

@@ -92,7 +92,8 @@ def open_console(
         raise MmfError(f"cannot listen on {bind}:{port}: {exc.strerror or exc}") from None
     actual = sock.getsockname()[1]
     token = new_token()
-    hub = ConsoleHub(history)
+    # Plan events' prompts stay in the session log (see ConsoleSession._on_event).
+    hub = ConsoleHub([{k: v for k, v in event.items() if k != "prompt"} for event in history])
     session = ConsoleSession(manager, host, hub)
     app = make_app(session, hub, token=token, port=actual)
     config = uvicorn.Config(
@@ -100,6 +101,8 @@ def open_console(
         log_level="info" if log is not None else "warning",
         access_log=log is not None,
         ws_max_size=WS_MAX_SIZE,
+        # Compressing every message once per browser costs the manager's process CPU; the messages are small.
+        ws_per_message_deflate=False,
         ws="websockets-sansio",
         lifespan="on",
     )

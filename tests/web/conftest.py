@@ -98,9 +98,13 @@ def missing_browser(reason: str) -> None:
     pytest.skip(f"{reason} (make setup-browser installs it)")
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="module")
 def browser() -> Iterator[Any]:
-    """Debian's headless chromium, driven by Playwright (its own browser download is not reachable here)."""
+    """Debian's headless chromium, driven by Playwright (its own browser download is not reachable here).
+
+    Module-scoped: Playwright's sync API keeps an event loop on the main thread while it runs, which
+    ``asyncio.run`` in later tests would trip over.
+    """
     try:
         from playwright.sync_api import sync_playwright
     except ImportError:

@@ -7,9 +7,11 @@
   const SIGNAL_NAMES = { oc: "OC", src: "SRC", cs: "CS" };
   // Plan-event fields that are not confidence signals (shown elsewhere, or not at all).
   const NOT_SIGNALS = new Set(["kind", "time", "prompt", "text", "tags", "unknown_tags", "prompt_kind", "command", "seconds", "decision"]);
-  const state = { me: null, controller: null, threshold: null, socket: null, tasks: [], lastTask: null, seq: 0 };
+  const state = { me: null, controller: null, threshold: null, socket: null, lastTask: null, seq: 0, pendingState: null };
   // Read by the browser tests and benchmarks/console_latency.py: wall-clock ms from a manager event to the page.
-  window.mmfConsole = { latencies: [], ready: false };
+  // latencies: from the event's creation (ManagerEvent.time, before the session log's fsync); recorded: from the
+  // hub's receiving it, after the session log has it.
+  window.mmfConsole = { latencies: [], recorded: [], ready: false };
 
   function node(tag, cls, text) {
     const n = document.createElement(tag);
@@ -108,7 +110,7 @@
     return list;
   }
 
-  function addEvent(e, live) {
+  function addEvent(e, live, sent) {
     const line = chatLine(e);
     if (line) { line.dataset.kind = e.kind; $("chat").appendChild(line); }
     if (e.kind === "task_start") {
@@ -127,6 +129,7 @@
       state.lastTask = null;
     }
     if (live && typeof e.time === "number") window.mmfConsole.latencies.push(Date.now() - e.time * 1000);
+    if (live && typeof sent === "number") window.mmfConsole.recorded.push(Date.now() - sent * 1000);
   }
 
   function showProgress(msg) {
@@ -159,6 +162,20 @@
     }
     $("map-title").textContent = s.scene ? s.scene.title : "";
     window.mmfScene.render($("map"), $("legend"), s.scene);
+  }
+
+  // State comes several times a second while a task runs: draw only the newest, once per frame, so the
+  // page keeps up with the events between them.
+  function scheduleState(s) {
+    const first = state.pendingState === null || state.pendingState === undefined;
+    state.pendingState = s;
+    if (first) {
+      requestAnimationFrame(() => {
+        const newest = state.pendingState;
+        state.pendingState = null;
+        if (newest) showState(newest);
+      });
+    }
   }
 
   function showQuestion(q) {
@@ -208,6 +225,7 @@
         $("chat").replaceChildren();
         $("task-log").replaceChildren();
         state.lastTask = null;
+        state.pendingState = null;
         showState(msg.state);
         for (const e of msg.history) addEvent(e, false);
         showQuestion(msg.question);
@@ -216,8 +234,8 @@
         window.mmfConsole.ready = true;
         document.body.dataset.ready = "1";
         break;
-      case "event": addEvent(msg.event, true); scrollChat(); break;
-      case "state": showState(msg.state); break;
+      case "event": addEvent(msg.event, true, msg.sent); scrollChat(); break;
+      case "state": scheduleState(msg.state); break;
       case "progress": showProgress(msg); break;
       case "question": showQuestion(msg.question); break;
       case "control": state.controller = msg.controller; controls(); break;
