@@ -51,6 +51,8 @@ def serve_command(
     if loaded is not None and scenario is None and loaded.scenario is not None and script is not None:
         scenario = script.parent / loaded.scenario
     folder = session_dir or _default_session_dir(Path(vehicle).stem if vehicle.endswith(".yaml") else vehicle)
+    # The place for `--ros`: when `mmf run` gains its ROS mode, the same option and the same world it makes go
+    # into this open_manager call; the console itself needs nothing else (it draws whatever world it is given).
     manager = open_manager(
         h, vehicle, session_dir=folder, scenario=scenario, seed=seed, resume=resume, score=confidence, realtime=realtime
     )

@@ -107,7 +107,7 @@ def draw_scene(scene: Scene, path: Path) -> Path:
         ax.set_ylabel(scene.y_label)
         ax.set_title(scene.title, fontsize=9, wrap=True)
         if legends:
-            ax.legend(loc="upper left", fontsize=7, framealpha=0.8)
+            ax.legend(loc="best", fontsize=7, framealpha=0.8)
         if scene.grid is not None:
             ax.set_xticks(_ticks(x0, x1, scene.grid))
             ax.set_yticks(_ticks(y0, y1, scene.grid))
