@@ -20,6 +20,7 @@ from . import (  # noqa: F401
     logs,
     model,
     runtime,
+    serve,
     suggest,
     tree,
 )

@@ -151,7 +151,7 @@ def _load(vehicle: str, adapter: Path | None) -> tuple[Any, Any, Any]:
 
 def _model_folder(spec: Any, adapter: Path | None) -> Path:
     """The folder of the loaded model (``_load`` raised already when there is none)."""
-    from mmframework.training import find_adapter
+    from mmframework.store import find_adapter
 
     folder = adapter or find_adapter(spec)
     if folder is None:
@@ -196,7 +196,7 @@ def plan_command(
     from mmframework.confidence.scorer import plan_command as make_plan
     from mmframework.training import model_novelty
     from mmframework.memory import MissionMemory
-    from mmframework.training import load_planner
+    from mmframework.store import load_planner
 
     h = host()
     spec = _with_scheme(h.load_vehicle(vehicle), decision_scheme)

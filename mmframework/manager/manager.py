@@ -136,6 +136,8 @@ class MissionManager:
         self.stop_after_ticks: int | None = None
         # Run by close() after the log: open_manager releases the session's lock file here.
         self.on_close: list[Callable[[], None]] = []
+        # Called on the manager's thread before every tick of a running task (the web console's live view).
+        self.on_tick: Callable[[], None] | None = None
 
     # ------------------------------------------------------------------ events and state
 
@@ -382,6 +384,8 @@ class MissionManager:
         def should_stop() -> bool:
             nonlocal ticks
             ticks += 1
+            if self.on_tick is not None:
+                self.on_tick()
             limit = self.stop_after_ticks
             return self._stop.is_set() or self.world.stop_requested() or (limit is not None and ticks > limit)
 

@@ -22,7 +22,7 @@ ARCHITECTURE_MD = ROOT / "docs" / "architecture.md"
 # The layers of docs/architecture.md ("Dependency direction"), lowest first.
 LAYERS: list[set[str]] = [
     {"errors", "resources", "fileio", "manager_events", "hookspecs", "__init__"},
-    {"templating", "spec", "logs"},
+    {"templating", "spec", "logs", "scene"},
     {"memory"},
     {"plugins"},
     {"prompts", "planner"},
@@ -30,7 +30,7 @@ LAYERS: list[set[str]] = [
     {"bt", "dataset"},
     {"manager", "link", "training"},
     {"evaluation"},
-    {"suggest", "docgen", "scaffold", "builtins", "testing"},
+    {"suggest", "docgen", "scaffold", "builtins", "testing", "web"},
     {"cli"},
     {"__main__"},
 ]
