@@ -63,11 +63,17 @@ def main() -> int:
     torch.set_num_threads(args.threads)
     from mmframework.confidence.decision import decide, thesis_policy
     from mmframework.confidence.scorer import plan_command
-    from mmframework.prompts import output_tags
-    from mmframework.training import model_novelty
     from mmframework.memory import MissionMemory
     from mmframework.plugins import make_host
-    from mmframework.training import TrainOverrides, backend_for, find_adapter, load_planner, train_vehicle
+    from mmframework.prompts import output_tags
+    from mmframework.training import (
+        TrainOverrides,
+        backend_for,
+        find_adapter,
+        load_planner,
+        model_novelty,
+        train_vehicle,
+    )
 
     host = make_host()
     if args.vehicle:

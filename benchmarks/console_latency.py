@@ -27,11 +27,11 @@ import time
 from pathlib import Path
 from typing import Any
 
-from mmframework.testing.lookup import LookupPlanner
 from mmframework.manager.operator import Question
 from mmframework.manager.planning import ModelPlanner
 from mmframework.manager.session import open_manager
 from mmframework.plugins import PluginHost, make_host
+from mmframework.testing.lookup import LookupPlanner
 from mmframework.web.server import Console, open_console
 
 CHROMIUM_ARGS = [

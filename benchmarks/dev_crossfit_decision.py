@@ -23,11 +23,11 @@ from typing import Any
 
 from mmframework.confidence.decision import thesis_policy
 from mmframework.confidence.fitting import fit_decision
-from mmframework.prompts import output_tags
 from mmframework.evaluation.calibrate import fit_examples
 from mmframework.evaluation.decisions import summarise_decisions, with_decision
 from mmframework.evaluation.metrics import ExampleResult
 from mmframework.plugins import make_host
+from mmframework.prompts import output_tags
 
 _FIELDS = {f.name for f in dataclasses.fields(ExampleResult)}
 

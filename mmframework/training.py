@@ -14,7 +14,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from mmframework.errors import MmfError
-from mmframework.fileio import hold_lock, read_input_text, write_json_atomic
+from mmframework.fileio import hold_lock, write_json_atomic
 from mmframework.planner.backend import (
     DEFAULT_ANSWER_OPTIONS,
     ModelBackend,
@@ -271,6 +271,7 @@ def train_vehicle(
             root=root,
             dataset=data,
             on_start=on_start,
+            on_trained=on_trained,
         )
 
 
@@ -285,6 +286,7 @@ def _train_unlocked(
     root: Path | None = None,
     dataset: Dataset | None = None,
     on_start: Callable[[TrainPlan], None] | None = None,
+    on_trained: Callable[[TrainOutcome], object] | None = None,
 ) -> TrainOutcome:
     """``train_vehicle`` under its lock."""
     from mmframework.dataset import build_dataset, dataset_hash

@@ -192,11 +192,11 @@ def plan_command(
 ) -> None:
     """Plan one command with the trained model and say what the manager would decide (execute, clarify, skip)."""
     from mmframework.confidence.decision import decide, policy_for
-    from mmframework.prompts import output_tags
     from mmframework.confidence.scorer import plan_command as make_plan
-    from mmframework.training import model_novelty
     from mmframework.memory import MissionMemory
+    from mmframework.prompts import output_tags
     from mmframework.store import load_planner
+    from mmframework.training import model_novelty
 
     h = host()
     spec = _with_scheme(h.load_vehicle(vehicle), decision_scheme)
@@ -289,8 +289,7 @@ def evaluate_command(
     """Evaluate the trained model: the thesis's detailed metrics report, confidence calibration and decisions."""
     from mmframework.confidence.decision import policy_for
     from mmframework.evaluation import evaluate_planner, render_markdown, test_items, write_report
-    from mmframework.training import model_novelty
-    from mmframework.training import apply_overrides, read_metadata, trained_overrides
+    from mmframework.training import apply_overrides, model_novelty, read_metadata, trained_overrides
 
     if test_file is not None:
         from mmframework.errors import DatasetError
@@ -385,8 +384,7 @@ def _fit_and_report(
 ) -> None:
     """Fit the decision of the model in ``folder``, write ``decision.json`` there and print what it does."""
     from mmframework.evaluation.calibrate import calibrate_planner, fitting_items
-    from mmframework.training import model_novelty
-    from mmframework.training import apply_overrides, read_metadata, trained_overrides
+    from mmframework.training import apply_overrides, model_novelty, read_metadata, trained_overrides
 
     data_spec = apply_overrides(spec, trained_overrides(read_metadata(folder)))
     items, source = fitting_items(data_spec, h, dev_file=dev)

@@ -71,8 +71,8 @@ def calibrate_planner(
     progress: Progress | None = None,
 ) -> FittedDecision:
     """Plan and score ``items``, then fit the decision on the plans that would run (not saved here)."""
-    from mmframework.prompts import output_tags
     from mmframework.evaluation.runner import evaluate_items
+    from mmframework.prompts import output_tags
 
     results = evaluate_items(
         spec,

@@ -10,10 +10,10 @@ from __future__ import annotations
 from collections.abc import Callable, Mapping
 from typing import TYPE_CHECKING, Any
 
-from mmframework.bt.task_events import LOG_TOPIC, seconds_to_ns
 from mmframework.bt.executor import TaskResult
-from mmframework.logs.mission_events import MissionEvent
+from mmframework.bt.task_events import LOG_TOPIC, seconds_to_ns
 from mmframework.logs.levels import Level
+from mmframework.logs.mission_events import MissionEvent
 from mmframework.memory import MissionMemory
 
 if TYPE_CHECKING:
@@ -73,6 +73,12 @@ class LinkExecutor:
         self.memory = memory if memory is not None else MissionMemory(spec)
         self.world = LinkWorld(link_spec, link)
         self.latencies: list[float] = []
+        self._last_events: tuple[MissionEvent, ...] = ()
+
+    @property
+    def running_events(self) -> tuple[MissionEvent, ...]:
+        """The events of the last finished task: over the link they arrive with the mission's final status."""
+        return self._last_events
 
     def run_task(
         self,
@@ -114,6 +120,7 @@ class LinkExecutor:
         if outcome.objects:
             self.memory.update(dict(outcome.objects), source=f"mission objects of {tag!r}")
         after = self.memory.as_dict()
+        self._last_events = tuple(events)
         started = events[0].time_ns / 1e9 if events else 0.0
         finished = events[-1].time_ns / 1e9 if events else started
         return TaskResult(

@@ -7,6 +7,7 @@ from typing import TYPE_CHECKING, Any, Protocol
 
 if TYPE_CHECKING:
     from mmframework.bt.executor import TaskResult
+    from mmframework.logs.mission_events import MissionEvent
     from mmframework.memory import MissionMemory
 
 
@@ -15,6 +16,10 @@ class TaskRunner(Protocol):
 
     memory: MissionMemory
     world: Any
+
+    @property
+    def running_events(self) -> tuple[MissionEvent, ...]:
+        """The events of the task running now (or the last one) so far: the console's live view."""
 
     def run_task(
         self, tag: str, params: Mapping[str, Any] | None = None, *, should_stop: Callable[[], bool] = ...

@@ -5,7 +5,7 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
 
 from mmframework.fileio import FileLock
 
@@ -17,9 +17,7 @@ from .state import ManagerState
 
 if TYPE_CHECKING:
     from mmframework.confidence.decision import DecisionPolicy, Scheme
-    from mmframework.confidence.novelty import NoveltyIndex
     from mmframework.plugins import PluginHost
-    from mmframework.spec.models import VehicleSpec
 
     from .runner import TaskRunner
 
@@ -91,7 +89,19 @@ def open_manager(
     lock = FileLock(paths.lock, f"session {session_dir}").acquire()
     try:
         manager = _assemble(
-            host, vehicle, paths, operator, planner, scenario, seed, resume, score, realtime, policy, decision_scheme, runner
+            host,
+            vehicle,
+            paths,
+            operator,
+            planner,
+            scenario,
+            seed,
+            resume,
+            score,
+            realtime,
+            policy,
+            decision_scheme,
+            runner,
         )
     except BaseException:
         lock.release()

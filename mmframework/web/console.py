@@ -22,8 +22,8 @@ from mmframework.manager.operator import Question
 from .hub import ConsoleHub
 
 if TYPE_CHECKING:
-    from mmframework.manager_events import ManagerEvent
     from mmframework.manager.manager import MissionManager
+    from mmframework.manager_events import ManagerEvent
     from mmframework.plugins import PluginHost
 
 MAX_TEXT = 500

@@ -37,9 +37,9 @@ def observe_manager_event(event):
 
 
 def _lookup_model(folder: Path, plugins: Path) -> Path:
-    from mmframework.testing.lookup import LookupBackend
     from mmframework.dataset import build_dataset
     from mmframework.plugins import make_host
+    from mmframework.testing.lookup import LookupBackend
     from mmframework.training import spec_hash, to_train_examples, train_settings
 
     host = make_host(plugins)

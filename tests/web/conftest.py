@@ -16,11 +16,11 @@ from typing import Any
 
 import pytest
 
-from mmframework.testing.lookup import LookupPlanner
 from mmframework.manager.manager import MissionManager
 from mmframework.manager.planning import ModelPlanner
 from mmframework.manager.session import open_manager
 from mmframework.plugins import PluginHost, make_host
+from mmframework.testing.lookup import LookupPlanner
 from mmframework.web.server import Console, open_console
 
 ROOT = Path(__file__).resolve().parents[2]

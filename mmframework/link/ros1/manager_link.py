@@ -17,8 +17,8 @@ from typing import Any
 from mmframework.link.errors import LinkError, LinkSpecError
 from mmframework.link.protocol import FinalState, MissionOutcome, MissionStart
 from mmframework.link.spec import LinkSpec
-from mmframework.logs.mission_events import MissionEvent
 from mmframework.logs.levels import Level
+from mmframework.logs.mission_events import MissionEvent
 
 from .env import require_master, require_rospy
 from .messages import message_class
