@@ -37,6 +37,11 @@ def open_page(browser: Any, url: str) -> Any:
     return page
 
 
+def wait_until(page: Any, condition: str) -> None:
+    """Poll a JavaScript condition; as a function, since the page's CSP forbids evaluating strings."""
+    page.wait_for_function(f"() => ({condition})", timeout=WAIT)
+
+
 def command(page: Any, text: str) -> None:
     page.fill("#command", text)
     page.click("#send")
@@ -69,20 +74,24 @@ def test_a_command_on_the_trained_model_shows_its_plan_and_confidence_and_runs(
     tags = card.locator(".tag").all_text_contents()
     assert tags and set(tags) <= set(spec.tags) | {"(nothing)"}
     # Whatever this small model is unsure of, the question is answered through the page's buttons.
+    done = "[...document.querySelectorAll('#chat .msg.system')].some((e) => e.textContent.startsWith('= '))"
     for _ in range(spec.manager.max_clarification_rounds + 2):
-        page.wait_for_selector(
-            "#question:not([hidden]) #choices button, #chat .msg.system:text-matches('^= ')", timeout=WAIT
-        )
-        if page.locator("#chat .msg.system", has_text=re.compile(r"^= ")).count():
+        wait_until(page, f"{done} || !document.querySelector('#question').hidden")
+        if page.evaluate(done):
             break
+        answered = page.locator("#chat .msg.question").count()
         page.locator("#choices button").first.click()
-        page.wait_for_function("document.querySelector('#question').hidden", timeout=WAIT)
-    page.wait_for_selector("#chat .msg.system:text-matches('^= ')", timeout=WAIT)
+        # The answer is logged (a new dialogue line), or it was the last question and the command ends.
+        wait_until(page, f"{done} || document.querySelectorAll('#chat .msg.question').length > {answered}")
+    wait_until(page, done)
     logged = [e["kind"] for e in running.console.hub.history]
     assert logged[:2] == ["command", "plan"]
-    if "task_result" in logged:
-        assert page.locator("#task-log li[data-status]").count() == logged.count("task_result")
-        assert page.get_attribute("#map svg", "data-shapes") != shapes_before or running.manager.completed == []
+    assert page.locator("#task-log li[data-status]").count() == logged.count("task_result")
+    # The page draws the manager's latest scene (states are drawn once per frame: wait for it).
+    shapes = len(running.console.hub.state["scene"]["shapes"])
+    wait_until(page, f"document.querySelector('#map svg').dataset.shapes === '{shapes}'")
+    if running.manager.completed:
+        assert str(shapes) != shapes_before  # a completed RAMI task always adds knowledge to the view
     assert page.errors == []
 
 
@@ -99,7 +108,7 @@ def test_a_clarification_is_answered_with_a_button_and_the_zeno_map_changes(serv
     screenshot(page, "zeno-question.png")
     page.click("#choices button[data-answer='yes']")
     page.wait_for_selector("#task-log li[data-status='SUCCESS'] >> nth=1", timeout=WAIT)
-    page.wait_for_function("document.querySelector('#completed').textContent.includes('cross gate')", timeout=WAIT)
+    wait_until(page, "document.querySelector('#completed').textContent.includes('cross gate')")
     assert page.locator("#chat .msg.question .answer").first.text_content() == "answer: yes"
     assert vehicle_at(page) != start
     found = page.locator("#map [data-legend='buoy found']").count()
