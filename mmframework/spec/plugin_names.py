@@ -41,6 +41,7 @@ def check_plugin_names(spec: VehicleSpec, host: PluginHost, spec_path: Path, *, 
         for field, behaviour, params in _leaves(spec):
             _check_behaviour(field, behaviour, params, host)
         _check_manager_tags(spec, host)
+        _check_plan_tags(spec, host)
     except SpecError as exc:
         raise _located(exc, spec_path) from None
 
@@ -197,6 +198,30 @@ def _check_manager_tags(spec: VehicleSpec, host: PluginHost) -> None:
     for i, tag in enumerate(spec.manager.repeat_check_tags or []):
         if tag not in tags:
             raise SpecError(f"unknown tag {tag!r} (known: {_short_list(tags)})", field=f"manager.repeat_check_tags.{i}")
+
+
+def _check_plan_tags(spec: VehicleSpec, host: PluginHost) -> None:
+    # The spec alone checks plan tags only when it declares every operation; with an operations_source
+    # the rest come from a plugin, known once the plugins are loaded.
+    if spec.operations_source is None:
+        return
+    tags = [*spec.tags, *(op.tag for op in host.extra_operations(spec))]
+    for i, plan in enumerate(spec.dataset.plans):
+        path = f"dataset.plans.{i}"
+        named = [(f"{path}.plan.{j}", t) for j, t in enumerate(plan.plan)]
+        named += [(f"{path}.repeat_previous.{j}", t) for j, t in enumerate(plan.repeat_previous)]
+        for k, corr in enumerate(plan.corrections):
+            named += [(f"{path}.corrections.{k}.previous.{j}", t) for j, t in enumerate(corr.previous)]
+        if plan.failure is not None:
+            named.append((f"{path}.failure.task", plan.failure.task))
+            named += [(f"{path}.failure.remaining.{j}", t) for j, t in enumerate(plan.failure.remaining)]
+        for field, tag in named:
+            if tag not in tags:
+                raise SpecError(
+                    f"unknown tag {tag!r} (known: {_short_list(tags)})",
+                    field=field,
+                    hint=f"operations come from the spec and {spec.operations_source!r}",
+                )
 
 
 def _short_list(names: list[str], limit: int = 12) -> str:

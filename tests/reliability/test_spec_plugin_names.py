@@ -87,3 +87,15 @@ def test_the_minilm_factory_spells_out_the_backends_options() -> None:
         return {p.name: p.default for p in params if p.name != "self"}
 
     assert options(builtins._minilm_seq2seq) == options(MiniLMSeq2SeqBackend.__init__)
+
+
+def test_plan_tags_resolve_against_a_plugins_operations_source(tmp_path: Path) -> None:
+    zeno = Path(__file__).resolve().parents[2] / "plugins" / "zeno_ros" / "src" / "zeno_ros" / "vehicle.yaml"
+    text = zeno.read_text(encoding="utf-8")
+    assert "      plan: [NE quadrant survey]\n" in text
+    spec = tmp_path / "vehicle.yaml"
+    spec.write_text(text.replace("      plan: [NE quadrant survey]\n", "      plan: [NE quadrant survy]\n", 1))
+    with pytest.raises(
+        SpecError, match=r"dataset\.plans\.0\.plan\.0: unknown tag 'NE quadrant survy'.*zeno_ros\.missions"
+    ):
+        make_host().load_vehicle(str(spec))
