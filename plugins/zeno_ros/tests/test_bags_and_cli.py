@@ -100,7 +100,7 @@ def test_send_expands_aliases_and_stops_the_queue_on_failure(
     [
         (["send", "zeno_ros", "go to the moon"], "error: unknown mission 'go to the moon'"),
         (["send", "zeno_ros", "go to NE goal", "--bag", "x.txt", "--bag-format", "ros1"], "must end in .bag"),
-        (["send", "zeno_ros", "go to NE goal", "--scenario", "nope.yaml"], "nope.yaml: file not found"),
+        (["send", "zeno_ros", "go to NE goal", "--scenario", "nope.yaml"], "nope.yaml: scenario file not found"),
         (["ingest-bag", "missing.mcap"], "error: "),
         (["ingest-bag", "x.mcap", "--vehicle", "submarine"], "unknown vehicle 'submarine'"),
     ],
