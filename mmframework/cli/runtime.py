@@ -68,9 +68,7 @@ def run_command(
 
             run_chat(manager)
         else:
-            if manager.pending:
-                manager.run_pending()
-            result = run_script(manager, loaded)
+            result = run_script(manager, loaded)  # a resumed queue first, with the script's operator
             echo(result.render())
             from mmframework.fileio import write_text_atomic
 

@@ -151,9 +151,12 @@ def _plans_line(matches: list[bool | None]) -> str:
 
 
 def run_script(manager: MissionManager, script: SessionScript) -> SessionReport:
-    """Play every step of ``script`` through ``manager``."""
+    """Finish the queue of a resumed session, then play every step of ``script`` through ``manager``."""
     operator = _FallbackOperator(script.default_answer)
     manager.operator = operator
+    if manager.pending:
+        # A resumed session finishes its queue first; a confirm-always task in it asks the script's operator.
+        manager.run_pending()
     report = SessionReport(script.name)
     for step in script.steps:
         operator.push(step.answers)

@@ -14,8 +14,10 @@ from mmframework.confidence.decision import thesis_policy
 from mmframework.confidence.novelty import NoveltyIndex
 from mmframework.manager import MissionManager, ScriptedOperator
 from mmframework.manager.planning import ModelPlanner
+from mmframework.manager.script import ScriptStep, SessionScript, run_script
 from mmframework.manager.session import open_manager
 from mmframework.manager.session_log import read_session_log
+from mmframework.manager.state import PendingTask
 from mmframework.plugins import PluginHost, make_host
 
 OPENED: list[MissionManager] = []
@@ -96,3 +98,27 @@ def test_a_trained_phrasing_runs_without_a_question(host: PluginHost, tmp_path: 
     outcome = manager.handle("surface now")
     assert questions(manager) == [] and [t.tag for t in outcome.tasks] == ["surface"]
     assert outcome.plans[0].similarity == pytest.approx(1.0, abs=1e-3)
+
+
+def test_a_resumed_queue_asks_the_script_before_a_confirm_always_task(host: PluginHost, tmp_path: Path) -> None:
+    first = manager_for(host, tmp_path, [], answers=[])
+    first.memory.update({"yellow_buoys": 2}, source="test")
+    first.pending.append(PendingTask("clear memory", "clear the memory"))
+    first.save_state()
+    first.close()
+    spec = host.load_vehicle("rami_poc")
+    resumed = open_manager(
+        host,
+        "rami_poc",
+        session_dir=tmp_path / "session",
+        resume=True,
+        planner=ModelPlanner(spec, host, RuleModel([Rule("surface", "surface")])),
+    )
+    OPENED.append(resumed)
+    script = SessionScript(name="resume", default_answer="no", steps=[ScriptStep(command="surface")])
+    report = run_script(resumed, script)
+    assert resumed.memory["yellow_buoys"] == 2 and not resumed.pending
+    events = read_session_log(tmp_path / "session" / "session.jsonl")
+    (confirm,) = [e for e in events if e["kind"] == "confirm"]
+    assert confirm["tag"] == "clear memory" and confirm["answer"] == "no" and confirm["run"] is False
+    assert [t.tag for o in report.outcomes for t in o.tasks] == ["surface"]
