@@ -360,7 +360,10 @@ def calibrate_command(
     novel_share: Annotated[
         float,
         typer.Option(
-            "--novel-share", min=0.0, max=1.0, help="Share of right plans the novelty limit may send to clarification."
+            "--novel-share",
+            min=0.0,
+            max=1.0,
+            help="Share of in-domain requests the novelty limit may send to clarification.",
         ),
     ] = 0.02,
     seed: Annotated[int, typer.Option("--seed", help="Seed of the paraphrases and of the sampled OC plans.")] = 0,

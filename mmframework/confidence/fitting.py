@@ -3,7 +3,9 @@
 Plain numpy (Newton's method on the L2-regularised log-likelihood): a three-feature logistic needs no
 new dependency. The threshold is the lowest decision score whose executed plans are wrong at most
 ``target_error`` of the time on the fitting data (``calibration.suggest_threshold``); the novelty
-limit is the similarity below which only ``novel_share`` of the right plans fall.
+limit is the similarity below which only ``novel_share`` of the in-domain fitting requests fall. The
+limit is a property of requests, not of plans: it bounds how often an in-domain request asks because it
+is unlike the training commands, however good or bad the model is.
 """
 
 from __future__ import annotations
@@ -56,18 +58,18 @@ def fit_logistic(x: npt.NDArray[np.float64], y: npt.NDArray[np.float64], l2: flo
     return weights
 
 
-def novelty_limit(examples: Sequence[FitExample], novel_share: float) -> float | None:
-    """The similarity below which ``novel_share`` of the right plans lie (None: no right plan, or share 0)."""
-    right = sorted(e.similarity for e in examples if e.correct)
-    if not right or novel_share <= 0:
+def novelty_limit(in_domain_similarities: Sequence[float], novel_share: float) -> float | None:
+    """The similarity below which ``novel_share`` of the in-domain requests lie (None: none, or share 0)."""
+    if not in_domain_similarities or novel_share <= 0:
         return None
-    return float(np.quantile(np.asarray(right), novel_share, method="lower"))
+    return float(np.quantile(np.asarray(in_domain_similarities, dtype=np.float64), novel_share, method="lower"))
 
 
 def fit_decision(
     examples: Sequence[FitExample],
     *,
     fitted_on: str,
+    in_domain_similarities: Sequence[float] | None = None,
     target_error: float = DEFAULT_TARGET_ERROR,
     novel_share: float = DEFAULT_NOVEL_SHARE,
     beta: float = 0.8,
@@ -77,8 +79,10 @@ def fit_decision(
     Args:
         examples: Plans that would run, with their OC, SRC, similarity and whether each is right.
         fitted_on: Where the examples came from (stored with the fit).
+        in_domain_similarities: Similarity of every in-domain fitting request (expected plan not skip),
+            whatever its plan; None takes those of ``examples``.
         target_error: The share of wrong plans among executed ones the threshold must not exceed.
-        novel_share: The share of right plans the novelty limit may send to clarification.
+        novel_share: The share of in-domain requests the novelty limit may send to clarification.
         beta: The thesis's beta, for the CS AUROC the fit is compared with.
 
     Raises:
@@ -90,7 +94,8 @@ def fit_decision(
     x = features(examples)
     y = np.asarray([e.correct for e in examples], dtype=np.float64)
     weights = fit_logistic(x, y)
-    limit = novelty_limit(examples, novel_share)
+    similarities = [e.similarity for e in examples] if in_domain_similarities is None else in_domain_similarities
+    limit = novelty_limit(similarities, novel_share)
     draft = FittedDecision(tuple(float(w) for w in weights), 0.0, limit, fitted_on, len(examples), target_error)
     scores = [100.0 * draft.probability(e.oc, e.src, e.similarity) for e in examples]
     labels = [e.correct for e in examples]

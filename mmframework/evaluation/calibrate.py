@@ -12,6 +12,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from mmframework.confidence.fitting import DEFAULT_NOVEL_SHARE, DEFAULT_TARGET_ERROR, FitExample, fit_decision
+from mmframework.evaluation.decisions import is_out_of_domain
 from mmframework.evaluation.metrics import ExampleResult, plan_tags
 
 if TYPE_CHECKING:
@@ -86,8 +87,16 @@ def calibrate_planner(
         novelty=novelty,
     )
     examples = fit_examples(results, output_tags(spec, host), spec.manager.skip_tag)
+    in_domain = [
+        r.similarity for r in results if r.similarity is not None and not is_out_of_domain(r, spec.manager.skip_tag)
+    ]
     return fit_decision(
-        examples, fitted_on=source, target_error=target_error, novel_share=novel_share, beta=spec.confidence.beta
+        examples,
+        fitted_on=source,
+        in_domain_similarities=in_domain,
+        target_error=target_error,
+        novel_share=novel_share,
+        beta=spec.confidence.beta,
     )
 
 

@@ -25,7 +25,8 @@ def examples() -> list[FitExample]:
 
 def test_the_fit_weighs_oc_and_similarity_and_meets_its_target_error() -> None:
     data = examples()
-    fit = fit_decision(data, fitted_on="synthetic", target_error=0.01, novel_share=0.02)
+    in_domain = [e.similarity for e in data[:230]]  # the last 20 are out of domain
+    fit = fit_decision(data, fitted_on="synthetic", in_domain_similarities=in_domain, novel_share=0.02)
     _, w_oc, _, w_similarity = fit.weights
     assert w_oc > 0 and w_similarity > 0
     figures = fit.figures
@@ -41,11 +42,15 @@ def test_the_fit_weighs_oc_and_similarity_and_meets_its_target_error() -> None:
     assert len(executed) == figures["executed"]
 
 
-def test_the_novelty_limit_is_the_quantile_of_right_plans() -> None:
-    data = [FitExample(100, 100, s / 100, True) for s in range(1, 101)] + [FitExample(100, 100, 0.0, False)]
-    assert novelty_limit(data, 0.05) == pytest.approx(0.05)
-    assert novelty_limit(data, 0.0) is None
-    assert novelty_limit([FitExample(100, 100, 0.5, False)], 0.05) is None
+def test_the_novelty_limit_is_the_quantile_of_in_domain_requests() -> None:
+    similarities = [s / 100 for s in range(1, 101)]
+    assert novelty_limit(similarities, 0.05) == pytest.approx(0.05)
+    assert novelty_limit(similarities, 0.0) is None
+    assert novelty_limit([], 0.05) is None
+    # Every plan wrong (an untrained model): the limit still comes from the requests.
+    wrong = [FitExample(10, 50, s, False) for s in similarities]
+    fit = fit_decision(wrong, fitted_on="x", in_domain_similarities=similarities, novel_share=0.05)
+    assert fit.novelty_limit == pytest.approx(0.05)
 
 
 def test_all_right_plans_still_fit() -> None:
