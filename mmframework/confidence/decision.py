@@ -260,7 +260,7 @@ def decide(
     reasons: list[Reason] = []
     if score is not None and score < policy.threshold:
         name = "confidence" if policy.scheme == "thesis" else "decision score"
-        reasons.append(Reason("low_confidence", f"{name} {score:.0f}% below {policy.threshold:g}%"))
+        reasons.append(Reason("low_confidence", f"{name} {score:.0f}% below {policy.threshold:.3g}%"))
     if policy.novelty_limit is not None and similarity is not None and similarity < policy.novelty_limit:
         reasons.append(
             Reason(
