@@ -107,7 +107,16 @@ def open_manager(
     elif policy is None:
         from mmframework.confidence.decision import policy_for
 
-        policy = policy_for(spec, None)
+        folder = None
+        if spec.confidence.decision == "fitted":
+            # A caller that loaded the model itself (the Zeno experiment): the fit and the novelty index of the
+            # spec's cached model. A caller with another model folder passes ``policy`` and its planner's novelty.
+            from mmframework.training import find_adapter
+
+            folder = find_adapter(spec)
+            if folder is not None and isinstance(planner, ModelPlanner) and planner.novelty is None:
+                planner.novelty = model_novelty(spec, host, folder)
+        policy = policy_for(spec, folder)
     world = host.make_world(spec, scenario, seed)
     memory = MissionMemory(spec)
     executor = Executor(spec, host, world, memory, realtime=realtime)

@@ -12,6 +12,7 @@ from rule_model import Rule, RuleModel
 
 from mmframework.confidence.decision import thesis_policy
 from mmframework.confidence.novelty import NoveltyIndex
+from mmframework.errors import MmfError
 from mmframework.manager import MissionManager, ScriptedOperator
 from mmframework.manager.planning import ModelPlanner
 from mmframework.manager.script import ScriptStep, SessionScript, run_script
@@ -122,3 +123,18 @@ def test_a_resumed_queue_asks_the_script_before_a_confirm_always_task(host: Plug
     (confirm,) = [e for e in events if e["kind"] == "confirm"]
     assert confirm["tag"] == "clear memory" and confirm["answer"] == "no" and confirm["run"] is False
     assert [t.tag for o in report.outcomes for t in o.tasks] == ["surface"]
+
+
+def test_the_fitted_scheme_without_a_fit_is_one_line(
+    host: PluginHost, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.setenv("MMF_CACHE_DIR", str(tmp_path / "empty-cache"))
+    spec = host.load_vehicle("rami_poc")
+    with pytest.raises(MmfError, match=r"no fitted decision .*run `mmf calibrate rami_poc`"):
+        open_manager(
+            host,
+            "rami_poc",
+            session_dir=tmp_path / "session",
+            planner=ModelPlanner(spec, host, RuleModel([])),
+            decision_scheme="fitted",
+        )
