@@ -146,7 +146,17 @@ def _assemble(
     elif policy is None:
         from mmframework.confidence.decision import policy_for
 
-        policy = policy_for(spec, None)
+        folder = None
+        if spec.confidence.decision == "fitted":
+            # A caller that loaded the model itself (the Zeno experiment): the fit and the novelty index of the
+            # spec's cached model. A caller with another model folder passes ``policy`` and its planner's novelty.
+            from mmframework.confidence.novelty import stored_novelty_index
+            from mmframework.store import find_adapter
+
+            folder = find_adapter(spec)
+            if folder is not None and isinstance(planner, ModelPlanner) and planner.novelty is None:
+                planner.novelty = stored_novelty_index(folder, spec.vehicle.name)
+        policy = policy_for(spec, folder)
     executor: TaskRunner
     if runner is not None:
         executor = runner
