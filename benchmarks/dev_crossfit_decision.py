@@ -27,6 +27,7 @@ from mmframework.confidence.scorer import output_tags
 from mmframework.evaluation.calibrate import fit_examples
 from mmframework.evaluation.decisions import summarise_decisions, with_decision
 from mmframework.evaluation.metrics import ExampleResult
+from mmframework.errors import MmfError
 from mmframework.plugins import make_host
 
 _FIELDS = {f.name for f in dataclasses.fields(ExampleResult)}
@@ -75,4 +76,7 @@ def main() -> None:
 
 
 if __name__ == "__main__":
-    main()
+    try:
+        main()
+    except MmfError as exc:  # e.g. a report of `--no-confidence`: no OC or SRC to fit on
+        raise SystemExit(f"error: {exc}") from None
