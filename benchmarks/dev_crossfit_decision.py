@@ -24,10 +24,10 @@ from typing import Any
 from mmframework.confidence.decision import thesis_policy
 from mmframework.confidence.fitting import fit_decision
 from mmframework.confidence.scorer import output_tags
+from mmframework.errors import MmfError
 from mmframework.evaluation.calibrate import fit_examples
 from mmframework.evaluation.decisions import summarise_decisions, with_decision
 from mmframework.evaluation.metrics import ExampleResult
-from mmframework.errors import MmfError
 from mmframework.plugins import make_host
 
 _FIELDS = {f.name for f in dataclasses.fields(ExampleResult)}
