@@ -23,6 +23,7 @@ from typing import Any
 
 from mmframework.confidence.decision import thesis_policy
 from mmframework.confidence.fitting import fit_decision
+from mmframework.errors import MmfError
 from mmframework.evaluation.calibrate import fit_examples
 from mmframework.evaluation.decisions import summarise_decisions, with_decision
 from mmframework.evaluation.metrics import ExampleResult
@@ -75,4 +76,7 @@ def main() -> None:
 
 
 if __name__ == "__main__":
-    main()
+    try:
+        main()
+    except MmfError as exc:  # e.g. a report of `--no-confidence`: no OC or SRC to fit on
+        raise SystemExit(f"error: {exc}") from None
