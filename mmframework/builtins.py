@@ -5,7 +5,7 @@ Factories import their modules only when called, so loading the plugin never imp
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import mmframework
 from mmframework.hookspecs import RegisterBackend, RegisterBehaviour, RegisterParaphraser
@@ -16,33 +16,12 @@ if TYPE_CHECKING:
     from mmframework.spec.models import VehicleSpec
 
 
-# The factories spell out their backend's options, so `mmf validate` can check model.backend_options
-# without importing torch; tests/spec/test_plugin_names.py checks they match the backend's constructor.
-def _minilm_seq2seq(
-    *,
-    decoder_layers: int = 2,
-    decoder_heads: int = 6,
-    decoder_ff: int = 1024,
-    decoder_dropout: float = 0.1,
-    lora_top_layers: int | None = 3,
-    summary_token: bool = True,
-    request_slot: bool = True,
-    hide_command_tokens: bool = False,
-    request_forcing: bool = False,
-) -> ModelBackend:
+# model.backend_options reach the built-in minilm backend as keywords; spec/backend_options.MiniLMOptions
+# checks them when the spec loads, so `mmf validate` reports a bad option without importing torch.
+def _minilm_seq2seq(**options: Any) -> ModelBackend:
     from mmframework.planner.minilm_seq2seq import MiniLMSeq2SeqBackend
 
-    return MiniLMSeq2SeqBackend(
-        decoder_layers=decoder_layers,
-        decoder_heads=decoder_heads,
-        decoder_ff=decoder_ff,
-        decoder_dropout=decoder_dropout,
-        lora_top_layers=lora_top_layers,
-        summary_token=summary_token,
-        request_slot=request_slot,
-        hide_command_tokens=hide_command_tokens,
-        request_forcing=request_forcing,
-    )
+    return MiniLMSeq2SeqBackend(**options)
 
 
 def _hf_seq2seq() -> ModelBackend:

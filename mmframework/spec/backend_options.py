@@ -18,7 +18,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError
 class MiniLMOptions(BaseModel):
     """Options of the ``minilm-seq2seq`` backend (``MiniLMSeq2SeqBackend``)."""
 
-    model_config = ConfigDict(extra="forbid", frozen=True)
+    model_config = ConfigDict(extra="forbid", frozen=True, strict=True)
 
     decoder_layers: int = Field(2, ge=1, description="Transformer decoder layers.")
     decoder_heads: int = Field(6, ge=1, description="Decoder attention heads (must divide the encoder width, 384).")

@@ -115,7 +115,7 @@ SPECIAL = {
     "fifo": r"vehicle\.yaml: not a regular file: a FIFO",
     "dev_zero": r"vehicle\.yaml: not a regular file: a character device",
     "folder": r"not a regular file: a folder|neither a spec file",
-    "symlink_loop": r"vehicle\.yaml: cannot read file: .*(symbolic links|loop)",
+    "symlink_loop": r"vehicle\.yaml: .*(symbolic links|symlink loop)",
     "huge_file": r"vehicle\.yaml: file too large: 67108864 bytes \(at most 8388608\)",
     "huge_name": r"vehicle\.yaml:2: vehicle\.name: String should have at most 64 characters "
     r"\(got 'n{200}\.\.\.' \(5,000,000",

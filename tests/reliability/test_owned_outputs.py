@@ -11,7 +11,7 @@ from mmframework.fileio import OWNER_MANIFEST
 
 from .conftest import assert_one_error_line, run_cli, snapshot
 
-SPEC = Path(__file__).resolve().parents[1] / "confidence" / "toy_vehicle.yaml"
+SPEC = Path(__file__).resolve().parent / "toy_vehicle.yaml"
 
 
 @pytest.fixture

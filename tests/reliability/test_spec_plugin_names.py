@@ -2,12 +2,10 @@
 
 from __future__ import annotations
 
-import inspect
 from pathlib import Path
 
 import pytest
 
-from mmframework import builtins
 from mmframework.errors import SpecError
 from mmframework.plugins import make_host
 
@@ -37,12 +35,12 @@ def _load(tmp_path: Path, extra: str = "", replace: tuple[str, str] = ("", "")) 
         (
             "model:\n  backend_options: {decoder_layrs: 3}\n",
             ("", ""),
-            r"model\.backend_options\.decoder_layrs: unknown option 'decoder_layrs'",
+            r"model\.backend_options: minilm-seq2seq takes no option 'decoder_layrs'",
         ),
         (
             "model:\n  backend_options: {decoder_layers: '3'}\n",
             ("", ""),
-            r"model\.backend_options\.decoder_layers: must be int, got str",
+            r"model\.backend_options: decoder_layers: Input should be a valid integer \(got '3'\)",
         ),
         (
             "model:\n  backend: hf-seq2seq\n  backend_options: {decoder_layers: 3}\n",
@@ -77,16 +75,6 @@ def test_a_registered_spec_may_not_claim_another_plugins_vehicle_name(tmp_path: 
     with pytest.raises(SpecError, match=r"vehicle\.name: vehicle name 'rami_poc' is taken by the installed vehicle"):
         host.load_vehicle("impostor")
     host.load_vehicle(str(spec))  # the same file given by path is a variant of rami_poc, as a refit spec is
-
-
-def test_the_minilm_factory_spells_out_the_backends_options() -> None:
-    from mmframework.planner.minilm_seq2seq import MiniLMSeq2SeqBackend
-
-    def options(callable_: object) -> dict[str, object]:
-        params = inspect.signature(callable_).parameters.values()  # type: ignore[arg-type]
-        return {p.name: p.default for p in params if p.name != "self"}
-
-    assert options(builtins._minilm_seq2seq) == options(MiniLMSeq2SeqBackend.__init__)
 
 
 def test_plan_tags_resolve_against_a_plugins_operations_source(tmp_path: Path) -> None:

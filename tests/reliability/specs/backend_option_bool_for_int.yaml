@@ -1,4 +1,4 @@
-# expect: model\.backend_options\.decoder_heads: must be int, got bool True
+# expect: :41: model\.backend_options: decoder_heads: Input should be a valid integer \(got True\)
 vehicle:
   name: demo
   description: A demo vehicle.

@@ -1,4 +1,4 @@
-# expect: :41: model\.backend_options\.decoder_layers: must be int, got str 'many'
+# expect: :41: model\.backend_options: decoder_layers: Input should be a valid integer
 vehicle:
   name: demo
   description: A demo vehicle.

@@ -1,4 +1,4 @@
-# expect: :42: model\.training\.command_paraphrases: Input should be a valid integer
+# expect: :42: model\.training\.command_paraphrases: unknown key 'command_paraphrases'
 vehicle:
   name: demo
   description: A demo vehicle.

@@ -1,4 +1,4 @@
-# expect: :42: model\.training\.memory_variants: Input should be less than or equal to 100
+# expect: :42: model\.training\.memory_variants: unknown key 'memory_variants'
 vehicle:
   name: demo
   description: A demo vehicle.

@@ -1,4 +1,4 @@
-# expect: :41: model\.backend_options\.decoder_layrs: unknown option 'decoder_layrs' of backend 'minilm-seq2seq'
+# expect: :41: model\.backend_options: minilm-seq2seq takes no option 'decoder_layrs'
 vehicle:
   name: demo
   description: A demo vehicle.
