@@ -147,6 +147,11 @@ class StateSampler:
             for f in self.fields
         ]
 
+    def keeps(self, state: State, assignment: Assignment, excluded: Sequence[Assignment]) -> bool:
+        """True when ``sample`` could draw ``state`` for ``assignment`` with these ``excluded`` siblings."""
+        state = freeze_state(state)
+        return self.matches(state, assignment) and self._keep(state, excluded)
+
     def thawed(self, state: State) -> dict[str, Any]:
         """``state`` as field values (lists for list fields)."""
         return {f.name: list(v) if f.type == "list" else v for f, v in zip(self.fields, state, strict=True)}
