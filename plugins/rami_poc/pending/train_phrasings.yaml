@@ -1,4 +1,4 @@
-# RAMI training phrasings of issue 26 (docs/train-phrasings-brief.md), filtered; not adopted (docs/benchmarks.md).
+# RAMI training phrasings of issue 26 (plugins/rami_poc/pending/brief.md), filtered; not adopted (docs/benchmarks.md).
 
 reach_waypoint:
   - "Go to the waypoint the drone just sent."

@@ -1,5 +1,5 @@
 # Zeno out-of-domain training phrasings, ready for the next Zeno retrain (issue 26); not yet in vehicle.yaml.
-# A blind writer (docs/train-phrasings-brief.md) wrote 25 per kind; those equal (whitespace collapsed, case
+# A blind writer (plugins/rami_poc/pending/brief.md) wrote 25 per kind; those equal (whitespace collapsed, case
 # folded) to a Zeno train or test phrasing, a hard_dev or hard_dev_ood command, or an earlier line were
 # dropped (2: "yep", "sounds good"); nothing was edited. They stay out of the spec because a Zeno retrain
 # takes about 53 minutes today and its dataset hash must not change without one: append them to
