@@ -256,107 +256,74 @@ def train_vehicle(
     """
     from mmframework.dataset import build_dataset, dataset_hash
 
-    effective = apply_overrides(spec, overrides or TrainOverrides())
-    data = dataset or build_dataset(effective, host=host)
-    target = adapter_dir(effective, dataset_hash(data), root)
-    # A second `mmf train` into the same model folder stops here instead of writing beside the first.
-    with hold_lock(target.with_name(f".{target.name}.lock"), f"model folder {target}"):
-        return _train_unlocked(
-            spec,
-            host,
-            force=force,
-            resume=resume,
-            progress=progress,
-            overrides=overrides,
-            root=root,
-            dataset=data,
-            on_start=on_start,
-            on_trained=on_trained,
-        )
-
-
-def _train_unlocked(
-    spec: VehicleSpec,
-    host: PluginHost,
-    *,
-    force: bool = False,
-    resume: bool = False,
-    progress: ProgressCallback | None = None,
-    overrides: TrainOverrides | None = None,
-    root: Path | None = None,
-    dataset: Dataset | None = None,
-    on_start: Callable[[TrainPlan], None] | None = None,
-    on_trained: Callable[[TrainOutcome], object] | None = None,
-) -> TrainOutcome:
-    """``train_vehicle`` under its lock."""
-    from mmframework.dataset import build_dataset, dataset_hash
-
     overrides = overrides or TrainOverrides()
     effective = apply_overrides(spec, overrides)
     data = dataset or build_dataset(effective, host=host)
     digest = dataset_hash(data)
     target = adapter_dir(effective, digest, root)
-    existing = read_metadata(target)
-    if existing is not None and not force:
-        model_novelty(spec, host, target)  # a model trained before novelty existed gets its index now
-        return TrainOutcome(target, False, existing)
-    settings = train_settings(effective, host)
-    records = data.train
-    refit: dict[str, Any] = {}
-    if effective.model.training.refit_with_validation:
-        chosen = train_vehicle(
-            with_training(spec, refit_with_validation=False),  # the usual run, which chooses the epoch
-            host,
-            force=force,
-            resume=resume,
-            progress=progress,
-            overrides=overrides,
-            root=root,
-            dataset=data,
-            on_start=on_start,
-            on_trained=on_trained,
-        )
-        refit = refit_metadata(chosen.adapter_dir, chosen.metadata)
-        settings = replace(settings, keep_epoch=refit["kept_epoch"])
-        records = (*data.train, *data.val)
-    backend = backend_for(effective, host)
-    train = to_train_examples(records, effective)
-    val = to_train_examples(data.val, effective)
-    if on_start is not None:
-        on_start(TrainPlan(target, settings, len(train), len(val), effective.model.backend, resume, refit))
-    started = time.time()
-    result = backend.train(train, val, settings, target, progress=progress, resume=resume)
-    metadata = {
-        "vehicle": spec.vehicle.name,
-        "backend": effective.model.backend,
-        "spec_hash": spec_hash(effective),
-        "source_spec_hash": spec_hash(spec),
-        "overrides": overrides.as_dict(),
-        "dataset_hash": digest,
-        "dataset_seed": effective.dataset.seed,
-        "examples": {"train": len(train), "val": len(val), "test": len(data.test)},
-        "seed": settings.seed,
-        "settings": {k: list(v) if isinstance(v, tuple) else v for k, v in asdict(settings).items()},
-        "history": [asdict(h) for h in result.history],
-        "best_epoch": result.best_epoch,
-        "stopped_early": result.stopped_early,
-        "trainable_parameters": result.trainable_parameters,
-        "total_parameters": result.total_parameters,
-        "seconds": result.seconds,
-        "peak_rss_mb": result.peak_rss_mb,
-        "versions": package_versions(),
-        "created": started,
-    }
-    if refit:
-        metadata["refit"] = refit
-    from mmframework.confidence.novelty import write_novelty_index
+    # A second `mmf train` into the same model folder stops here instead of writing beside the first.
+    with hold_lock(target.with_name(f".{target.name}.lock"), f"model folder {target}"):
+        existing = read_metadata(target)
+        if existing is not None and not force:
+            model_novelty(spec, host, target)  # a model trained before novelty existed gets its index now
+            return TrainOutcome(target, False, existing)
+        settings = train_settings(effective, host)
+        records = data.train
+        refit: dict[str, Any] = {}
+        if effective.model.training.refit_with_validation:
+            chosen = train_vehicle(
+                with_training(spec, refit_with_validation=False),  # the usual run, which chooses the epoch
+                host,
+                force=force,
+                resume=resume,
+                progress=progress,
+                overrides=overrides,
+                root=root,
+                dataset=data,
+                on_start=on_start,
+                on_trained=on_trained,
+            )
+            refit = refit_metadata(chosen.adapter_dir, chosen.metadata)
+            settings = replace(settings, keep_epoch=refit["kept_epoch"])
+            records = (*data.train, *data.val)
+        backend = backend_for(effective, host)
+        train = to_train_examples(records, effective)
+        val = to_train_examples(data.val, effective)
+        if on_start is not None:
+            on_start(TrainPlan(target, settings, len(train), len(val), effective.model.backend, resume, refit))
+        started = time.time()
+        result = backend.train(train, val, settings, target, progress=progress, resume=resume)
+        metadata = {
+            "vehicle": spec.vehicle.name,
+            "backend": effective.model.backend,
+            "spec_hash": spec_hash(effective),
+            "source_spec_hash": spec_hash(spec),
+            "overrides": overrides.as_dict(),
+            "dataset_hash": digest,
+            "dataset_seed": effective.dataset.seed,
+            "examples": {"train": len(train), "val": len(val), "test": len(data.test)},
+            "seed": settings.seed,
+            "settings": {k: list(v) if isinstance(v, tuple) else v for k, v in asdict(settings).items()},
+            "history": [asdict(h) for h in result.history],
+            "best_epoch": result.best_epoch,
+            "stopped_early": result.stopped_early,
+            "trainable_parameters": result.trainable_parameters,
+            "total_parameters": result.total_parameters,
+            "seconds": result.seconds,
+            "peak_rss_mb": result.peak_rss_mb,
+            "versions": package_versions(),
+            "created": started,
+        }
+        if refit:
+            metadata["refit"] = refit
+        from mmframework.confidence.novelty import write_novelty_index
 
-    write_novelty_index(target, data.train)  # before the metadata, which marks the folder complete
-    write_json_atomic(target / METADATA_FILE, metadata)
-    outcome = TrainOutcome(target, True, metadata, result)
-    if on_trained is not None:
-        on_trained(outcome)
-    return outcome
+        write_novelty_index(target, data.train)  # before the metadata, which marks the folder complete
+        write_json_atomic(target / METADATA_FILE, metadata)
+        outcome = TrainOutcome(target, True, metadata, result)
+        if on_trained is not None:
+            on_trained(outcome)
+        return outcome
 
 
 def refit_metadata(chosen_dir: Path, chosen: Mapping[str, Any]) -> dict[str, Any]:

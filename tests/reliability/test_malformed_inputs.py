@@ -115,7 +115,10 @@ def _fixture_bag(name: str, edit: Callable[[bytes], bytes]) -> Maker:
     def make(path: Path) -> None:
         source = FIXTURE_BAGS / name
         if not source.is_file():
-            pytest.skip(f"fixture bag {source} not found")
+            # shared/ lies beside every CI clone: there a missing fixture is a broken checkout, not a skip.
+            if os.environ.get("CI") == "true":
+                pytest.fail(f"fixture bag {source} not found; CI=true needs shared/fixtures/bags")
+            pytest.skip(f"fixture bag {source} not found (shared/fixtures/bags is not beside this checkout)")
         path.write_bytes(edit(source.read_bytes()))
 
     return make

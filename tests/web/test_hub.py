@@ -40,6 +40,8 @@ def test_a_browser_that_falls_behind_is_cut_off_and_the_manager_never_waits() ->
         def manager_thread() -> None:
             for i in range(CLIENT_QUEUE * 3):
                 hub.publish({"type": "event", "event": {"kind": "progress", "i": i}})
+                if i % 64 == 63:
+                    time.sleep(0.002)  # a manager publishes between ticks, not 512 messages in one loop turn
 
         thread = threading.Thread(target=manager_thread)
         thread.start()
@@ -49,7 +51,12 @@ def test_a_browser_that_falls_behind_is_cut_off_and_the_manager_never_waits() ->
             await asyncio.sleep(0)
         thread.join()
         elapsed = time.perf_counter() - started
-        await asyncio.sleep(0.05)
+        # Messages published just before the thread ended still reach the queues on the loop: keep reading.
+        settle = time.perf_counter() + 0.05
+        while time.perf_counter() < settle:
+            while not fast.queue.empty():
+                fast.queue.get_nowait()
+            await asyncio.sleep(0)
         assert slow.dropped and slow.queue.qsize() == 1 and slow.queue.get_nowait() is None
         assert not fast.dropped
         assert len(hub.history) == CLIENT_QUEUE * 3
