@@ -38,6 +38,7 @@ UNTRAINED_SECTIONS = ("confidence",)
 LATER_OPTIONAL_FIELDS = (
     ("dataset", "mirrors"),
     ("model", "training", "refit_with_validation"),
+    ("model", "training", "group_by_length"),
 )
 """Fields added to the spec later: left empty (or false), they are not hashed, so older models keep their folder."""
 

@@ -114,6 +114,7 @@ def train_settings(spec: VehicleSpec, host: PluginHost) -> TrainSettings:
         early_stopping_patience=training.early_stopping_patience,
         early_stopping_threshold=training.early_stopping_threshold,
         seed=training.seed,
+        group_by_length=training.group_by_length,
         max_new_tokens=model.generation.max_new_tokens,
         constrained_decoding=model.constrained_decoding,
         output_tags=output_tags(spec, host),
@@ -197,7 +198,7 @@ class TrainPlan:
     val_examples: int
     backend: str
     resume: bool
-    refit: dict[str, Any] = field(default_factory=dict)  # refit_metadata's record; empty for a usual run
+    refit: dict[str, Any] = field(default_factory=dict)  # the refit's kept epoch and validation count; empty otherwise
 
 
 def backend_for(spec: VehicleSpec, host: PluginHost) -> ModelBackend:
@@ -230,8 +231,8 @@ def train_vehicle(
 ) -> TrainOutcome:
     """Build the dataset and fine-tune the spec's backend, unless a matching model is cached.
 
-    With ``refit_with_validation`` the spec without it is trained first (or found cached); its best epoch by
-    validation is the epoch the refit, trained on the training and validation examples, keeps.
+    With ``refit_with_validation`` the training and validation examples train together for the spec's
+    ``epochs``, and the last epoch is kept.
 
     Args:
         spec: Vehicle spec (before overrides).
@@ -242,8 +243,8 @@ def train_vehicle(
         overrides: Command-line overrides (epochs, examples per batch, dataset seed, training seed).
         root: Cache root; default ``cache_root()``.
         dataset: A prebuilt dataset of the overridden spec (skips building it).
-        on_start: Called when training is about to start (for a refit: before each of its two runs).
-        on_trained: Called with each run's outcome once its model is written (for a refit: both runs);
+        on_start: Called when training is about to start.
+        on_trained: Called with the outcome once the model is written;
             ``mmf train`` draws the training curves here (``evaluation.plots.draw_training_curves``).
 
     Returns:
@@ -268,27 +269,17 @@ def train_vehicle(
             model_novelty(spec, host, target)  # a model trained before novelty existed gets its index now
             return TrainOutcome(target, False, existing)
         settings = train_settings(effective, host)
-        records = data.train
+        records: Sequence[Record] = data.train
         refit: dict[str, Any] = {}
+        validation = data.val
         if effective.model.training.refit_with_validation:
-            chosen = train_vehicle(
-                with_training(spec, refit_with_validation=False),  # the usual run, which chooses the epoch
-                host,
-                force=force,
-                resume=resume,
-                progress=progress,
-                overrides=overrides,
-                root=root,
-                dataset=data,
-                on_start=on_start,
-                on_trained=on_trained,
-            )
-            refit = refit_metadata(chosen.adapter_dir, chosen.metadata)
-            settings = replace(settings, keep_epoch=refit["kept_epoch"])
-            records = (*data.train, *data.val)
+            # All the labelled data trains; nothing is left to choose an epoch by, so the last one is kept.
+            settings = replace(settings, keep_epoch=settings.epochs)
+            records, validation = (*data.train, *data.val), ()
+            refit = {"kept_epoch": settings.epochs, "validation_examples": len(data.val)}
         backend = backend_for(effective, host)
         train = to_train_examples(records, effective)
-        val = to_train_examples(data.val, effective)
+        val = to_train_examples(validation, effective)
         if on_start is not None:
             on_start(TrainPlan(target, settings, len(train), len(val), effective.model.backend, resume, refit))
         started = time.time()
@@ -318,24 +309,12 @@ def train_vehicle(
             metadata["refit"] = refit
         from mmframework.confidence.novelty import write_novelty_index
 
-        write_novelty_index(target, data.train)  # before the metadata, which marks the folder complete
+        write_novelty_index(target, records)  # before the metadata, which marks the folder complete
         write_json_atomic(target / METADATA_FILE, metadata)
         outcome = TrainOutcome(target, True, metadata, result)
         if on_trained is not None:
             on_trained(outcome)
         return outcome
-
-
-def refit_metadata(chosen_dir: Path, chosen: Mapping[str, Any]) -> dict[str, Any]:
-    """What a refit records of the run that chose its epoch: the folder, the epoch and its validation figures."""
-    kept = int(chosen["best_epoch"])
-    scores: Mapping[str, Any] = next((h for h in chosen.get("history", []) if h["epoch"] == kept), {})
-    return {
-        "chosen_by": chosen_dir.name,
-        "kept_epoch": kept,
-        "validation_sequence_accuracy": scores.get("sequence_accuracy"),
-        "validation_plan_accuracy": scores.get("plan_accuracy"),
-    }
 
 
 __all__ = [
@@ -353,7 +332,6 @@ __all__ = [
     "load_planner",
     "package_versions",
     "read_metadata",
-    "refit_metadata",
     "spec_hash",
     "to_train_examples",
     "train_settings",
@@ -374,6 +352,8 @@ def model_novelty(spec: VehicleSpec, host: PluginHost, folder: Path) -> NoveltyI
 
     def training_records() -> list[Record]:
         trained = apply_overrides(spec, trained_overrides(read_metadata(folder)))
-        return list(build_dataset(trained, host=host).train)
+        data = build_dataset(trained, host=host)
+        refit = trained.model.training.refit_with_validation
+        return [*data.train, *data.val] if refit else list(data.train)
 
     return novelty_index_for(folder, training_records)

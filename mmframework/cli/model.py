@@ -70,7 +70,6 @@ def train_command(
     bar = TrainingProgress()
 
     def started(plan: TrainPlan) -> None:
-        bar.close()  # a refit's usual run may have drawn a bar already
         s = plan.settings
         what = "resuming" if plan.resume else "training"
         echo(
@@ -80,8 +79,8 @@ def train_command(
         )
         if plan.refit:
             echo(
-                f"refit on training + validation examples, keeping epoch {plan.refit['kept_epoch']} "
-                f"(chosen by validation in {plan.refit['chosen_by']})"
+                f"refit: the {plan.refit['validation_examples']} validation examples train too; "
+                f"epoch {plan.refit['kept_epoch']} (the last) is kept"
             )
         echo(f"model folder: {plan.adapter_dir}")
 
@@ -123,13 +122,8 @@ def train_command(
         f"best epoch: {meta.get('best_epoch')}{' (stopped early)' if meta.get('stopped_early') else ''}; "
         f"time {duration(float(meta.get('seconds', 0.0)))}; peak RSS {float(meta.get('peak_rss_mb', 0.0)):.0f} MB"
     )
-    refit = meta.get("refit")
-    if refit:
-        echo(
-            f"refit: epoch {refit['kept_epoch']} kept, as chosen in {refit['chosen_by']} (validation "
-            f"{_share(refit['validation_sequence_accuracy'])}, plans {_share(refit['validation_plan_accuracy'])}); "
-            "the validation columns above score examples this model trained on"
-        )
+    if meta.get("refit"):
+        echo("refit: trained on the validation examples too, so no validation figures")
     if curves and outcome.trained:
         echo(f"training curves: {curves[-1]}")
     if spec.confidence.decision == "fitted" and not (outcome.adapter_dir / DECISION_FILE).is_file():

@@ -123,6 +123,8 @@ class TrainSettings:
             ends the run sooner) instead of the best epoch by validation: a refit, whose
             validation examples are in ``train``. The learning-rate schedule still spans
             ``epochs``. None: the best by validation.
+        group_by_length: Batch examples of similar prompt length together (see
+            ``training_loop.epoch_batches``).
     """
 
     base_model: str | None = _spec_default(ModelSpec, "base_model")
@@ -145,6 +147,7 @@ class TrainSettings:
     frozen_encoder_epochs: int = 4
     context_oversampling: int = 2
     keep_epoch: int | None = None
+    group_by_length: bool = _spec_default(TrainingSettings, "group_by_length")
 
     @property
     def last_epoch(self) -> int:

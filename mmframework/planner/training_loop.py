@@ -117,10 +117,32 @@ def _load_optimizer(opt: torch.optim.Optimizer, tensors: dict[str, torch.Tensor]
     opt.load_state_dict({"state": state, "param_groups": groups})
 
 
+LENGTH_POOL_BATCHES = 50
+"""With ``group_by_length``, batches are cut from pools of this many batches sorted by prompt length."""
+
+
 def _epoch_order(n: int, weights: Sequence[int], seed: int, epoch: int, rank: int, world: int) -> list[int]:
     order = [i for i in range(n) for _ in range(weights[i])]
     random.Random(seed * 1000 + epoch).shuffle(order)
     return order[rank::world]
+
+
+def epoch_batches(order: Sequence[int], batch_size: int, lengths: Sequence[int] | None = None) -> list[list[int]]:
+    """The epoch's shuffled ``order`` cut into batches; with ``lengths``, of similar length.
+
+    A batch is padded to its longest prompt, and a Zeno prompt runs from about 140 to 380 tokens, so random
+    batches are about half padding. Grouping sorts each pool of ``LENGTH_POOL_BATCHES`` consecutive batches of
+    the shuffled order by length (as transformers' ``group_by_length`` does): the pools keep the epoch random,
+    and a batch is then about 95% prompt.
+    """
+    if lengths is not None:
+        pool = batch_size * LENGTH_POOL_BATCHES
+        order = [
+            i
+            for start in range(0, len(order), pool)
+            for i in sorted(order[start : start + pool], key=lambda i: -lengths[i])
+        ]
+    return [list(order[i : i + batch_size]) for i in range(0, len(order), batch_size)]
 
 
 class ValidationScores(NamedTuple):
@@ -281,6 +303,7 @@ def run_training(
         raw_opt, lambda s: linear_warmup_decay(s + start_step, settings.warmup_steps, total_steps)
     )
 
+    lengths = [len(ex.prompt) for ex in train] if settings.group_by_length else None  # characters track tokens
     cached_ok = False
     if settings.frozen_encoder_epochs >= first_epoch:
         cached_ok = job.cache_encoder([*train, *val])
@@ -304,7 +327,7 @@ def run_training(
         )
         module.train()
         loss_sum, loss_n = 0.0, 0
-        chunks = [order[i : i + settings.batch_size] for i in range(0, len(order), settings.batch_size)]
+        chunks = epoch_batches(order, settings.batch_size, lengths)
         for i, idxs in enumerate(chunks):
             examples = [train[j] for j in idxs]
             batch = {k: v.to(accelerator.device) for k, v in job.collate(examples, cached=cached).items()}

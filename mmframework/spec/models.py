@@ -80,8 +80,15 @@ class TrainingSettings(StrictModel):
     refit_with_validation: bool = Field(
         False,
         strict=True,
-        description="After the usual run, train again on the training and validation examples with the same "
-        "schedule, and keep the epoch the usual run chose by validation (docs/training.md, Refit).",
+        description="Train on the training and validation examples together for exactly `epochs` epochs and keep "
+        "the last, with no choice by validation: for a spec whose epoch count was chosen beforehand, by a run "
+        "without it or on a development set (docs/training.md, Refit).",
+    )
+    group_by_length: bool = Field(
+        False,
+        strict=True,
+        description="Batch prompts of similar length together (shuffled in pools of 50 batches), so that a batch "
+        "pads less: a LoRA epoch of the minilm backend takes about a third less time.",
     )
 
 

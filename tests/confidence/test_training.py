@@ -68,6 +68,7 @@ def test_mirrors_change_the_hash_only_when_declared(toy_spec: VehicleSpec) -> No
     data = toy_spec.model_dump(mode="json", exclude={"confidence"})
     del data["dataset"]["mirrors"]
     del data["model"]["training"]["refit_with_validation"]
+    del data["model"]["training"]["group_by_length"]
     data["model"]["generation"]["num_beams"] = 1  # retired, hashed with its one value
     for operation in data["operations"]:
         del operation["confirm"]  # manager-only: never hashed
@@ -76,6 +77,7 @@ def test_mirrors_change_the_hash_only_when_declared(toy_spec: VehicleSpec) -> No
     mirror = RequestMirror(words={"go": "come"}, requests={"gate": "up"})
     mirrored = toy_spec.model_copy(update={"dataset": toy_spec.dataset.model_copy(update={"mirrors": [mirror]})})
     assert spec_hash(mirrored) != spec_hash(toy_spec)
+    assert spec_hash(with_training(toy_spec, group_by_length=True)) != spec_hash(toy_spec)
 
 
 def test_cache_root_and_folder_name(toy_spec: VehicleSpec, monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:
@@ -175,38 +177,25 @@ def with_refit(spec: VehicleSpec) -> VehicleSpec:
     return with_training(spec, refit_with_validation=True)
 
 
-def test_refit_trains_the_chosen_run_first_then_on_validation_too(
+def test_refit_trains_once_on_validation_too_and_keeps_the_last_epoch(
     toy_spec: VehicleSpec, host: PluginHost, tmp_path: Path
 ) -> None:
     refit_spec = with_refit(toy_spec)
-    assert (
-        spec_hash(with_training(refit_spec, refit_with_validation=False))
-        == spec_hash(toy_spec)
-        != spec_hash(refit_spec)
-    )
+    assert spec_hash(toy_spec) != spec_hash(refit_spec)
     plans: list[TrainPlan] = []
     refit = train_vehicle(refit_spec, host, root=tmp_path, on_start=plans.append)
-    chosen = train_vehicle(toy_spec, host, root=tmp_path)
-    assert refit.trained and not chosen.trained  # the usual run was trained on the way, and is reused
-    assert [p.adapter_dir for p in plans] == [chosen.adapter_dir, refit.adapter_dir]
-    assert not plans[0].refit and plans[1].refit["chosen_by"] == chosen.adapter_dir.name
-    kept = chosen.metadata["best_epoch"]
-    assert plans[1].settings.keep_epoch == kept == refit.metadata["best_epoch"]
-    assert refit.metadata["refit"]["kept_epoch"] == kept
-    assert (
-        refit.metadata["refit"]["validation_sequence_accuracy"]
-        == chosen.metadata["history"][kept - 1]["sequence_accuracy"]
-    )
+    assert refit.trained and len(plans) == 1  # one run: no usual run chooses an epoch first
+    epochs = refit_spec.model.training.epochs
+    assert plans[0].settings.keep_epoch == epochs == refit.metadata["best_epoch"]
     data = build_dataset(toy_spec, host=host)
-    assert chosen.metadata["examples"]["train"] == len(data.train)
-    assert refit.metadata["examples"] == {
-        "train": len(data.train) + len(data.val),
-        "val": len(data.val),
-        "test": len(data.test),
-    }
+    assert refit.metadata["refit"] == {"kept_epoch": epochs, "validation_examples": len(data.val)}
+    # Nothing is held out to validate on: the validation examples train.
+    assert refit.metadata["examples"] == {"train": len(data.train) + len(data.val), "val": 0, "test": len(data.test)}
     # The lookup model memorises what it trains on: the refit has seen the validation prompts.
+    usual = train_vehicle(toy_spec, host, root=tmp_path)
     answers = train_settings(toy_spec, host).answer_options  # the lookup model does not memorise these
     val_prompts = {ex.prompt for ex in to_train_examples(data.val, toy_spec) if ex.target not in answers}
     assert val_prompts <= set(load_planner(refit_spec, host, root=tmp_path).plans)  # type: ignore[attr-defined]
     assert not val_prompts <= set(load_planner(toy_spec, host, root=tmp_path).plans)  # type: ignore[attr-defined]
+    assert usual.adapter_dir != refit.adapter_dir
     assert not train_vehicle(refit_spec, host, root=tmp_path).trained

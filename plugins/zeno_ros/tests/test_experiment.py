@@ -169,11 +169,11 @@ def test_mmf_experiment_quick_end_to_end(
     assert report["quick"] is True and report["sessions_per_set"] == 1
     assert {s["set"] for s in report["sessions"]} == {"set1_training", "set2_test", "set3_order"}
     assert report["test_accuracy"]["examples"] > 0
-    # zeno_ros refits on training + validation: the quick run trains the usual run first and keeps its epoch.
+    # zeno_ros refits on training + validation: the quick run trains once and keeps its last epoch.
     refit = report["model"]["refit"]
-    assert refit["chosen_by"] != Path(report["model"]["folder"]).name and 1 <= refit["kept_epoch"] <= 2
+    assert 1 <= refit["kept_epoch"] <= 2 and refit["validation_examples"] > 0
     markdown = (tmp_path / "out" / "zeno_ros-experiment.md").read_text(encoding="utf-8")
-    assert f"refit on training + validation, epoch {refit['kept_epoch']} kept" in markdown
+    assert f"refit on training + validation, {refit['kept_epoch']} epochs" in markdown
     # Peak RSS is measured and reported (target < 800 MB, docs/benchmarks.md), not asserted: a test checks behaviour.
     assert report["resources"]["slm"]["rss_peak"]["max"] > 0
     assert "report written to" in capsys.readouterr().out

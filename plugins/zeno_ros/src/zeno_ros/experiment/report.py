@@ -150,7 +150,7 @@ def render_markdown(report: dict[str, Any]) -> str:
     lines = ["# Zeno experiments: SLM mission manager vs rule-based manager (thesis 6.6.1, 7.3)", ""]
     model = report["model"]
     refit = model.get("refit")
-    kept = f", refit on training + validation, epoch {refit['kept_epoch']} kept" if refit else ""
+    kept = f", refit on training + validation, {refit['kept_epoch']} epochs" if refit else ""
     lines += [
         f"Model: `{model.get('folder')}` ({model.get('backend')}, overrides {model.get('overrides') or 'none'}"
         f"{kept}). "
