@@ -1,8 +1,9 @@
 """Runs the TBM-1 Zeno script through the real manager on the rule model (tests/manager/rule_model.py).
 
-``python session_driver.py SESSION_DIR local|ros``: the same manager, prompts, confidence and re-plans either
-way; ``ros`` runs the tasks on the live vehicle through ``ROS_MASTER_URI`` (a ``LinkExecutor``), ``local`` on
-the in-process world. A separate process, so rospy's node lives and dies with it.
+``python session_driver.py SESSION_DIR local|ros|chat``: the same manager, prompts, confidence and re-plans
+either way; ``ros`` runs the tasks on the live vehicle through ``ROS_MASTER_URI`` (a ``LinkExecutor``), ``local``
+on the in-process world, and ``chat`` runs the terminal chat over ROS with the operator's lines on stdin. A
+separate process, so rospy's node lives and dies with it.
 """
 
 from __future__ import annotations
@@ -31,6 +32,7 @@ RULES = [
     Rule("map the buoy area", "map buoy area A"),
     Rule("moves", "make move B"),
     Rule("pipeline", "skip"),
+    Rule("north-east", "NE quadrant survey"),
 ]
 
 
@@ -38,13 +40,18 @@ def main(session: Path, mode: str) -> int:
     host = make_host()
     spec = host.load_vehicle("zeno_ros")
     runner = None
-    if mode == "ros":
+    if mode in ("ros", "chat"):
         from mmframework.cli.live import open_link_executor
 
         runner = open_link_executor(host, "zeno_ros", None)
     planner = ModelPlanner(spec, host, RuleModel(RULES))
     manager = open_manager(host, "zeno_ros", session_dir=session, planner=planner, runner=runner)
     try:
+        if mode == "chat":
+            from mmframework.manager.chat import run_chat
+
+            run_chat(manager, write=lambda line: print(line, flush=True))
+            return 0
         report = run_script(manager, load_script(SCRIPT))
     finally:
         manager.close()

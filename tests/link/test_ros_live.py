@@ -2,12 +2,18 @@
 
 from __future__ import annotations
 
+import json
 import os
 import re
 import signal
+import subprocess
+import sys
 import time
+from pathlib import Path
 
 from ros_graph import MMF, RosGraph, free_port, stop_process
+
+from mmframework.manager.session_log import read_session_log
 
 GOALS = ["go to NW goal", "go to SE goal"]
 
@@ -98,3 +104,58 @@ def test_vehicle_killed_mid_mission_then_restarted(ros_graph: RosGraph) -> None:
         assert "-> SUCCESS" in again.stdout
     finally:
         stop_process(restarted)
+
+
+def test_chat_over_ros_runs_a_request_and_stop_aborts_it(ros_graph: RosGraph, tmp_path: Path) -> None:
+    # The terminal chat of `mmf run zeno_ros --ros`, on the rule model: a request runs on the live vehicle,
+    # and the operator's "stop" reaches it as the link's stop message while the survey is under way.
+    vehicle = ros_graph.start_vehicle("--speed", "2", name="vehicle-chat")
+    driver = Path(__file__).parent / "session_driver.py"
+    chat = subprocess.Popen(
+        [sys.executable, str(driver), str(tmp_path / "chat"), "chat"],
+        env=ros_graph.env,
+        stdin=subprocess.PIPE,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        text=True,
+        start_new_session=True,
+    )
+    try:
+        assert chat.stdin is not None and chat.stdout is not None
+        seen: list[str] = []
+
+        def read_until(text: str) -> None:
+            assert chat.stdout is not None
+            for line in chat.stdout:
+                seen.append(line.rstrip())
+                if text in line:
+                    return
+            raise AssertionError(f"chat ended before {text!r}: {seen}")
+
+        chat.stdin.write("go to the goal received from the UAV\n")
+        chat.stdin.flush()
+        read_until("< go to received goal: SUCCESS")
+        chat.stdin.write("survey the north-east quadrant\n")
+        chat.stdin.flush()
+        read_until("> NE quadrant survey ...")
+        time.sleep(1.0)
+        chat.stdin.write("stop\n")
+        chat.stdin.flush()
+        read_until("< NE quadrant survey: ABORTED")
+        chat.stdin.write("/quit\n")
+        chat.stdin.close()
+        assert chat.wait(60) == 0, seen
+    finally:
+        stop_process(chat)  # type: ignore[arg-type]
+        for pipe in (chat.stdin, chat.stdout):
+            if pipe is not None and not pipe.closed:
+                pipe.close()
+        stop_process(vehicle)
+    state = json.loads((tmp_path / "chat" / "state.json").read_text())
+    assert state["memory"]["completed_missions"] == ["go to received goal"]
+    results = [e for e in read_session_log(tmp_path / "chat" / "session.jsonl") if e["kind"] == "task_result"]
+    survey = results[-1]
+    assert (survey["tag"], survey["status"]) == ("NE quadrant survey", "ABORTED")
+    # The vehicle side itself stopped: its BT manager's /rosout lines say so.
+    said = [ev["text"] for ev in survey["events"] if ev.get("node") == "/bt_manager"]
+    assert "Stop received - guidance stopped." in said and said[-1] == "Mission aborted."
