@@ -18,6 +18,7 @@ if TYPE_CHECKING:
     from mmframework.memory import MissionMemory
     from mmframework.scene import Scene
     from mmframework.spec.models import Operation, VehicleSpec
+    from mmframework.world import World
 
 hookspec = pluggy.HookspecMarker("mmframework")
 
@@ -76,8 +77,12 @@ def build_extra_examples(spec: VehicleSpec, seed: int) -> list[dict[str, Any]] |
 
 
 @hookspec(firstresult=True)
-def make_world(spec: VehicleSpec, scenario: Path | None, seed: int) -> Any:
-    """The simulator or world the vehicle's behaviours act on; first non-None result wins."""
+def make_world(spec: VehicleSpec, scenario: Path | None, seed: int) -> World | None:
+    """The simulator or world the vehicle's behaviours act on; first non-None result wins.
+
+    The optional capabilities the framework uses (aliases, stop messages, a clock, ...) are the protocols
+    of ``mmframework.world``.
+    """
 
 
 @hookspec(firstresult=True)
@@ -105,7 +110,7 @@ def run_experiment(vehicle: str, out: Path, quick: bool, sessions: int | None, a
 
 
 @hookspec(firstresult=True)
-def describe_scene(spec: VehicleSpec, world: Any) -> Scene | None:
+def describe_scene(spec: VehicleSpec, world: World) -> Scene | None:
     """The world's current state as a ``Scene`` (the web console's map, ``--plot``); first non-None result wins.
 
     Args:

@@ -28,6 +28,7 @@ if TYPE_CHECKING:
     from mmframework.memory import MissionMemory
     from mmframework.scene import Scene
     from mmframework.spec.models import Operation, VehicleSpec
+    from mmframework.world import World
 
 ENTRY_POINT_GROUP = "mmframework"
 BUILTIN_MODULES = ("mmframework.builtins",)
@@ -218,9 +219,10 @@ class PluginHost:
         results: list[list[dict[str, Any]] | None] = self.pm.hook.build_extra_examples(spec=spec, seed=seed)
         return [case for cases in reversed(results) if cases for case in cases]
 
-    def make_world(self, spec: VehicleSpec, scenario: Path | None, seed: int) -> Any:
+    def make_world(self, spec: VehicleSpec, scenario: Path | None, seed: int) -> World | None:
         """The vehicle's world or simulator, or None when no plugin makes one."""
-        return self.pm.hook.make_world(spec=spec, scenario=scenario, seed=seed)
+        world: World | None = self.pm.hook.make_world(spec=spec, scenario=scenario, seed=seed)
+        return world
 
     def ingest_logs(self, path: Path, vehicle: str | None) -> Any:
         """An ``IngestResult`` from the first plugin that reads ``path``."""
@@ -239,7 +241,7 @@ class PluginHost:
         )
         return result
 
-    def describe_scene(self, spec: VehicleSpec, world: Any) -> Scene | None:
+    def describe_scene(self, spec: VehicleSpec, world: World) -> Scene | None:
         """The world's current scene from the first plugin that draws it; None when none does."""
         result: Scene | None = self.pm.hook.describe_scene(spec=spec, world=world)
         return result

@@ -4,7 +4,10 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    from mmframework.world import World
 
 MEMORY_NAMESPACE = "/memory"
 """Blackboard namespace of the mission memory: field ``yellow_buoys`` is key ``/memory/yellow_buoys``."""
@@ -24,7 +27,7 @@ class LeafContext:
         task: tag of the operation being run (None outside a task, e.g. while ``mmf tree`` builds).
     """
 
-    world: Any = None
+    world: World | None = None
     emit: Callable[[str, str], None] = field(default=lambda level, text: None)
     params: dict[str, Any] = field(default_factory=dict)
     clock: Callable[[], float] = field(default=lambda: 0.0)

@@ -21,6 +21,7 @@ from py_trees.common import Status
 
 from mmframework.errors import MmfError
 from mmframework.memory import MissionMemory
+from mmframework.world import HasClock, adopt_memory
 
 from .blackboard import MemoryBlackboard
 from .builder import behaviour_registry, build_tree
@@ -32,6 +33,7 @@ from .task_events import LOG_TOPIC, log_event, memory_event, status_event
 if TYPE_CHECKING:
     from mmframework.logs.mission_events import MissionEvent
     from mmframework.spec.models import Operation, VehicleSpec
+    from mmframework.world import World
 
 TaskStatus = Literal["SUCCESS", "FAILURE", "ABORTED"]
 
@@ -113,10 +115,10 @@ class Executor:
     Args:
         spec: the vehicle spec (operations and ``behavior_trees``).
         behaviours: a ``PluginHost``, its behaviour ``Registry`` or a mapping of name to leaf factory.
-        world: what the leaves act on (``host.make_world(...)``); its ``clock`` attribute, when it is a
-            ``MissionClock``, is the mission clock, and its ``adopt_memory(values)`` method, when it has
-            one, is called with the memory before every task, so a world can follow a memory that changed
-            outside the tasks (restored from a saved session, set by the operator).
+        world: what the leaves act on (``host.make_world(...)``); a ``HasClock`` world's clock, when it is a
+            ``MissionClock``, is the mission clock, and an ``AdoptsMemory`` world is given the memory before
+            every task, so it can follow a memory that changed outside the tasks (restored from a saved
+            session, set by the operator). See ``mmframework.world``.
         memory: the mission memory; leaves see it on the blackboard under ``/memory``. A fresh default
             memory when None.
         clock: mission clock; default the world's clock, else a ``SimulatedClock`` (or a ``WallClock``
@@ -131,7 +133,7 @@ class Executor:
         self,
         spec: VehicleSpec,
         behaviours: Any,
-        world: Any = None,
+        world: World | None = None,
         memory: MissionMemory | None = None,
         *,
         clock: MissionClock | None = None,
@@ -150,9 +152,8 @@ class Executor:
         self.extra_operations = extra_operations
         self.world = world
         self.memory = memory if memory is not None else MissionMemory(spec)
-        world_clock = getattr(world, "clock", None)
-        if clock is None:
-            clock = world_clock if isinstance(world_clock, MissionClock) else None
+        if clock is None and isinstance(world, HasClock) and isinstance(world.clock, MissionClock):
+            clock = world.clock
         self.clock: MissionClock = clock or (WallClock() if realtime else SimulatedClock())
         self.tick_period = tick_period
         self.realtime = realtime
@@ -290,9 +291,7 @@ class Executor:
         self._root_id, self._failed_leaf, self._failed_node = root.id, None, None
         bridge = MemoryBlackboard(self.memory)
         before = self.memory.as_dict()
-        adopt = getattr(self.world, "adopt_memory", None)
-        if callable(adopt):
-            adopt(before)
+        adopt_memory(self.world, before)
         started = self.clock.now()
         ticks = 0
         status: TaskStatus | None = None

@@ -1,11 +1,10 @@
 """Mission logs and the rule-based manager (thesis 6.4): `mmf ingest-bag`, `mmf send`, `mmf missions`.
 
 `send` and `missions` work for any vehicle: operations are the spec's plus those a plugin supplies at call
-time (``extra_operations``, e.g. a missions file), and the world is whatever ``make_world`` returns. A
-world may add, by duck typing: ``expand(tags)`` (aliases), ``is_stop(tag)`` and ``stop(reason)`` (stop
-messages that run no tree), ``stop_requested()`` (the executor's ``should_stop``), ``new_queue()``,
-``config_problem`` (an invalid config edit that was ignored), ``record(path, format)`` and
-``close_recording()`` (``--bag``), ``realtime`` (``--realtime``) and ``plot(path)`` (``--plot``).
+time (``extra_operations``, e.g. a missions file), and the world is whatever ``make_world`` returns. The
+optional parts of a world that `send` uses are the protocols of ``mmframework.world``: aliases, stop
+messages, stop requests, queue numbering, a configuration problem, ``RecordsBags`` (``--bag``),
+``PacedRealtime`` (``--realtime``) and ``Plottable`` (``--plot``).
 """
 
 from __future__ import annotations
@@ -13,7 +12,7 @@ from __future__ import annotations
 import dataclasses
 import json
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated, Any
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 
@@ -27,6 +26,7 @@ if TYPE_CHECKING:
     from mmframework.memory import MissionMemory
     from mmframework.plugins import PluginHost
     from mmframework.spec.models import Operation, VehicleSpec
+    from mmframework.world import World
 
 _BAG_FORMATS = ("ros1", "ros2-mcap", "ros2-sqlite3")
 _SAID = {"SUCCESS": "succeeded", "FAILURE": "failed", "ABORTED": "was aborted", "RUNNING": "started"}
@@ -215,7 +215,7 @@ class MissionFailedError(MmfError):
 def dispatch_missions(
     h: PluginHost,
     spec: VehicleSpec,
-    world: Any,
+    world: World,
     tags: list[str],
     *,
     bag: Path | None,
@@ -229,35 +229,44 @@ def dispatch_missions(
     """Run ``tags`` on ``world``; ``memory`` carries the mission memory across calls (default: a fresh one)."""
     from mmframework.bt.executor import Executor
     from mmframework.memory import MissionMemory
+    from mmframework.world import (
+        PacedRealtime,
+        RecordsBags,
+        RequestsStops,
+        config_problem,
+        expand,
+        is_stop,
+        new_queue,
+        stop,
+    )
 
     run_spec = spec.model_copy(update={"operations": effective_operations(h, spec)})
-    queue = list(world.expand(tags)) if hasattr(world, "expand") else list(tags)
-    if problem := getattr(world, "config_problem", None):
+    queue = expand(world, tags)
+    if problem := config_problem(world):
         echo(f"warning: {problem} (the last good configuration is used)")
     known = {op.tag: op for op in run_spec.operations}
-    is_stop = getattr(world, "is_stop", lambda tag: False)
     for tag in queue:
-        if tag not in known and not is_stop(tag):
+        if tag not in known and not is_stop(world, tag):
             raise MmfError(f"unknown mission {tag!r} (known: {', '.join(known)})")
     fmt = _bag_format(bag, bag_format) if bag is not None else None
-    if realtime and hasattr(world, "realtime"):
+    paced = isinstance(world, PacedRealtime)
+    if realtime and isinstance(world, PacedRealtime):
         world.realtime = True
     memory = memory if memory is not None else MissionMemory(run_spec)
-    executor = Executor(run_spec, h, world=world, memory=memory, realtime=realtime and not hasattr(world, "realtime"))
-    should_stop = getattr(world, "stop_requested", lambda: False)
+    executor = Executor(run_spec, h, world=world, memory=memory, realtime=realtime and not paced)
+    should_stop = world.stop_requested if isinstance(world, RequestsStops) else lambda: False
     completed_field = spec.manager.completed_field
-    if hasattr(world, "new_queue"):
-        world.new_queue()
+    new_queue(world)
     if bag is not None:
-        if not hasattr(world, "record"):
+        if not isinstance(world, RecordsBags) or fmt is None:
             raise MmfError(f"vehicle {spec.vehicle.name!r}'s world cannot record bags")
         world.record(bag, fmt)
     results: list[TaskResult] = []
     try:
         for i, tag in enumerate(queue):
             echo(f"== {tag}")
-            if is_stop(tag):
-                aborted = world.stop(f"'{tag}' received")
+            if is_stop(world, tag):
+                aborted = stop(world, f"'{tag}' received")
                 echo("  guidance stopped" + (", running mission aborted" if aborted else ""))
                 continue
             if known[tag].subtree is None:
@@ -266,8 +275,7 @@ def dispatch_missions(
             try:
                 result = executor.run_task(tag, should_stop=should_stop)
             except KeyboardInterrupt:
-                if hasattr(world, "stop"):
-                    world.stop("interrupted by the operator")
+                stop(world, "interrupted by the operator")
                 echo("  interrupted: mission aborted")
                 break
             results.append(result)
@@ -284,7 +292,7 @@ def dispatch_missions(
                     echo(f"Remaining missions were: {', '.join(rest)}.")
                 break
     finally:
-        if bag is not None:
+        if isinstance(world, RecordsBags) and bag is not None:
             # Kept even when a mission raised: the log of a run that went wrong is the one worth reading.
             written = world.close_recording()
             if written is not None:
@@ -297,18 +305,20 @@ def dispatch_missions(
     return results
 
 
-def plot_world(h: PluginHost, spec: VehicleSpec, world: Any, path: Path) -> None:
+def plot_world(h: PluginHost, spec: VehicleSpec, world: World, path: Path) -> None:
     """Draw the world's scene (the ``describe_scene`` hook, as the web console shows it) to ``path``.
 
-    A world without a scene that still has its own ``plot(path)`` is drawn by that.
+    A world without a scene that is still ``Plottable`` draws itself.
     """
+    from mmframework.world import Plottable
+
     scene = h.describe_scene(spec, world)
     try:
         if scene is not None:
             from mmframework.scene.plot import draw_scene
 
             draw_scene(scene, path)
-        elif callable(getattr(world, "plot", None)):
+        elif isinstance(world, Plottable):
             world.plot(path)
         else:
             echo(f"this vehicle's world has no map to plot; {path} not written")

@@ -27,7 +27,7 @@ LINK_TOPIC = "/link"
 
 
 class LinkWorld:
-    """The manager's view of a live vehicle: aliases, stop messages and the queue (the ``WorldHooks`` methods)."""
+    """The manager's view of a live vehicle: aliases and stop messages (``mmframework.world`` protocols)."""
 
     def __init__(self, link_spec: LinkSpec, link: MissionLink) -> None:
         """Read tags from ``link_spec``; stop through ``link``."""

@@ -22,11 +22,11 @@ from mmframework.confidence.decision import Decision, DecisionPolicy, decide, th
 from mmframework.errors import MmfError
 from mmframework.manager_events import ManagerEvent
 from mmframework.prompts.inputs import Clarification, FailureContext, RepeatAnswer
+from mmframework.world import RequestsStops, Snapshots, expand, is_stop, new_queue, snapshot, stop
 
 from .operator import Operator, Question, is_affirmative, is_plain_confirmation
 from .planning import Planner, PlanOutcome, PlanRequest
 from .state import ManagerState, PendingTask
-from .world import WorldHooks
 
 if TYPE_CHECKING:
     from mmframework.bt.executor import TaskResult
@@ -129,7 +129,6 @@ class MissionManager:
         self.on_event = on_event
         self.score = score
         self.memory = executor.memory
-        self.world = WorldHooks(executor.world)
         self.completed: list[str] = []
         self.pending: deque[PendingTask] = deque()
         self._stop = threading.Event()
@@ -156,9 +155,8 @@ class MissionManager:
         if self.state_path is not None:
             # A simulated world keeps knowledge outside the memory (where the buoys are); worlds that can
             # snapshot themselves are saved too, so a resumed session finds the same world.
-            snapshot = getattr(self.executor.world, "snapshot", None)
-            world = snapshot() if callable(snapshot) else None
-            state = ManagerState(self.memory.as_dict(), list(self.completed), list(self.pending), world)
+            saved_world = snapshot(self.executor.world)
+            state = ManagerState(self.memory.as_dict(), list(self.completed), list(self.pending), saved_world)
             state.save(self.state_path)
 
     def restore(self, state: ManagerState) -> None:
@@ -167,10 +165,10 @@ class MissionManager:
         self.memory.update(state.memory, source="saved state")
         self.completed = list(state.completed)
         self.pending = deque(state.pending)
-        restore = getattr(self.executor.world, "restore", None)
-        if state.world is not None and callable(restore):
+        world = self.executor.world
+        if state.world is not None and isinstance(world, Snapshots):
             try:
-                restore(state.world)
+                world.restore(state.world)
             except (KeyError, TypeError, ValueError) as exc:  # a hand-edited or older state file
                 raise MmfError(f"{self.state_path}: the saved world does not fit this world ({exc!r})") from None
         self.emit("resume", memory=state.memory, completed=state.completed, pending=[p.tag for p in state.pending])
@@ -221,13 +219,13 @@ class MissionManager:
             return outcome
         if skip in tags:
             self.emit("skip", command=command, plan=list(accepted.tags))
-        self.world.new_queue()
+        new_queue(self.executor.world)
         for tag in tags:
             if tag == skip:
                 continue
-            if self.world.is_stop(tag):
+            if is_stop(self.executor.world, tag):
                 # A stop message runs no tree: it stops the guidance and ends the queue (thesis 6.2).
-                self.world.stop(f"'{tag}' received")
+                stop(self.executor.world, f"'{tag}' received")
                 self.emit("stop", text=tag)
                 if not self.pending:
                     outcome.status = "stopped"
@@ -345,7 +343,7 @@ class MissionManager:
     def _expand(self, tags: tuple[str, ...]) -> list[str]:
         # Only the world's own tags go to world.expand: a world may reject the manager's skip tag.
         skip = self.spec.manager.skip_tag
-        return [e for t in tags for e in ([t] if t == skip else self.world.expand([t]))]
+        return [e for t in tags for e in ([t] if t == skip else expand(self.executor.world, [t]))]
 
     def _repeat_candidates(self, tags: tuple[str, ...]) -> list[str]:
         if not self.spec.manager.repeat_check:
@@ -358,7 +356,7 @@ class MissionManager:
             for t in tags
             if t != skip
             and (watched is None or t in watched)
-            and (t in self.completed or all(e in self.completed for e in self.world.expand([t])))
+            and (t in self.completed or all(e in self.completed for e in expand(self.executor.world, [t])))
         ]
 
     def _check_repeat(self, command: str, planned: PlanOutcome, outcome: CommandOutcome) -> PlanOutcome:
@@ -380,6 +378,8 @@ class MissionManager:
     def _run(self, task: PendingTask) -> TaskResult:
         self.emit("task_start", tag=task.tag, command=task.command)
         ticks = 0
+        world = self.executor.world
+        world_requests_stop = world.stop_requested if isinstance(world, RequestsStops) else lambda: False
 
         def should_stop() -> bool:
             nonlocal ticks
@@ -387,7 +387,7 @@ class MissionManager:
             if self.on_tick is not None:
                 self.on_tick()
             limit = self.stop_after_ticks
-            return self._stop.is_set() or self.world.stop_requested() or (limit is not None and ticks > limit)
+            return self._stop.is_set() or world_requests_stop() or (limit is not None and ticks > limit)
 
         result = self.executor.run_task(task.tag, task.params, should_stop=should_stop)
         self.stop_after_ticks = None
@@ -409,7 +409,8 @@ class MissionManager:
         self.emit("failure", task=task.tag, events=list(failure.events), remaining=remaining)
         planned = self._plan(PlanRequest(task.command, kind="failure", failure=failure), outcome)
         known = tuple(t for t in planned.tags if t not in planned.unknown_tags)
-        tags = [t for t in self._expand(known) if t != self.spec.manager.skip_tag and not self.world.is_stop(t)]
+        skip = self.spec.manager.skip_tag
+        tags = [t for t in self._expand(known) if t != skip and not is_stop(self.executor.world, t)]
         self.pending = deque(PendingTask(t, task.command) for t in tags)
         self.emit("replan", task=task.tag, plan=list(planned.tags), attempt=outcome.replans)
         self.save_state()

@@ -9,13 +9,17 @@ if TYPE_CHECKING:
     from mmframework.bt.executor import TaskResult
     from mmframework.logs.mission_events import MissionEvent
     from mmframework.memory import MissionMemory
+    from mmframework.world import World
 
 
 class TaskRunner(Protocol):
-    """Runs one task to its end and keeps the mission memory; ``world`` offers the ``WorldHooks`` methods."""
+    """Runs one task to its end and keeps the mission memory; ``world`` is what it runs on (``mmframework.world``)."""
 
     memory: MissionMemory
-    world: Any
+
+    @property
+    def world(self) -> World | None:
+        """The world the tasks run on."""
 
     @property
     def running_events(self) -> tuple[MissionEvent, ...]:

@@ -21,7 +21,7 @@ ARCHITECTURE_MD = ROOT / "docs" / "architecture.md"
 
 # The layers of docs/architecture.md ("Dependency direction"), lowest first.
 LAYERS: list[set[str]] = [
-    {"errors", "resources", "fileio", "manager_events", "hookspecs", "__init__"},
+    {"errors", "resources", "fileio", "manager_events", "hookspecs", "__init__", "world"},
     {"templating", "spec", "logs", "scene"},
     {"memory"},
     {"plugins"},

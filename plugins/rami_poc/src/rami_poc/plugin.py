@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from importlib.resources import as_file, files
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
 
 import mmframework
 from mmframework.hookspecs import RegisterBehaviour, RegisterVehicle
@@ -12,6 +12,8 @@ from mmframework.hookspecs import RegisterBehaviour, RegisterVehicle
 if TYPE_CHECKING:
     from mmframework.scene import Scene
     from mmframework.spec.models import VehicleSpec
+
+    from .world import World
 
 VEHICLE = "rami_poc"
 
@@ -35,7 +37,7 @@ def register_behaviours(register: RegisterBehaviour) -> None:
 
 
 @mmframework.hookimpl
-def make_world(spec: VehicleSpec, scenario: Path | None, seed: int) -> Any:
+def make_world(spec: VehicleSpec, scenario: Path | None, seed: int) -> World | None:
     if spec.vehicle.name != VEHICLE:
         return None
     from .world import make_world as make_rami_world
@@ -44,8 +46,10 @@ def make_world(spec: VehicleSpec, scenario: Path | None, seed: int) -> Any:
 
 
 @mmframework.hookimpl
-def describe_scene(spec: VehicleSpec, world: Any) -> Scene | None:
-    if spec.vehicle.name != VEHICLE:
+def describe_scene(spec: VehicleSpec, world: object) -> Scene | None:
+    from .world import World
+
+    if spec.vehicle.name != VEHICLE or not isinstance(world, World):
         return None
     from .scene import rami_scene
 

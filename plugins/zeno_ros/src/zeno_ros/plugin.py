@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from importlib.resources import as_file, files
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
 
 import mmframework
 from mmframework.hookspecs import RegisterBehaviour, RegisterVehicle
@@ -19,6 +19,7 @@ if TYPE_CHECKING:
     from mmframework.spec.models import Operation, VehicleSpec
 
     from .missions import MissionsFile
+    from .world import ZenoWorld
 
 VEHICLE = "zeno_ros"
 
@@ -46,7 +47,7 @@ def register_behaviours(register: RegisterBehaviour) -> None:
 
 
 @mmframework.hookimpl
-def make_world(spec: VehicleSpec, scenario: Path | None, seed: int) -> Any:
+def make_world(spec: VehicleSpec, scenario: Path | None, seed: int) -> ZenoWorld | None:
     if spec.vehicle.name != VEHICLE:
         return None
     from .world import make_zeno_world
@@ -55,8 +56,10 @@ def make_world(spec: VehicleSpec, scenario: Path | None, seed: int) -> Any:
 
 
 @mmframework.hookimpl
-def describe_scene(spec: VehicleSpec, world: Any) -> Scene | None:
-    if spec.vehicle.name != VEHICLE:
+def describe_scene(spec: VehicleSpec, world: object) -> Scene | None:
+    from .world import ZenoWorld
+
+    if spec.vehicle.name != VEHICLE or not isinstance(world, ZenoWorld):
         return None
     from .scene import zeno_scene
 

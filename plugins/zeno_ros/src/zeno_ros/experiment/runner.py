@@ -151,6 +151,8 @@ def run_slm_session(
     from mmframework.manager.planning import ModelPlanner
     from mmframework.manager.session import open_manager
 
+    from ..world import ZenoWorld
+
     operator = TaskOperator(session.operator)
     planner = ModelPlanner(spec, host, model, seed=seed)
     manager = open_manager(host, VEHICLE, session_dir=folder, planner=planner, operator=operator, seed=seed)
@@ -167,6 +169,9 @@ def run_slm_session(
 
     manager.on_event = seen
     world = manager.executor.world
+    if not isinstance(world, ZenoWorld):
+        msg = f"the zeno_ros experiment runs on a ZenoWorld, got {type(world).__name__}"
+        raise TypeError(msg)
     begin = world.begin_mission
 
     def timed_begin(tag: str) -> Any:
