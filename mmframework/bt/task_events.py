@@ -20,7 +20,9 @@ LOG_TOPIC = "/rosout"
 STATUS_TOPIC = "/bt/status"
 MEMORY_TOPIC = "/bt/memory"
 
-_SAID = {"SUCCESS": "succeeded", "FAILURE": "failed", "ABORTED": "was aborted"}
+_SAID = {"SUCCESS": "succeeded", "FAILURE": "failed", "ABORTED": "was aborted", "RUNNING": "started"}
+"""How a task or a mission's status is told in a sentence: the one table the failure context and the bag
+reports (`mmf ingest-bag`) share."""
 
 
 def seconds_to_ns(seconds: float) -> int:
@@ -59,6 +61,11 @@ def log_lines(events: Iterable[MissionEvent]) -> list[MissionEvent]:
     return [e for e in events if e.topic == LOG_TOPIC]
 
 
+def said(status: str) -> str:
+    """The verb phrase for a task or mission status: ``"Task 'x' {said('FAILURE')}."`` reads "failed"."""
+    return _SAID.get(status, f"reported {status}")
+
+
 def events_as_sentences(result: TaskResult, *, min_level: str = "INFO") -> list[str]:
     """The task told in natural language, for the failure context of the next prompt.
 
@@ -76,7 +83,7 @@ def events_as_sentences(result: TaskResult, *, min_level: str = "INFO") -> list[
             sentences.append(text)
     if result.status == "FAILURE" and (step := result.failed_step) is not None:
         sentences.append(f"Step '{step}' failed.")
-    sentences.append(f"Task '{result.tag}' {_SAID[result.status]}.")
+    sentences.append(f"Task '{result.tag}' {said(result.status)}.")
     return sentences
 
 
@@ -89,6 +96,7 @@ __all__ = [
     "log_event",
     "log_lines",
     "memory_event",
+    "said",
     "seconds_to_ns",
     "status_change",
     "status_event",

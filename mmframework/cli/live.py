@@ -16,6 +16,7 @@ if TYPE_CHECKING:
     from mmframework.bt.executor import TaskResult
     from mmframework.link.executor import LinkExecutor
     from mmframework.link.spec import LinkSpec
+    from mmframework.manager.mission_loop import SendTranscript
     from mmframework.plugins import PluginHost
     from mmframework.spec.models import VehicleSpec
 
@@ -64,9 +65,8 @@ def vehicle_command(
     from mmframework.bt.executor import Executor
     from mmframework.link.ros1.env import require_master, require_rospy
     from mmframework.link.ros1.vehicle_side import VehicleServer
+    from mmframework.manager.mission_loop import effective_operations
     from mmframework.memory import MissionMemory
-
-    from .logs import effective_operations
 
     h = host()
     spec, link_spec = load_vehicle_link(h, vehicle, link)
@@ -90,51 +90,47 @@ def send_over_link(
     h: PluginHost, vehicle: str, tags: list[str], *, link: Path | None, keep_going: bool
 ) -> list[TaskResult]:
     """`mmf send --ros`: each tag as a start message to the live vehicle, its events printed as they ended."""
-    from mmframework.link.executor import LINK_TOPIC
-
-    from .logs import _event_line
+    from mmframework.manager.mission_loop import MissionRuntime, memory_lines
 
     executor = open_link_executor(h, vehicle, link)
-    completed_field = executor.spec.manager.completed_field
-    results: list[TaskResult] = []
+    runtime = MissionRuntime(
+        executor, completed_field=executor.spec.manager.completed_field, known=list(executor.link_spec.table)
+    )
+    transcript = _link_transcript(executor)
     try:
-        queue = executor.world.expand(list(tags))
-        for tag in queue:
-            if tag not in executor.link_spec.table:
-                raise MmfError(f"unknown mission {tag!r} (known: {', '.join(executor.link_spec.table)})")
-        for i, tag in enumerate(queue):
-            echo(f"== {tag}")
-            if executor.world.is_stop(tag):
-                executor.world.stop(f"'{tag}' received")
-                echo("  stop sent")
-                continue
-            result = executor.run_task(tag)
-            results.append(result)
+        queue = runtime.queue_for(tags, transcript)
+        results = runtime.run_queue(queue, transcript, keep_going=keep_going)
+    finally:
+        executor.link.close()
+    for line in memory_lines(runtime.memory):
+        echo(line)
+    return results
+
+
+def _link_transcript(executor: LinkExecutor) -> SendTranscript:
+    """`mmf send`'s lines for a live vehicle: stamps from each mission's start, link notes, start latency."""
+    from mmframework.link.executor import LINK_TOPIC
+    from mmframework.manager.mission_loop import SendTranscript, event_line
+
+    class LinkTranscript(SendTranscript):
+        def stopped(self, tag: str, aborted: bool) -> None:
+            self.say("  stop sent")
+
+        def task_result(self, result: TaskResult) -> None:
             first = result.events[0].time_ns if result.events else 0
             for event in result.events:
                 if event.topic == "/rosout" and event.level != "DEBUG":
                     # Vehicle stamps are ROS wall time: shown from the mission's first event.
-                    echo(f"  {_event_line(dataclasses.replace(event, time_ns=event.time_ns - first))}")
+                    self.say(f"  {event_line(dataclasses.replace(event, time_ns=event.time_ns - first))}")
             for event in result.events:
                 if event.topic == LINK_TOPIC and event.level == "WARN":
-                    echo(f"  note: {event.text}")
+                    self.say(f"  note: {event.text}")
             latency = (
                 f", started {executor.latencies[-1] * 1000:.1f} ms after sending"
                 if result.events and executor.latencies
                 else ""
             )
             reason = f" ({result.reason})" if result.reason else ""
-            echo(f"  -> {result.status}{latency}{reason}")
-            if result.succeeded and completed_field is not None:
-                done = [t for t in executor.memory[completed_field] if t != tag]
-                executor.memory.update({completed_field: [*done, tag]})
-            if not result.succeeded and not keep_going:
-                if rest := queue[i + 1 :]:
-                    echo(f"Remaining missions were: {', '.join(rest)}.")
-                break
-    finally:
-        executor.link.close()
-    for name, value in executor.memory.as_dict().items():
-        shown = ", ".join(map(str, value)) if isinstance(value, list) else str(value)
-        echo(f"memory {name}: {shown or 'none'}")
-    return results
+            self.say(f"  -> {result.status}{latency}{reason}")
+
+    return LinkTranscript(echo)

@@ -22,14 +22,12 @@ from .app import app, echo, host
 
 if TYPE_CHECKING:
     from mmframework.bt.executor import TaskResult
-    from mmframework.logs.mission_events import BagFormat, IngestResult, MissionEvent
-    from mmframework.memory import MissionMemory
+    from mmframework.logs.mission_events import BagFormat, IngestResult
     from mmframework.plugins import PluginHost
-    from mmframework.spec.models import Operation, VehicleSpec
+    from mmframework.spec.models import VehicleSpec
     from mmframework.world import World
 
 _BAG_FORMATS = ("ros1", "ros2-mcap", "ros2-sqlite3")
-_SAID = {"SUCCESS": "succeeded", "FAILURE": "failed", "ABORTED": "was aborted", "RUNNING": "started"}
 
 
 # --------------------------------------------------------------------------- ingest-bag
@@ -75,16 +73,20 @@ def _ingest(path: Path, vehicle: str | None) -> IngestResult:
 
 def describe_ingest(result: IngestResult) -> list[str]:
     """The ingest result in natural language, one line each."""
+    from mmframework.bt.task_events import said
+    from mmframework.manager.mission_loop import event_line
+
     kind = "ROS 1 bag" if result.format == "ros1" else f"ROS 2 bag ({result.format})"
     lines = [f"{result.path}: {kind}, {result.message_count} messages on {len(result.topics)} topics"]
     lines += [f"  note: {note}" for note in result.notes]
     lines.append("Mission events:" if result.events else "Mission events: none")
-    lines += [f"  {_event_line(event)}" for event in result.events]
+    lines += [f"  {event_line(event)}" for event in result.events]
     lines.append("Mission results:" if result.results else "Mission results: none")
     for r in result.results:
-        said = _SAID.get(r.status, f"reported {r.status}")
         reason = f": {r.reason}" if r.reason else ""
-        lines.append(f"  Mission '{r.mission}' (id {r.mission_id}) {said} at {r.time_ns / 1e9:.2f} s{reason}.")
+        lines.append(
+            f"  Mission '{r.mission}' (id {r.mission_id}) {said(r.status)} at {r.time_ns / 1e9:.2f} s{reason}."
+        )
     lines.append("Memory update:" if result.memory_update else "Memory update: none")
     for name, value in result.memory_update.items():
         shown = ", ".join(map(str, value)) if isinstance(value, list) else str(value)
@@ -92,22 +94,7 @@ def describe_ingest(result: IngestResult) -> list[str]:
     return lines
 
 
-def _event_line(event: MissionEvent) -> str:
-    return f"[{event.time_ns / 1e9:9.2f} s] {event.level:<5} {event.node}: {event.text}"
-
-
 # --------------------------------------------------------------------------- missions
-
-
-def effective_operations(h: PluginHost, spec: VehicleSpec) -> list[Operation]:
-    """The spec's operations followed by those plugins supply now; a spec tag wins over a plugin's."""
-    operations = list(spec.operations)
-    seen = {op.tag for op in operations}
-    for op in h.extra_operations(spec):
-        if op.tag not in seen:
-            seen.add(op.tag)
-            operations.append(op)
-    return operations
 
 
 @app.command("missions")
@@ -115,6 +102,8 @@ def missions_command(
     vehicle: Annotated[str, typer.Argument(help="Vehicle name or spec path.")],
 ) -> None:
     """List the mission tags a vehicle accepts now (its missions file is read at every call)."""
+    from mmframework.manager.mission_loop import effective_operations
+
     h = host()
     spec = h.load_vehicle(vehicle)
     operations = effective_operations(h, spec)
@@ -224,84 +213,30 @@ def dispatch_missions(
     realtime: bool,
     keep_going: bool,
     verbose: bool,
-    memory: MissionMemory | None = None,
 ) -> list[TaskResult]:
-    """Run ``tags`` on ``world``; ``memory`` carries the mission memory across calls (default: a fresh one)."""
-    from mmframework.bt.executor import Executor
-    from mmframework.memory import MissionMemory
-    from mmframework.world import (
-        PacedRealtime,
-        RecordsBags,
-        RequestsStops,
-        config_problem,
-        expand,
-        is_stop,
-        new_queue,
-        stop,
-    )
+    """Run ``tags`` on ``world`` with the rule-based runtime, printing what happens; the bag and map around it."""
+    from mmframework.manager.mission_loop import SendTranscript, memory_lines, rule_based_runtime
+    from mmframework.world import RecordsBags
 
-    run_spec = spec.model_copy(update={"operations": effective_operations(h, spec)})
-    queue = expand(world, tags)
-    if problem := config_problem(world):
-        echo(f"warning: {problem} (the last good configuration is used)")
-    known = {op.tag: op for op in run_spec.operations}
-    for tag in queue:
-        if tag not in known and not is_stop(world, tag):
-            raise MmfError(f"unknown mission {tag!r} (known: {', '.join(known)})")
-    fmt = _bag_format(bag, bag_format) if bag is not None else None
-    paced = isinstance(world, PacedRealtime)
-    if realtime and isinstance(world, PacedRealtime):
-        world.realtime = True
-    memory = memory if memory is not None else MissionMemory(run_spec)
-    executor = Executor(run_spec, h, world=world, memory=memory, realtime=realtime and not paced)
-    should_stop = world.stop_requested if isinstance(world, RequestsStops) else lambda: False
-    completed_field = spec.manager.completed_field
-    new_queue(world)
+    transcript = SendTranscript(echo, verbose=verbose)
+    runtime = rule_based_runtime(h, spec, world, realtime=realtime)
+    queue = runtime.queue_for(tags, transcript)
     if bag is not None:
-        if not isinstance(world, RecordsBags) or fmt is None:
+        if not isinstance(world, RecordsBags):
             raise MmfError(f"vehicle {spec.vehicle.name!r}'s world cannot record bags")
-        world.record(bag, fmt)
-    results: list[TaskResult] = []
+        world.record(bag, _bag_format(bag, bag_format))
     try:
-        for i, tag in enumerate(queue):
-            echo(f"== {tag}")
-            if is_stop(world, tag):
-                aborted = stop(world, f"'{tag}' received")
-                echo("  guidance stopped" + (", running mission aborted" if aborted else ""))
-                continue
-            if known[tag].subtree is None:
-                echo(f"  nothing to run: {known[tag].description}")
-                continue
-            try:
-                result = executor.run_task(tag, should_stop=should_stop)
-            except KeyboardInterrupt:
-                stop(world, "interrupted by the operator")
-                echo("  interrupted: mission aborted")
-                break
-            results.append(result)
-            for event in result.events:
-                if verbose or (event.topic == "/rosout" and event.level != "DEBUG"):
-                    echo(f"  {_event_line(event)}")
-            reason = f" ({result.reason})" if result.reason else ""
-            echo(f"  -> {result.status} after {result.finished - result.started:.1f} s of mission time{reason}")
-            if result.succeeded and completed_field is not None:
-                done = [t for t in memory[completed_field] if t != tag]
-                memory.update({completed_field: [*done, tag]})
-            if not result.succeeded and not keep_going:
-                if rest := queue[i + 1 :]:
-                    echo(f"Remaining missions were: {', '.join(rest)}.")
-                break
+        results = runtime.run_queue(queue, transcript, keep_going=keep_going)
     finally:
-        if isinstance(world, RecordsBags) and bag is not None:
+        if bag is not None and isinstance(world, RecordsBags):
             # Kept even when a mission raised: the log of a run that went wrong is the one worth reading.
             written = world.close_recording()
             if written is not None:
                 echo(f"bag written to {written}")
         if plot is not None:
             plot_world(h, spec, world, plot)
-    for name, value in memory.as_dict().items():
-        shown = ", ".join(map(str, value)) if isinstance(value, list) else str(value)
-        echo(f"memory {name}: {shown or 'none'}")
+    for line in memory_lines(runtime.memory):
+        echo(line)
     return results
 
 

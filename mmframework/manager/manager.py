@@ -22,8 +22,9 @@ from mmframework.confidence.decision import Decision, DecisionPolicy, decide, th
 from mmframework.errors import MmfError
 from mmframework.manager_events import ManagerEvent
 from mmframework.prompts.inputs import Clarification, FailureContext, RepeatAnswer
-from mmframework.world import RequestsStops, Snapshots, expand, is_stop, new_queue, snapshot, stop
+from mmframework.world import Snapshots, snapshot
 
+from .mission_loop import MissionRuntime
 from .operator import Operator, Question, is_affirmative, is_plain_confirmation
 from .planning import Planner, PlanOutcome, PlanRequest
 from .state import ManagerState, PendingTask
@@ -129,6 +130,8 @@ class MissionManager:
         self.on_event = on_event
         self.score = score
         self.memory = executor.memory
+        # Aliases, stop messages, stop requests and completed tasks: the loop `mmf send` runs too.
+        self.runtime = MissionRuntime(executor, completed_field=spec.manager.completed_field)
         self.completed: list[str] = []
         self.pending: deque[PendingTask] = deque()
         self._stop = threading.Event()
@@ -219,13 +222,13 @@ class MissionManager:
             return outcome
         if skip in tags:
             self.emit("skip", command=command, plan=list(accepted.tags))
-        new_queue(self.executor.world)
+        self.runtime.new_queue()
         for tag in tags:
             if tag == skip:
                 continue
-            if is_stop(self.executor.world, tag):
+            if self.runtime.is_stop(tag):
                 # A stop message runs no tree: it stops the guidance and ends the queue (thesis 6.2).
-                stop(self.executor.world, f"'{tag}' received")
+                self.runtime.stop(f"'{tag}' received")
                 self.emit("stop", text=tag)
                 if not self.pending:
                     outcome.status = "stopped"
@@ -343,7 +346,7 @@ class MissionManager:
     def _expand(self, tags: tuple[str, ...]) -> list[str]:
         # Only the world's own tags go to world.expand: a world may reject the manager's skip tag.
         skip = self.spec.manager.skip_tag
-        return [e for t in tags for e in ([t] if t == skip else expand(self.executor.world, [t]))]
+        return [e for t in tags for e in ([t] if t == skip else self.runtime.expand([t]))]
 
     def _repeat_candidates(self, tags: tuple[str, ...]) -> list[str]:
         if not self.spec.manager.repeat_check:
@@ -356,7 +359,7 @@ class MissionManager:
             for t in tags
             if t != skip
             and (watched is None or t in watched)
-            and (t in self.completed or all(e in self.completed for e in expand(self.executor.world, [t])))
+            and (t in self.completed or all(e in self.completed for e in self.runtime.expand([t])))
         ]
 
     def _check_repeat(self, command: str, planned: PlanOutcome, outcome: CommandOutcome) -> PlanOutcome:
@@ -378,8 +381,6 @@ class MissionManager:
     def _run(self, task: PendingTask) -> TaskResult:
         self.emit("task_start", tag=task.tag, command=task.command)
         ticks = 0
-        world = self.executor.world
-        world_requests_stop = world.stop_requested if isinstance(world, RequestsStops) else lambda: False
 
         def should_stop() -> bool:
             nonlocal ticks
@@ -387,19 +388,16 @@ class MissionManager:
             if self.on_tick is not None:
                 self.on_tick()
             limit = self.stop_after_ticks
-            return self._stop.is_set() or world_requests_stop() or (limit is not None and ticks > limit)
+            return self._stop.is_set() or (limit is not None and ticks > limit)
 
-        result = self.executor.run_task(task.tag, task.params, should_stop=should_stop)
+        # The runtime adds the world's own stop requests and records a success in the memory.
+        result = self.runtime.run_task(task.tag, task.params, should_stop=should_stop)
         self.stop_after_ticks = None
         return result
 
     def _completed(self, tag: str) -> None:
+        # Every success, repeats included, for the repeat check; the memory's list is the runtime's.
         self.completed.append(tag)
-        field_name = self.spec.manager.completed_field
-        if field_name is not None:
-            done = list(self.memory[field_name])
-            if tag not in done:
-                self.memory.update({field_name: [*done, tag]}, source="manager")
 
     def _replan_after_failure(self, task: PendingTask, result: TaskResult, outcome: CommandOutcome) -> None:
         from mmframework.bt.task_events import events_as_sentences
@@ -410,7 +408,7 @@ class MissionManager:
         planned = self._plan(PlanRequest(task.command, kind="failure", failure=failure), outcome)
         known = tuple(t for t in planned.tags if t not in planned.unknown_tags)
         skip = self.spec.manager.skip_tag
-        tags = [t for t in self._expand(known) if t != skip and not is_stop(self.executor.world, t)]
+        tags = [t for t in self._expand(known) if t != skip and not self.runtime.is_stop(t)]
         self.pending = deque(PendingTask(t, task.command) for t in tags)
         self.emit("replan", task=task.tag, plan=list(planned.tags), attempt=outcome.replans)
         self.save_state()

@@ -6,7 +6,6 @@ SLM manager is the real ``MissionManager`` over the trained planner, the real tr
 
 from __future__ import annotations
 
-import contextlib
 import io
 import time
 from dataclasses import dataclass, field
@@ -242,12 +241,21 @@ def run_rule_based_session(
     The operator sends each task's tags; after a failed mission with a plan B in ``tasks.plan_b`` they send
     plan B, once per failure, as the operators of thesis 7.3.2 did.
     """
-    from mmframework.cli.logs import dispatch_missions, effective_operations  # the `mmf send` code path
+    from mmframework.manager.mission_loop import SendTranscript, effective_operations, memory_lines, rule_based_runtime
     from mmframework.memory import MissionMemory
 
     world = host.make_world(spec, None, seed)
+    if world is None:
+        msg = f"no plugin makes a world for {spec.vehicle.name!r}"
+        raise TypeError(msg)
+    # Carried from one `mmf send` to the next, as the operator's vehicle keeps it.
     memory = MissionMemory(spec.model_copy(update={"operations": effective_operations(host, spec)}))
     transcript = io.StringIO()
+
+    def say(line: str) -> None:
+        transcript.write(line + "\n")
+
+    told = SendTranscript(say)
     steps: list[StepResult] = []
     started = time.perf_counter()
     with ResourceSampler() as sampler:
@@ -261,20 +269,11 @@ def run_rule_based_session(
                 tags = queue.pop(0)
                 commands += 1
                 transcript.write(f"$ mmf send zeno_ros {' '.join(repr(t) for t in tags)}\n")
-                with contextlib.redirect_stdout(transcript):
-                    results = dispatch_missions(
-                        host,
-                        spec,
-                        world,
-                        tags,
-                        bag=None,
-                        bag_format=None,
-                        plot=None,
-                        realtime=False,
-                        keep_going=False,
-                        verbose=False,
-                        memory=memory,
-                    )
+                # What `mmf send` does and prints, without its bag and map: a fresh executor per command.
+                runtime = rule_based_runtime(host, spec, world, memory=memory)
+                results = runtime.run_queue(runtime.queue_for(tags, told), told)
+                for line in memory_lines(memory):
+                    say(line)
                 missions += [f"{r.tag}:{r.status}" for r in results]
                 failed = [r.tag for r in results if not r.succeeded]
                 if failed:
