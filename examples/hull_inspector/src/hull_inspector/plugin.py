@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
 
 import mmframework
 from mmframework.hookspecs import RegisterBehaviour, RegisterVehicle
@@ -11,6 +11,8 @@ from mmframework.hookspecs import RegisterBehaviour, RegisterVehicle
 if TYPE_CHECKING:
     from mmframework.scene import Scene
     from mmframework.spec.models import VehicleSpec
+
+    from .world import HullWorld
 
 VEHICLE = "hull_inspector"
 
@@ -28,7 +30,7 @@ def register_behaviours(register: RegisterBehaviour) -> None:
 
 
 @mmframework.hookimpl
-def make_world(spec: VehicleSpec, scenario: Path | None, seed: int) -> Any:
+def make_world(spec: VehicleSpec, scenario: Path | None, seed: int) -> HullWorld | None:
     if spec.vehicle.name != VEHICLE:
         return None  # another vehicle's world: let its plugin answer
     from .world import make_world as make_hull_world
@@ -37,9 +39,11 @@ def make_world(spec: VehicleSpec, scenario: Path | None, seed: int) -> Any:
 
 
 @mmframework.hookimpl
-def describe_scene(spec: VehicleSpec, world: Any) -> Scene | None:
-    if spec.vehicle.name != VEHICLE:
-        return None
+def describe_scene(spec: VehicleSpec, world: object) -> Scene | None:
+    from .world import HullWorld
+
+    if spec.vehicle.name != VEHICLE or not isinstance(world, HullWorld):
+        return None  # another vehicle's world
     from .scene import hull_scene
 
     return hull_scene(world)

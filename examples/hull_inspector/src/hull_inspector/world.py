@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import random
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from importlib.resources import as_file, files
 from pathlib import Path
@@ -56,7 +57,7 @@ def load_scenario(path: Path | None) -> Scenario:
 
 @dataclass
 class HullWorld:
-    """The simulated vehicle beside the hull; behaviours call its methods, the manager never does."""
+    """The simulated vehicle beside the hull: behaviours call its methods; the framework only ``Snapshots`` it."""
 
     scenario: Scenario
     seed: int = 0
@@ -127,7 +128,7 @@ class HullWorld:
             "photos": list(self.photos),
         }
 
-    def restore(self, state: dict[str, Any]) -> None:
+    def restore(self, state: Mapping[str, Any]) -> None:
         """Take back a ``snapshot`` (``mmf run --resume``), so a resumed session inspects the anomalies found."""
         self.docked, self.depth, self.battery = bool(state["docked"]), float(state["depth"]), float(state["battery"])
         self.found = [Anomaly.model_validate(a) for a in state["found"]]
