@@ -15,7 +15,8 @@ it has, mypy checks the methods it has against the protocol wherever it is passe
 capability is tested on its own.
 
 Parameters are positional-only, so a world may name them as it likes (``adopt_memory(memory)`` or
-``adopt_memory(values)``).
+``adopt_memory(values)``). A world served live over a link (``mmf vehicle --ros``) is a ``LiveWorld``
+(``mmframework.link.live``).
 """
 
 from __future__ import annotations

@@ -23,6 +23,7 @@ from .messages import message_class
 if TYPE_CHECKING:
     from mmframework.bt.executor import Executor
     from mmframework.link.spec import LinkSpec
+    from mmframework.world import World
 
 FRAME = "world_ned"
 MARKERS_TOPIC = "/mmf/markers"
@@ -157,7 +158,13 @@ class VehicleServer:
     """
 
     def __init__(
-        self, link_spec: LinkSpec, world: Any, executor: Executor, *, speed: float = 1.0, node_name: str = "mmf_vehicle"
+        self,
+        link_spec: LinkSpec,
+        world: World,
+        executor: Executor,
+        *,
+        speed: float = 1.0,
+        node_name: str = "mmf_vehicle",
     ) -> None:
         if not isinstance(world, LiveWorld):
             msg = f"this vehicle's world ({type(world).__name__}) cannot be served live (it is no LiveWorld)"
