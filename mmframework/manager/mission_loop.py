@@ -40,8 +40,8 @@ def record_completed(memory: MissionMemory, field: str | None, tag: str) -> None
     """Add ``tag`` to the memory's list of completed missions ``field`` (None: the spec keeps no such list).
 
     The rule, the same for every manager: the mission memory keeps the missions carried out since the
-    session started, each once, in the order they first succeeded (the thesis's repeat check asks whether a
-    mission "is among those already completed", section 6). A mission that succeeds again stays where it
+    session started, each once, in the order they first succeeded (the repeat check asks whether a
+    mission "is among those already completed", thesis 6.5). A mission that succeeds again stays where it
     was; a failed or aborted one is not added.
     """
     if field is None:
