@@ -21,8 +21,23 @@ def quote(value: object, limit: int = QUOTE_LIMIT) -> str:
 
 
 def shorten(text: str, limit: int = QUOTE_LIMIT) -> str:
-    """``text`` cut to ``limit`` characters with a note of its length (for messages quoting a value unquoted)."""
-    return text if len(text) <= limit else f"{text[:limit]}... ({len(text):,} characters)"
+    """``text`` cut to ``limit`` characters with a note of its length, every long value in it cut first.
+
+    A quoted value or an unbroken run of more than ``QUOTE_LIMIT`` characters inside ``text`` is cut to
+    ``QUOTE_LIMIT`` before the whole is cut, so a message quoting a 10 MB name stays one short line that
+    still says what comes after the name.
+    """
+    length = len(text)
+    if length >= QUOTE_LIMIT + _SLACK:
+        text = _LONG_QUOTED.sub(lambda m: f"{m[1]}{m[2]}...{m[1]} ({len(m[2]) + len(m[3]):,} characters)", text)
+        text = _LONG_WORD.sub(lambda m: f"{m[1]}... ({len(m[0]):,} characters)", text)
+    return text if len(text) <= limit else f"{text[:limit]}... ({length:,} characters)"
+
+
+# Values only a little over the limit are kept whole: cutting them would save less than the note adds.
+_SLACK = 20
+_LONG_QUOTED = re.compile(rf"(['\"])([^'\"\n]{{{QUOTE_LIMIT}}})([^'\"\n]{{{_SLACK},}})\1")
+_LONG_WORD = re.compile(rf"([^\s'\"]{{{QUOTE_LIMIT}}})[^\s'\"]{{{_SLACK},}}")
 
 
 class MmfError(Exception):
@@ -54,10 +69,10 @@ class SpecError(MmfError):
     def _format(self) -> str:
         where = ""
         if self.file:
-            where = _clip_spec_text(self.file, 300) + (f":{self.line}" if self.line else "") + ": "
-        field = f"{_clip_spec_text(self.field, 200)}: " if self.field else ""
-        hint = f" (hint: {_clip_spec_text(self.hint, 300)})" if self.hint else ""
-        return f"{where}{field}{_clip_spec_text(self.reason, 1000)}{hint}"
+            where = shorten(self.file, 300) + (f":{self.line}" if self.line else "") + ": "
+        field = f"{shorten(self.field, 200)}: " if self.field else ""
+        hint = f" (hint: {shorten(self.hint, 300)})" if self.hint else ""
+        return f"{where}{field}{shorten(self.reason, 1000)}{hint}"
 
 
 class PluginError(MmfError):
@@ -66,15 +81,3 @@ class PluginError(MmfError):
 
 class DatasetError(MmfError):
     """A dataset or external test file that cannot be built or read."""
-
-
-# A quoted value in a spec error: a 10 MB vehicle.name must still give a short line.
-_LONG_QUOTED = re.compile(r"(['\"])([^'\"\n]{200})([^'\"\n]{20,})\1")
-_LONG_WORD = re.compile(r"([^\s'\"]{200})[^\s'\"]{20,}")
-
-
-def _clip_spec_text(text: str, limit: int) -> str:
-    """``text`` with every quoted value cut to 200 characters, then cut to ``limit`` characters."""
-    text = _LONG_QUOTED.sub(lambda m: f"{m[1]}{m[2]}...{m[1]} ({len(m[2]) + len(m[3]):,} characters)", text)
-    text = _LONG_WORD.sub(lambda m: f"{m[1]}... ({len(m[0]):,} characters)", text)
-    return text if len(text) <= limit else f"{text[:limit]}... ({len(text):,} characters)"

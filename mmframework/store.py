@@ -34,6 +34,10 @@ CACHE_ENV = "MMF_CACHE_DIR"
 UNTRAINED_SECTIONS = ("confidence",)
 """Spec sections that only shape planning, never the dataset or the model: tuning them keeps the model."""
 
+FILE_SECTIONS = ("data",)
+"""Spec sections that say where data is written, not what it is: the loader merges the dataset files into
+``dataset``, which is hashed, so moving phrasings between the spec and its data files keeps the model."""
+
 
 LATER_OPTIONAL_FIELDS = (
     ("dataset", "mirrors"),
@@ -47,8 +51,8 @@ models trained while it existed keep their folder."""
 
 
 def spec_hash(spec: VehicleSpec) -> str:
-    """sha256 of the spec's canonical JSON (sorted keys, no spaces), without ``UNTRAINED_SECTIONS``."""
-    data = spec.model_dump(mode="json", exclude=set(UNTRAINED_SECTIONS))
+    """sha256 of the spec's canonical JSON (sorted keys, no spaces), without the untrained and file sections."""
+    data = spec.model_dump(mode="json", exclude={*UNTRAINED_SECTIONS, *FILE_SECTIONS})
     drop_manager_only_fields(data)
     # An empty field added after models were trained must not orphan them.
     for *parents, name in LATER_OPTIONAL_FIELDS:
@@ -160,6 +164,7 @@ def load_planner(
 
 __all__ = [
     "CACHE_ENV",
+    "FILE_SECTIONS",
     "LATER_OPTIONAL_FIELDS",
     "METADATA_FILE",
     "RETIRED_FIELDS",

@@ -9,6 +9,10 @@ out), so the expected plan is the right one for the memory.
 
 The filter is mechanical and nothing is edited: a command is dropped when it equals a training or test
 phrasing of the spec (mirrors included) or an earlier command of the sets, compared by ``command_key``.
+
+A spec names its sets under ``data.dev_sets`` (files beside it, in the plugin package): ``spec_dev_sets``
+builds those with sources in spec order, ``write_spec_dev_sets`` writes them, and ``dev_set_file`` finds
+a set's test file for ``read_test_file``.
 """
 
 from __future__ import annotations
@@ -112,22 +116,103 @@ def build_dev_sets(spec: VehicleSpec, sets: Sequence[Sequence[DevSource]], *, se
     """
     maker = ExampleMaker(spec, plan_batches(spec), host=None, filtering=None)
     seen = seen_commands(spec)
-    built = []
-    for sources in sets:
-        cases: list[dict[str, Any]] = []
-        dropped: list[str] = []
-        for source in sources:
-            kept = []
-            for command in source.commands:
-                key = command_key(command)
-                if key in seen:
-                    dropped.append(command)
-                    continue
-                seen.add(key)
-                kept.append(command)
-            cases += _cases(maker, source, kept, random.Random(f"{seed}:{source.label}"))
-        built.append(DevSet(tuple(cases), tuple(dropped)))
-    return tuple(built)
+    return tuple(_build(maker, sources, seen, seed) for sources in sets)
+
+
+def dev_set_file(spec: VehicleSpec, name: str) -> Path:
+    """The test file of the spec's development set ``name`` (``data.dev_sets``), for ``read_test_file``.
+
+    Raises:
+        DatasetError: the spec has no set of that name.
+    """
+    if name not in spec.data.dev_sets:
+        known = ", ".join(spec.data.dev_sets) or "none"
+        raise DatasetError(f"{spec.vehicle.name} has no development set {name!r} (known: {known})")
+    return spec.data.dev_set_file(name)
+
+
+def dev_sources(spec: VehicleSpec, name: str) -> list[DevSource]:
+    """The writers' sources of the spec's set ``name``: each text file, or each folder's group files.
+
+    A folder source holds one ``<request group>.txt`` per group, read in the spec's request order (groups
+    without a file are left out) or, when the set names one request, every ``.txt`` file in name order.
+    Labels are ``<folder name>/<file stem>``, as ``folder_sources`` gives them.
+    """
+    dev_set = spec.data.dev_sets[name]
+    sources: list[DevSource] = []
+    for i, rel in enumerate(dev_set.sources):
+        path = spec.data.resolve(rel, field=f"data.dev_sets.{name}.sources.{i}")
+        if path.is_dir():
+            names = None
+            if dev_set.request is None:
+                names = [group for group in spec.dataset.requests if (path / f"{group}.txt").is_file()]
+            sources += folder_sources(path, request=dev_set.request, names=names)
+        else:
+            request = dev_set.request or path.stem
+            sources.append(read_source(path, request, f"{path.parent.name}/{path.stem}"))
+    return sources
+
+
+def spec_dev_sets(spec: VehicleSpec) -> dict[str, DevSet]:
+    """Build every development set of the spec that has sources, in spec order.
+
+    A set never keeps a command of an earlier set, built or kept as written (a set without sources).
+
+    Raises:
+        DatasetError: a source or a kept set cannot be read, or a source names a request with no classic plan.
+    """
+    maker = ExampleMaker(spec, plan_batches(spec), host=None, filtering=None)
+    seen = seen_commands(spec)
+    built: dict[str, DevSet] = {}
+    for name, dev_set in spec.data.dev_sets.items():
+        if not dev_set.sources:
+            seen |= {command_key(command) for command in _commands_of(spec.data.dev_set_file(name))}
+            continue
+        built[name] = _build(maker, dev_sources(spec, name), seen, dev_set.seed)
+    return built
+
+
+def write_spec_dev_sets(spec: VehicleSpec) -> dict[str, DevSet]:
+    """Build the spec's development sets and write each one's test file."""
+    built = spec_dev_sets(spec)
+    for name, dev_set in built.items():
+        write_cases(spec.data.dev_set_file(name), dev_set.cases)
+    return built
+
+
+def _build(maker: ExampleMaker, sources: Sequence[DevSource], seen: set[str], seed: int | str) -> DevSet:
+    cases: list[dict[str, Any]] = []
+    dropped: list[str] = []
+    for source in sources:
+        kept = []
+        for command in source.commands:
+            key = command_key(command)
+            if key in seen:
+                dropped.append(command)
+                continue
+            seen.add(key)
+            kept.append(command)
+        cases += _cases(maker, source, kept, random.Random(f"{seed}:{source.label}"))
+    return DevSet(tuple(cases), tuple(dropped))
+
+
+def _commands_of(path: Path) -> list[str]:
+    """The commands of a test file, for the filter only (``read_test_file`` checks the cases)."""
+    commands = []
+    try:
+        lines = path.read_text(encoding="utf-8").splitlines()
+    except (OSError, UnicodeDecodeError) as exc:
+        raise DatasetError(f"{path}: cannot read the development set: {exc}") from None
+    for number, line in enumerate(lines, 1):
+        if not line.strip():
+            continue
+        try:
+            case = json.loads(line)
+        except json.JSONDecodeError as exc:
+            raise DatasetError(f"{path}:{number}: invalid JSON: {exc.msg}") from None
+        if isinstance(case, dict) and isinstance(case.get("command"), str):
+            commands.append(case["command"])
+    return commands
 
 
 def to_jsonl(cases: Iterable[dict[str, Any]]) -> str:

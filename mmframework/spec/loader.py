@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
@@ -11,8 +10,9 @@ from pydantic import ValidationError
 
 from mmframework.errors import SpecError
 
+from .data_files import SourceMap, merge_dataset_files
 from .models import VehicleSpec
-from .positions import line_of, node_lines
+from .positions import node_lines
 from .yaml_guard import check_node_graph, read_spec_text
 
 
@@ -110,40 +110,91 @@ def _first_error(exc: ValidationError) -> tuple[tuple[str, ...], str, str | None
 
 
 def load_spec(path: Path | str) -> VehicleSpec:
-    """Load and validate a vehicle spec file (cached while the file is unchanged; specs are frozen).
+    """Load and validate a vehicle spec file and its data files (cached while none of them changes).
 
     Raises:
         SpecError: one line naming file, line, dotted field path and a hint.
     """
     path = Path(path)
+    stamp = _stamp(path)
+    if stamp is None:
+        return _load_spec(path)[0]
+    key = (str(path.resolve()), str(path))
+    cached = _CACHE.get(key)
+    if cached is not None and cached[0] == stamp and all(_stamp(p) == s for p, s in cached[1]):
+        return cached[2]
+    spec, files = _load_spec(path)
+    if len(_CACHE) >= _CACHE_SIZE:
+        _CACHE.pop(next(iter(_CACHE)))
+    _CACHE[key] = (stamp, [(f, _stamp(f)) for f in files], spec)
+    return spec
+
+
+_CACHE_SIZE = 32
+# Specs are frozen, so a cached one is shared; it stays while the spec and every data file keep their stamp.
+_CACHE: dict[tuple[str, str], tuple[tuple[int, int], list[tuple[Path, tuple[int, int] | None]], VehicleSpec]] = {}
+
+
+def _stamp(path: Path) -> tuple[int, int] | None:
     try:
-        stat = path.stat()
+        info = path.stat()
     except OSError:
-        return _load_spec(path)
-    return _load_cached(str(path.resolve()), str(path), stat.st_mtime_ns, stat.st_size)
+        return None
+    return info.st_mtime_ns, info.st_size
 
 
-@lru_cache(maxsize=32)
-def _load_cached(resolved: str, given: str, mtime_ns: int, size: int) -> VehicleSpec:
-    return _load_spec(Path(given))
+def read_sources(path: Path) -> SourceMap:
+    """Where each node of the spec at ``path`` and its data files was written (for locating later errors).
+
+    A spec that does not read gives an empty map: this is only called while reporting another error.
+    """
+    where = _location(path)
+    try:
+        data, lines = read_yaml(path)
+        if not isinstance(data, dict):
+            return SourceMap(where, lines)
+        return merge_dataset_files(data, path, where, lines)[1]
+    except SpecError:
+        return SourceMap(where, {})
 
 
-def _load_spec(path: Path) -> VehicleSpec:
+def one_file_data(path: Path) -> dict[str, Any]:
+    """The spec at ``path`` as one mapping: its dataset files merged in and its ``data`` section dropped.
+
+    Written out, it loads from any folder as a one-file spec with the same hash (prompt template overrides
+    still name files relative to the spec). Tools and tests that rewrite a spec start from it.
+
+    Raises:
+        SpecError: the spec or a data file does not read, or the spec is not a mapping.
+    """
+    where = _location(path)
+    data, lines = read_yaml(path)
+    if not isinstance(data, dict):
+        raise SpecError("top level must be a mapping", file=where, line=1)
+    merged, _ = merge_dataset_files(data, path, where, lines)
+    merged.pop("data", None)
+    return merged
+
+
+def _load_spec(path: Path) -> tuple[VehicleSpec, list[Path]]:
     where = _location(path)
     data, lines = read_yaml(path)
     if data is None:
         raise SpecError("empty spec file", file=where, hint="start from `mmf new-vehicle NAME`")
     if not isinstance(data, dict):
         raise SpecError(f"top level must be a mapping, got {type(data).__name__}", file=where, line=1)
+    data, sources = merge_dataset_files(data, path, where, lines)
     try:
         spec = VehicleSpec.model_validate(data, context={"spec_dir": path.parent})
     except ValidationError as exc:
         loc, msg, hint = _first_error(exc)
-        raise SpecError(msg, file=where, line=line_of(lines, loc), field=".".join(loc) or None, hint=hint) from None
+        file, line = sources.locate(loc)
+        raise SpecError(msg, file=file, line=line, field=".".join(loc) or None, hint=hint) from None
     except SpecError as exc:
         loc = tuple(exc.field.split(".")) if exc.field else ()
-        raise SpecError(exc.reason, file=where, line=line_of(lines, loc), field=exc.field, hint=exc.hint) from None
+        file, line = sources.locate(loc)
+        raise SpecError(exc.reason, file=file, line=line, field=exc.field, hint=exc.hint) from None
     from .templates_check import check_templates
 
     check_templates(spec, path, lines)
-    return spec
+    return spec, [path.parent / name for name in spec.data.dataset]

@@ -491,6 +491,84 @@ class ManagerSpec(StrictModel):
     )
 
 
+# --------------------------------------------------------------------------- data files
+
+
+class DevSetSpec(StrictModel):
+    """A development set: a test file and the writers' text it is built from."""
+
+    file: str = Field(description="The set's test file: JSONL in the external test-file format, relative to the spec.")
+    sources: list[str] = Field(
+        default_factory=list,
+        description="Writers' text files (one command a line) or folders of '<request group>.txt' files, relative "
+        "to the spec, that `mmframework.dataset.devsets` builds the file from, in order; empty: the file is kept "
+        "as written and its commands only keep later sets from repeating them.",
+    )
+    request: str | None = Field(
+        None, description="Request group every source asks for (e.g. out_of_domain); null: each file's name is one."
+    )
+    seed: int = Field(
+        0, strict=True, description="Seed of the build: each source draws memory states from its own stream."
+    )
+
+
+class DataFiles(StrictModel):
+    """Files beside the spec that hold its data: the dataset's phrasings and the development sets."""
+
+    dataset: list[str] = Field(
+        default_factory=list,
+        max_length=200,
+        description="YAML files of dataset keys (requests, mirrors, plans, ...), relative to the spec, merged "
+        "into the dataset section in order: mappings are joined, lists appended; a name given twice is refused.",
+    )
+    dev_sets: dict[str, DevSetSpec] = Field(
+        default_factory=dict,
+        description="Development sets by name, in build order (a set never repeats an earlier set's command): "
+        "commands written apart from the spec that choose models, data and thresholds.",
+    )
+    _spec_dir: Path | None = PrivateAttr(None)
+
+    @model_validator(mode="after")
+    def _check_files(self, info: ValidationInfo) -> DataFiles:
+        # Paths are relative to the spec file; the loader passes its folder as validation context.
+        from mmframework.errors import SpecError
+
+        context = info.context if isinstance(info.context, dict) else {}
+        if context.get("spec_dir") is not None:
+            self._spec_dir = Path(context["spec_dir"])
+            for name, dev_set in self.dev_sets.items():
+                for i, source in enumerate(dev_set.sources):
+                    if not self.resolve(source, field=f"data.dev_sets.{name}.sources.{i}").exists():
+                        raise SpecError(f"not found: {source}", field=f"data.dev_sets.{name}.sources.{i}")
+                file = self.dev_set_file(name)  # inside the spec's folder or package, even before it is built
+                if not dev_set.sources and not file.is_file():
+                    raise SpecError(
+                        f"development set file not found: {dev_set.file}", field=f"data.dev_sets.{name}.file"
+                    )
+        return self
+
+    def resolve(self, rel: str, *, field: str) -> Path:
+        """A path the data section names, resolved against the spec's folder.
+
+        Raises:
+            SpecError: the path lies outside the spec's folder and plugin package.
+        """
+        from .paths import contained_file
+
+        if self._spec_dir is None:
+            return Path(rel)
+        return contained_file(self._spec_dir, rel, field=field)
+
+    def dev_set_file(self, name: str) -> Path:
+        """The test file of a development set.
+
+        Raises:
+            KeyError: no set of that name.
+            SpecError: the file lies outside the spec's folder and plugin package.
+        """
+        return self.resolve(self.dev_sets[name].file, field=f"data.dev_sets.{name}.file")
+
+
 # --------------------------------------------------------------------------- the spec
 
 
@@ -510,6 +588,9 @@ class VehicleSpec(StrictModel):
     dataset: DatasetSpec = Field(description="Dataset templates.")
     confidence: ConfidenceSpec = Field(default_factory=ConfidenceSpec, description="Confidence scoring.")
     manager: ManagerSpec = Field(default_factory=ManagerSpec, description="Manager behaviour.")
+    data: DataFiles = Field(
+        default_factory=DataFiles, description="Data files beside the spec: dataset phrasings, development sets."
+    )
 
     @model_validator(mode="after")
     def _check_references(self) -> VehicleSpec:

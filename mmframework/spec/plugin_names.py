@@ -48,16 +48,11 @@ def check_plugin_names(spec: VehicleSpec, host: PluginHost, spec_path: Path, *, 
 
 def _located(exc: SpecError, spec_path: Path) -> SpecError:
     """The same error with the spec's file and the line of its field (the YAML is read again, errors only)."""
-    from .loader import _location, read_yaml
-    from .positions import line_of
+    from .loader import read_sources
 
-    where = _location(spec_path)
-    try:
-        _, lines = read_yaml(spec_path)
-    except SpecError:
-        lines = {}
     loc = tuple(exc.field.split(".")) if exc.field else ()
-    return SpecError(exc.reason, file=where, line=line_of(lines, loc), field=exc.field, hint=exc.hint)
+    where, line = read_sources(spec_path).locate(loc)
+    return SpecError(exc.reason, file=where, line=line, field=exc.field, hint=exc.hint)
 
 
 def _known(names: Any) -> str:

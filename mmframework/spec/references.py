@@ -48,6 +48,7 @@ def check_references(spec: VehicleSpec) -> None:
             field="manager.completed_field",
         )
     _check_dataset(spec, fields)
+    _check_dev_sets(spec)
     from .bounds import check_bounds
 
     check_bounds(spec)
@@ -140,6 +141,16 @@ def _check_dataset(spec: VehicleSpec, fields: list[str]) -> None:
                         check_memory_value(field, option)
                     except ValueError as exc:
                         raise SpecError(str(exc), field=f"{path}.memory.{k}.{name}") from None
+
+
+def _check_dev_sets(spec: VehicleSpec) -> None:
+    groups = list(spec.dataset.requests)
+    for name, dev_set in spec.data.dev_sets.items():
+        if dev_set.request is not None and dev_set.request not in spec.dataset.requests:
+            raise SpecError(
+                f"unknown request group {dev_set.request!r} (known: {_known(groups)})",
+                field=f"data.dev_sets.{name}.request",
+            )
 
 
 def _check_mirrors(spec: VehicleSpec) -> None:

@@ -65,7 +65,8 @@ def test_manager_only_fields_keep_the_model(toy_spec: VehicleSpec) -> None:
 
 def test_mirrors_change_the_hash_only_when_declared(toy_spec: VehicleSpec) -> None:
     # Left empty, the later field is not hashed: the hash is the one of a spec without it.
-    data = toy_spec.model_dump(mode="json", exclude={"confidence"})
+    # `data` only says which files the dataset was written in: never hashed.
+    data = toy_spec.model_dump(mode="json", exclude={"confidence", "data"})
     del data["dataset"]["mirrors"]
     del data["model"]["training"]["refit_with_validation"]
     data["model"]["generation"]["num_beams"] = 1  # retired, hashed with its one value

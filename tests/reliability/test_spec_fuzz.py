@@ -19,6 +19,7 @@ from hypothesis import strategies as st
 from mmframework.errors import MmfError
 from mmframework.plugins import make_host
 from mmframework.spec import VehicleSpec, load_spec
+from mmframework.spec.loader import one_file_data
 from mmframework.spec.plugin_names import check_plugin_names
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -27,7 +28,8 @@ SEEDS = {
     "rami_poc": ROOT / "plugins" / "rami_poc" / "src" / "rami_poc" / "vehicle.yaml",
     "hull_inspector": ROOT / "examples" / "hull_inspector" / "src" / "hull_inspector" / "vehicle.yaml",
 }
-TEXTS = {name: path.read_text(encoding="utf-8") for name, path in SEEDS.items()}
+# The seeds are loaded beside no data files: each is its one-file form (dataset files merged in).
+TEXTS = {name: yaml.safe_dump(one_file_data(path), sort_keys=False, allow_unicode=True) for name, path in SEEDS.items()}
 DATA = {name: yaml.safe_load(text) for name, text in TEXTS.items()}
 HOST = make_host(entry_points=True)
 FUZZ = settings(

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import shutil
 from pathlib import Path
 
 import pytest
@@ -78,12 +79,16 @@ def test_a_registered_spec_may_not_claim_another_plugins_vehicle_name(tmp_path: 
 
 
 def test_plan_tags_resolve_against_a_plugins_operations_source(tmp_path: Path) -> None:
-    zeno = Path(__file__).resolve().parents[2] / "plugins" / "zeno_ros" / "src" / "zeno_ros" / "vehicle.yaml"
-    text = zeno.read_text(encoding="utf-8")
-    assert "      plan: [NE quadrant survey]\n" in text
+    zeno = Path(__file__).resolve().parents[2] / "plugins" / "zeno_ros" / "src" / "zeno_ros"
+    shutil.copy(zeno / "vehicle.yaml", tmp_path / "vehicle.yaml")
+    shutil.copytree(zeno / "data", tmp_path / "data")
+    plans = tmp_path / "data" / "plans.yaml"
+    text = plans.read_text(encoding="utf-8")
+    assert "    plan: [NE quadrant survey]\n" in text
+    plans.write_text(text.replace("    plan: [NE quadrant survey]\n", "    plan: [NE quadrant survy]\n", 1))
     spec = tmp_path / "vehicle.yaml"
-    spec.write_text(text.replace("      plan: [NE quadrant survey]\n", "      plan: [NE quadrant survy]\n", 1))
     with pytest.raises(
-        SpecError, match=r"dataset\.plans\.0\.plan\.0: unknown tag 'NE quadrant survy'.*zeno_ros\.missions"
+        SpecError,
+        match=r"data/plans\.yaml:\d+: dataset\.plans\.0\.plan\.0: unknown tag 'NE quadrant survy'.*zeno_ros\.missions",
     ):
         make_host().load_vehicle(str(spec))
