@@ -1,20 +1,20 @@
-"""Build the bundled vehicles' development sets from the blind writers' text files (seeded, reproducible).
+"""Build the development sets a vehicle's spec names (``data.dev_sets``) from the writers' text files.
 
-RAMI: plugins/rami_poc/src/rami_poc/dev/{in_domain,out_of_domain}.jsonl from dev/{formal,indirect,ood}/.
-Zeno: plugins/zeno_ros/src/zeno_ros/hard_dev_ood.jsonl from dev/ood/ (hard_dev.jsonl is left as it is).
-Prints the kept and dropped counts; the tests of both plugins fail when a file differs from a rebuild.
+Seeded and reproducible: each set with sources is rebuilt and written beside the spec, in spec order, and a
+set never repeats a command of an earlier one. RAMI: ``data/dev/{in_domain,out_of_domain}.jsonl`` from
+``data/dev/{formal,indirect,ood}/``. Zeno: ``data/dev/hard_dev_ood.jsonl`` from ``data/dev/ood/``
+(``hard_dev.jsonl`` has no sources and is kept as written). Prints the kept and dropped counts; the tests of
+both plugins fail when a file differs from a rebuild.
 
-    .venv/bin/python benchmarks/build_dev_sets.py
+    .venv/bin/python benchmarks/build_dev_sets.py [VEHICLE ...]    # default: rami_poc zeno_ros
 """
 
 from __future__ import annotations
 
+import sys
 from collections import Counter
 
-import rami_poc.devsets
-import zeno_ros.devsets
-
-from mmframework.dataset.devsets import DevSet
+from mmframework.dataset.devsets import DevSet, write_spec_dev_sets
 from mmframework.plugins import make_host
 
 
@@ -25,14 +25,12 @@ def summary(name: str, built: DevSet) -> str:
     return f"{name}: {len(built.cases)} cases over {len(plans)} plans, dropped {len(built.dropped)} ({dropped})"
 
 
-def main() -> None:
+def main(vehicles: list[str]) -> None:
     host = make_host()
-    rami_in, rami_ood = rami_poc.devsets.write(host.load_vehicle("rami_poc"))
-    zeno_ood = zeno_ros.devsets.write(host.load_vehicle("zeno_ros"))
-    print(summary("rami in-domain", rami_in))
-    print(summary("rami out-of-domain", rami_ood))
-    print(summary("zeno out-of-domain", zeno_ood))
+    for vehicle in vehicles or ["rami_poc", "zeno_ros"]:
+        for name, built in write_spec_dev_sets(host.load_vehicle(vehicle)).items():
+            print(summary(f"{vehicle} {name}", built))
 
 
 if __name__ == "__main__":
-    main()
+    main(sys.argv[1:])

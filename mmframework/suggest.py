@@ -352,7 +352,8 @@ def render_suggestions(spec: VehicleSpec, suggestions: Suggestions, *, per_batch
     """The candidate examples as a commented YAML document in the spec's dataset form."""
     lines = [
         f"# Candidate training examples for {suggestions.vehicle}, from {suggestions.source}.",
-        "# Review every entry before copying it into the spec's dataset section; the clarifications are drafts.",
+        "# Review every entry before copying it into the spec's dataset section, or into the data files it names",
+        "# under data.dataset; the clarifications are drafts.",
         "# dataset.plans: each entry is the spec's entry of that id with the suggested additions (marked below);",
         "#   replace the spec's entry with it. dataset.requests: append the variations to the group's train list.",
         f"# Batches with the most wrong plans, then the lowest confidence, first (unsure: right but CS below "

@@ -84,3 +84,13 @@ def test_pip_install_then_scaffold_validate_and_build_a_dataset(tmp_path: Path) 
     assert "rami_poc" in mmf("validate", "rami_poc")
     assert "DATASETS GENERATED" in mmf("build-dataset", "rami_poc", "--out", str(work / "dataset"))
     assert (work / "dataset" / "train.jsonl").stat().st_size > 0
+    # The data files vehicle.yaml names came with the wheel: its phrasings (above) and its development sets.
+    read_dev = (
+        "from mmframework.dataset import read_test_file; from mmframework.dataset.devsets import dev_set_file; "
+        "from mmframework.plugins import make_host; spec = make_host().load_vehicle('rami_poc'); "
+        "path = dev_set_file(spec, 'in_domain'); print(path, len(read_test_file(path, spec)))"
+    )
+    dev = subprocess.run(
+        [sys.executable, "-c", read_dev], cwd=work, env=env, capture_output=True, text=True, check=True
+    ).stdout.split()
+    assert Path(dev[0]).is_relative_to(site) and int(dev[1]) >= 300, dev

@@ -274,6 +274,9 @@ def plan_command(
 def evaluate_command(
     vehicle: Annotated[str, typer.Argument(help="Registered vehicle name or spec file.")],
     test_file: Annotated[Path | None, typer.Option("--test-file", help="External JSONL test cases.")] = None,
+    dev_set: Annotated[
+        str | None, typer.Option("--dev-set", help="A development set the spec names (data.dev_sets), by name.")
+    ] = None,
     out: Annotated[Path | None, typer.Option("--out", help="Report folder (default reports/<vehicle>/).")] = None,
     no_confidence: Annotated[bool, typer.Option("--no-confidence", help="Skip OC/SRC/CS (much faster).")] = False,
     unconstrained: Annotated[
@@ -291,6 +294,12 @@ def evaluate_command(
     from mmframework.evaluation import evaluate_planner, render_markdown, test_items, write_report
     from mmframework.training import apply_overrides, model_novelty, read_metadata, trained_overrides
 
+    if dev_set is not None:
+        if test_file is not None:
+            raise MmfError("give --test-file or --dev-set, not both")
+        from mmframework.dataset.devsets import dev_set_file
+
+        test_file = dev_set_file(host().load_vehicle(vehicle), dev_set)
     if test_file is not None:
         from mmframework.errors import DatasetError
         from mmframework.fileio import check_input

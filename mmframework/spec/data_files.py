@@ -46,15 +46,11 @@ class SourceMap:
         self._at.setdefault(path, position)
 
     def locate(self, loc: tuple[str, ...]) -> tuple[str, int | None]:
-        """The file and line of the deepest recorded prefix of ``loc`` (the spec's first line for none)."""
+        """The file and line of the deepest recorded prefix of ``loc``; the spec and no line for none."""
         for end in range(len(loc), -1, -1):
             if loc[:end] in self._at:
                 return self._at[loc[:end]]
         return self.spec_file, None
-
-    def spec_lines(self) -> dict[tuple[str, ...], int]:
-        """Lines of the paths written in the spec file itself."""
-        return {path: line for path, (file, line) in self._at.items() if file == self.spec_file}
 
 
 def dataset_file_names(data: dict[str, Any], where: str, lines: dict[tuple[str, ...], int]) -> list[str]:

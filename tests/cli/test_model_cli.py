@@ -128,6 +128,20 @@ def test_evaluate_writes_json_markdown_and_png(mmf, tmp_path: Path) -> None:  # 
     assert report["calibration"]["auroc"].keys() == {"cs", "oc", "src"}
 
 
+def test_evaluate_a_development_set_the_spec_names(mmf, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    assert mmf("train", "toy_gate")[0] == 0
+    # The same spec with a data section: not hashed, so the model trained above is the one found.
+    spec = tmp_path / "split" / "vehicle.yaml"
+    (spec.parent / "data").mkdir(parents=True)
+    (spec.parent / "data" / "dev.jsonl").write_text(json.dumps({"command": "surface", "expected": ["surface"]}) + "\n")
+    spec.write_text(TOY_SPEC.read_text(encoding="utf-8") + "data:\n  dev_sets:\n    dev: {file: data/dev.jsonl}\n")
+    code, _, _ = mmf("evaluate", str(spec), "--dev-set", "dev", "--no-confidence", "--out", "r")
+    assert code == 0
+    assert json.loads((tmp_path / "r" / "report.json").read_text())["count"] == 1
+    code, _, err = mmf("evaluate", str(spec), "--dev-set", "hard", "--no-confidence")
+    assert code == 1 and "has no development set 'hard' (known: dev)" in err
+
+
 def test_evaluate_external_test_file_without_confidence(mmf, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
     assert mmf("train", "toy_gate")[0] == 0
     cases = tmp_path / "cases.jsonl"

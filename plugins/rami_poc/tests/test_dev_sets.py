@@ -7,15 +7,20 @@ from pathlib import Path
 from typing import Any
 
 import pytest
-import rami_poc.devsets
-from rami_poc.devsets import IN_DOMAIN_FILE, OOD_KINDS, OUT_OF_DOMAIN_FILE
+import rami_poc
 
 from mmframework.dataset import Case, read_test_file
 from mmframework.dataset.batches import PlanEntry, plan_batches
-from mmframework.dataset.devsets import command_key, seen_commands, to_jsonl
+from mmframework.dataset.devsets import command_key, dev_set_file, seen_commands, spec_dev_sets, to_jsonl
 from mmframework.dataset.states import StateSampler
 from mmframework.plugins import PluginHost, make_host
 from mmframework.spec.models import VehicleSpec
+
+PACKAGE = Path(rami_poc.__file__).parent
+DEV_DIR = PACKAGE / "data" / "dev"
+IN_DOMAIN_FILE = DEV_DIR / "in_domain.jsonl"
+OUT_OF_DOMAIN_FILE = DEV_DIR / "out_of_domain.jsonl"
+OOD_KINDS = ("chitchat", "acknowledgements", "other_robots", "unsupported_tasks", "near_misses", "gibberish")
 
 
 @pytest.fixture(scope="module")
@@ -29,14 +34,17 @@ def cases(spec: VehicleSpec, host: PluginHost, path: Path) -> list[Case]:
 
 def test_the_files_are_what_the_seeded_build_makes(spec: VehicleSpec) -> None:
     """The committed files come from the writers' text and the seed alone: nothing was edited by hand."""
-    in_domain, ood = rami_poc.devsets.build(spec)
-    assert IN_DOMAIN_FILE.read_text(encoding="utf-8") == to_jsonl(in_domain.cases)
-    assert OUT_OF_DOMAIN_FILE.read_text(encoding="utf-8") == to_jsonl(ood.cases)
-    for path in (rami_poc.devsets.DEV_DIR / kind for kind in ("formal", "indirect")):
+    assert dev_set_file(spec, "in_domain") == IN_DOMAIN_FILE.resolve()
+    assert dev_set_file(spec, "out_of_domain") == OUT_OF_DOMAIN_FILE.resolve()
+    built = spec_dev_sets(spec)
+    assert IN_DOMAIN_FILE.read_text(encoding="utf-8") == to_jsonl(built["in_domain"].cases)
+    assert OUT_OF_DOMAIN_FILE.read_text(encoding="utf-8") == to_jsonl(built["out_of_domain"].cases)
+    for path in (DEV_DIR / kind for kind in ("formal", "indirect")):
         assert sorted(p.stem for p in path.glob("*.txt")) == sorted(
             n for n in spec.dataset.requests if n != "out_of_domain"
         )
-    assert sorted(p.stem for p in (rami_poc.devsets.DEV_DIR / "ood").glob("*.txt")) == sorted(OOD_KINDS)
+    assert sorted(p.stem for p in (DEV_DIR / "ood").glob("*.txt")) == sorted(OOD_KINDS)
+    assert [Path(s).stem for s in spec.data.dev_sets["out_of_domain"].sources] == list(OOD_KINDS)
 
 
 def test_in_domain_cases_cover_every_pattern(spec: VehicleSpec, plugin_host: PluginHost) -> None:
@@ -94,7 +102,7 @@ def test_pending_phrasings_copy_no_dev_or_test_command(spec: VehicleSpec, plugin
     """The issue-26 training phrasings set aside (not adopted) may join the training set as they are."""
     import yaml
 
-    pending = rami_poc.devsets.DEV_DIR.parents[2] / "pending" / "train_phrasings.yaml"
+    pending = PACKAGE.parents[1] / "pending" / "train_phrasings.yaml"
     groups = yaml.safe_load(pending.read_text(encoding="utf-8"))
     assert set(groups) == set(spec.dataset.requests)
     keys = [command_key(text) for texts in groups.values() for text in texts]

@@ -3,20 +3,33 @@
 from __future__ import annotations
 
 from importlib.resources import as_file, files
+from pathlib import Path
 
-import zeno_ros.devsets
-from zeno_ros.devsets import OUT_OF_DOMAIN_FILE
+import zeno_ros
 
 from mmframework.confidence.paraphrase import normalise_command
 from mmframework.dataset import Case, read_test_file
+from mmframework.dataset.devsets import dev_set_file, spec_dev_sets
 from mmframework.plugins import PluginHost
 from mmframework.spec.mirrors import training_variations
 from mmframework.spec.models import VehicleSpec
 
+PACKAGE = Path(zeno_ros.__file__).parent
+OUT_OF_DOMAIN_FILE = PACKAGE / "data" / "dev" / "hard_dev_ood.jsonl"
+OOD_KINDS = ("chitchat", "acknowledgements", "other_robots", "unsupported_tasks", "near_misses", "gibberish")
+
 
 def hard_dev_cases(spec: VehicleSpec, host: PluginHost) -> list[Case]:
-    with as_file(files("zeno_ros") / "hard_dev.jsonl") as path:
+    with as_file(files("zeno_ros") / "data" / "dev" / "hard_dev.jsonl") as path:
         return read_test_file(path, spec, host=host)
+
+
+def test_the_spec_names_both_sets_in_build_order(spec: VehicleSpec) -> None:
+    # hard_dev first: it has no sources, so it is kept as written and only filters hard_dev_ood.
+    assert list(spec.data.dev_sets) == ["hard_dev", "hard_dev_ood"]
+    assert not spec.data.dev_sets["hard_dev"].sources
+    assert dev_set_file(spec, "hard_dev_ood") == OUT_OF_DOMAIN_FILE.resolve()
+    assert [Path(s).stem for s in spec.data.dev_sets["hard_dev_ood"].sources] == list(OOD_KINDS)
 
 
 def test_every_classic_request_group_has_hard_commands(spec: VehicleSpec, plugin_host: PluginHost) -> None:
@@ -50,7 +63,8 @@ def test_out_of_domain_file_is_what_the_seeded_build_makes(spec: VehicleSpec) ->
     """hard_dev_ood.jsonl comes from the writer's text and the seed alone: nothing was edited by hand."""
     from mmframework.dataset.devsets import to_jsonl
 
-    assert OUT_OF_DOMAIN_FILE.read_text(encoding="utf-8") == to_jsonl(zeno_ros.devsets.build(spec).cases)
+    assert list(spec_dev_sets(spec)) == ["hard_dev_ood"]
+    assert OUT_OF_DOMAIN_FILE.read_text(encoding="utf-8") == to_jsonl(spec_dev_sets(spec)["hard_dev_ood"].cases)
 
 
 def test_out_of_domain_cases_expect_skip_in_session_states(spec: VehicleSpec, plugin_host: PluginHost) -> None:
@@ -74,15 +88,13 @@ def test_out_of_domain_requests_are_new(spec: VehicleSpec, plugin_host: PluginHo
 
 def test_pending_skip_phrasings_copy_no_dev_or_test_command(spec: VehicleSpec, plugin_host: PluginHost) -> None:
     """The out-of-domain phrasings kept for the next Zeno retrain may join the training set as they are."""
-    from pathlib import Path
-
     import yaml
 
     from mmframework.dataset.devsets import command_key, seen_commands
 
-    pending = Path(zeno_ros.devsets.PACKAGE_DIR).parents[1] / "pending" / "out_of_domain_train.yaml"
+    pending = PACKAGE.parents[1] / "pending" / "out_of_domain_train.yaml"
     kinds = yaml.safe_load(pending.read_text(encoding="utf-8"))
-    assert set(kinds) == set(zeno_ros.devsets.OOD_KINDS)
+    assert set(kinds) == set(OOD_KINDS)
     keys = [command_key(text) for texts in kinds.values() for text in texts]
     dev = [*hard_dev_cases(spec, plugin_host), *read_test_file(OUT_OF_DOMAIN_FILE, spec, host=plugin_host)]
     assert len(set(keys)) == len(keys)

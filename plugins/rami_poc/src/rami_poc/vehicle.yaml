@@ -160,8 +160,26 @@ dataset:
     - main_pipe_found or not main_pipe_markers_found
 
 # The phrasings and batches of the dataset live beside this file, merged into `dataset` in order.
+# The development sets are commands blind writers wrote (data/dev/README.md), built into test files by
+# `benchmarks/build_dev_sets.py`: they choose models and thresholds; the test split judges them.
 data:
   dataset: [data/requests.yaml, data/plans.yaml]
+  dev_sets:
+    in_domain:
+      file: data/dev/in_domain.jsonl
+      sources: [data/dev/formal, data/dev/indirect]
+      seed: 26
+    out_of_domain:
+      file: data/dev/out_of_domain.jsonl
+      request: out_of_domain
+      sources:
+        - data/dev/ood/chitchat.txt
+        - data/dev/ood/acknowledgements.txt
+        - data/dev/ood/other_robots.txt
+        - data/dev/ood/unsupported_tasks.txt
+        - data/dev/ood/near_misses.txt
+        - data/dev/ood/gibberish.txt
+      seed: 26
 
 # The thesis's schedule (batch 8 x 2, warm-up 50, linear decay, patience 3, threshold 0.05) on the
 # embedded default: 5 cheap epochs train the decoder on cached encoder outputs, then 2 LoRA epochs

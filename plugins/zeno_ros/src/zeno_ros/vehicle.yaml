@@ -163,8 +163,25 @@ dataset:
     - "no, that is another mission. {{ command }}"
 
 # The phrasings and batches of the dataset live beside this file, merged into `dataset` in order.
+# The development sets choose models and thresholds; the test split judges them. hard_dev was written by
+# helpers who saw neither the train nor the test variations (data/dev/brief_hard_dev.md) and is kept as
+# written; hard_dev_ood is built from a blind writer's requests by `benchmarks/build_dev_sets.py`.
 data:
   dataset: [data/requests.yaml, data/plans.yaml]
+  dev_sets:
+    hard_dev:
+      file: data/dev/hard_dev.jsonl
+    hard_dev_ood:
+      file: data/dev/hard_dev_ood.jsonl
+      request: out_of_domain
+      sources:
+        - data/dev/ood/chitchat.txt
+        - data/dev/ood/acknowledgements.txt
+        - data/dev/ood/other_robots.txt
+        - data/dev/ood/unsupported_tasks.txt
+        - data/dev/ood/near_misses.txt
+        - data/dev/ood/gibberish.txt
+      seed: 26
 
 # The thesis's schedule (batch 8 x 2, warm-up 50, linear decay, patience 3, threshold 0.05) on the
 # embedded default (docs/training.md).
