@@ -56,21 +56,29 @@ def schema_command(
     out: Annotated[Path, typer.Option(help="Where to write the JSON schema.")] = Path("schemas/vehicle.schema.json"),
     check: Annotated[bool, typer.Option("--check", help="Fail if the file is stale instead of writing.")] = False,
 ) -> None:
-    """Write the JSON schema of the vehicle spec (editors complete and check YAML with it)."""
+    """Write the JSON schema of the vehicle spec and, beside it, of its dataset files (editors check YAML with them)."""
     from mmframework.fileio import check_output, read_input_text
-    from mmframework.spec.schema import schema_text
+    from mmframework.spec.schema import DATASET_FILE_SCHEMA, dataset_file_schema_text, schema_text
 
-    text = schema_text()
+    if not check:
+        check_output(out, "schema")  # before naming a file beside it: `--out ""` has no folder to be beside
+    elif not out.name:
+        raise MmfError(f"{str(out)!r}: not a file name")
+    texts = {out: schema_text(), out.with_name(DATASET_FILE_SCHEMA): dataset_file_schema_text()}
     if check:
-        current = read_input_text(out, "schema file") if out.exists() else ""
-        if current != text:
-            raise MmfError(f"{out} is stale: run `make schemas`")
-        echo(f"{out}: up to date")
+        for path, text in texts.items():
+            current = read_input_text(path, "schema file") if path.exists() else ""
+            if current != text:
+                raise MmfError(f"{path} is stale: run `make schemas`")
+        echo(", ".join(f"{path}" for path in texts) + ": up to date")
         return
     from mmframework.fileio import write_text_atomic
 
-    write_text_atomic(check_output(out, "schema"), text)
-    echo(f"wrote {out}")
+    for path in texts:
+        check_output(path, "schema")
+    for path, text in texts.items():
+        write_text_atomic(path, text)
+    echo("wrote " + ", ".join(str(path) for path in texts))
 
 
 @app.command("new-vehicle")

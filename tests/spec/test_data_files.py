@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import os
 import textwrap
 from pathlib import Path
@@ -12,6 +13,7 @@ import yaml
 from mmframework.errors import SpecError
 from mmframework.plugins import make_host
 from mmframework.spec import load_spec
+from mmframework.spec.schema import dataset_file_schema_text
 from mmframework.spec.yaml_guard import MAX_SPEC_BYTES
 from mmframework.store import spec_hash
 
@@ -239,3 +241,30 @@ def test_bundled_specs_keep_the_domain_and_name_their_data_files(vehicle: str) -
     path = make_host().spec_path(vehicle)
     raw = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
     assert "requests" not in raw["dataset"] and "plans" not in raw["dataset"]
+
+
+def test_committed_dataset_file_schema_is_current() -> None:
+    committed = (HERE.parents[1] / "schemas" / "dataset-file.schema.json").read_text(encoding="utf-8")
+    assert committed == dataset_file_schema_text(), "schemas/dataset-file.schema.json is stale: run `make schemas`"
+    schema = json.loads(committed)
+    assert "required" not in schema and {"requests", "plans", "mirrors"} <= set(schema["properties"])
+
+
+@pytest.mark.parametrize("vehicle", ["rami_poc", "zeno_ros"])
+@pytest.mark.parametrize("name", ["requests.yaml", "plans.yaml"])
+def test_bundled_data_files_start_with_their_schema_comment(vehicle: str, name: str) -> None:
+    path = HERE.parents[1] / "plugins" / vehicle / "src" / vehicle / "data" / name
+    first = path.read_text(encoding="utf-8").splitlines()[0]
+    assert first.startswith("# yaml-language-server: $schema=")
+    target = (path.parent / first.split("$schema=", 1)[1]).resolve()
+    assert target == (HERE.parents[1] / "schemas" / "dataset-file.schema.json").resolve()
+
+
+def test_mmf_schema_writes_the_dataset_file_schema_beside_the_spec_schema(tmp_path: Path) -> None:
+    from mmframework.cli import main
+
+    assert main(["schema", "--out", str(tmp_path / "vehicle.schema.json")]) == 0
+    assert (tmp_path / "dataset-file.schema.json").read_text(encoding="utf-8") == dataset_file_schema_text()
+    assert main(["schema", "--check", "--out", str(tmp_path / "vehicle.schema.json")]) == 0
+    (tmp_path / "dataset-file.schema.json").write_text("{}")
+    assert main(["schema", "--check", "--out", str(tmp_path / "vehicle.schema.json")]) == 1

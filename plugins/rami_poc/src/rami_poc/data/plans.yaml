@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../../../../schemas/dataset-file.schema.json
 # RAMI's dataset batches: one per expected output plan, with the request group that commands it and the
 # memory states under which it is expected. Merged into the `dataset` section of ../vehicle.yaml.
 #

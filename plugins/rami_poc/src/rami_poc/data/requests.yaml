@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../../../../schemas/dataset-file.schema.json
 # RAMI's request groups: the operator commands of each, `train` for the training set and the harder `test`
 # variations for the test set (thesis 7.1). Merged into the `dataset` section of ../vehicle.yaml.
 #

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../../../../schemas/dataset-file.schema.json
 # Zeno's dataset batches: one per expected output plan, with the request group that commands it, the
 # memory states under which it is expected and, for plan-B batches, the failure or repeat prompt. Merged
 # into the `dataset` section of ../vehicle.yaml.

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../../../../schemas/dataset-file.schema.json
 # Zeno's request groups: the operator commands of each, `train` for the training set and the harder `test`
 # variations for the test set (thesis 7.2), then the compass symmetries that share train phrasings between
 # quadrants. Merged into the `dataset` section of ../vehicle.yaml.
