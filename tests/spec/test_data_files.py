@@ -13,6 +13,7 @@ import yaml
 from mmframework.errors import SpecError
 from mmframework.plugins import make_host
 from mmframework.spec import load_spec
+from mmframework.spec.loader import one_file_data
 from mmframework.spec.schema import dataset_file_schema_text
 from mmframework.spec.yaml_guard import MAX_SPEC_BYTES
 from mmframework.store import spec_hash
@@ -268,3 +269,18 @@ def test_mmf_schema_writes_the_dataset_file_schema_beside_the_spec_schema(tmp_pa
     assert main(["schema", "--check", "--out", str(tmp_path / "vehicle.schema.json")]) == 0
     (tmp_path / "dataset-file.schema.json").write_text("{}")
     assert main(["schema", "--check", "--out", str(tmp_path / "vehicle.schema.json")]) == 1
+
+
+@pytest.mark.parametrize("vehicle", ["rami_poc", "zeno_ros"])
+def test_bundled_specs_hash_and_build_as_their_one_file_form(vehicle: str, tmp_path: Path) -> None:
+    """Moving keys into data files keeps the spec hash and the dataset, so trained models stay found."""
+    from mmframework.dataset.builder import build_dataset, dataset_hash
+
+    host = make_host()
+    split = host.load_vehicle(vehicle)
+    one_file = tmp_path / "vehicle.yaml"
+    one_file.write_text(yaml.safe_dump(one_file_data(Path(host.spec_path(vehicle))), sort_keys=False), encoding="utf-8")
+    whole = load_spec(one_file)
+    assert whole.data.dataset == [] and whole.dataset == split.dataset
+    assert spec_hash(whole) == spec_hash(split)
+    assert dataset_hash(build_dataset(whole, host=host)) == dataset_hash(build_dataset(split, host=host))
