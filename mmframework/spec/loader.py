@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import threading
 from pathlib import Path
 from typing import Any
 
@@ -124,15 +125,17 @@ def load_spec(path: Path | str) -> VehicleSpec:
     if cached is not None and cached[0] == stamp and all(_stamp(p) == s for p, s in cached[1]):
         return cached[2]
     spec, files = _load_spec(path)
-    if len(_CACHE) >= _CACHE_SIZE:
-        _CACHE.pop(next(iter(_CACHE)))
-    _CACHE[key] = (stamp, [(f, _stamp(f)) for f in files], spec)
+    with _CACHE_LOCK:  # a process may load specs from several threads (the manager and the web console run some)
+        if len(_CACHE) >= _CACHE_SIZE:
+            _CACHE.pop(next(iter(_CACHE)))
+        _CACHE[key] = (stamp, [(f, _stamp(f)) for f in files], spec)
     return spec
 
 
 _CACHE_SIZE = 32
 # Specs are frozen, so a cached one is shared; it stays while the spec and every data file keep their stamp.
 _CACHE: dict[tuple[str, str], tuple[tuple[int, int], list[tuple[Path, tuple[int, int] | None]], VehicleSpec]] = {}
+_CACHE_LOCK = threading.Lock()
 
 
 def _stamp(path: Path) -> tuple[int, int] | None:
