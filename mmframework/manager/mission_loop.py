@@ -150,10 +150,20 @@ class MissionRuntime:
     def run_task(
         self, tag: str, params: Mapping[str, Any] | None = None, *, should_stop: Callable[[], bool] = _never
     ) -> TaskResult:
-        """Run ``tag`` until it ends; it stops when ``should_stop`` or the world asks. A success is recorded."""
+        """Run ``tag`` until it ends; it stops when ``should_stop`` or the world asks. A success is recorded.
+
+        A world's stop request left over from the task it aborted (Zeno clears it only when the next mission
+        begins, at that task's first tick) does not count: only a request that appears while this task runs.
+        """
+        stale = self._world_stop()
 
         def stop_now() -> bool:
-            return should_stop() or self._world_stop()
+            nonlocal stale
+            if should_stop():
+                return True
+            asked = self._world_stop()
+            stale = stale and asked
+            return asked and not stale
 
         result = self.runner.run_task(tag, params, should_stop=stop_now)
         if result.succeeded:

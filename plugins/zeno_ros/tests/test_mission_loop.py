@@ -118,6 +118,12 @@ def test_a_stop_the_world_asks_for_aborts_the_running_task(make_world: WorldFact
     result = runtime.run_task("central survey", should_stop=a_stop_message_arrives)
     assert result.status == "ABORTED"
     assert runtime.memory[COMPLETED] == []
+    # The world's request stays set until the next mission begins; it must not abort that next task.
+    assert world.stop_requested()
+    assert runtime.run_task("go to NW goal").status == "SUCCESS"
+    assert runtime.memory[COMPLETED] == ["go to NW goal"]
+    calls = 0
+    assert runtime.run_task("central survey", should_stop=a_stop_message_arrives).status == "ABORTED"
 
 
 def test_the_config_problem_is_told_and_the_last_good_missions_file_runs(
