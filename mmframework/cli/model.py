@@ -24,8 +24,11 @@ if TYPE_CHECKING:
     from mmframework.training import TrainPlan
 
 
-def epoch_table(history: Sequence[EpochMetrics] | Sequence[dict[str, Any]]) -> str:
-    """The per-epoch table, like thesis Table 1, with the plans' own sequence accuracy added."""
+def epoch_table(history: Sequence[EpochMetrics] | Sequence[dict[str, Any]], *, validated: bool = True) -> str:
+    """The per-epoch table, like thesis Table 1, with the plans' own sequence accuracy added.
+
+    A run without validation examples (a refit) has no validation figures: its columns show a dash.
+    """
     lines = [
         f"{'Epoch (Step)':<14}{'Training Loss':>15}{'Validation Loss':>17}{'Token Accuracy':>16}"
         f"{'Sequence Accuracy':>19}{'Plan Accuracy':>15}"
@@ -33,11 +36,11 @@ def epoch_table(history: Sequence[EpochMetrics] | Sequence[dict[str, Any]]) -> s
     for h in history:
         row = h if isinstance(h, dict) else h.__dict__
         label = f"{row['epoch']} ({row['steps']})"
-        plans = _share(row.get("plan_accuracy"))  # absent from the history of older models
-        lines.append(
-            f"{label:<14}{row['train_loss']:>15.4f}{row['val_loss']:>17.4f}{row['token_accuracy']:>16.4f}"
-            f"{row['sequence_accuracy']:>19.4f}{plans:>15}"
+        plans = _share(row.get("plan_accuracy") if validated else None)  # absent from older models' histories
+        val_loss, tokens, sequences = (
+            (f"{row[k]:.4f}" if validated else "-") for k in ("val_loss", "token_accuracy", "sequence_accuracy")
         )
+        lines.append(f"{label:<14}{row['train_loss']:>15.4f}{val_loss:>17}{tokens:>16}{sequences:>19}{plans:>15}")
     return "\n".join(lines)
 
 
@@ -116,10 +119,11 @@ def train_command(
     history = meta.get("history", [])
     if history:
         echo("")
-        echo(epoch_table(history))
+        echo(epoch_table(history, validated=not meta.get("refit")))
         echo("")
+    kept = "kept epoch" if meta.get("refit") else "best epoch"
     echo(
-        f"best epoch: {meta.get('best_epoch')}{' (stopped early)' if meta.get('stopped_early') else ''}; "
+        f"{kept}: {meta.get('best_epoch')}{' (stopped early)' if meta.get('stopped_early') else ''}; "
         f"time {duration(float(meta.get('seconds', 0.0)))}; peak RSS {float(meta.get('peak_rss_mb', 0.0)):.0f} MB"
     )
     if meta.get("refit"):

@@ -202,6 +202,14 @@ def test_the_epoch_table_shows_plan_accuracy_and_a_dash_for_older_histories() ->
     assert lines[1].split()[-2:] == ["0.8000", "0.8750"] and lines[2].split()[-2:] == ["0.8000", "-"]
 
 
+def test_the_epoch_table_of_a_refit_shows_dashes_for_the_validation_figures_it_has_none_of() -> None:
+    from mmframework.cli.model import epoch_table
+
+    row = {"epoch": 1, "steps": 4, "train_loss": 0.5, "val_loss": 0.0, "token_accuracy": 0.0, "sequence_accuracy": 0.0}
+    line = epoch_table([{**row, "plan_accuracy": 0.0}], validated=False).splitlines()[1]
+    assert line.split() == ["1", "(4)", "0.5000", "-", "-", "-", "-"]
+
+
 def test_plan_json_shows_the_decision_and_its_reasons(mmf) -> None:  # type: ignore[no-untyped-def]
     assert mmf("train", "toy_gate")[0] == 0
     code, out, _ = mmf("plan", "toy_gate", "surface", "--confidence", "--json")
