@@ -1,9 +1,9 @@
 """The TBM-1 Zeno session through the real manager over ROS, recorded with the real `rosbag record`.
 
 The manager plans on the rule model (tests/manager/rule_model.py; the default Zeno model takes ~16 min to
-train; benchmarks/tbm1_live.py runs this comparison on it). Over ROS it must serve every task the in-process run serves, re-plan from the failure context the
-vehicle's /rosout lines give, and the bag must ingest (`mmf ingest-bag`) to the session log's vehicle lines and
-the saved memory.
+train; benchmarks/tbm1_live.py runs this comparison on it). Over ROS it must serve every task the in-process
+run serves, re-plan from the failure context the vehicle's /rosout lines give, and the bag must ingest
+(`mmf ingest-bag`) to the session log's vehicle lines and the saved memory.
 """
 
 from __future__ import annotations
