@@ -3,9 +3,16 @@
 from __future__ import annotations
 
 import os
+import signal
 from pathlib import Path
 
 import pytest
+
+# A shell without job control starts background jobs with SIGINT ignored, and an ignored signal stays ignored
+# across exec: the tests that press Ctrl-C on an mmf process would see it do nothing. A handler (unlike
+# SIG_IGN) is reset to the default in the children, so installing Python's own brings Ctrl-C back.
+if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
+    signal.signal(signal.SIGINT, signal.default_int_handler)
 
 
 @pytest.fixture(scope="session")

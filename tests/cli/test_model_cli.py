@@ -75,19 +75,20 @@ def test_overrides_train_a_separate_model(mmf, tmp_path: Path) -> None:  # type:
     assert len(list((tmp_path / "cache").glob("toy_gate-*"))) == 2
 
 
-def test_a_refit_trains_the_usual_run_then_says_which_epoch_it_kept(mmf, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+def test_a_refit_trains_once_on_validation_too_and_keeps_the_last_epoch(mmf, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
     spec = yaml.safe_load(TOY_SPEC.read_text(encoding="utf-8"))
     spec["model"].setdefault("training", {})["refit_with_validation"] = True
     refit_file = tmp_path / "toy_refit.yaml"
     refit_file.write_text(yaml.safe_dump(spec), encoding="utf-8")
     code, out, err = mmf("train", str(refit_file), "--epochs", "2")
-    assert code == 0 and err.count("done in") == 2  # one progress bar per run, each ended
-    usual, refit = (Path(part.split("\n")[0]) for part in out.split("model folder: ")[1:])
-    assert f"keeping epoch 2 (chosen by validation in {usual.name})" in out
-    assert f"refit: epoch 2 kept, as chosen in {usual.name} (validation " in out
-    assert json.loads((refit / "metadata.json").read_text())["refit"]["chosen_by"] == usual.name
-    code, out, _ = mmf("train", "toy_gate", "--epochs", "2")  # the usual run is the registered spec's model
-    assert code == 0 and f"up to date: {usual}" in out
+    assert code == 0 and err.count("done in") == 1  # one run, no chooser run before it
+    meta_refit = json.loads((Path(out.split("model folder: ")[1].split("\n")[0]) / "metadata.json").read_text())
+    validation = meta_refit["refit"]["validation_examples"]
+    assert meta_refit["refit"]["kept_epoch"] == 2 and validation > 0
+    assert f"refit: the {validation} validation examples train too; epoch 2 (the last) is kept" in out
+    assert "kept epoch: 2" in out and "no validation figures" in out
+    code, out, _ = mmf("train", "toy_gate", "--epochs", "2")  # the registered spec without the flag: its own model
+    assert code == 0 and "up to date:" not in out
 
 
 def test_plan_without_a_model_says_how_to_train(mmf) -> None:  # type: ignore[no-untyped-def]

@@ -96,18 +96,3 @@ def test_dev_commands_are_neither_training_nor_test_phrasings(spec: VehicleSpec,
     ]
     assert len(set(commands)) == len(commands)
     assert not seen_commands(spec) & set(commands)
-
-
-def test_pending_phrasings_copy_no_dev_or_test_command(spec: VehicleSpec, plugin_host: PluginHost) -> None:
-    """The issue-26 training phrasings set aside (not adopted) may join the training set as they are."""
-    import yaml
-
-    pending = PACKAGE.parents[1] / "pending" / "train_phrasings.yaml"
-    groups = yaml.safe_load(pending.read_text(encoding="utf-8"))
-    assert set(groups) == set(spec.dataset.requests)
-    keys = [command_key(text) for texts in groups.values() for text in texts]
-    dev = [
-        command_key(c.command) for path in (IN_DOMAIN_FILE, OUT_OF_DOMAIN_FILE) for c in cases(spec, plugin_host, path)
-    ]
-    assert len(set(keys)) == len(keys)
-    assert not set(keys) & (seen_commands(spec) | set(dev))

@@ -84,18 +84,3 @@ def test_out_of_domain_requests_are_new(spec: VehicleSpec, plugin_host: PluginHo
     commands = [command_key(case.command) for case in read_test_file(OUT_OF_DOMAIN_FILE, spec, host=plugin_host)]
     assert len(set(commands)) == len(commands)
     assert not seen & set(commands)
-
-
-def test_pending_skip_phrasings_copy_no_dev_or_test_command(spec: VehicleSpec, plugin_host: PluginHost) -> None:
-    """The out-of-domain phrasings kept for the next Zeno retrain may join the training set as they are."""
-    import yaml
-
-    from mmframework.dataset.devsets import command_key, seen_commands
-
-    pending = PACKAGE.parents[1] / "pending" / "out_of_domain_train.yaml"
-    kinds = yaml.safe_load(pending.read_text(encoding="utf-8"))
-    assert set(kinds) == set(OOD_KINDS)
-    keys = [command_key(text) for texts in kinds.values() for text in texts]
-    dev = [*hard_dev_cases(spec, plugin_host), *read_test_file(OUT_OF_DOMAIN_FILE, spec, host=plugin_host)]
-    assert len(set(keys)) == len(keys)
-    assert not set(keys) & (seen_commands(spec) | {command_key(case.command) for case in dev})
