@@ -7,7 +7,7 @@ export PIP_DISABLE_PIP_VERSION_CHECK := 1
 
 .PHONY: setup test lint typecheck schemas docs demo clean
 
-setup: $(STAMP) setup-ros setup-browser
+setup: $(STAMP) setup-ros setup-browser setup-graphviz
 
 # ROS 1 from Debian (roscore, rospy, rosbag, message packages), importable in .venv; see docs/ros.md.
 .PHONY: setup-ros
@@ -30,6 +30,17 @@ setup-browser:
 		|| echo "setup-browser: chromium is not installed; the browser tests will skip"
 	@if [ "$${CI:-}" = true ] && ! command -v chromium >/dev/null 2>&1; then \
 		echo "setup-browser: CI=true and no chromium: the browser tests cannot run"; exit 1; fi
+
+# Debian's graphviz renders `mmf tree --dot` to PNG; without it the dot text is still written and the render test
+# skips (and fails under CI=true).
+.PHONY: setup-graphviz
+setup-graphviz:
+	@command -v dot >/dev/null 2>&1 || { [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1 \
+		&& { apt-get install -y -qq graphviz >/dev/null 2>&1 \
+			|| { apt-get update -qq && apt-get install -y -qq graphviz >/dev/null; }; }; } \
+		|| echo "setup-graphviz: graphviz is not installed; the PNG render test will skip"
+	@if [ "$${CI:-}" = true ] && ! command -v dot >/dev/null 2>&1; then \
+		echo "setup-graphviz: CI=true and no graphviz: the render test cannot run"; exit 1; fi
 
 lint: setup
 	$(BIN)/ruff check .

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import shutil
 from pathlib import Path
 
@@ -50,8 +51,11 @@ def test_tree_writes_dot(tmp_path: Path, capsys: pytest.CaptureFixture[str], mon
     assert not dot.with_suffix(".png").exists()
 
 
-@pytest.mark.skipif(shutil.which("dot") is None, reason="graphviz is not installed")
 def test_tree_renders_png_with_graphviz(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    if shutil.which("dot") is None:
+        if os.environ.get("CI") == "true":
+            pytest.fail("graphviz is not installed; CI=true needs it (make setup-graphviz)")
+        pytest.skip("graphviz is not installed (make setup-graphviz)")
     dot = tmp_path / "all.dot"
     assert main(["tree", "rami_poc", "--dot", str(dot)]) == 0
     assert dot.with_suffix(".png").stat().st_size > 0
