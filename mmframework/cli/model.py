@@ -347,6 +347,9 @@ def calibrate_command(
             "confidence.fit_on, else the validation split.",
         ),
     ] = None,
+    dev_set: Annotated[
+        str | None, typer.Option("--dev-set", help="A development set the spec names (data.dev_sets), by name.")
+    ] = None,
     target_error: Annotated[
         float,
         typer.Option("--target-error", min=0.0, max=1.0, help="Largest share of wrong plans among executed ones."),
@@ -367,17 +370,31 @@ def calibrate_command(
 
     `confidence.decision: fitted` in the spec (or `--decision fitted` on plan and evaluate) then uses it.
     """
+    if dev is not None and dev_set is not None:
+        raise MmfError("give --dev or --dev-set, not both")
     h, spec, planner = _load(vehicle, adapter)
     folder = _model_folder(spec, adapter)
+    if dev_set is not None:
+        from mmframework.dataset.devsets import dev_set_file
+
+        dev = dev_set_file(spec, dev_set)
     dev = dev or _spec_dev_set(h, vehicle, spec)
     _fit_and_report(h, spec, planner, folder, dev, target_error=target_error, novel_share=novel_share, seed=seed)
 
 
 def _spec_dev_set(h: Any, vehicle: str, spec: Any) -> Path | None:
-    """The spec's ``confidence.fit_on``, relative to the spec file (None: fit on the validation split)."""
-    if spec.confidence.fit_on is None:
+    """The spec's ``confidence.fit_on``: a development set's name, else a file relative to the spec file.
+
+    None fits on the validation split.
+    """
+    fit_on = spec.confidence.fit_on
+    if fit_on is None:
         return None
-    path: Path = h.spec_path(vehicle).parent / spec.confidence.fit_on
+    if fit_on in spec.data.dev_sets:
+        from mmframework.dataset.devsets import dev_set_file
+
+        return dev_set_file(spec, fit_on)
+    path: Path = h.spec_path(vehicle).parent / fit_on
     return path
 
 

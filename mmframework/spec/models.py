@@ -457,8 +457,9 @@ class ConfidenceSpec(StrictModel):
     )
     fit_on: str | None = Field(
         None,
-        description="Development cases (JSONL, relative to the spec file) the fitted decision is fitted on by "
-        "`mmf calibrate` and, with decision 'fitted', after `mmf train`; null fits on the validation split.",
+        description="Development cases the fitted decision is fitted on by `mmf calibrate` and, with decision "
+        "'fitted', after `mmf train`: the name of a `data.dev_sets` set, or a JSONL file relative to the spec "
+        "file; null fits on the validation split.",
     )
     paraphraser: str = Field("lexical", description="Registered paraphraser name.")
     synonyms: dict[str, list[str]] = Field(default_factory=dict, description="Word or phrase to alternatives.")

@@ -244,6 +244,30 @@ def test_calibrate_stores_the_fit_that_plan_and_evaluate_use(mmf, tmp_path: Path
     assert "## DECISIONS" in (tmp_path / "report" / "report.md").read_text()
 
 
+def test_the_decision_fits_on_a_development_set_named_in_the_spec(mmf, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    data = yaml.safe_load(TOY_SPEC.read_text())
+    data["confidence"] |= {"decision": "fitted", "fit_on": "toy_dev"}
+    data["data"] = {"dev_sets": {"toy_dev": {"file": "dev/toy.jsonl"}}}
+    spec = tmp_path / "named_toy.yaml"
+    spec.write_text(yaml.safe_dump(data))
+    dev = [
+        {"command": "surface", "expected": ["surface"]},
+        {"command": "catch the ring", "expected": ["catch ring"]},
+        {"command": "tell me a joke", "expected": ["skip"]},
+    ]
+    (tmp_path / "dev").mkdir()
+    (tmp_path / "dev" / "toy.jsonl").write_text("".join(json.dumps(c) + "\n" for c in dev))
+    code, out, err = mmf("train", str(spec))
+    assert code == 0, err
+    assert "fitting the decision" in out and "toy.jsonl" in out
+    code, out, err = mmf("calibrate", str(spec), "--dev-set", "toy_dev")
+    assert code == 0 and "of 3 cases in" in out and "toy.jsonl" in out, err
+    code, _, err = mmf("calibrate", str(spec), "--dev-set", "nope")
+    assert code == 1 and "has no development set 'nope' (known: toy_dev)" in err
+    code, _, err = mmf("calibrate", str(spec), "--dev-set", "toy_dev", "--dev", str(tmp_path / "dev" / "toy.jsonl"))
+    assert code == 1 and "give --dev or --dev-set, not both" in err
+
+
 def test_train_fits_the_decision_when_the_spec_asks(mmf, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
     data = yaml.safe_load(TOY_SPEC.read_text())
     data["confidence"] |= {"decision": "fitted", "fit_on": "dev.jsonl"}
