@@ -36,8 +36,8 @@ setup-browser:
 .PHONY: setup-graphviz
 setup-graphviz:
 	@command -v dot >/dev/null 2>&1 || { [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1 \
-		&& { apt-get install -y -qq graphviz >/dev/null 2>&1 \
-			|| { apt-get update -qq && apt-get install -y -qq graphviz >/dev/null; }; }; } \
+		&& { DEBIAN_FRONTEND=noninteractive apt-get install -y -qq graphviz >/dev/null 2>&1 \
+			|| { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq graphviz >/dev/null; }; }; } \
 		|| echo "setup-graphviz: graphviz is not installed; the PNG render test will skip"
 	@if [ "$${CI:-}" = true ] && ! command -v dot >/dev/null 2>&1; then \
 		echo "setup-graphviz: CI=true and no graphviz: the render test cannot run"; exit 1; fi

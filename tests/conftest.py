@@ -8,11 +8,16 @@ from pathlib import Path
 
 import pytest
 
-# A shell without job control starts background jobs with SIGINT ignored, and an ignored signal stays ignored
-# across exec: the tests that press Ctrl-C on an mmf process would see it do nothing. A handler (unlike
-# SIG_IGN) is reset to the default in the children, so installing Python's own brings Ctrl-C back.
-if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
-    signal.signal(signal.SIGINT, signal.default_int_handler)
+
+def pytest_configure(config: pytest.Config) -> None:
+    """Give SIGINT back its handler when pytest was started with it ignored.
+
+    A shell without job control starts background jobs with SIGINT ignored, and an ignored signal stays
+    ignored across exec: the tests that press Ctrl-C on an mmf process would see it do nothing. A handler
+    (unlike SIG_IGN) is reset to the default in the children, so installing Python's own brings Ctrl-C back.
+    """
+    if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
+        signal.signal(signal.SIGINT, signal.default_int_handler)
 
 
 @pytest.fixture(scope="session")

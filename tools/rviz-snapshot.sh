@@ -5,12 +5,12 @@
 # Needs `make setup-ros` and, as root: apt-get install rviz xvfb imagemagick.
 #     bash tools/rviz-snapshot.sh [OUT.png]
 set -euo pipefail
+OUT=$(realpath -m "${1:-$(dirname "$0")/../docs/rviz.png}")  # before the cd: a relative OUT is the caller's
 cd "$(dirname "$0")/.."
-OUT=$(realpath -m "${1:-docs/rviz.png}")
 MMF=(.venv/bin/python -m mmframework)
 WORK=$(mktemp -d /tmp/mmf-rviz.XXXXXX)
 PORT=$(.venv/bin/python -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
-export ROS_MASTER_URI=http://127.0.0.1:$PORT ROS_HOME=$WORK ROS_IP=127.0.0.1 DISPLAY=:$((PORT % 1000 + 100))
+export ROS_MASTER_URI=http://127.0.0.1:$PORT ROS_HOME=$WORK ROS_IP=127.0.0.1
 PIDS=()
 # Stopped last first (RViz before its display, the vehicle before its master), by process group.
 cleanup() { local i; for ((i = ${#PIDS[@]} - 1; i >= 0; i--)); do kill -INT -- "-${PIDS[i]}" 2>/dev/null || true
@@ -25,13 +25,19 @@ start roscore.log roscore -p "$PORT"
 wait_for roscore.log "started core service"
 start vehicle.log "${MMF[@]}" vehicle zeno_ros --ros --speed 0
 wait_for vehicle.log "serving on"
-# The gate, the buoy map (plan A fails, plan B finds the buoys), the moves around them and a survey: every kind
-# of marker the vehicle side draws.
+# The gate, the buoy map (plan A fails as the world scripts it, plan B finds the buoys), the moves around them and
+# a survey: every kind of marker the vehicle side draws. mmf send exits 1 for plan A's failure, so the last
+# mission's success is what is checked.
 "${MMF[@]}" send zeno_ros --ros --keep-going "cross gate" "map buoy area A" "map buoy area B" "make move A" \
     "NE quadrant survey" >"$WORK/send.log" 2>&1 || true
-start xvfb.log Xvfb "$DISPLAY" -screen 0 1280x800x24
-sleep 2
+grep -q "memory completed_missions: .*NE quadrant survey" "$WORK/send.log" \
+    || { echo "rviz-snapshot: the missions did not run (see $WORK/send.log)" >&2; exit 1; }
+# Xvfb picks a free display and writes its number to the file descriptor given.
+start xvfb.log bash -c "exec Xvfb -displayfd 3 -screen 0 1280x800x24 3>'$WORK/display'"
+wait_for display "[0-9]"
+export DISPLAY=":$(head -1 "$WORK/display")"
 start rviz.log env LIBGL_ALWAYS_SOFTWARE=1 rviz -d tools/zeno.rviz
-sleep 20
+wait_for rviz.log "OpenGl version"
+sleep 10  # the latched markers arrive, and RViz draws a few frames
 import -display "$DISPLAY" -window root "$OUT"
 echo "wrote $OUT (logs in $WORK)"

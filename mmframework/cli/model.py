@@ -372,12 +372,12 @@ def calibrate_command(
     """
     if dev is not None and dev_set is not None:
         raise MmfError("give --dev or --dev-set, not both")
-    h, spec, planner = _load(vehicle, adapter)
-    folder = _model_folder(spec, adapter)
-    if dev_set is not None:
+    if dev_set is not None:  # the name is checked before the model loads
         from mmframework.dataset.devsets import dev_set_file
 
-        dev = dev_set_file(spec, dev_set)
+        dev = dev_set_file(host().load_vehicle(vehicle), dev_set)
+    h, spec, planner = _load(vehicle, adapter)
+    folder = _model_folder(spec, adapter)
     dev = dev or _spec_dev_set(h, vehicle, spec)
     _fit_and_report(h, spec, planner, folder, dev, target_error=target_error, novel_share=novel_share, seed=seed)
 
@@ -395,6 +395,11 @@ def _spec_dev_set(h: Any, vehicle: str, spec: Any) -> Path | None:
 
         return dev_set_file(spec, fit_on)
     path: Path = h.spec_path(vehicle).parent / fit_on
+    if not path.exists():
+        known = ", ".join(spec.data.dev_sets) or "none"
+        raise MmfError(
+            f"confidence.fit_on {fit_on!r} is neither a development set (known: {known}) nor a file ({path})"
+        )
     return path
 
 

@@ -43,22 +43,33 @@ def _save(fig: Any, path: Path) -> Path:
     return path
 
 
-def plot_training_curves(history: Sequence[EpochMetrics], path: Path, *, title: str = "training") -> Path:
-    """Losses and validation accuracies per epoch, like thesis figure 10."""
+def plot_training_curves(
+    history: Sequence[EpochMetrics], path: Path, *, title: str = "training", validated: bool = True
+) -> Path:
+    """Losses and validation accuracies per epoch, like thesis figure 10.
+
+    A run without validation examples (a refit) has only its training loss to draw.
+    """
     plt = _pyplot()
     epochs = [h.epoch for h in history]
-    fig, (left, right) = plt.subplots(1, 2, figsize=(10, 3.8))
+    fig, axes = plt.subplots(1, 2 if validated else 1, figsize=(10 if validated else 5, 3.8), squeeze=False)
+    left = axes[0][0]
     left.plot(epochs, [h.train_loss for h in history], marker="o", label="training loss")
-    left.plot(epochs, [h.val_loss for h in history], marker="o", label="validation loss")
+    losses = [h.train_loss for h in history]
+    if validated:
+        left.plot(epochs, [h.val_loss for h in history], marker="o", label="validation loss")
+        losses += [h.val_loss for h in history]
     left.set_xlabel("epoch")
     left.set_ylabel("loss")
-    left.set_yscale("log" if all(h.train_loss > 0 and h.val_loss > 0 for h in history) else "linear")
+    left.set_yscale("log" if all(loss > 0 for loss in losses) else "linear")
     left.legend()
-    right.plot(epochs, [h.token_accuracy for h in history], marker="o", label="token accuracy")
-    right.plot(epochs, [h.sequence_accuracy for h in history], marker="o", label="sequence accuracy")
-    right.set_xlabel("epoch")
-    right.set_ylim(0, 1.02)
-    right.legend()
+    if validated:
+        right = axes[0][1]
+        right.plot(epochs, [h.token_accuracy for h in history], marker="o", label="token accuracy")
+        right.plot(epochs, [h.sequence_accuracy for h in history], marker="o", label="sequence accuracy")
+        right.set_xlabel("epoch")
+        right.set_ylim(0, 1.02)
+        right.legend()
     fig.suptitle(title)
     return _save(fig, path)
 
@@ -70,8 +81,10 @@ def draw_training_curves(outcome: TrainOutcome) -> Path | None:
     """
     if outcome.result is None or not outcome.result.history:
         return None
-    title = f"{outcome.metadata.get('vehicle', 'model')} training"
-    return plot_training_curves(outcome.result.history, outcome.adapter_dir / CURVES_FILE, title=title)
+    refit = bool(outcome.metadata.get("refit"))
+    title = f"{outcome.metadata.get('vehicle', 'model')} training" + (" (refit: no validation)" if refit else "")
+    path = outcome.adapter_dir / CURVES_FILE
+    return plot_training_curves(outcome.result.history, path, title=title, validated=not refit)
 
 
 def _group_axes(axes: Sequence[Any], group: GroupSummary, title: str) -> None:

@@ -82,13 +82,20 @@ def test_a_refit_trains_once_on_validation_too_and_keeps_the_last_epoch(mmf, tmp
     refit_file.write_text(yaml.safe_dump(spec), encoding="utf-8")
     code, out, err = mmf("train", str(refit_file), "--epochs", "2")
     assert code == 0 and err.count("done in") == 1  # one run, no chooser run before it
-    meta_refit = json.loads((Path(out.split("model folder: ")[1].split("\n")[0]) / "metadata.json").read_text())
+    refit_folder = Path(out.split("model folder: ")[1].split("\n")[0])
+    meta_refit = json.loads((refit_folder / "metadata.json").read_text())
     validation = meta_refit["refit"]["validation_examples"]
     assert meta_refit["refit"]["kept_epoch"] == 2 and validation > 0
     assert f"refit: the {validation} validation examples train too; epoch 2 (the last) is kept" in out
     assert "kept epoch: 2" in out and "no validation figures" in out
+    rows = [line.split() for line in out.splitlines() if line.startswith(("1 (", "2 ("))]
+    assert len(rows) == 2 and all(row[-4:] == ["-", "-", "-", "-"] for row in rows)
     code, out, _ = mmf("train", "toy_gate", "--epochs", "2")  # the registered spec without the flag: its own model
-    assert code == 0 and "up to date:" not in out
+    usual_folder = Path(out.split("model folder: ")[1].split("\n")[0])
+    meta_usual = json.loads((usual_folder / "metadata.json").read_text())
+    assert code == 0 and usual_folder != refit_folder
+    assert meta_refit["examples"]["train"] == meta_usual["examples"]["train"] + meta_usual["examples"]["val"]
+    assert meta_refit["examples"]["val"] == 0
 
 
 def test_plan_without_a_model_says_how_to_train(mmf) -> None:  # type: ignore[no-untyped-def]
@@ -247,7 +254,7 @@ def test_calibrate_stores_the_fit_that_plan_and_evaluate_use(mmf, tmp_path: Path
 def test_the_decision_fits_on_a_development_set_named_in_the_spec(mmf, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
     data = yaml.safe_load(TOY_SPEC.read_text())
     data["confidence"] |= {"decision": "fitted", "fit_on": "toy_dev"}
-    data["data"] = {"dev_sets": {"toy_dev": {"file": "dev/toy.jsonl"}}}
+    data["data"] = {"dev_sets": {"toy_dev": {"file": "dev/toy.jsonl"}, "toy_small": {"file": "dev/small.jsonl"}}}
     spec = tmp_path / "named_toy.yaml"
     spec.write_text(yaml.safe_dump(data))
     dev = [
@@ -257,13 +264,18 @@ def test_the_decision_fits_on_a_development_set_named_in_the_spec(mmf, tmp_path:
     ]
     (tmp_path / "dev").mkdir()
     (tmp_path / "dev" / "toy.jsonl").write_text("".join(json.dumps(c) + "\n" for c in dev))
+    (tmp_path / "dev" / "small.jsonl").write_text("".join(json.dumps(c) + "\n" for c in dev[1:]))
     code, out, err = mmf("train", str(spec))
     assert code == 0, err
-    assert "fitting the decision" in out and "toy.jsonl" in out
-    code, out, err = mmf("calibrate", str(spec), "--dev-set", "toy_dev")
-    assert code == 0 and "of 3 cases in" in out and "toy.jsonl" in out, err
+    assert "fitting the decision" in out and "of 3 cases in" in out and "toy.jsonl" in out  # fit_on by name
+    code, out, err = mmf("calibrate", str(spec), "--dev-set", "toy_small")
+    assert code == 0 and "of 2 cases in" in out and "small.jsonl" in out, err
     code, _, err = mmf("calibrate", str(spec), "--dev-set", "nope")
-    assert code == 1 and "has no development set 'nope' (known: toy_dev)" in err
+    assert code == 1 and "has no development set 'nope' (known: toy_dev, toy_small)" in err
+    data["confidence"]["fit_on"] = "toy_dve"
+    spec.write_text(yaml.safe_dump(data))
+    code, _, err = mmf("calibrate", str(spec))
+    assert code == 1 and "confidence.fit_on 'toy_dve' is neither a development set (known: toy_dev" in err
     code, _, err = mmf("calibrate", str(spec), "--dev-set", "toy_dev", "--dev", str(tmp_path / "dev" / "toy.jsonl"))
     assert code == 1 and "give --dev or --dev-set, not both" in err
 
