@@ -116,17 +116,18 @@ def train_command(
         echo(f"up to date: {outcome.adapter_dir} (use --force to retrain)")
     params = format_params(int(meta.get("trainable_parameters", 0)), int(meta.get("total_parameters", 0)))
     echo(f"trainable parameters: {params}")
+    refit = bool(meta.get("refit"))
     history = meta.get("history", [])
     if history:
         echo("")
-        echo(epoch_table(history, validated=not meta.get("refit")))
+        echo(epoch_table(history, validated=not refit))
         echo("")
-    kept = "kept epoch" if meta.get("refit") else "best epoch"
+    kept = "kept epoch" if refit else "best epoch"
     echo(
         f"{kept}: {meta.get('best_epoch')}{' (stopped early)' if meta.get('stopped_early') else ''}; "
         f"time {duration(float(meta.get('seconds', 0.0)))}; peak RSS {float(meta.get('peak_rss_mb', 0.0)):.0f} MB"
     )
-    if meta.get("refit"):
+    if refit:
         echo("refit: trained on the validation examples too, so no validation figures")
     if curves and outcome.trained:
         echo(f"training curves: {curves[-1]}")
@@ -164,6 +165,18 @@ def _with_scheme(spec: Any, scheme: str | None) -> Any:
     if scheme not in ("thesis", "fitted"):
         raise MmfError(f"--decision: expected 'thesis' or 'fitted', got {scheme!r}")
     return spec.model_copy(update={"confidence": spec.confidence.model_copy(update={"decision": scheme})})
+
+
+DevSetOption = Annotated[
+    str | None, typer.Option("--dev-set", help="A development set the spec names (data.dev_sets), by name.")
+]
+
+
+def _named_dev_set(vehicle: str, name: str) -> Path:
+    """The file of the development set ``name`` of ``vehicle``'s spec, found before any model loads."""
+    from mmframework.dataset.devsets import dev_set_file
+
+    return dev_set_file(host().load_vehicle(vehicle), name)
 
 
 DecisionOption = Annotated[
@@ -272,9 +285,7 @@ def plan_command(
 def evaluate_command(
     vehicle: Annotated[str, typer.Argument(help="Registered vehicle name or spec file.")],
     test_file: Annotated[Path | None, typer.Option("--test-file", help="External JSONL test cases.")] = None,
-    dev_set: Annotated[
-        str | None, typer.Option("--dev-set", help="A development set the spec names (data.dev_sets), by name.")
-    ] = None,
+    dev_set: DevSetOption = None,
     out: Annotated[Path | None, typer.Option("--out", help="Report folder (default reports/<vehicle>/).")] = None,
     no_confidence: Annotated[bool, typer.Option("--no-confidence", help="Skip OC/SRC/CS (much faster).")] = False,
     unconstrained: Annotated[
@@ -295,9 +306,7 @@ def evaluate_command(
     if dev_set is not None:
         if test_file is not None:
             raise MmfError("give --test-file or --dev-set, not both")
-        from mmframework.dataset.devsets import dev_set_file
-
-        test_file = dev_set_file(host().load_vehicle(vehicle), dev_set)
+        test_file = _named_dev_set(vehicle, dev_set)
     if test_file is not None:
         from mmframework.errors import DatasetError
         from mmframework.fileio import check_input
@@ -347,9 +356,7 @@ def calibrate_command(
             "confidence.fit_on, else the validation split.",
         ),
     ] = None,
-    dev_set: Annotated[
-        str | None, typer.Option("--dev-set", help="A development set the spec names (data.dev_sets), by name.")
-    ] = None,
+    dev_set: DevSetOption = None,
     target_error: Annotated[
         float,
         typer.Option("--target-error", min=0.0, max=1.0, help="Largest share of wrong plans among executed ones."),
@@ -372,10 +379,8 @@ def calibrate_command(
     """
     if dev is not None and dev_set is not None:
         raise MmfError("give --dev or --dev-set, not both")
-    if dev_set is not None:  # the name is checked before the model loads
-        from mmframework.dataset.devsets import dev_set_file
-
-        dev = dev_set_file(host().load_vehicle(vehicle), dev_set)
+    if dev_set is not None:
+        dev = _named_dev_set(vehicle, dev_set)
     h, spec, planner = _load(vehicle, adapter)
     folder = _model_folder(spec, adapter)
     dev = dev or _spec_dev_set(h, vehicle, spec)

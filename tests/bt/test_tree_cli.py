@@ -2,13 +2,13 @@
 
 from __future__ import annotations
 
-import os
 import shutil
 from pathlib import Path
 
 import pytest
 
 from mmframework.cli import main
+from mmframework.testing.components import missing_component
 
 GOLDEN = Path(__file__).resolve().parents[1] / "golden" / "trees"
 
@@ -53,9 +53,7 @@ def test_tree_writes_dot(tmp_path: Path, capsys: pytest.CaptureFixture[str], mon
 
 def test_tree_renders_png_with_graphviz(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     if shutil.which("dot") is None:
-        if os.environ.get("CI") == "true":
-            pytest.fail("graphviz is not installed; CI=true needs it (make setup-graphviz)")
-        pytest.skip("graphviz is not installed (make setup-graphviz)")
+        missing_component("graphviz is not installed", install="make setup-graphviz installs it")
     dot = tmp_path / "all.dot"
     assert main(["tree", "rami_poc", "--dot", str(dot)]) == 0
     assert dot.with_suffix(".png").stat().st_size > 0

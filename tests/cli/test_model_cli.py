@@ -251,20 +251,27 @@ def test_calibrate_stores_the_fit_that_plan_and_evaluate_use(mmf, tmp_path: Path
     assert "## DECISIONS" in (tmp_path / "report" / "report.md").read_text()
 
 
+# Development cases of the toy vehicle: two in-domain, one out-of-domain.
+TOY_DEV_CASES = [
+    {"command": "surface", "expected": ["surface"]},
+    {"command": "catch the ring", "expected": ["catch ring"]},
+    {"command": "tell me a joke", "expected": ["skip"]},
+]
+
+
+def _write_cases(path: Path, cases: list[dict[str, object]]) -> None:
+    path.write_text("".join(json.dumps(c) + "\n" for c in cases))
+
+
 def test_the_decision_fits_on_a_development_set_named_in_the_spec(mmf, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
     data = yaml.safe_load(TOY_SPEC.read_text())
     data["confidence"] |= {"decision": "fitted", "fit_on": "toy_dev"}
     data["data"] = {"dev_sets": {"toy_dev": {"file": "dev/toy.jsonl"}, "toy_small": {"file": "dev/small.jsonl"}}}
     spec = tmp_path / "named_toy.yaml"
     spec.write_text(yaml.safe_dump(data))
-    dev = [
-        {"command": "surface", "expected": ["surface"]},
-        {"command": "catch the ring", "expected": ["catch ring"]},
-        {"command": "tell me a joke", "expected": ["skip"]},
-    ]
     (tmp_path / "dev").mkdir()
-    (tmp_path / "dev" / "toy.jsonl").write_text("".join(json.dumps(c) + "\n" for c in dev))
-    (tmp_path / "dev" / "small.jsonl").write_text("".join(json.dumps(c) + "\n" for c in dev[1:]))
+    _write_cases(tmp_path / "dev" / "toy.jsonl", TOY_DEV_CASES)
+    _write_cases(tmp_path / "dev" / "small.jsonl", TOY_DEV_CASES[1:])
     code, out, err = mmf("train", str(spec))
     assert code == 0, err
     assert "fitting the decision" in out and "of 3 cases in" in out and "toy.jsonl" in out  # fit_on by name
@@ -285,12 +292,7 @@ def test_train_fits_the_decision_when_the_spec_asks(mmf, tmp_path: Path) -> None
     data["confidence"] |= {"decision": "fitted", "fit_on": "dev.jsonl"}
     spec = tmp_path / "fitted_toy.yaml"
     spec.write_text(yaml.safe_dump(data))
-    dev = [
-        {"command": "surface", "expected": ["surface"]},
-        {"command": "catch the ring", "expected": ["catch ring"]},
-        {"command": "tell me a joke", "expected": ["skip"]},
-    ]
-    (tmp_path / "dev.jsonl").write_text("".join(json.dumps(c) + "\n" for c in dev))
+    _write_cases(tmp_path / "dev.jsonl", TOY_DEV_CASES)
     code, out, err = mmf("train", str(spec))
     assert code == 0, err
     assert "fitting the decision" in out and "dev.jsonl" in out

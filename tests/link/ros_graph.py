@@ -14,6 +14,8 @@ from pathlib import Path
 
 import pytest
 
+from mmframework.testing.components import missing_component
+
 MMF = [sys.executable, "-m", "mmframework"]
 
 
@@ -33,9 +35,7 @@ def require_ros() -> None:
     reason = ros_missing()
     if reason is None:
         return
-    if os.environ.get("CI") == "true":
-        pytest.fail(f"ROS 1 is required in CI: {reason}")
-    pytest.skip(reason)
+    missing_component(reason, install="make setup-ros installs it")
 
 
 def free_port() -> int:

@@ -18,6 +18,8 @@ from types import FrameType
 
 import pytest
 
+from mmframework.testing.components import missing_component
+
 from .conftest import FIXTURE_BAGS, assert_one_error_line, run_cli, snapshot
 
 TOY_SPEC = Path(__file__).resolve().parents[1] / "confidence" / "toy_vehicle.yaml"
@@ -116,9 +118,7 @@ def _fixture_bag(name: str, edit: Callable[[bytes], bytes]) -> Maker:
         source = FIXTURE_BAGS / name
         if not source.is_file():
             # shared/ lies beside every CI clone: there a missing fixture is a broken checkout, not a skip.
-            if os.environ.get("CI") == "true":
-                pytest.fail(f"fixture bag {source} not found; CI=true needs shared/fixtures/bags")
-            pytest.skip(f"fixture bag {source} not found (shared/fixtures/bags is not beside this checkout)")
+            missing_component(f"fixture bag {source} not found", install="shared/fixtures/bags beside the checkout")
         path.write_bytes(edit(source.read_bytes()))
 
     return make

@@ -20,6 +20,7 @@ from mmframework.manager.manager import MissionManager
 from mmframework.manager.planning import ModelPlanner
 from mmframework.manager.session import open_manager
 from mmframework.plugins import PluginHost, make_host
+from mmframework.testing.components import missing_component
 from mmframework.testing.lookup import LookupPlanner
 from mmframework.web.server import Console, open_console
 
@@ -93,9 +94,7 @@ def serve(tmp_path: Path) -> Iterator[ServeFactory]:
 
 def missing_browser(reason: str) -> None:
     """Skip, or fail under CI=true, where the browser tests must run."""
-    if os.environ.get("CI") == "true":
-        pytest.fail(f"{reason}; CI=true needs the browser tests (make setup-browser)")
-    pytest.skip(f"{reason} (make setup-browser installs it)")
+    missing_component(reason, install="make setup-browser installs it")
 
 
 @pytest.fixture(scope="module")
