@@ -172,11 +172,24 @@ DevSetOption = Annotated[
 ]
 
 
+ExamSetOption = Annotated[
+    str | None,
+    typer.Option("--exam-set", help="An exam set the spec names (data.exam_sets), by name: report once, never choose."),
+]
+
+
 def _named_dev_set(vehicle: str, name: str) -> Path:
     """The file of the development set ``name`` of ``vehicle``'s spec, found before any model loads."""
     from mmframework.dataset.devsets import dev_set_file
 
     return dev_set_file(host().load_vehicle(vehicle), name)
+
+
+def _named_exam_set(vehicle: str, name: str) -> Path:
+    """The file of the exam set ``name`` of ``vehicle``'s spec, found before any model loads."""
+    from mmframework.dataset.devsets import exam_set_file
+
+    return exam_set_file(host().load_vehicle(vehicle), name)
 
 
 DecisionOption = Annotated[
@@ -286,6 +299,7 @@ def evaluate_command(
     vehicle: Annotated[str, typer.Argument(help="Registered vehicle name or spec file.")],
     test_file: Annotated[Path | None, typer.Option("--test-file", help="External JSONL test cases.")] = None,
     dev_set: DevSetOption = None,
+    exam_set: ExamSetOption = None,
     out: Annotated[Path | None, typer.Option("--out", help="Report folder (default reports/<vehicle>/).")] = None,
     no_confidence: Annotated[bool, typer.Option("--no-confidence", help="Skip OC/SRC/CS (much faster).")] = False,
     unconstrained: Annotated[
@@ -303,10 +317,12 @@ def evaluate_command(
     from mmframework.evaluation import evaluate_planner, render_markdown, test_items, write_report
     from mmframework.training import apply_overrides, model_novelty, read_metadata, trained_overrides
 
+    if sum(x is not None for x in (test_file, dev_set, exam_set)) > 1:
+        raise MmfError("give one of --test-file, --dev-set and --exam-set")
     if dev_set is not None:
-        if test_file is not None:
-            raise MmfError("give --test-file or --dev-set, not both")
         test_file = _named_dev_set(vehicle, dev_set)
+    if exam_set is not None:
+        test_file = _named_exam_set(vehicle, exam_set)
     if test_file is not None:
         from mmframework.errors import DatasetError
         from mmframework.fileio import check_input

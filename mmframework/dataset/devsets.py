@@ -10,9 +10,11 @@ out), so the expected plan is the right one for the memory.
 The filter is mechanical and nothing is edited: a command is dropped when it equals a training or test
 phrasing of the spec (mirrors included) or an earlier command of the sets, compared by ``command_key``.
 
-A spec names its sets under ``data.dev_sets`` (files beside it, in the plugin package): ``spec_dev_sets``
-builds those with sources in spec order, ``write_spec_dev_sets`` writes them, and ``dev_set_file`` finds
-a set's test file for ``read_test_file``.
+A spec names its sets under ``data.dev_sets`` and its exam sets under ``data.exam_sets`` (files beside it, in
+the plugin package): ``spec_dev_sets`` builds those with sources, development sets first, each in spec order,
+``write_spec_dev_sets`` writes them, and ``dev_set_file`` and ``exam_set_file`` find a set's test file for
+``read_test_file``. Exam sets are built the same way and never repeat a development command; they report a
+model once, at the end, and nothing chooses on them.
 """
 
 from __future__ import annotations
@@ -33,7 +35,7 @@ from .batches import PlanEntry, plan_batches
 from .examples import ExampleMaker
 
 if TYPE_CHECKING:
-    from mmframework.spec.models import VehicleSpec
+    from mmframework.spec.models import DevSetSpec, VehicleSpec
 
 
 @dataclass(frozen=True)
@@ -131,17 +133,37 @@ def dev_set_file(spec: VehicleSpec, name: str) -> Path:
     return spec.data.dev_set_file(name)
 
 
-def dev_sources(spec: VehicleSpec, name: str) -> list[DevSource]:
+def exam_set_file(spec: VehicleSpec, name: str) -> Path:
+    """The test file of the spec's exam set ``name`` (``data.exam_sets``), for ``read_test_file``.
+
+    Raises:
+        DatasetError: the spec has no exam set of that name.
+    """
+    if name not in spec.data.exam_sets:
+        known = ", ".join(spec.data.exam_sets) or "none"
+        raise DatasetError(f"{spec.vehicle.name} has no exam set {name!r} (known: {known})")
+    return spec.data.exam_set_file(name)
+
+
+def _recipe(spec: VehicleSpec, section: str, name: str) -> DevSetSpec:
+    return spec.data.dev_sets[name] if section == "dev_sets" else spec.data.exam_sets[name]
+
+
+def _set_file(spec: VehicleSpec, section: str, name: str) -> Path:
+    return spec.data.dev_set_file(name) if section == "dev_sets" else spec.data.exam_set_file(name)
+
+
+def dev_sources(spec: VehicleSpec, name: str, *, section: str = "dev_sets") -> list[DevSource]:
     """The writers' sources of the spec's set ``name``: each text file, or each folder's group files.
 
     A folder source holds one ``<request group>.txt`` per group, read in the spec's request order (groups
     without a file are left out) or, when the set names one request, every ``.txt`` file in name order.
     Labels are ``<folder name>/<file stem>``, as ``folder_sources`` gives them.
     """
-    dev_set = spec.data.dev_sets[name]
+    dev_set = _recipe(spec, section, name)
     sources: list[DevSource] = []
     for i, rel in enumerate(dev_set.sources):
-        path = spec.data.resolve(rel, field=f"data.dev_sets.{name}.sources.{i}")
+        path = spec.data.resolve(rel, field=f"data.{section}.{name}.sources.{i}")
         if path.is_dir():
             names = None
             if dev_set.request is None:
@@ -154,7 +176,7 @@ def dev_sources(spec: VehicleSpec, name: str) -> list[DevSource]:
 
 
 def spec_dev_sets(spec: VehicleSpec) -> dict[str, DevSet]:
-    """Build every development set of the spec that has sources, in spec order.
+    """Build every development and exam set of the spec that has sources: development sets first, in spec order.
 
     A set never keeps a command of an earlier set, built or kept as written (a set without sources).
 
@@ -164,19 +186,26 @@ def spec_dev_sets(spec: VehicleSpec) -> dict[str, DevSet]:
     maker = ExampleMaker(spec, plan_batches(spec), host=None, filtering=None)
     seen = seen_commands(spec)
     built: dict[str, DevSet] = {}
-    for name, dev_set in spec.data.dev_sets.items():
-        if not dev_set.sources:
-            seen |= {command_key(command) for command in _commands_of(spec.data.dev_set_file(name))}
+    for section, name, held_out in spec.data.held_out_sets():
+        if not held_out.sources:
+            seen |= {command_key(command) for command in _commands_of(_set_file(spec, section, name))}
             continue
-        built[name] = _build(maker, dev_sources(spec, name), seen, dev_set.seed)
+        built[name] = _build(maker, dev_sources(spec, name, section=section), seen, held_out.seed)
     return built
 
 
+def held_out_commands(spec: VehicleSpec) -> list[str]:
+    """Every command of the spec's development and exam sets as their test files hold them, in build order."""
+    files = [_set_file(spec, section, name) for section, name, _ in spec.data.held_out_sets()]
+    return [command for file in files for command in _commands_of(file)]
+
+
 def write_spec_dev_sets(spec: VehicleSpec) -> dict[str, DevSet]:
-    """Build the spec's development sets and write each one's test file."""
+    """Build the spec's development and exam sets and write each one's test file."""
     built = spec_dev_sets(spec)
+    files = {name: _set_file(spec, section, name) for section, name, _ in spec.data.held_out_sets()}
     for name, dev_set in built.items():
-        write_cases(spec.data.dev_set_file(name), dev_set.cases)
+        write_cases(files[name], dev_set.cases)
     return built
 
 

@@ -521,7 +521,7 @@ class DevSetSpec(StrictModel):
 
 
 class DataFiles(StrictModel):
-    """Files beside the spec that hold its data: the dataset's phrasings and the development sets."""
+    """Files beside the spec that hold its data: the dataset's phrasings, the development and exam sets."""
 
     dataset: list[str] = Field(
         default_factory=list,
@@ -534,6 +534,13 @@ class DataFiles(StrictModel):
         description="Development sets by name, in build order (a set never repeats an earlier set's command): "
         "commands written apart from the spec that choose models, data and thresholds.",
     )
+    exam_sets: dict[str, DevSetSpec] = Field(
+        default_factory=dict,
+        description="Exam sets by name, built after the development sets and never repeating their commands: "
+        "held-out commands written apart from the spec that report a model's figures once, at the end of a "
+        "line of trials. Nothing chooses on them: `mmf calibrate` and `confidence.fit_on` take development "
+        "sets only (`mmf evaluate --exam-set NAME`).",
+    )
     _spec_dir: Path | None = PrivateAttr(None)
 
     @model_validator(mode="after")
@@ -544,16 +551,22 @@ class DataFiles(StrictModel):
         context = info.context if isinstance(info.context, dict) else {}
         if context.get("spec_dir") is not None:
             self._spec_dir = Path(context["spec_dir"])
-            for name, dev_set in self.dev_sets.items():
-                for i, source in enumerate(dev_set.sources):
-                    if not self.resolve(source, field=f"data.dev_sets.{name}.sources.{i}").exists():
-                        raise SpecError(f"not found: {source}", field=f"data.dev_sets.{name}.sources.{i}")
-                file = self.dev_set_file(name)  # inside the spec's folder or package, even before it is built
-                if not dev_set.sources and not file.is_file():
-                    raise SpecError(
-                        f"development set file not found: {dev_set.file}", field=f"data.dev_sets.{name}.file"
-                    )
+            for section, name, held_out in self.held_out_sets():
+                for i, source in enumerate(held_out.sources):
+                    if not self.resolve(source, field=f"data.{section}.{name}.sources.{i}").exists():
+                        raise SpecError(f"not found: {source}", field=f"data.{section}.{name}.sources.{i}")
+                # inside the spec's folder or package, even before it is built
+                file = self.resolve(held_out.file, field=f"data.{section}.{name}.file")
+                if not held_out.sources and not file.is_file():
+                    what = "development" if section == "dev_sets" else "exam"
+                    raise SpecError(f"{what} set file not found: {held_out.file}", field=f"data.{section}.{name}.file")
         return self
+
+    def held_out_sets(self) -> list[tuple[str, str, DevSetSpec]]:
+        """Every development set, then every exam set, in build order: (section, name, recipe)."""
+        return [("dev_sets", n, s) for n, s in self.dev_sets.items()] + [
+            ("exam_sets", n, s) for n, s in self.exam_sets.items()
+        ]
 
     def resolve(self, rel: str, *, field: str) -> Path:
         """A path the data section names, resolved against the spec's folder.
@@ -575,6 +588,15 @@ class DataFiles(StrictModel):
             SpecError: the file lies outside the spec's folder and plugin package.
         """
         return self.resolve(self.dev_sets[name].file, field=f"data.dev_sets.{name}.file")
+
+    def exam_set_file(self, name: str) -> Path:
+        """The test file of an exam set.
+
+        Raises:
+            KeyError: no set of that name.
+            SpecError: the file lies outside the spec's folder and plugin package.
+        """
+        return self.resolve(self.exam_sets[name].file, field=f"data.exam_sets.{name}.file")
 
 
 # --------------------------------------------------------------------------- the spec

@@ -145,11 +145,16 @@ def _check_dataset(spec: VehicleSpec, fields: list[str]) -> None:
 
 def _check_dev_sets(spec: VehicleSpec) -> None:
     groups = list(spec.dataset.requests)
-    for name, dev_set in spec.data.dev_sets.items():
-        if dev_set.request is not None and dev_set.request not in spec.dataset.requests:
+    for name in spec.data.exam_sets:
+        if name in spec.data.dev_sets:
             raise SpecError(
-                f"unknown request group {dev_set.request!r} (known: {_known(groups)})",
-                field=f"data.dev_sets.{name}.request",
+                f"exam set {name!r} has the name of a development set: give it another", field=f"data.exam_sets.{name}"
+            )
+    for section, name, held_out in spec.data.held_out_sets():
+        if held_out.request is not None and held_out.request not in spec.dataset.requests:
+            raise SpecError(
+                f"unknown request group {held_out.request!r} (known: {_known(groups)})",
+                field=f"data.{section}.{name}.request",
             )
 
 

@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 from mmframework.dataset import read_test_file
-from mmframework.dataset.devsets import dev_set_file, spec_dev_sets, write_spec_dev_sets
+from mmframework.dataset.devsets import dev_set_file, exam_set_file, spec_dev_sets, write_spec_dev_sets
 from mmframework.errors import MmfError, SpecError
 from mmframework.spec import load_spec
 
@@ -110,3 +110,39 @@ def test_bad_dev_set_entries_name_the_line_and_field(tmp_path: Path, sets: str, 
     _writers(tmp_path)
     with pytest.raises(SpecError, match=rf"vehicle\.yaml:\d+: {message}"):
         load_spec(_spec(tmp_path, sets))
+
+
+EXAM = """\
+  exam_sets:
+    exam:
+      file: exam/exam.jsonl
+      sources: [exam/chitchat.txt]
+      request: anchor
+      seed: 4
+"""
+
+
+def test_exam_sets_are_built_after_the_development_sets_and_never_repeat_them(tmp_path: Path) -> None:
+    _writers(tmp_path)
+    (tmp_path / "exam").mkdir()
+    (tmp_path / "exam" / "chitchat.txt").write_text("how are you\nnice weather today\n")
+    spec = load_spec(_spec(tmp_path, SETS + EXAM))
+    built = write_spec_dev_sets(spec)
+    assert list(built) == ["in_domain", "out_of_domain", "exam"]
+    assert [c["command"] for c in built["exam"].cases] == ["nice weather today"]
+    assert built["exam"].dropped == ("how are you",)
+    cases = read_test_file(exam_set_file(spec, "exam"), spec)
+    assert [(c.command, c.expected) for c in cases] == [("nice weather today", ("skip",))]
+    # A development set's name never reaches an exam set, nor the reverse.
+    with pytest.raises(MmfError, match=r"demo has no exam set 'in_domain' \(known: exam\)"):
+        exam_set_file(spec, "in_domain")
+    with pytest.raises(MmfError, match=r"demo has no development set 'exam'"):
+        dev_set_file(spec, "exam")
+
+
+def test_an_exam_set_may_not_share_a_development_set_name(tmp_path: Path) -> None:
+    _writers(tmp_path)
+    (tmp_path / "exam").mkdir()
+    (tmp_path / "exam" / "chitchat.txt").write_text("nice weather today\n")
+    with pytest.raises(SpecError, match=r"data\.exam_sets\.in_domain: exam set 'in_domain' has the name of a dev"):
+        load_spec(_spec(tmp_path, SETS + EXAM.replace("    exam:\n", "    in_domain:\n")))

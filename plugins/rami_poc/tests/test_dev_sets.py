@@ -96,3 +96,47 @@ def test_dev_commands_are_neither_training_nor_test_phrasings(spec: VehicleSpec,
     ]
     assert len(set(commands)) == len(commands)
     assert not seen_commands(spec) & set(commands)
+
+
+EXAM_DIR = DEV_DIR.parent / "exam"
+EXAM_KINDS = (
+    "near_other_action",
+    "near_other_object",
+    "near_capability",
+    "other_robots",
+    "state_questions",
+    "chatter",
+    "noise",
+)
+
+
+def test_the_exam_is_what_the_seeded_build_makes_and_large_enough(spec: VehicleSpec, plugin_host: PluginHost) -> None:
+    """The exam comes from its writers' text and the seed alone, after the development sets."""
+    built = spec_dev_sets(spec)
+    assert list(built) == ["in_domain", "out_of_domain", "exam_in_domain", "exam_out_of_domain"]
+    for name in ("exam_in_domain", "exam_out_of_domain"):
+        assert spec.data.exam_set_file(name).read_text(encoding="utf-8") == to_jsonl(built[name].cases)
+    assert [Path(s).stem for s in spec.data.exam_sets["exam_out_of_domain"].sources] == list(EXAM_KINDS)
+    in_domain = cases(spec, plugin_host, EXAM_DIR / "in_domain.jsonl")
+    out_of_domain = cases(spec, plugin_host, EXAM_DIR / "out_of_domain.jsonl")
+    assert len(in_domain) >= 150 and len(out_of_domain) >= 100
+    assert {case.expected for case in out_of_domain} == {("skip",)}
+    classic = {tuple(p.plan) for p in spec.dataset.plans if p.prompt_type == "classic" and p.request != "out_of_domain"}
+    assert {case.expected for case in in_domain} == classic
+    # Context-dependent requests meet every memory state their plans differ by.
+    assert {c.memory["yellow_buoys"] for c in in_domain if c.expected[-1] == "pass through"} == {0, 1, 2}
+
+
+def test_exam_commands_are_unseen_by_training_test_and_development(spec: VehicleSpec, plugin_host: PluginHost) -> None:
+    exam = [
+        command_key(case.command)
+        for path in (EXAM_DIR / "in_domain.jsonl", EXAM_DIR / "out_of_domain.jsonl")
+        for case in cases(spec, plugin_host, path)
+    ]
+    dev = {
+        command_key(case.command)
+        for path in (IN_DOMAIN_FILE, OUT_OF_DOMAIN_FILE)
+        for case in cases(spec, plugin_host, path)
+    }
+    assert len(set(exam)) == len(exam)
+    assert not (seen_commands(spec) | dev) & set(exam)

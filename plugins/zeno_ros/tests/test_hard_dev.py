@@ -63,7 +63,7 @@ def test_out_of_domain_file_is_what_the_seeded_build_makes(spec: VehicleSpec) ->
     """hard_dev_ood.jsonl comes from the writer's text and the seed alone: nothing was edited by hand."""
     from mmframework.dataset.devsets import to_jsonl
 
-    assert list(spec_dev_sets(spec)) == ["hard_dev_ood"]
+    assert list(spec_dev_sets(spec)) == ["hard_dev_ood", "exam_in_domain", "exam_out_of_domain"]
     assert OUT_OF_DOMAIN_FILE.read_text(encoding="utf-8") == to_jsonl(spec_dev_sets(spec)["hard_dev_ood"].cases)
 
 
@@ -84,3 +84,37 @@ def test_out_of_domain_requests_are_new(spec: VehicleSpec, plugin_host: PluginHo
     commands = [command_key(case.command) for case in read_test_file(OUT_OF_DOMAIN_FILE, spec, host=plugin_host)]
     assert len(set(commands)) == len(commands)
     assert not seen & set(commands)
+
+
+EXAM_DIR = PACKAGE / "data" / "exam"
+EXAM_KINDS = (
+    "near_other_action",
+    "near_other_object",
+    "near_capability",
+    "other_robots",
+    "state_questions",
+    "chatter",
+    "noise",
+)
+
+
+def test_the_exam_is_what_the_seeded_build_makes_and_large_enough(spec: VehicleSpec, plugin_host: PluginHost) -> None:
+    """The exam comes from its writers' text and the seed alone, after the development sets."""
+    from mmframework.dataset.devsets import to_jsonl
+
+    built = spec_dev_sets(spec)
+    for name in ("exam_in_domain", "exam_out_of_domain"):
+        assert spec.data.exam_set_file(name).read_text(encoding="utf-8") == to_jsonl(built[name].cases)
+    assert [Path(s).stem for s in spec.data.exam_sets["exam_out_of_domain"].sources] == list(EXAM_KINDS)
+    in_domain = read_test_file(EXAM_DIR / "in_domain.jsonl", spec, host=plugin_host)
+    out_of_domain = read_test_file(EXAM_DIR / "out_of_domain.jsonl", spec, host=plugin_host)
+    assert len(in_domain) >= 150 and len(out_of_domain) >= 100
+    assert {case.expected for case in out_of_domain} == {("skip",)}
+    classic = {tuple(e.plan) for e in spec.dataset.plans if e.prompt_type == "classic" and e.request != "out_of_domain"}
+    assert {case.expected for case in in_domain} == classic
+    dev = {normalise_command(c.command) for c in hard_dev_cases(spec, plugin_host)}
+    dev |= {normalise_command(c.command) for c in read_test_file(OUT_OF_DOMAIN_FILE, spec, host=plugin_host)}
+    seen = {normalise_command(text) for texts in training_variations(spec).values() for text in texts}
+    exam = [normalise_command(c.command) for c in in_domain + out_of_domain]
+    assert len(set(exam)) == len(exam)
+    assert not (seen | dev) & set(exam)

@@ -182,6 +182,25 @@ data:
         - data/dev/ood/near_misses.txt
         - data/dev/ood/gibberish.txt
       seed: 26
+  # The exam: blind-written like the development sets (data/exam/brief_*.md), built after them, evaluated once
+  # at the end of a line of trials (`mmf evaluate VEHICLE --exam-set NAME`); nothing chooses on it.
+  exam_sets:
+    exam_in_domain:
+      file: data/exam/in_domain.jsonl
+      sources: [data/exam/in_domain]
+      seed: 34
+    exam_out_of_domain:
+      file: data/exam/out_of_domain.jsonl
+      request: out_of_domain
+      sources:
+        - data/exam/ood/near_other_action.txt
+        - data/exam/ood/near_other_object.txt
+        - data/exam/ood/near_capability.txt
+        - data/exam/ood/other_robots.txt
+        - data/exam/ood/state_questions.txt
+        - data/exam/ood/chatter.txt
+        - data/exam/ood/noise.txt
+      seed: 34
 
 # The thesis's schedule (batch 8 x 2, warm-up 50, linear decay, patience 3, threshold 0.05) on the
 # embedded default (docs/training.md).
