@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import re
 from collections.abc import Iterable, Mapping
 from functools import lru_cache
 from pathlib import Path
@@ -13,27 +12,10 @@ import jinja2.meta
 
 from mmframework.errors import MmfError, SpecError, quote
 from mmframework.fileio import write_json_atomic
+from mmframework.spec.keywords import any_keyword_pattern, keyword_in
 from mmframework.spec.models import VehicleSpec
 from mmframework.spec.values import check_memory_value
 from mmframework.templating import environment, render_string
-
-
-@lru_cache(maxsize=1024)
-def _keyword_pattern(keyword: str) -> re.Pattern[str]:
-    # Whole words only; a multi-word keyword matches across any run of whitespace.
-    words = [re.escape(w) for w in keyword.lower().split()]
-    return re.compile(r"(?<![\w])" + r"\s+".join(words) + r"(?![\w])")
-
-
-def keyword_in(command: str, keyword: str) -> bool:
-    """True when ``keyword`` appears in ``command`` as whole words, ignoring case."""
-    return _keyword_pattern(keyword).search(command.lower()) is not None
-
-
-@lru_cache(maxsize=1024)
-def _any_keyword_pattern(keywords: tuple[str, ...]) -> re.Pattern[str]:
-    # One alternation per field: the dataset builder filters thousands of commands.
-    return re.compile("|".join(f"(?:{_keyword_pattern(k).pattern})" for k in keywords))
 
 
 def selected_fields(spec: VehicleSpec, command: str, *, filtering: bool | None = None) -> list[str]:
@@ -43,7 +25,7 @@ def selected_fields(spec: VehicleSpec, command: str, *, filtering: bool | None =
     chosen = []
     for field in spec.memory:
         keywords = spec.keyword_filters.fields.get(field.name)
-        if not enabled or keywords is None or _any_keyword_pattern(tuple(keywords)).search(text) is not None:
+        if not enabled or keywords is None or any_keyword_pattern(tuple(keywords)).search(text) is not None:
             chosen.append(field.name)
     return chosen
 

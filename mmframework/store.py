@@ -41,10 +41,15 @@ FILE_SECTIONS = ("data",)
 
 LATER_OPTIONAL_FIELDS = (
     ("dataset", "mirrors"),
+    ("dataset", "phrasings"),
+    ("dataset", "augmentation"),
     ("model", "training", "refit_with_validation"),
     ("model", "training", "group_by_length"),
 )
 """Fields added to the spec later: left empty (or false), they are not hashed, so older models keep their folder."""
+
+LATER_OPTIONAL_PLAN_FIELDS = ("test_examples",)
+"""Fields of a ``dataset.plans`` entry added later: left null, they are not hashed."""
 
 RETIRED_FIELDS: dict[tuple[str, ...], Any] = {("model", "generation", "num_beams"): 1}
 """Fields removed from the spec, each with the only value it could take: hashed as if still there, so the
@@ -62,6 +67,10 @@ def spec_hash(spec: VehicleSpec) -> str:
             section = section[key]
         if not section[name]:
             del section[name]
+    for plan in data["dataset"]["plans"]:
+        for name in LATER_OPTIONAL_PLAN_FIELDS:
+            if plan.get(name) is None:
+                plan.pop(name, None)
     for (*parents, name), value in RETIRED_FIELDS.items():
         section = data
         for key in parents:

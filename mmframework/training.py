@@ -13,6 +13,7 @@ from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from mmframework.confidence.decision import NOVELTY_LIMIT_FILE
 from mmframework.errors import MmfError
 from mmframework.fileio import hold_lock, write_json_atomic
 from mmframework.planner.backend import (
@@ -36,6 +37,7 @@ from mmframework.store import (
 )
 
 if TYPE_CHECKING:
+    from mmframework.confidence.decision import NoveltyLimit
     from mmframework.confidence.novelty import NoveltyIndex
     from mmframework.dataset import Dataset, Record
     from mmframework.plugins import PluginHost
@@ -267,6 +269,8 @@ def train_vehicle(
         existing = read_metadata(target)
         if existing is not None and not force:
             model_novelty(spec, host, target)  # a model trained before novelty existed gets its index now
+            if effective.confidence.novelty_limit == "fitted" and not (target / NOVELTY_LIMIT_FILE).is_file():
+                fit_stored_novelty_limit(effective, host, target)
             return TrainOutcome(target, False, existing)
         settings = train_settings(effective, host)
         records: Sequence[Record] = data.train
@@ -310,6 +314,8 @@ def train_vehicle(
         from mmframework.confidence.novelty import write_novelty_index
 
         write_novelty_index(target, records)  # before the metadata, which marks the folder complete
+        if effective.confidence.novelty_limit == "fitted":
+            fit_stored_novelty_limit(effective, host, target)
         write_json_atomic(target / METADATA_FILE, metadata)
         outcome = TrainOutcome(target, True, metadata, result)
         if on_trained is not None:
@@ -328,6 +334,7 @@ __all__ = [
     "backend_for",
     "cache_root",
     "find_adapter",
+    "fit_stored_novelty_limit",
     "format_params",
     "load_planner",
     "package_versions",
@@ -339,6 +346,50 @@ __all__ = [
     "trained_overrides",
     "with_training",
 ]
+
+
+def fit_stored_novelty_limit(
+    spec: VehicleSpec,
+    host: PluginHost,
+    folder: Path,
+    *,
+    files: Sequence[Path] | None = None,
+    share: float | None = None,
+) -> NoveltyLimit:
+    """Fit the thesis scheme's novelty limit of the model in ``folder`` and store it there (``novelty_limit.json``).
+
+    Args:
+        spec: The vehicle spec.
+        host: Plugin host (the development sets may name tags of plugins' operations).
+        folder: The model folder, with its novelty index.
+        files: Development set files; default every set of ``data.dev_sets``.
+        share: Share of their in-domain requests the limit may send to clarification; default
+            ``confidence.novelty_share``.
+
+    Raises:
+        MmfError: No development set, or no in-domain request in them.
+    """
+    from mmframework.confidence.fitting import fit_novelty_limit
+    from mmframework.dataset import read_test_file
+    from mmframework.dataset.devsets import dev_set_file
+
+    chosen = list(files) if files is not None else [dev_set_file(spec, name) for name in spec.data.dev_sets]
+    if not chosen:
+        msg = f"{spec.vehicle.name} names no development set to fit the novelty limit on (data.dev_sets)"
+        raise MmfError(msg)
+    cases = [(c.command, c.expected) for file in chosen for c in read_test_file(file, spec, host=host)]
+    fitted = fit_novelty_limit(
+        cases,
+        model_novelty(spec, host, folder),
+        spec.manager.skip_tag,
+        spec.confidence.novelty_share if share is None else share,
+        fitted_on=[str(f) for f in chosen],
+    )
+    if fitted is None:
+        msg = f"no in-domain request to fit the novelty limit on in {', '.join(map(str, chosen))}"
+        raise MmfError(msg)
+    fitted.save(folder)
+    return fitted
 
 
 def model_novelty(spec: VehicleSpec, host: PluginHost, folder: Path) -> NoveltyIndex:

@@ -14,6 +14,7 @@ from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
+from mmframework.confidence.decision import NOVELTY_LIMIT_FILE
 from mmframework.errors import MmfError
 
 from .app import app, echo, host
@@ -131,6 +132,14 @@ def train_command(
         echo("refit: trained on the validation examples too, so no validation figures")
     if curves and outcome.trained:
         echo(f"training curves: {curves[-1]}")
+    if spec.confidence.novelty_limit == "fitted" and outcome.trained:
+        from mmframework.confidence.decision import NoveltyLimit
+
+        stored = NoveltyLimit.load(outcome.adapter_dir)
+        if stored is not None:
+            echo("")
+            echo("confidence.novelty_limit is 'fitted': fitted on the development sets")
+            _say_novelty_limit(stored)
     if spec.confidence.decision == "fitted" and not (outcome.adapter_dir / DECISION_FILE).is_file():
         from mmframework.store import load_planner
 
@@ -378,29 +387,65 @@ def calibrate_command(
         typer.Option("--target-error", min=0.0, max=1.0, help="Largest share of wrong plans among executed ones."),
     ] = 0.01,
     novel_share: Annotated[
-        float,
+        float | None,
         typer.Option(
             "--novel-share",
             min=0.0,
             max=1.0,
-            help="Share of in-domain requests the novelty limit may send to clarification.",
+            help="Share of in-domain requests the novelty limit may send to clarification (default 0.02; with "
+            "--novelty-only the spec's confidence.novelty_share).",
         ),
-    ] = 0.02,
+    ] = None,
     seed: Annotated[int, typer.Option("--seed", help="Seed of the paraphrases and of the sampled OC plans.")] = 0,
     adapter: Annotated[Path | None, typer.Option("--adapter", help="Model folder instead of the cache.")] = None,
+    novelty_only: Annotated[
+        bool,
+        typer.Option(
+            "--novelty-only",
+            help="Only fit the novelty limit of the thesis scheme on the development cases (no planning) and store "
+            "it with the model, for `confidence.novelty_limit: fitted`.",
+        ),
+    ] = False,
 ) -> None:
     """Fit the decision (logistic of OC, SRC and novelty, threshold, novelty limit) and store it with the model.
 
     `confidence.decision: fitted` in the spec (or `--decision fitted` on plan and evaluate) then uses it.
+    With `--novelty-only`, fit and store the novelty limit that `confidence.novelty_limit: fitted` uses.
     """
     if dev is not None and dev_set is not None:
         raise MmfError("give --dev or --dev-set, not both")
     if dev_set is not None:
         dev = _named_dev_set(vehicle, dev_set)
+    if novelty_only:
+        _fit_novelty_and_report(vehicle, adapter, dev, novel_share)
+        return
     h, spec, planner = _load(vehicle, adapter)
     folder = _model_folder(spec, adapter)
     dev = dev or _spec_dev_set(h, vehicle, spec)
-    _fit_and_report(h, spec, planner, folder, dev, target_error=target_error, novel_share=novel_share, seed=seed)
+    share = 0.02 if novel_share is None else novel_share
+    _fit_and_report(h, spec, planner, folder, dev, target_error=target_error, novel_share=share, seed=seed)
+
+
+def _fit_novelty_and_report(vehicle: str, adapter: Path | None, dev: Path | None, novel_share: float | None) -> None:
+    """Fit the novelty limit on ``dev`` (default: every development set of the spec), store it and say what it does."""
+    from mmframework.training import fit_stored_novelty_limit
+
+    h = host()
+    spec = h.load_vehicle(vehicle)
+    folder = _model_folder(spec, adapter)
+    fitted = fit_stored_novelty_limit(spec, h, folder, files=None if dev is None else [dev], share=novel_share)
+    _say_novelty_limit(fitted)
+    echo(f"wrote {folder / NOVELTY_LIMIT_FILE}; `confidence.novelty_limit: fitted` uses it")
+
+
+def _say_novelty_limit(fitted: Any) -> None:
+    f = fitted.figures
+    share = f"{fitted.share:.1%} of {f['in_domain']} in-domain development requests"
+    echo(f"novelty limit {fitted.limit:.3f} (share {share})")
+    echo(
+        f"asks: {f['in_domain_asked']} of {f['in_domain']} in-domain, "
+        f"{f['out_of_domain_asked']} of {f['out_of_domain']} out-of-domain requests"
+    )
 
 
 def _spec_dev_set(h: Any, vehicle: str, spec: Any) -> Path | None:

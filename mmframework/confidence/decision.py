@@ -5,8 +5,9 @@ errors: there is no second copy. Pure (no torch, no numpy).
 
 Two schemes score a plan (``confidence.decision``):
 
-- ``thesis``: CS = beta*OC + (1-beta)*SRC against ``confidence.threshold`` (thesis 4.4); novelty is
-  reported but decides nothing, so the thesis's numbers can be reproduced.
+- ``thesis``: CS = beta*OC + (1-beta)*SRC against ``confidence.threshold`` (thesis 4.4), and, when the spec
+  sets ``confidence.novelty_limit``, a request less similar than that to every training command asks; without
+  a limit novelty is reported but decides nothing, so the thesis's numbers can be reproduced.
 - ``fitted``: a logistic calibration of OC, SRC and novelty fitted on validation or development
   data (``mmf calibrate``, ``fitting.py``), its own threshold, and a novelty limit below which a
   request is too far from the training commands to run without asking.
@@ -32,6 +33,8 @@ Action = Literal["execute", "clarify", "skip"]
 Scheme = Literal["thesis", "fitted"]
 DECISION_FILE = "decision.json"
 """The fitted decision of a model, in its model folder (written by ``mmf calibrate``)."""
+NOVELTY_LIMIT_FILE = "novelty_limit.json"
+"""The novelty limit fitted for the thesis scheme, in its model folder (``mmf train``, ``mmf calibrate``)."""
 
 FEATURES = ("oc", "src", "similarity")
 """Inputs of the fitted logistic, in order: OC and SRC as shares (0-1), nearest-neighbour similarity."""
@@ -153,25 +156,84 @@ class DecisionPolicy:
 
 
 def thesis_policy(spec: VehicleSpec) -> DecisionPolicy:
-    """The thesis's scheme with the spec's beta and threshold (whatever ``confidence.decision`` says)."""
+    """The thesis's scheme with the spec's beta and threshold (whatever ``confidence.decision`` says).
+
+    A novelty limit the spec gives as a number joins it; without one it is the thesis's own rule, CS against
+    the threshold alone (a ``fitted`` limit is read from the model folder by ``policy_for``).
+    """
+    given = spec.confidence.novelty_limit
     return DecisionPolicy(
         scheme="thesis",
         beta=spec.confidence.beta,
         threshold=spec.confidence.threshold,
         skip_tag=spec.manager.skip_tag,
         confirm_tags=frozenset(op.tag for op in spec.operations if op.confirm),
+        novelty_limit=given if isinstance(given, float) else None,
     )
+
+
+@dataclass(frozen=True)
+class NoveltyLimit:
+    """A novelty limit fitted on development requests and stored with the model (``novelty_limit.json``).
+
+    Attributes:
+        limit: Similarity below which a request asks.
+        share: The share of in-domain requests it was fitted to send to clarification.
+        fitted_on: The development set files it was fitted on.
+        figures: What it does to them (in-domain and out-of-domain requests, and how many of each ask).
+    """
+
+    limit: float
+    share: float
+    fitted_on: tuple[str, ...]
+    figures: dict[str, int] = field(default_factory=dict)
+
+    def save(self, directory: Path) -> Path:
+        """Write ``novelty_limit.json`` into a model folder (atomic)."""
+        path = directory / NOVELTY_LIMIT_FILE
+        write_json_atomic(path, {**asdict(self), "fitted_on": list(self.fitted_on)})
+        return path
+
+    @classmethod
+    def load(cls, directory: Path) -> NoveltyLimit | None:
+        """The stored limit of a model folder, or None when it has none."""
+        path = directory / NOVELTY_LIMIT_FILE
+        if not path.is_file():
+            return None
+        try:
+            data = json.loads(path.read_text(encoding="utf-8"))
+            return cls(
+                float(data["limit"]),
+                float(data["share"]),
+                tuple(str(f) for f in data["fitted_on"]),
+                {str(k): int(v) for k, v in data.get("figures", {}).items()},
+            )
+        except (OSError, ValueError, KeyError, TypeError) as exc:
+            msg = f"{path}: not a novelty limit ({exc}); run `mmf calibrate --novelty-only` again"
+            raise MmfError(msg) from None
 
 
 def policy_for(spec: VehicleSpec, model_dir: Path | None) -> DecisionPolicy:
     """The policy the spec selects; the fitted scheme reads ``decision.json`` from ``model_dir``.
 
+    A ``fitted`` novelty limit under the thesis scheme is read from ``novelty_limit.json`` there.
+
     Raises:
-        MmfError: The spec selects the fitted scheme and the model has no fitted decision.
+        MmfError: The spec selects the fitted scheme, or a fitted novelty limit, and the model has none.
     """
     base = thesis_policy(spec)
     if spec.confidence.decision == "thesis":
-        return base
+        if spec.confidence.novelty_limit != "fitted":
+            return base
+        stored = NoveltyLimit.load(model_dir) if model_dir is not None else None
+        if stored is None:
+            where = f"in {model_dir}" if model_dir is not None else "for a model given without its folder"
+            msg = (
+                f"confidence.novelty_limit is 'fitted' but there is no fitted novelty limit {where}: "
+                f"run `mmf calibrate {spec.vehicle.name} --novelty-only` (or `mmf train` a new model)"
+            )
+            raise MmfError(msg)
+        return replace(base, novelty_limit=stored.limit)
     fitted = FittedDecision.load(model_dir) if model_dir is not None else None
     if fitted is None:
         where = f"in {model_dir}" if model_dir is not None else "for a model given without its folder"
@@ -280,10 +342,12 @@ def decide(
 __all__ = [
     "DECISION_FILE",
     "FEATURES",
+    "NOVELTY_LIMIT_FILE",
     "Action",
     "Decision",
     "DecisionPolicy",
     "FittedDecision",
+    "NoveltyLimit",
     "Reason",
     "Scheme",
     "decide",

@@ -12,14 +12,18 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 import numpy.typing as npt
 
 from mmframework.confidence.calibration import auroc, suggest_threshold
-from mmframework.confidence.decision import FittedDecision
+from mmframework.confidence.decision import FittedDecision, NoveltyLimit
 from mmframework.confidence.scores import confidence_score
 from mmframework.errors import MmfError
+
+if TYPE_CHECKING:
+    from mmframework.confidence.novelty import NoveltyIndex
 
 DEFAULT_TARGET_ERROR = 0.01
 DEFAULT_NOVEL_SHARE = 0.02
@@ -116,4 +120,43 @@ def fit_decision(
     return FittedDecision(draft.weights, threshold, limit, fitted_on, len(examples), target_error, figures)
 
 
-__all__ = ["DEFAULT_NOVEL_SHARE", "DEFAULT_TARGET_ERROR", "FitExample", "features", "fit_decision", "fit_logistic"]
+def fit_novelty_limit(
+    cases: Sequence[tuple[str, Sequence[str]]],
+    novelty: NoveltyIndex,
+    skip_tag: str,
+    novel_share: float,
+    *,
+    fitted_on: Sequence[str],
+) -> NoveltyLimit | None:
+    """The novelty limit below which ``novel_share`` of the in-domain requests of ``cases`` lie (None: none).
+
+    ``cases`` are (command, expected tags) pairs; a case expecting only the skip tag is out of domain.
+
+    It needs no planning: novelty is a property of the request and the training commands. The figures count
+    the in-domain and out-of-domain requests of the same cases, and how many of each the limit asks.
+    """
+    similarities = novelty.similarity([command for command, _ in cases])
+    ood = [all(t == skip_tag for t in expected) for _, expected in cases]
+    inside = [s for s, out in zip(similarities, ood, strict=True) if not out]
+    outside = [s for s, out in zip(similarities, ood, strict=True) if out]
+    limit = novelty_limit(inside, novel_share)
+    if limit is None:
+        return None
+    figures = {
+        "in_domain": len(inside),
+        "in_domain_asked": sum(s < limit for s in inside),
+        "out_of_domain": len(outside),
+        "out_of_domain_asked": sum(s < limit for s in outside),
+    }
+    return NoveltyLimit(round(limit, 4), novel_share, tuple(fitted_on), figures)
+
+
+__all__ = [
+    "DEFAULT_NOVEL_SHARE",
+    "DEFAULT_TARGET_ERROR",
+    "FitExample",
+    "features",
+    "fit_decision",
+    "fit_logistic",
+    "fit_novelty_limit",
+]

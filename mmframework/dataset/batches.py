@@ -46,7 +46,8 @@ class Batch:
         plan: the expected output tags.
         entries: the spec entries expecting this plan; examples are spread evenly over them.
         size: examples in the training batch (``examples_per_batch``, or the largest ``examples`` override).
-        test_size: examples in the test batch (``size * test_fraction``, at least 1).
+        test_size: examples in the test batch (the largest ``test_examples`` override, else ``size * test_fraction``,
+            at least 1).
         clarification_ratio: share of clarification examples.
     """
 
@@ -82,5 +83,7 @@ def plan_batches(spec: VehicleSpec) -> list[Batch]:
         first = entries[0].plan
         size = max(e.plan.examples or settings.examples_per_batch for e in entries)
         ratio = first.clarification_ratio if first.clarification_ratio is not None else settings.clarification_ratio
-        batches.append(Batch(first.id, tags, tuple(entries), size, max(1, share(size, settings.test_fraction)), ratio))
+        given = [e.plan.test_examples for e in entries if e.plan.test_examples is not None]
+        test_size = max(given) if given else max(1, share(size, settings.test_fraction))
+        batches.append(Batch(first.id, tags, tuple(entries), size, test_size, ratio))
     return batches

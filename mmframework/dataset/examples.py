@@ -16,7 +16,7 @@ classic entries only confirms.
 from __future__ import annotations
 
 import random
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, Literal
 
@@ -35,6 +35,7 @@ from mmframework.spec.mirrors import training_variations
 from mmframework.templating import render_string
 
 from .batches import Batch, PlanEntry, share
+from .noise import CommandNoise
 from .records import SELF_REFLECTION, Record
 from .states import StateSampler, freeze_state
 
@@ -51,12 +52,18 @@ REFLECTION_ANSWERS = ("1.0", "1.0", "0.0", "0.0", "0.5")
 
 
 class CommandDeck:
-    """Draws command variations evenly: every variation once, in shuffled order, then again."""
+    """Draws command variations evenly: every variation once, in shuffled order, then again.
 
-    def __init__(self, variations: Sequence[str], rng: random.Random) -> None:
+    With ``noise``, a drawn variation passes through it (training decks of a spec with ``dataset.augmentation``).
+    """
+
+    def __init__(
+        self, variations: Sequence[str], rng: random.Random, noise: Callable[[str], str] | None = None
+    ) -> None:
         self._variations = list(variations)
         self._rng = rng
         self._queue: list[str] = []
+        self._noise = noise
 
     def draw(self, *, avoid: str | None = None) -> str:
         """The next variation; one other than ``avoid`` when there is another."""
@@ -66,7 +73,7 @@ class CommandDeck:
         choice = self._queue.pop()
         if choice == avoid and len(self._variations) > 1:
             return self.draw(avoid=avoid)
-        return choice
+        return choice if self._noise is None else self._noise(choice)
 
 
 @dataclass(frozen=True)
@@ -96,6 +103,8 @@ class ExampleMaker:
         # One snapshot: a plugin may re-read its operations file at every call; the dataset uses one list.
         self.operations = available_operations(spec, host)
         self.train_variations = training_variations(spec)
+        enabled = spec.keyword_filters.enabled
+        self.keywords = sorted({k for ks in spec.keyword_filters.fields.values() for k in ks}) if enabled else []
 
     # ------------------------------------------------------------------ plan batches
 
@@ -124,8 +133,20 @@ class ExampleMaker:
     def _decks(self, batch: Batch, split: Split, rng: random.Random) -> dict[str, CommandDeck]:
         requests = sorted({e.plan.request for e in batch.entries})
         if split == "train":
-            return {r: CommandDeck(self.train_variations[r], rng) for r in requests}
+            return {r: CommandDeck(self.train_variations[r], rng, self._noise(rng)) for r in requests}
         return {r: CommandDeck(self.spec.dataset.requests[r].test, rng) for r in requests}
+
+    def _noise(self, rng: random.Random) -> CommandNoise | None:
+        """A noise stream of its own for one training deck (None without ``dataset.augmentation``).
+
+        Its seed is one draw of the batch's stream, taken only when noise is declared, so a spec without it
+        builds the records it always built.
+        """
+        settings = self.spec.dataset.augmentation
+        if settings is None:
+            return None
+        keywords = self.keywords if self.filtering is not False else ()
+        return CommandNoise(settings, keywords, random.Random(rng.getrandbits(64)))
 
     def _situation(self, entry: PlanEntry, decks: dict[str, CommandDeck], rng: random.Random) -> _Situation:
         k, state = self.draw_state(entry, rng)

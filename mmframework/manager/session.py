@@ -147,6 +147,7 @@ def _assemble(
         from mmframework.confidence.decision import policy_for
 
         folder = None
+        deciding = spec
         if spec.confidence.decision == "fitted":
             # A caller that loaded the model itself (the Zeno experiment): the fit and the novelty index of the
             # spec's cached model. A caller with another model folder passes ``policy`` and its planner's novelty.
@@ -156,7 +157,12 @@ def _assemble(
             folder = find_adapter(spec)
             if folder is not None and isinstance(planner, ModelPlanner) and planner.novelty is None:
                 planner.novelty = stored_novelty_index(folder, spec.vehicle.name)
-        policy = policy_for(spec, folder)
+        elif spec.confidence.novelty_limit == "fitted":
+            # A planner given without its model folder or policy has no novelty index the stored limit belongs
+            # to (its similarity is unknown): the thesis's CS rule decides alone.
+            unlimited = spec.confidence.model_copy(update={"novelty_limit": None})
+            deciding = spec.model_copy(update={"confidence": unlimited})
+        policy = policy_for(deciding, folder)
     executor: TaskRunner
     if runner is not None:
         executor = runner

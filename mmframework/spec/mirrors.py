@@ -21,9 +21,17 @@ if TYPE_CHECKING:
 
 
 def training_variations(spec: VehicleSpec) -> dict[str, tuple[str, ...]]:
-    """Every request group's train variations, the spec's own first, then the mirrored ones in order."""
-    variations = {name: list(group.train) for name, group in spec.dataset.requests.items()}
+    """Every request group's train variations: the spec's own, its ``phrasings``, then the mirrored ones in order.
+
+    A phrasing equal to a train or test variation is left out (the dataset file of phrasings is filtered for
+    that already; this keeps a hand-edited one honest).
+    """
     held_out = {_key(text) for group in spec.dataset.requests.values() for text in group.test}
+    variations: dict[str, list[str]] = {}
+    for name, group in spec.dataset.requests.items():
+        own = {_key(text) for text in group.train}
+        extra = [t for t in dict.fromkeys(spec.dataset.phrasings.get(name, ())) if _key(t) not in own | held_out]
+        variations[name] = [*group.train, *extra]
     for mirror in spec.dataset.mirrors:
         pairs = {**{b: a for a, b in mirror.requests.items()}, **mirror.requests}
         # Mirror the lists as they were before this mirror, so its output is not mirrored back.
@@ -37,6 +45,22 @@ def training_variations(spec: VehicleSpec) -> dict[str, tuple[str, ...]]:
                     variations[image].append(mirrored)
                     known.add(_key(mirrored))
     return {name: tuple(texts) for name, texts in variations.items()}
+
+
+def mirror_images(spec: VehicleSpec, request: str, text: str) -> list[tuple[str, str]]:
+    """What the spec's mirrors make of ``text`` written for ``request``: (request, text) pairs, in mirror order.
+
+    A later mirror also mirrors the earlier ones' output, as ``training_variations`` does.
+    """
+    images: list[tuple[str, str]] = []
+    current = [(request, text)]
+    for mirror in spec.dataset.mirrors:
+        pairs = {**{b: a for a, b in mirror.requests.items()}, **mirror.requests}
+        swap = WordSwap(mirror)
+        made = [(pairs[r], m) for r, t in current if r in pairs and (m := swap(t)) is not None]
+        images += made
+        current = current + made
+    return images
 
 
 class WordSwap:

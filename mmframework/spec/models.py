@@ -352,6 +352,14 @@ class DatasetPlan(StrictModel):
     examples: int | None = Field(
         None, ge=1, le=10_000, strict=True, description="Examples in this batch; null uses examples_per_batch."
     )
+    test_examples: int | None = Field(
+        None,
+        ge=1,
+        le=10_000,
+        strict=True,
+        description="Examples in this batch's test set; null uses its examples times test_fraction (a larger "
+        "training batch then keeps the test set it had).",
+    )
     clarification_ratio: float | None = Field(None, ge=0, le=1, description="Override of the batch ratio.")
 
 
@@ -374,6 +382,38 @@ class RequestMirror(StrictModel):
     unless: list[str] = Field(
         default_factory=list,
         description="Words that pin a phrasing to one request (a landmark in one quadrant): never mirrored.",
+    )
+
+
+class NoiseSpec(StrictModel):
+    """Noise the dataset builder adds to training commands, so that the model meets what operators type.
+
+    A keyword of the keyword filter is never edited: a typo there would change which memory the prompt shows
+    and teach a plan the prompt no longer supports (docs/training.md).
+    """
+
+    share: float = Field(
+        0.3, ge=0, le=1, allow_inf_nan=False, description="Share of training plan examples whose command gets noise."
+    )
+    typos: float = Field(
+        0.5, ge=0, le=1, allow_inf_nan=False, description="Chance that a noisy command gets one or two character typos."
+    )
+    casing: float = Field(
+        0.3,
+        ge=0,
+        le=1,
+        allow_inf_nan=False,
+        description="Chance that a noisy command is lower-, upper- or title-cased.",
+    )
+    punctuation: float = Field(
+        0.3, ge=0, le=1, allow_inf_nan=False, description="Chance that a noisy command loses or gains punctuation."
+    )
+    fillers: list[str] = Field(
+        default_factory=lambda: ["please", "ok", "uh", "now", "so", "hey", "quickly", "thanks"],
+        description="Words a noisy command may gain at its start or end; none may be a keyword-filter keyword.",
+    )
+    filler_chance: float = Field(
+        0.3, ge=0, le=1, allow_inf_nan=False, description="Chance that a noisy command gains a filler."
     )
 
 
@@ -426,6 +466,17 @@ class DatasetSpec(StrictModel):
         "output): train variations only; a mirrored text that is a test variation is dropped.",
     )
     plans: list[DatasetPlan] = Field(min_length=1, description="One entry per expected output plan.")
+    phrasings: dict[str, list[str]] = Field(
+        default_factory=dict,
+        description="More training phrasings per request group, kept apart from `requests` (writers' text filtered "
+        "against every held-out command by `mmframework.dataset.phrasings`, see `data.phrasings`): each group's "
+        "list joins its train variations, before mirrors.",
+    )
+    augmentation: NoiseSpec | None = Field(
+        None,
+        description="Noise added to a share of the training commands (typos, casing, punctuation, fillers), "
+        "deterministic per dataset seed; the validation and test splits stay as written. Null adds none.",
+    )
 
 
 # --------------------------------------------------------------------------- confidence
@@ -455,6 +506,31 @@ class ConfidenceSpec(StrictModel):
         "the logistic calibration of OC, SRC and novelty that `mmf calibrate` stored with the model, with its "
         "own threshold and novelty limit (docs/confidence.md).",
     )
+    novelty_limit: float | Literal["fitted"] | None = Field(
+        None,
+        description="Under the thesis scheme, the similarity to the nearest training command below which a request "
+        "is too unlike the training data to run without asking (docs/confidence.md): a number, or 'fitted' for the "
+        "limit `mmf train` fits on the in-domain requests of the development sets (novelty_share of them ask) and "
+        "stores with the model (`mmf calibrate VEHICLE --novelty-only` refits it); null decides nothing on "
+        "novelty, as the thesis. The fitted scheme uses its own fitted limit instead.",
+    )
+    novelty_share: float = Field(
+        0.02,
+        ge=0,
+        le=1,
+        allow_inf_nan=False,
+        description="With novelty_limit 'fitted': the share of the development sets' in-domain requests the limit "
+        "may send to clarification.",
+    )
+
+    @field_validator("novelty_limit")
+    @classmethod
+    def _limit_in_range(cls, value: float | str | None) -> float | str | None:
+        if isinstance(value, float) and not 0.0 <= value <= 1.0:
+            msg = f"a similarity limit lies between 0 and 1, got {value}"
+            raise ValueError(msg)
+        return value
+
     fit_on: str | None = Field(
         None,
         description="Development cases the fitted decision is fitted on by `mmf calibrate` and, with decision "
@@ -520,6 +596,31 @@ class DevSetSpec(StrictModel):
     )
 
 
+class PhrasingSourcesSpec(StrictModel):
+    """Writers' training phrasings: the folders they wrote, and the dataset file the filtered result goes to."""
+
+    file: str = Field(
+        description="The built dataset file (YAML with a `phrasings` mapping), relative to the spec; list it in "
+        "`data.dataset` too so that it is merged."
+    )
+    sources: list[str] = Field(
+        min_length=1,
+        description="Writers' folders, relative to the spec, in order: `<request group>.txt` files and an `ood/` "
+        "folder of requests the vehicle must refuse (any file names).",
+    )
+    out_of_domain: str = Field(
+        "out_of_domain", description="The request group the `ood/` files ask for (its plan is the skip tag)."
+    )
+    near_duplicate: float = Field(
+        0.95,
+        gt=0,
+        le=1,
+        allow_inf_nan=False,
+        description="A phrasing whose embedding similarity to a held-out command (test variation, development or "
+        "exam set) reaches this is dropped, as is one equal to any of them.",
+    )
+
+
 class DataFiles(StrictModel):
     """Files beside the spec that hold its data: the dataset's phrasings, the development and exam sets."""
 
@@ -541,6 +642,11 @@ class DataFiles(StrictModel):
         "line of trials. Nothing chooses on them: `mmf calibrate` and `confidence.fit_on` take development "
         "sets only (`mmf evaluate --exam-set NAME`).",
     )
+    phrasings: PhrasingSourcesSpec | None = Field(
+        None,
+        description="Writers' training phrasings and the dataset file `mmframework.dataset.phrasings` builds from "
+        "them (`benchmarks/build_phrasings.py`).",
+    )
     _spec_dir: Path | None = PrivateAttr(None)
 
     @model_validator(mode="after")
@@ -560,6 +666,11 @@ class DataFiles(StrictModel):
                 if not held_out.sources and not file.is_file():
                     what = "development" if section == "dev_sets" else "exam"
                     raise SpecError(f"{what} set file not found: {held_out.file}", field=f"data.{section}.{name}.file")
+            if self.phrasings is not None:
+                self.resolve(self.phrasings.file, field="data.phrasings.file")
+                for i, source in enumerate(self.phrasings.sources):
+                    if not self.resolve(source, field=f"data.phrasings.sources.{i}").is_dir():
+                        raise SpecError(f"not a folder: {source}", field=f"data.phrasings.sources.{i}")
         return self
 
     def held_out_sets(self) -> list[tuple[str, str, DevSetSpec]]:

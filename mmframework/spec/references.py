@@ -49,6 +49,7 @@ def check_references(spec: VehicleSpec) -> None:
         )
     _check_dataset(spec, fields)
     _check_dev_sets(spec)
+    _check_phrasings(spec)
     from .bounds import check_bounds
 
     check_bounds(spec)
@@ -145,6 +146,12 @@ def _check_dataset(spec: VehicleSpec, fields: list[str]) -> None:
 
 def _check_dev_sets(spec: VehicleSpec) -> None:
     groups = list(spec.dataset.requests)
+    if spec.confidence.novelty_limit == "fitted" and not spec.data.dev_sets:
+        raise SpecError(
+            "a fitted novelty limit needs development sets to fit on",
+            field="confidence.novelty_limit",
+            hint="name them under data.dev_sets, or give the limit as a number",
+        )
     for name in spec.data.exam_sets:
         if name in spec.data.dev_sets:
             raise SpecError(
@@ -155,6 +162,34 @@ def _check_dev_sets(spec: VehicleSpec) -> None:
             raise SpecError(
                 f"unknown request group {held_out.request!r} (known: {_known(groups)})",
                 field=f"data.{section}.{name}.request",
+            )
+
+
+def _check_phrasings(spec: VehicleSpec) -> None:
+    from .keywords import keyword_in
+
+    groups = list(spec.dataset.requests)
+    for name in spec.dataset.phrasings:
+        if name not in spec.dataset.requests:
+            raise SpecError(
+                f"unknown request group {name!r} (known: {_known(groups)})", field=f"dataset.phrasings.{name}"
+            )
+    recipe = spec.data.phrasings
+    if recipe is not None and recipe.out_of_domain not in spec.dataset.requests:
+        raise SpecError(
+            f"unknown request group {recipe.out_of_domain!r} (known: {_known(groups)})",
+            field="data.phrasings.out_of_domain",
+        )
+    noise = spec.dataset.augmentation
+    if noise is None or not spec.keyword_filters.enabled:
+        return
+    keywords = {k for words in spec.keyword_filters.fields.values() for k in words}
+    for i, filler in enumerate(noise.fillers):
+        hit = sorted(k for k in keywords if keyword_in(filler, k))
+        if hit:
+            raise SpecError(
+                f"filler {filler!r} holds the keyword {hit[0]!r}: it would change the memory the prompt shows",
+                field=f"dataset.augmentation.fillers.{i}",
             )
 
 

@@ -298,3 +298,49 @@ def test_train_fits_the_decision_when_the_spec_asks(mmf, tmp_path: Path) -> None
     assert "fitting the decision" in out and "dev.jsonl" in out
     code, out, _ = mmf("plan", str(spec), "surface", "--confidence", "--json")
     assert code == 0 and json.loads(out)["decision_scheme"] == "fitted"
+
+
+def test_a_novelty_limit_under_the_thesis_scheme_asks_before_novel_requests(mmf, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    data = yaml.safe_load(TOY_SPEC.read_text())
+    data["data"] = {"dev_sets": {"toy_dev": {"file": "dev/toy.jsonl"}}}
+    spec = tmp_path / "novel_toy.yaml"
+    spec.write_text(yaml.safe_dump(data))
+    (tmp_path / "dev").mkdir()
+    cases = [*TOY_DEV_CASES, {"command": "rise to the top", "expected": ["surface"]}]
+    _write_cases(tmp_path / "dev" / "toy.jsonl", cases)
+    assert mmf("train", str(spec))[0] == 0
+    code, out, err = mmf("calibrate", str(spec), "--novelty-only", "--novel-share", "0.4")
+    assert code == 0, err
+    # Two in-domain dev commands are training phrasings (similarity 1) and one is not: the limit is its
+    # similarity, which asks none of them (a request asks below the limit) and the joke, far from every command.
+    assert "share 40.0% of 3 in-domain development requests" in out
+    assert "asks: 0 of 3 in-domain, 1 of 1 out-of-domain requests" in out
+    limit = float(out.split("novelty limit ")[1].split()[0])
+    assert 0.2 < limit < 0.95
+    # The thesis scheme reads the stored limit when the spec says 'fitted': a training phrasing is not novel.
+    data["confidence"]["novelty_limit"] = "fitted"
+    spec.write_text(yaml.safe_dump(data))
+    code, out, _ = mmf("plan", str(spec), "surface", "--confidence", "--json")
+    plan = json.loads(out)
+    assert code == 0 and plan["similarity"] > 0.99 and "novel_request" not in {r["code"] for r in plan["reasons"]}
+    code, out, _ = mmf("evaluate", str(spec), "--test-file", str(tmp_path / "dev" / "toy.jsonl"), "--out", "r")
+    assert code == 0 and json.loads((tmp_path / "r" / "report.json").read_text())["decisions"]["policy"][
+        "novelty_limit"
+    ] == pytest.approx(limit, abs=1e-3)
+    for stored in (tmp_path / "cache").glob("*/novelty_limit.json"):
+        stored.unlink()
+    code, _, err = mmf("plan", str(spec), "surface", "--confidence")
+    assert code == 1 and "no fitted novelty limit in" in err and "mmf calibrate" in err and "--novelty-only" in err
+
+
+def test_train_fits_the_novelty_limit_when_the_spec_asks(mmf, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    data = yaml.safe_load(TOY_SPEC.read_text())
+    data["confidence"] |= {"novelty_limit": "fitted", "novelty_share": 0.5}
+    data["data"] = {"dev_sets": {"toy_dev": {"file": "dev/toy.jsonl"}}}
+    spec = tmp_path / "fitted_novelty_toy.yaml"
+    spec.write_text(yaml.safe_dump(data))
+    (tmp_path / "dev").mkdir()
+    _write_cases(tmp_path / "dev" / "toy.jsonl", TOY_DEV_CASES)
+    code, out, err = mmf("train", str(spec))
+    assert code == 0, err
+    assert "fitted on the development sets" in out and "novelty limit 1.000 (share 50.0% of 2 in-domain" in out

@@ -7,7 +7,14 @@ from pathlib import Path
 
 import pytest
 
-from mmframework.confidence.decision import DECISION_FILE, DecisionPolicy, FittedDecision, decide, policy_for
+from mmframework.confidence.decision import (
+    DECISION_FILE,
+    DecisionPolicy,
+    FittedDecision,
+    NoveltyLimit,
+    decide,
+    policy_for,
+)
 from mmframework.errors import MmfError
 from mmframework.plugins import make_host
 
@@ -74,6 +81,11 @@ def test_fitted_decision_round_trips_and_bad_files_are_one_line(tmp_path: Path) 
 
 def test_the_spec_selects_the_scheme(tmp_path: Path) -> None:
     spec = make_host().load_vehicle("rami_poc")
+    assert spec.confidence.novelty_limit == "fitted"  # the bundled default: the thesis scheme plus a fitted limit
+    with pytest.raises(MmfError, match=r"no fitted novelty limit in .*: run `mmf calibrate rami_poc --novelty-only`"):
+        policy_for(spec, tmp_path)
+    NoveltyLimit(0.45, 0.02, ("dev.jsonl",)).save(tmp_path)
+    assert policy_for(spec, tmp_path).novelty_limit == 0.45
     thesis = policy_for(spec, tmp_path)
     assert (thesis.scheme, thesis.beta, thesis.threshold) == ("thesis", 0.8, 50.0)
     assert thesis.confirm_tags == frozenset({"clear memory"})  # RAMI declares it
@@ -83,3 +95,16 @@ def test_the_spec_selects_the_scheme(tmp_path: Path) -> None:
     fitted(threshold=70.0, limit=0.4).save(tmp_path)
     chosen = policy_for(wanting, tmp_path)
     assert (chosen.scheme, chosen.threshold, chosen.novelty_limit) == ("fitted", 70.0, 0.4)
+
+
+def test_the_thesis_scheme_takes_the_spec_novelty_limit_and_without_one_is_the_thesis(tmp_path: Path) -> None:
+    spec = make_host().load_vehicle("rami_poc")
+    plain = spec.model_copy(update={"confidence": spec.confidence.model_copy(update={"novelty_limit": None})})
+    limited = spec.model_copy(update={"confidence": spec.confidence.model_copy(update={"novelty_limit": 0.5})})
+    assert policy_for(plain, tmp_path).novelty_limit is None
+    assert policy_for(limited, tmp_path).novelty_limit == 0.5
+    tags = ["surface"]
+    assert decide(tags, [], policy_for(plain, tmp_path), oc=100.0, src=100.0, similarity=0.2).action == "execute"
+    novel = decide(tags, [], policy_for(limited, tmp_path), oc=100.0, src=100.0, similarity=0.2)
+    assert novel.action == "clarify" and [r.code for r in novel.reasons] == ["novel_request"]
+    assert decide(tags, [], policy_for(limited, tmp_path), oc=100.0, src=100.0, similarity=0.5).action == "execute"

@@ -68,6 +68,10 @@ def test_mirrors_change_the_hash_only_when_declared(toy_spec: VehicleSpec) -> No
     # `data` only says which files the dataset was written in: never hashed.
     data = toy_spec.model_dump(mode="json", exclude={"confidence", "data"})
     del data["dataset"]["mirrors"]
+    del data["dataset"]["phrasings"]
+    del data["dataset"]["augmentation"]
+    for plan in data["dataset"]["plans"]:
+        del plan["test_examples"]
     del data["model"]["training"]["refit_with_validation"]
     del data["model"]["training"]["group_by_length"]
     data["model"]["generation"]["num_beams"] = 1  # retired, hashed with its one value

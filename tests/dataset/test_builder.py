@@ -215,3 +215,18 @@ def test_zeno_builds_with_its_missions_file_operations() -> None:
     for plan, answer in reflections:
         plans_by_answer.setdefault(answer, set()).add(plan)
     assert not plans_by_answer["0.0"] & plans_by_answer["0.5"]
+
+
+def test_a_larger_training_batch_keeps_its_test_examples(tmp_path: Path) -> None:
+    from mmframework.spec import load_spec
+
+    base = (Path(__file__).resolve().parents[1] / "spec" / "valid_base.yaml").read_text(encoding="utf-8")
+    spec_file = tmp_path / "vehicle.yaml"
+    spec_file.write_text(base.replace("      plan: [go]\n", "      plan: [go]\n      examples: 30\n"))
+    assert plan_batches(load_spec(spec_file))[0].test_size == 3  # examples times test_fraction 0.1
+    spec_file.write_text(
+        base.replace("      plan: [go]\n", "      plan: [go]\n      examples: 30\n      test_examples: 1\n")
+    )
+    spec = load_spec(spec_file)
+    assert (plan_batches(spec)[0].size, plan_batches(spec)[0].test_size) == (30, 1)
+    assert len(build_dataset(spec).test) == 1 and len(build_dataset(spec).train) + len(build_dataset(spec).val) > 30

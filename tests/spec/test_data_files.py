@@ -238,7 +238,7 @@ def test_a_plugin_name_error_in_a_data_file_names_that_file(tmp_path: Path) -> N
 @pytest.mark.parametrize("vehicle", ["rami_poc", "zeno_ros"])
 def test_bundled_specs_keep_the_domain_and_name_their_data_files(vehicle: str) -> None:
     spec = make_host().load_vehicle(vehicle)
-    assert spec.data.dataset == ["data/requests.yaml", "data/plans.yaml"]
+    assert spec.data.dataset == ["data/requests.yaml", "data/plans.yaml", "data/phrasings.yaml"]
     path = make_host().spec_path(vehicle)
     raw = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
     assert "requests" not in raw["dataset"] and "plans" not in raw["dataset"]
@@ -279,7 +279,9 @@ def test_bundled_specs_hash_and_build_as_their_one_file_form(vehicle: str, tmp_p
     host = make_host()
     split = host.load_vehicle(vehicle)
     one_file = tmp_path / "vehicle.yaml"
-    one_file.write_text(yaml.safe_dump(one_file_data(Path(host.spec_path(vehicle))), sort_keys=False), encoding="utf-8")
+    data = one_file_data(Path(host.spec_path(vehicle)))
+    data["confidence"].pop("novelty_limit")  # fitted on the development sets, which a one-file spec names none of
+    one_file.write_text(yaml.safe_dump(data, sort_keys=False), encoding="utf-8")
     whole = load_spec(one_file)
     assert whole.data.dataset == [] and whole.dataset == split.dataset
     assert spec_hash(whole) == spec_hash(split)

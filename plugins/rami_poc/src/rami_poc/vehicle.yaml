@@ -163,7 +163,12 @@ dataset:
 # The development sets are commands blind writers wrote (data/dev/README.md), built into test files by
 # `benchmarks/build_dev_sets.py`: they choose models and thresholds; the test split judges them.
 data:
-  dataset: [data/requests.yaml, data/plans.yaml]
+  dataset: [data/requests.yaml, data/plans.yaml, data/phrasings.yaml]
+  # Training phrasings of eight blind writers, one style each (data/phrasings/briefs/), filtered against every
+  # held-out command into data/phrasings.yaml by `benchmarks/build_phrasings.py`.
+  phrasings:
+    file: data/phrasings.yaml
+    sources: [data/phrasings/terse, data/phrasings/chatty, data/phrasings/indirect, data/phrasings/questions, data/phrasings/nonnative, data/phrasings/typos, data/phrasings/jargon, data/phrasings/polite]
   dev_sets:
     in_domain:
       file: data/dev/in_domain.jsonl
@@ -214,7 +219,10 @@ model:
 # Words the lexical paraphraser may swap. No keyword of the filter is ever replaced by a word outside its
 # field's keywords, or the paraphrased prompt would lose the context that decides the plan; the only
 # keyword with alternatives is `waypoint`, whose alternatives select the same field.
+# The thesis's CS rule, plus a novelty limit: a request less similar to every training command than all but
+# 2% of the development sets' in-domain requests asks before it runs (`mmf train` fits it; docs/confidence.md).
 confidence:
+  novelty_limit: fitted
   synonyms:
     waypoint: [target, goal, destination]
     reach: [go to, get to, navigate to]

@@ -167,7 +167,12 @@ dataset:
 # helpers who saw neither the train nor the test variations (data/dev/brief_hard_dev.md) and is kept as
 # written; hard_dev_ood is built from a blind writer's requests by `benchmarks/build_dev_sets.py`.
 data:
-  dataset: [data/requests.yaml, data/plans.yaml]
+  dataset: [data/requests.yaml, data/plans.yaml, data/phrasings.yaml]
+  # Training phrasings of eight blind writers, one style each (data/phrasings/briefs/), filtered against every
+  # held-out command into data/phrasings.yaml by `benchmarks/build_phrasings.py`.
+  phrasings:
+    file: data/phrasings.yaml
+    sources: [data/phrasings/terse, data/phrasings/chatty, data/phrasings/indirect, data/phrasings/questions, data/phrasings/nonnative, data/phrasings/typos, data/phrasings/jargon, data/phrasings/polite]
   dev_sets:
     hard_dev:
       file: data/dev/hard_dev.jsonl
@@ -218,7 +223,10 @@ model:
 
 # Words the lexical paraphraser may swap for the confidence variants. Directions, plan letters and colours
 # are never swapped: they decide the mission.
+# The thesis's CS rule, plus a novelty limit: a request less similar to every training command than all but
+# 2% of the development sets' in-domain requests asks before it runs (`mmf train` fits it; docs/confidence.md).
 confidence:
+  novelty_limit: fitted
   synonyms:
     survey: [scan, sweep, explore]
     go to: [reach, head to, navigate to]

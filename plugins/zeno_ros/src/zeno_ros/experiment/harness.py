@@ -125,12 +125,18 @@ def run_sessions(
     tasks: TaskList,
     logs: Path,
     progress: Progress = print,
+    *,
+    model_dir: Path | None = None,
 ) -> list[SessionResult]:
-    """Every session through the SLM manager, then the rule-based one, on worlds seeded by session number."""
+    """Every session through the SLM manager, then the rule-based one, on worlds seeded by session number.
+
+    ``model_dir`` is the folder of ``model``: its novelty index and stored decision make the manager decide as
+    the vehicle ships (None: the thesis's CS rule alone, for models without a folder).
+    """
     results: list[SessionResult] = []
     for seed, session in enumerate(sessions):
         folder = logs / session.name
-        slm = run_slm_session(host, spec, model, session, tasks, folder=folder / "slm", seed=seed)
+        slm = run_slm_session(host, spec, model, session, tasks, folder=folder / "slm", seed=seed, model_dir=model_dir)
         rule = run_rule_based_session(host, spec, session, tasks, folder=folder, seed=seed)
         results += [slm, rule]
         total = sum(s.feasible for s in slm.steps)
@@ -183,7 +189,7 @@ def run_experiment(
     # The logs replace the last run's only once the report is written: a failed run keeps the last ones, and
     # no old session log stays beside the new (the manager would keep each one, renamed).
     with replace_folder_atomic(out / SESSIONS_FOLDER) as logs:
-        results = run_sessions(host, spec, model, sessions, tasks, logs, progress)
+        results = run_sessions(host, spec, model, sessions, tasks, logs, progress, model_dir=Path(info["folder"]))
         inputs = ExperimentInputs(info, accuracy, time.perf_counter() - started, quick, per_set)
         md, _, _ = write_report(build_report(results, inputs), out)
     return md

@@ -145,16 +145,28 @@ def run_slm_session(
     *,
     folder: Path,
     seed: int,
+    model_dir: Path | None = None,
 ) -> SessionResult:
-    """Play ``session`` through the SLM mission manager (planner, confidence, dialogue, re-planning)."""
+    """Play ``session`` through the SLM mission manager (planner, confidence, dialogue, re-planning).
+
+    With ``model_dir`` (the model's folder) the manager decides as the vehicle ships: its novelty index and the
+    policy the spec selects for that folder.
+    """
+    from mmframework.confidence.decision import policy_for
+    from mmframework.confidence.novelty import NoveltyIndex
     from mmframework.manager.planning import ModelPlanner
     from mmframework.manager.session import open_manager
 
     from ..world import ZenoWorld
 
     operator = TaskOperator(session.operator)
-    planner = ModelPlanner(spec, host, model, seed=seed)
-    manager = open_manager(host, VEHICLE, session_dir=folder, planner=planner, operator=operator, seed=seed)
+    # A folder without a novelty index (a test's lookup model) leaves the thesis's CS rule to decide alone.
+    novelty = NoveltyIndex.load(model_dir) if model_dir is not None else None
+    planner = ModelPlanner(spec, host, model, seed=seed, novelty=novelty)
+    policy = policy_for(spec, model_dir) if novelty is not None else None
+    manager = open_manager(
+        host, VEHICLE, session_dir=folder, planner=planner, operator=operator, seed=seed, policy=policy
+    )
     decided = [time.perf_counter()]
     latencies: list[float] = []
     samples: list[PlanSample] = []
