@@ -153,6 +153,8 @@ dataset:
     - exactly, do it
     - affirmative
   # A memory state is only generated when it could happen in a mission.
+  # Typos, casing, punctuation and fillers on 30% of the training commands (never in a keyword).
+  augmentation: {share: 0.3}
   constraints:
     - pipeline_found or not damaged_pipe_found
     - damaged_pipe_found or not valve_closed
@@ -212,6 +214,7 @@ model:
   training:
     epochs: 7
     frozen_encoder_epochs: 5
+    group_by_length: true
   # RAMI's requests differ in meaning, which the pooled sentence embedding catches; the decoder reads
   # the command only through the summary and request slots (docs/training.md).
   backend_options: {hide_command_tokens: true, request_forcing: true}

@@ -1,3 +1,2824 @@
-# yaml-language-server: $schema=../../../../../schemas/dataset-file.schema.json
-# The writers' training phrasings, filtered (benchmarks/build_phrasings.py); none joins the dataset yet.
-phrasings: {}
+# Built by `benchmarks/build_phrasings.py` from the writers' folders that `data.phrasings.sources` names
+# (mmframework.dataset.phrasings): every phrasing equal or near (embedding similarity >= 0.95) to a test,
+# development or exam command is left out. Do not edit: change the writers' files and rebuild.
+phrasings:
+  reach_waypoint:
+  - go to waypoint
+  - waypoint rcvd, proceed
+  - nav to target pos
+  - head to destination ASAP
+  - move to goal pos
+  - transit to waypoint from UAV
+  - drone sent coordinates, go there
+  - proceed to target
+  - tgt coordinates in, steer there
+  - acquire waypoint, go
+  - waypoint, reach
+  - make for destination
+  - drive to goal
+  - get to coordinates from surface team
+  - run to waypoint now
+  - close on target position
+  - transit to destination
+  - steer for WP, waypoint from drone
+  - navigate to received coordinates
+  - reach goal ASAP
+  - Okay, so the drone just finished its pass over the lake and the guys on the shore say the coordinates came through clean, so please go to that waypoint now before the wind picks up again.
+  - Right, we had a bit of a mess with the radio earlier but the aerial drone finally sent the target position, so I need you to head over to it whenever you're ready.
+  - 'The UAV team is pretty proud of themselves today because their fix was spot on, so let''s not waste it: navigate to the goal coordinates they gave you.'
+  - It's getting a little choppy up here and Marco is complaining about his coffee, but anyway, the receiver has the destination for you, so make your way there please.
+  - I know you've been sitting idle for a while, sorry about that, the judges were arguing about something, but now you can proceed to the waypoint the surface team sent.
+  - Once the drone drops the coordinates on you, and it should be any second now judging by the beeping in the tent, I want you to travel straight to that spot.
+  - We're running about ten minutes behind schedule because of the sun glare on the screens, so please just move to the target location that came in from the air.
+  - Honestly the first run went badly because we never got the fix, but this time the waypoint has been received, so steer yourself towards it and let's see how you do.
+  - The judges just told us the drone uploaded the goal a moment ago, and Sara's fingers are crossed over here, so go ahead and get yourself over to that position.
+  - Before anything else happens, and before the rain that everyone's been predicting actually shows up, please transit to the destination coordinates that the UAV passed along.
+  - Alright, the aerial drone is hovering up there and it has beamed down a set of coordinates, so I'd like you to drive to that point as your first job.
+  - The surface crew says the target came through on the receiver with a good signal this time, which is a relief after yesterday, so please navigate there at your own pace.
+  - My supervisor is watching over my shoulder so let's make this look good, okay? Go and reach the waypoint that the drone sent you a minute ago.
+  - It's a lovely calm morning for once, the water looks like glass, and the UAV already gave us the destination, so just head out there and reach it for us.
+  - I've been told the receiver will pass you the goal position shortly, the guys are still fiddling with the antenna, and when it arrives please proceed to it directly.
+  - We tried this with the old firmware and it drifted all over the place, but I trust you now, so go to the coordinates you acquired from the drone.
+  - 'Quick one while the team sorts out the lunch order: the waypoint from the aerial vehicle should be sitting in your buffer, so make your way to it now.'
+  - Okay, so the plan, as far as I understand the scoring sheet anyway, is that you first pick up the target from the UAV and then travel there, so please do that.
+  - There's a small crowd watching from the pier, kids mostly, and they'd love to see you move, so let's start by heading to the destination the surface team gave you.
+  - Look, I know it sounds simple, but last year half the teams failed at this part, so please carefully navigate to the received goal coordinates and don't rush it.
+  - The drone has sent us a waypoint, and the next thing on the plan is you being there.
+  - Those coordinates from the UAV aren't going to visit themselves.
+  - We need you sitting on the target position the surface team just relayed.
+  - The receiver picked up a destination a minute ago; the plan is for you to head over.
+  - Goal coordinates are in, and I'd like you parked at that spot shortly.
+  - 'Next on the list: getting over to the waypoint the aerial drone is about to transmit.'
+  - The surface crew wants you at the goal they sent, so that's where the day is going.
+  - It would be great if you ended up at the target coordinates we just received.
+  - The destination is out there waiting, and nobody has made the trip yet.
+  - Once the UAV's waypoint lands in your inbox, the plan is to navigate straight to it.
+  - Our score depends on you arriving at the goal position the drone is sending.
+  - The coordinates came through from topside; time to make your way there.
+  - I'm hoping to see you transit to the target soon.
+  - The team upstairs relayed a destination and would love to see you travel to it.
+  - An acquired waypoint means nothing until you actually get there, so that's the job now.
+  - Word from the drone is that the target is ready for you to steer toward.
+  - We're still a long way off the destination point the receiver logged.
+  - 'First leg of today: acquiring the waypoint from the air and proceeding to it.'
+  - The judges are watching that goal point, and you're not on it yet.
+  - Somebody should be cruising over to those coordinates, and that somebody is you.
+  - Can you go to the waypoint the drone just sent?
+  - Could you head over to the target position from the UAV?
+  - Would you navigate to the received coordinates, please?
+  - Is it possible to proceed to the goal position the surface team passed on?
+  - Are you able to reach the destination the receiver gave you?
+  - How about making your way to the waypoint?
+  - Mind heading to those coordinates from the aerial drone?
+  - Can you get yourself to the target point?
+  - Could you please transit to the waypoint once the drone's coordinates come in?
+  - Would you mind travelling to the goal the UAV broadcast a moment ago?
+  - Can you steer toward the destination coordinates and stop there?
+  - Is it possible for you to move to the target location we just forwarded?
+  - Could you drive over to the waypoint?
+  - Are you able to navigate to the goal point sent from above?
+  - How about heading straight for the coordinates the drone is about to send?
+  - Can you reach the target?
+  - Would you go to the destination, please?
+  - Could you plot a course to the waypoint the receiver picked up and follow it?
+  - Mind getting over to the goal coordinates from the surface crew?
+  - Is it possible to cruise to the target position given by the aerial vehicle?
+  - Go to the target what the drone has send you.
+  - Robot, you must to reach the coordinates received from UAV.
+  - Navigate until the waypoint, please.
+  - Andare to destination, the one from surface team.
+  - Take you to the goal position who the receiver gave.
+  - Please arrive at waypoint, the coordinates are from the drone.
+  - Move yourself to the target position, rapidamente.
+  - Drive at the destination coordinates when you have them.
+  - Reach the goal.
+  - The drone send coordinates, you go there now.
+  - Bitte fahren to the waypoint from the aerial drone.
+  - Proceed in direction of the target received from the surface.
+  - You acquire the waypoint and after go to it.
+  - Head for the destination point that UAV is sending.
+  - Travel until the coordinates of the goal, is the first thing to do.
+  - Vamos, go at the target!
+  - Please to join the waypoint given by the receptor.
+  - Make the navigation to destination what team on surface send.
+  - Get yourself on the coordinates, those from the drone, ok?
+  - Robot reach target coordinate receive from UAV.
+  - go to teh waypoint the drone sent
+  - recieve coordinates from uav and go thre
+  - nav to target positon
+  - get the waypoint n drive ther
+  - head to destination drone gave u
+  - acquire goal from surface tem and go to it
+  - move twards the coordinates recevied
+  - wait for target from drone then goto it
+  - travel to waypoint pls
+  - proceed to destination coords sent by recever
+  - steer to goal positon now
+  - grab coordinates off the receiver and transit thre
+  - reach teh target
+  - sail over to waypoint uav gives yuo
+  - make ur way to destination from surfce team
+  - drive to the goal coordinates asap
+  - pick up target frm aerial drone n go to it
+  - navigate to recieved waypoint
+  - get to coordinates
+  - once drone sends target position head strait ther
+  - Acquire the waypoint from the UAV and transit to it.
+  - 'Waypoint nav: proceed to the received coordinates.'
+  - Vehicle, transit to the target coords as uplinked by the drone.
+  - Once the goal position comes in from the aerial asset, drive to it.
+  - Execute the waypoint leg to the destination the surface team sent.
+  - AUV, navigate to the waypoint.
+  - Go to the target.
+  - Run the nav leg to the coordinates provided by the receiver.
+  - 'Tasking: acquire target position from the UAV, then transit there.'
+  - Set course for the goal coordinates and close the distance.
+  - Platform to head for the destination fix once it comes in over the link.
+  - Fly the vehicle to the received waypoint, DVL-aided nav.
+  - Steer to the target coordinates pushed by the drone.
+  - Make way to the goal.
+  - 'Mission leg one: reach the destination waypoint.'
+  - Pick up the coords from the aerial drone and get yourself over to the target.
+  - Asset is cleared to proceed to the waypoint as soon as the UAV hands it off.
+  - Move to destination.
+  - Navigate to the goal position topside sent you, standard waypoint behaviour.
+  - Home in on the target coordinates from the receiver.
+  - Um, if it's not too much trouble, could you head over to the waypoint the drone just sent?
+  - Well, I guess whenever you're ready you could maybe go to the target coordinates from the UAV.
+  - Sorry, could we get you moving toward the destination the surface team received? Thanks in advance.
+  - I think we should probably navigate to the goal position now, if that's alright.
+  - Um, maybe proceed to the waypoint, please?
+  - When you get a chance, would you mind travelling to the coordinates the receiver picked up?
+  - Sorry to bother you, but could you make your way to the target? Thanks so much.
+  - Well, um, I suppose it would be nice if you reached the destination coordinates the drone is sending.
+  - If it's no trouble, perhaps just drive over to the goal, I think.
+  - Er, I hate to rush you, but could you sort of set course for the waypoint?
+  - Maybe, um, move to the target location once you've got it from the aerial drone? Thanks.
+  - I guess we'd like you to get yourself to the destination, if that's okay with you.
+  - Sorry, would it be possible to steer toward the coordinates we were given?
+  - Um, well, the UAV should be sending a waypoint soon, so maybe go there when it arrives?
+  - If you don't mind, I think you could probably head for the goal coordinates now. Thank you!
+  - Hmm, could you perhaps pilot yourself over to the target position? No rush.
+  - Sorry, I think we should probably transit to the waypoint, if it's not too much trouble.
+  - Well, whenever you're free, kindly go on to the destination the receiver got.
+  - Um, I guess just reach the goal, please, thanks in advance.
+  - If it's alright, maybe you could swim over to the target coordinates from the surface team?
+  cross_gate:
+  - cross gate
+  - gate, cross
+  - pass between yellow buoys
+  - go through gate
+  - transit gate ASAP
+  - thread between gate buoys
+  - shoot the gate
+  - punch through gate
+  - run gate now
+  - slip between two yellow buoys
+  - traverse gate
+  - get through gate
+  - gate pass, go
+  - drive between yellow buoys
+  - cross between buoys
+  - through gate, now
+  - steer thru buoy gate
+  - pass gate
+  - navigate through gate
+  - transit between gate floats
+  - The sun is right in the camera's face at this hour, I'm sorry about that, but we still need the points, so please pass through the gate between the two yellow buoys.
+  - Our team captain keeps saying this is the easy bit, which makes me nervous, but anyway, go ahead and cross the gate now and try to stay centered.
+  - So the two yellow buoys are bobbing around a bit because of the wind, nothing dramatic, and I'd like you to slip right between those floats and come out the other side of the gate.
+  - Last time you clipped one of the markers and the judges docked us points, so this time please thread carefully between the yellow buoys of the gate.
+  - It's pretty murky today after the storm last night, visibility isn't great, but do your best and drive through the buoy gate for us.
+  - 'Everybody on the boat is cheering for you, even the skeptical guy from mechanics, so let''s make them happy: go through the gate formed by those two yellow balls.'
+  - Okay, the judges just gave us the green light and the clock is running, so I need you to navigate between the pair of yellow buoys and get through the gate.
+  - I had a dream last night that you got stuck in the gate, which is silly, I know, but please prove me wrong and make it through between the buoys cleanly.
+  - We moved the start point a bit to the left this morning because of the currents, so keep that in mind and then cross between the two yellow gate buoys.
+  - The gate is the first scored element on the sheet and Lucia wants a good photo for the blog, so please transit through it, right between the yellow floats.
+  - I'm not going to pretend I understand the scoring rules fully, but I know passing the gate matters a lot, so go and get through it now.
+  - There's a bit of seaweed near the yellow buoys according to the divers, nothing that should bother you, so just sail through the gate between them.
+  - The rain has stopped finally and the surface is calm, perfect conditions really, so I'd like you to pass in between the two yellow markers of the gate right now.
+  - You did great on the practice run yesterday, honestly better than we expected, so let's repeat that and head through the buoy gate the same way.
+  - 'Right, the chief judge is holding the stopwatch and glaring at us, so no more delays: traverse the gate, going straight between its two yellow buoys.'
+  - 'My laptop battery is almost dead so I''ll keep this short-ish: go between the yellow buoys and cross that gate, that''s all for now.'
+  - Since the other teams have all managed it this morning, we can't be the ones who don't, so please swim through the gate marked by the two yellow floats.
+  - Okay so the buoys are about three meters apart, the organizers measured it, which should be plenty of room, so just pass through the gate between them.
+  - After all that waiting on the dock I'm glad we're finally in the water, so let's get moving and cross through the yellow buoy gate as your next task.
+  - The current is pushing slightly towards the east, according to the guys in the dinghy, so compensate for that and go right through the middle of the gate.
+  - The gate is next, and we only score it once you're on the other side.
+  - Those two yellow buoys mark the way through, and the plan is for you to slip between them.
+  - Nobody has passed the gate yet today.
+  - I'd really like to see you thread the gap between the yellow buoys.
+  - The course wants you through the gate before anything else happens.
+  - Getting past the gate's pair of yellow floats, right down the middle, is our next milestone.
+  - Time to make the transit through the buoy gate.
+  - We still haven't crossed between the two buoys, and that's worth points.
+  - The plan has you swimming through the gate, between the yellow markers, right about now.
+  - It would be good to end up on the far side of the gate.
+  - The yellow buoy pair is standing there waiting for someone to pass between them.
+  - The next leg of the run goes straight through the gate.
+  - Judges want a clean pass between the two buoys, so let's give them one.
+  - I'm hoping you'll traverse the gate soon.
+  - The gate between the yellow balls is still uncrossed.
+  - Our score sheet still shows the gate as not transited.
+  - The idea is to drive through the opening between the two yellow buoys next.
+  - Once you're through the gate we can move on with the rest of the course.
+  - Everyone topside is waiting to watch you go through the buoy gate.
+  - Crossing the gate is the only thing standing between us and the next task.
+  - Can you pass through the gate?
+  - Could you cross the gate between the two yellow buoys?
+  - Would you go through the buoy gate, please?
+  - Is it possible to slip between the two yellow floats of the gate?
+  - Are you able to thread the gap between the gate buoys?
+  - How about swimming through the yellow gate?
+  - Mind driving between the two buoys that form the gate?
+  - Can you traverse the gate and keep going on the other side?
+  - Could you make it through the gate, right between the yellow markers?
+  - Would you mind transiting the gate?
+  - Can you steer through the opening between the two yellow buoys?
+  - Is it possible for you to get across the gate without touching the buoys?
+  - Could you pass between the pair of yellow buoys?
+  - Are you able to go through the gate formed by the two yellow balls?
+  - How about crossing the buoy gate now?
+  - Can you run through the gate?
+  - Would you navigate through the gate, passing between both buoys?
+  - Mind squeezing through the gap between the two gate buoys?
+  - Could you cross over to the far side of the gate, going between the yellow buoys?
+  - Is it possible to pass the gate?
+  - Pass between the two yellow buoys of gate.
+  - Cross the gate, please.
+  - Go through of the gate with the yellow floats.
+  - Traverse the gate between the buoys yellow.
+  - You must to pass in the middle of the two buoys.
+  - Attraversare the gate now.
+  - Swim across the gate made by yellow balls.
+  - Go across of the gate.
+  - Pass the gate through the middle, por favor.
+  - Navigate between both yellow buoy and go to other side.
+  - Durch the gate fahren, between the two buoys.
+  - Make the crossing of the gate.
+  - Go in the middle of the buoys and pass to the other side.
+  - Transit the gate with the two yellow markers.
+  - Please passing the gate.
+  - Robot cross gate of buoys yellow.
+  - Enter in the gate and exit from other side.
+  - Go through the door made of two buoys.
+  - Thread between the yellow buoys, cross them.
+  - I want that you cross the gate between floats.
+  - pass thru the gate
+  - go between teh two yellow buoys
+  - cross gate pls
+  - swim through gate between yelow buoys
+  - drive betwen the buoys of gate
+  - transit the gate now
+  - traverse gate made of two yellow buoys
+  - get thru buoy gate
+  - go thrugh gate
+  - slip between two buoys and out other side
+  - run teh gate
+  - navigate acros gate between buoys
+  - pass between yelow buoys at gate
+  - cut through gate
+  - move thru middle of two buoys to other sde
+  - cross between the buoys
+  - make it thorugh the gate
+  - thread between yelow floats of gate
+  - go acros the gate n dont hit buoys
+  - do teh gate passage
+  - Transit through the gate.
+  - AUV, pass between the two yellow buoys.
+  - Execute the gate traverse between the yellow floats.
+  - Thread the needle between the gate buoys.
+  - Drive through the buoy gate on the centre line.
+  - 'Gate leg: cross between the markers of the gate.'
+  - Run the vehicle between the two yellow buoys and out the other side.
+  - Punch through the gate.
+  - Navigate the gate, keep equidistant from both buoys on the way through.
+  - Clear the gate by passing between its buoys.
+  - Platform to traverse the yellow-buoy gate.
+  - Go through the gate.
+  - Make the gate passage, in one side and out the other.
+  - Steer between the pair of yellow buoys to cross the gate line.
+  - 'Tasking: gate crossing.'
+  - Shoot the gap between the two buoys.
+  - Transit the gate mid-channel between the yellow balls.
+  - Vehicle, negotiate the gate.
+  - Pass the gate between the two yellow buoys without clipping either float.
+  - Cross the gate.
+  - Um, if it's not too much trouble, could you pass through the gate?
+  - Well, I guess maybe you could go between the two yellow buoys now?
+  - Sorry, could we get you to cross the gate, please? Thanks in advance.
+  - I think we should probably swim through the gap between the yellow floats of the gate.
+  - When you get a chance, would you mind driving through the buoy gate?
+  - Um, maybe thread your way between the two yellow buoys, if that's okay.
+  - Sorry to be a pain, but could you traverse the gate? Thank you.
+  - Well, er, I suppose it's time to get through the gate, if you're ready.
+  - If it's no bother, perhaps navigate between the pair of yellow buoys, I think.
+  - I hate to ask, but could you maybe go through the gate made by the two yellow balls?
+  - Um, could you possibly slip between the buoys of the gate? Thanks so much.
+  - I guess we'd like you to transit the gate now, if that's alright.
+  - Sorry, would it be possible to pass the gate by going right between its two buoys?
+  - Well, maybe just sail through the gate, whenever you feel like it.
+  - If you don't mind, I think you should probably cross between the yellow gate markers. Thank you!
+  - Hmm, could you perhaps head through the two-buoy gate? No rush at all.
+  - Um, sorry, I think we should probably make a run through the gate, if it's not too much trouble.
+  - Whenever you're free, kindly move through the opening between the yellow buoys.
+  - Um, go through the gate, please, I guess. Thanks in advance.
+  - If it's alright, maybe you could squeeze through between the two yellow buoys and come out the other side?
+  find_gate_buoys:
+  - find gate buoys, no cross
+  - locate yellow buoys
+  - spot gate buoys only
+  - gate buoys, locate
+  - search for gate, don't pass
+  - detect yellow buoys
+  - find gate, hold
+  - look for two yellow buoys
+  - pinpoint gate floats
+  - gate, find only
+  - get fix on gate buoys
+  - id gate buoys, stay put
+  - scan for gate buoy pair
+  - locate gate, do not cross
+  - find buoys of gate
+  - track down yellow buoys, no transit
+  - spot gate, hold short
+  - seek gate buoys
+  - hunt gate markers, don't cross
+  - find yellow balls of gate, hold
+  - Before we commit to anything, and the team is still arguing about the approach, just find the two yellow buoys of the gate for me, but don't go through it yet.
+  - I'd like to know where the gate actually is, since the organizers moved it this morning, so please locate its yellow buoys and stay on this side of them.
+  - 'The water is a bit cloudy today so I''m curious whether your camera can even see them: spot the yellow gate buoys, and hold off on crossing for now.'
+  - We just want a fix on the gate, nothing more, because the judges haven't opened that part of the run, so detect the two yellow floats without passing between them.
+  - Our navigator Paolo is drawing a map on a napkin, bless him, and he needs the gate position, so pinpoint the two yellow buoys but don't cross.
+  - Honestly I don't trust the GPS notes we were given, so please look for the yellow buoys that make up the gate and just report where they are, no crossing.
+  - The wind has pushed the markers around a little overnight, I think, so could you search for the yellow buoys of the gate and only locate them, not go through?
+  - 'Just a reconnaissance step for now, since we''re waiting for permission to attempt the crossing: identify where the gate''s yellow balls are sitting and stop there.'
+  - I'm told the gate is somewhere to the north of the start, which isn't very precise, so track down those two yellow buoys but leave the crossing for later.
+  - For the first part of this run, and this is important for scoring, we only need you to find the gate buoys, the yellow ones, without actually crossing the gate.
+  - The film crew wants a shot of you approaching the gate without going through, weird request, I know, so please locate the two yellow buoys and hang back.
+  - We're testing the new vision filter today, the one Anna tuned all night, so detect the yellow buoys forming the gate and do not pass through them.
+  - Since last time you sailed through the wrong pair of floats, let's be careful and first just find the yellow gate buoys, only finding them, nothing else.
+  - 'The organizers said we get partial credit for locating the gate, so let''s bank those points first: spot the two yellow markers of the gate and don''t cross yet.'
+  - 'It''s freezing on the boat and everyone''s hands are numb, but let''s keep going: search the water for the gate''s yellow buoys and just mark their position, no crossing.'
+  - I want to double check the gate is where the map says before we try anything fancy, so please pinpoint the two yellow gate floats and stay put afterwards.
+  - You don't need to go through anything yet, relax, just figure out where the two yellow buoys of the gate are and let me know when you've got them.
+  - 'Okay, one thing at a time, the judges are slow today: locate the pair of yellow buoys that form the gate, and keep clear of the gap between them.'
+  - The team wants the gate buoys in your memory before lunch, so look around and find those two yellow balls, but please don't actually cross between them.
+  - Because the current is strong near the gate, we'd rather not risk the passage right now, so just detect and locate the yellow buoys of the gate for us.
+  - We don't know where the two yellow gate buoys are yet; finding them is all I need for now, no crossing.
+  - Before anyone thinks about passing through, I just want the gate buoys located.
+  - The plan is to spot the yellow buoys of the gate and hold off on going through.
+  - It would help to know where the gate's buoys sit, without you crossing it yet.
+  - Step one is only pinpointing the pair of yellow buoys; the pass can wait.
+  - Nobody has located the gate's yellow floats yet, and that's all I'm after for the moment, not the crossing.
+  - I'd like eyes on the two yellow buoys of the gate, nothing more than that.
+  - Right now the aim is just detecting the gate markers, not swimming between them.
+  - The surface team wants the yellow buoys identified first, with you staying on this side of the gate.
+  - Searching out the gate's yellow buoys is the job; going through them is not.
+  - I'm hoping you can track down both buoys of the gate and stop there.
+  - The judges only want the gate buoys found at this stage, not passed.
+  - Locating the two yellow balls of the gate is the task for now, so no crossing.
+  - All we need is the position of the gate buoys; the crossing stays off the plan.
+  - It's time to find out where those yellow buoys are, without heading through the gate.
+  - The next bit is just spotting the gate; passing it comes another day.
+  - We'd like the two buoys of the gate found, with you keeping clear of the gap between them.
+  - Scouting for the gate buoys is the plan; the transit comes later.
+  - Nobody knows where the yellow gate buoys ended up, so finding them is enough today.
+  - Can you find the two yellow buoys of the gate, without crossing it?
+  - Could you locate the gate buoys but stay on this side?
+  - Would you spot the yellow buoys that mark the gate, just spot them, no crossing?
+  - Is it possible to detect the gate buoys only?
+  - Are you able to search for the two yellow floats of the gate without passing through?
+  - How about looking for the gate's buoys, just to know where they are?
+  - Mind pinpointing the two yellow buoys of the gate, with no need to cross?
+  - Can you identify where the gate buoys are and hold off on crossing?
+  - Could you track down the yellow gate buoys, just find them?
+  - Would you mind locating the gate without going through it?
+  - Can you just find the gate?
+  - Is it possible for you to scan for the two yellow balls of the gate, nothing more?
+  - Are you able to seek out the gate buoys and stop once you have them?
+  - Could you find out where the two yellow gate markers are, without crossing?
+  - How about locating both buoys of the gate first, no crossing yet?
+  - Can you get a fix on the gate buoys without passing between them?
+  - Would you look around for the yellow buoys of the gate and only find them?
+  - Mind searching for the gate and its two buoys, but not going through?
+  - Could you detect the pair of yellow buoys at the gate, only detect them?
+  - Is it possible to locate the yellow gate floats while staying clear of the gap?
+  - Find the two yellow buoys of the gate but don't pass it.
+  - Only locate the gate buoys, no crossing.
+  - Search the yellow buoys of gate, not go through.
+  - Cercare the buoys of the gate, solo trovare.
+  - Where are the gate buoys? Find them, no cross.
+  - Detect the two yellow floats of the gate, stay before it.
+  - Localize the gate, but you don't cross it yet.
+  - Spot the buoys yellow of gate and wait, no pass.
+  - Look for the gate's buoys only.
+  - Identify where is the gate, not passing please.
+  - Individuate the two yellow balls of the gate, without to cross.
+  - Suchen the buoys from the gate, nur finden, nicht durchfahren.
+  - Discover the position of the gate buoys.
+  - Make the localization of the yellow buoys, gate not to cross.
+  - Encontrar the buoys of gate, only this.
+  - Track down the gate, not go inside.
+  - Find gate buoys.
+  - Please to search where the two buoy of the gate are, without passing.
+  - Recognize the yellow markers of the gate, but stay this side.
+  - Seek the buoys for the gate and stop when you see them.
+  - find the two yellow buoys of gate dont cross
+  - locate gate buoys only
+  - look for yelow buoys but dont pass thru gate
+  - spot the gate no crossing
+  - detect two buoys of the gate just find em
+  - search for gate buoys dont go through yet
+  - find where yellow buoys of gate are and stay
+  - identify gate markers only no crosing
+  - just locate gate stay before it
+  - scan for two yelow balls of gate dont cross
+  - pinpoint yellow buoys at gate onyl
+  - track down the gate buoys only locate
+  - find gate but do not pass
+  - seek buoys that make gate dont go thru
+  - look for gate just find it dont go in
+  - get a fix on two buoys of the gate no passing
+  - locate teh yellow floats of gate stop there
+  - find buoys of gate only
+  - search the gate yelow bouys only find no cross
+  - spot two buoys marking gate hold befor crossing
+  - Locate the gate buoys, do not transit the gate.
+  - Detect the two yellow buoys of the gate and hold position, no crossing.
+  - Just find the gate, don't go through it.
+  - AUV, acquire the yellow buoys marking the gate; crossing not authorised.
+  - Localise both gate buoys only.
+  - Search for the gate and report a fix on its buoys, stay on this side.
+  - Get eyes on the yellow buoys of the gate, no traverse.
+  - Find the gate buoys.
+  - Spot the gate floats and stop there.
+  - Run a detection pass for the gate's yellow markers only, hold short of the gate.
+  - Pinpoint where the gate is, nothing more.
+  - Identify the pair of yellow buoys that form the gate; do not pass between them.
+  - Sight the gate but hold short.
+  - 'Tasking: gate buoy localisation, no crossing.'
+  - Vehicle, look for the two yellow buoys of the gate and stay clear of the gap.
+  - Locate gate.
+  - Find out where the gate buoys sit, we'll call the crossing later.
+  - Seek out the yellow balls of the gate, identify only.
+  - Acquire a visual on the gate and hold station short of it.
+  - Detect the gate's two yellow buoys and loiter, no passage.
+  - Um, could you maybe just locate the two yellow buoys of the gate, but not go through yet?
+  - Well, I guess for now just find the gate buoys, please, no need to cross.
+  - Sorry, could we have you spot the yellow buoys that make up the gate? Don't pass it just yet, thanks.
+  - I think we should probably detect the gate's two buoys first, only detect them, if that's okay.
+  - When you get a chance, would you mind searching for the yellow gate buoys without crossing?
+  - Um, maybe look for the gate, just find it, please, and hold off on going through.
+  - If it's not too much trouble, could you pinpoint where the two yellow floats of the gate are? No crossing yet.
+  - Well, er, perhaps identify the buoys of the gate, and stay on this side of it.
+  - Sorry to bother you, I'd just like you to find the two yellow buoys, not go between them.
+  - I hate to ask, but could you sort of scout out the gate buoys? Only scouting, thanks.
+  - Um, if you could track down the yellow buoys of the gate, that would be great, no need to pass through.
+  - I guess we'd like you to seek out the gate and its buoys, but stop short of crossing.
+  - Sorry, would it be possible to localize the two buoys marking the gate? Crossing can wait.
+  - Well, maybe just get eyes on the yellow gate buoys for now, without going through, if you don't mind.
+  - If you don't mind, I think you should probably locate the gate only, not pass it. Thank you!
+  - Hmm, could you perhaps find where the yellow buoys of the gate sit, without going between them?
+  - Um, sorry, could you just figure out where the gate is, buoys and all, and not cross it yet?
+  - Whenever you're free, kindly detect the pair of yellow buoys forming the gate, just detect.
+  - Um, find the gate buoys, please, only find them. Thanks in advance.
+  - If it's alright, maybe you could hunt for the two yellow buoys of the gate and leave the crossing for later?
+  generic_survey:
+  - generic survey
+  - survey surroundings
+  - quick look-around
+  - scan surroundings for objects
+  - recon surroundings
+  - check around for potential buoys
+  - detect interesting objects nearby
+  - survey, go
+  - 360 scan, spot objects
+  - look-see around, report contacts
+  - scout vicinity
+  - generic sweep, no mapping
+  - eyes around for potential buoys
+  - run general survey
+  - search surroundings, objects of interest
+  - patrol around, detect objects
+  - survey for possible buoys, no reaction
+  - general look around now
+  - explore surroundings
+  - We have no idea what's out there beyond the start line, the map the organizers gave us is pretty vague, so just do a generic survey of your surroundings and detect anything interesting.
+  - The sun just came out and the water looks clearer, so it's a good moment to take a look around you and see whether there are any interesting objects nearby.
+  - Before we decide anything else, and Giulia insists we decide carefully, please scan the surroundings for potential buoys, only detecting them, no mapping or anything.
+  - I'm a bit blind from up here with this glare on the monitor, so could you sweep around yourself and tell me what interesting objects you pick up?
+  - The organizers hinted there might be a few extra objects scattered around the course this year, so do a general look-around and detect whatever potential buoys show up.
+  - Nothing urgent right now, the judges are on a coffee break, so just have a general look at your surroundings and spot any interesting things, no need to react to them.
+  - 'We lost the previous log when the laptop crashed, sadly, so let''s start fresh: survey the surroundings generically and detect any candidate objects around you.'
+  - Marco bet me a pizza that there's nothing out there, so please prove him wrong and run a generic survey around you to find potential buoys.
+  - It's pretty calm and quiet down there I imagine, unlike the boat, which is chaos, so take a slow look around and detect anything that could be interesting.
+  - Since we're new to this lake and nobody has dived here before, I'd like you to explore your immediate surroundings and flag any interesting objects you come across.
+  - The drone team is busy with their own stuff for a while, so in the meantime do a quick reconnaissance of the surroundings and detect potential buoys, nothing more.
+  - I just want a first impression of the place, a simple overview, so check out what's around you and note any interesting objects you can see.
+  - Okay, so before the real tasks begin, and before the weather turns, please perform a general survey of the surroundings to detect possible buoys or other interesting stuff.
+  - My boss wants to know what the neighbourhood looks like down there, her words, so just scan around you and detect whatever objects stand out.
+  - The visibility report from this morning was decent, about four meters, so it's worth doing a generic look-around now to spot any potential buoys nearby.
+  - Let's not go anywhere specific yet, I'm still reading the rulebook, so just survey what's around you and detect interesting objects without reacting to them.
+  - I have a feeling there's more down there than we were told, call it a hunch, so please sweep your surroundings and pick out any candidate buoys.
+  - 'The kids visiting the tent want to know what the robot can see, so let''s give them something: look around generally and detect any interesting objects.'
+  - We've got a bit of spare time in the slot, maybe five minutes, so use it to do a generic survey around yourself and spot potential buoys.
+  - Honestly I'm just curious at this point, the official tasks can wait a moment, so take a general look at the surroundings and see what interesting objects turn up.
+  - We have no idea what's around you yet; a general look-around would tell us.
+  - Nobody has scanned the surroundings for interesting objects so far.
+  - The plan is a quick survey of the neighbourhood to see whether anything worth noting shows up.
+  - I'd like to know what's out there around you, just detection, no follow-up moves.
+  - It's time to sweep the surroundings for potential buoys, without mapping anything.
+  - Before we commit to anything, a generic survey of the vicinity would be useful.
+  - The team wants a plain scan of what's nearby to pick up any interesting objects.
+  - We're blind down there, so a look around for candidate objects is the next step.
+  - Somebody should check the surroundings for anything interesting, and that's you.
+  - A broad survey of your environment is what the plan calls for now, detection only.
+  - I'm hoping you'll scout the surroundings and flag any possible buoys, no reaction needed.
+  - We'd love to learn which interesting objects lie around you, and a general survey would tell us.
+  - The surroundings haven't been surveyed at all yet.
+  - Detecting what's in the neighbourhood comes first, with nothing more than a look-around.
+  - It would be nice to have a survey of the surroundings before anything else.
+  - The next item is simply looking around for anything that might be a buoy.
+  - We need to know what's nearby, so a generic sweep for objects of interest is next.
+  - Topside is curious about what surrounds you, so a survey is in order.
+  - Nobody has done the general scan of the environment yet, and it's on the list.
+  - The plan right now is a plain survey around you to spot interesting things.
+  - Can you do a generic survey of the surroundings?
+  - Could you look around and detect any interesting objects?
+  - Would you scan your surroundings for potential buoys?
+  - Is it possible to sweep the surroundings for anything interesting?
+  - Are you able to run a quick survey to spot interesting objects nearby?
+  - How about a look-around to see what objects are out there?
+  - Mind scouting the surroundings for possible buoys, no mapping?
+  - Can you have a general look around you?
+  - Could you explore the nearby waters and flag interesting objects?
+  - Would you do a 360 scan of the surroundings and detect what's there?
+  - Is it possible for you to survey around and pick up any candidate objects?
+  - Are you able to search the surroundings for potential buoys, just detect them?
+  - Can you perform a generic survey?
+  - Could you take a broad look around for objects of interest?
+  - How about surveying the environment to find interesting objects?
+  - Mind doing a general sweep around to detect possible buoys?
+  - Would you mind scanning around you for anything that could be a buoy, without verifying them?
+  - Can you check your surroundings for interesting objects?
+  - Is it possible to do a quick reconnaissance of the surroundings?
+  - Could you look about and detect any potential buoys, nothing more?
+  - Make a generic survey of the surroundings.
+  - Look around you for interesting objects.
+  - Do a tour of look around and just detect potential buoys, nothing else.
+  - Explore the environment and detect interesting things.
+  - Guardare around, what objects there are?
+  - Scan the zone around you, only detection, no mapping.
+  - Perform a general survey, please.
+  - Make the panoramic of surroundings to detect objects.
+  - Survey generic of what is around.
+  - Observe around of you for possible objects.
+  - Give a look around, cerca oggetti interessanti.
+  - Do the exploration of the surroundings, no reaction to objects.
+  - Inspect the environment around, in general.
+  - Rundum schauen for interesting objects.
+  - Check around the robot, detect the potential things.
+  - Sweep around you with the sensors, generic.
+  - Hacer una survey general, look the surroundings.
+  - You make a look around and tell me interesting objects you detect.
+  - Generic survey.
+  - Go and watch around for see if are interesting objects.
+  - do generic survey
+  - look around for intresting objects
+  - scan surroundings for potential buoys no mapping
+  - have a look aroud
+  - sweep surrondings detect objects
+  - check whats around yuo
+  - run a generic survey of surroundigns
+  - scout around for interesting stuf
+  - search surroundings for possible buoys just detect
+  - do a quick lookaround
+  - explore surroundings find objects of intrest
+  - perform genric survey detect potential buoys
+  - scan arround
+  - inspect surroundings for anything interestng
+  - poke around see whats nearby
+  - general survey pls
+  - look round find potential objects dont map anythng
+  - surveil the enviroment for intersting objects
+  - do 360 scan of surroundings for objcts
+  - survey surroundings detect stuff only
+  - Run a generic survey of the surroundings.
+  - Execute a look-around and flag any objects of interest.
+  - AUV, do a 360 scan for potential buoys, no mapping.
+  - Perform a generic sweep to detect contacts.
+  - Look around.
+  - Survey the surroundings and log any interesting objects, detection only.
+  - Scan the vicinity for candidate buoys, no reaction required.
+  - Do a quick recon of the local environment.
+  - Initiate the generic survey behaviour.
+  - Vehicle, check out your surroundings for anything interesting.
+  - Spin up the general survey and report detections, no mapping.
+  - Lawnmower the neighbourhood for objects of interest, detect only.
+  - Have a look around for possible buoys.
+  - 'Tasking: generic survey, detection only.'
+  - Take a panoramic scan of the surroundings and pick out any interesting objects.
+  - Do an environment survey to spot contacts worth a closer look later.
+  - Perform a general reconnaissance of your surroundings.
+  - Scout the surroundings for interesting objects, don't react to them.
+  - Sweep around the vehicle and report any potential buoys you pick up.
+  - Generic survey, go.
+  - Um, if it's not too much trouble, could you do a quick look around to see if there's anything interesting?
+  - Well, I guess maybe run a generic survey of the surroundings, please?
+  - Sorry, could we have you scan around you for interesting objects? Just a scan, no mapping.
+  - I think we should probably survey the surroundings and detect any potential buoys, nothing more.
+  - When you get a chance, would you mind having a look around for objects of interest?
+  - Um, maybe sweep the surroundings for anything that looks like a possible buoy? Just detect, thanks.
+  - Sorry to bother you, but could you perform a general survey around yourself?
+  - Well, er, perhaps just check your surroundings for interesting stuff, if you're free.
+  - If it's no bother, could you scout around a bit and see what interesting objects you can detect?
+  - I hate to ask, but could you do a general sweep of the environment? Just looking, no reacting.
+  - Um, could you possibly explore the surroundings a little to spot potential buoys? Thanks so much.
+  - I guess we'd like a generic survey now, if that's alright with you.
+  - Sorry, would it be possible to do a full 360 look around to detect interesting objects?
+  - Well, maybe just survey what's around you, whenever you feel like it.
+  - If you don't mind, I think you should probably scan your surroundings for possible buoys, detection only. Thank you!
+  - Hmm, could you perhaps take a look around the neighbourhood for interesting things? No rush.
+  - Um, sorry, I think we should probably inspect the surroundings in general, just to see what's there.
+  - Whenever you're free, kindly carry out a generic survey to find objects of interest.
+  - Um, look around, please, I guess. Just a general survey. Thanks in advance.
+  - If it's alright, maybe you could do a quick reconnaissance of the surroundings and detect whatever interesting objects are out there, without mapping anything?
+  map_buoy_area:
+  - map buoy area
+  - buoy area, map
+  - map area, verify buoys
+  - verify potential buoys in area, react each
+  - chart buoy area
+  - map buoy area, do moves
+  - check each buoy in area, react
+  - buoy field, map it
+  - work buoy area
+  - do buoy area mapping
+  - map floats area
+  - confirm potential buoys, move each
+  - process buoy area
+  - plot buoy area, verify each
+  - map area
+  - buoy area run, react each
+  - verify all buoys, do moves
+  - 'buoy area: verify + react'
+  - inspect each candidate buoy, act
+  - handle buoy area
+  - The survey earlier picked up a handful of potential buoys, and the judges want them handled properly, so please map the buoy area, verifying each one and performing the right move.
+  - Okay, we know there are several candidate buoys out there, Lucia counted five on the screen, so chart the buoy area and react to each of them as required.
+  - 'This is the part of the course that gave us trouble last year, so go carefully: map the area with the potential buoys and verify each one in turn.'
+  - The weather is holding for now, which is lucky, so let's use it to work through the buoy area, checking every possible buoy and doing the move it needs.
+  - I've been told that every buoy in that zone needs to be confirmed and then responded to, so please map the buoy area fully and handle each one.
+  - Since your look-around flagged some interesting objects, now is the time to go into the buoy area, verify them one by one and carry out the move for each.
+  - The organizers said the buoy field is worth a lot of points today, so please map it thoroughly, confirm each potential buoy and react accordingly.
+  - The divers dropped some extra floats in the buoy area this morning, I saw them do it, so chart that area and check each potential buoy, performing the associated move.
+  - 'Right, the team thinks your detections were good, so follow up on them: map out the buoy area, verify the candidates and do whatever each buoy requires.'
+  - I'm sure some of those potential buoys are false alarms, maybe reflections, so please verify each one while mapping the area and then perform the move for the real ones.
+  - It's getting windy up here and the boat is rocking, but you're nice and calm down there, so go ahead and map the buoy area and react to every buoy you confirm.
+  - Sara wants a proper map of the buoys for the report, and the judges want the reactions, so go over and map the buoy area, verifying and handling each buoy.
+  - We've got about ten minutes left in the slot, which should be enough, so please do the buoy area mapping now, checking each potential buoy and responding to it.
+  - After the gate comes the buoy zone, according to our plan anyway, so please map that area, confirm each buoy and perform the move for it.
+  - The judges are watching this part closely because it's new this year, so map the whole area of potential buoys and verify each of them, reacting as you go.
+  - 'I keep thinking about that weird reflection we saw earlier, so let''s settle it: map the buoy area, verify every candidate buoy and do the proper move.'
+  - Honestly this is the task I'm most excited about, don't tell the others, so please chart the buoy area systematically, verifying each buoy and performing its move.
+  - 'The potential buoys from the detection step are still in your memory, I hope, so go back over them: map the area, check each one and react to it.'
+  - 'Our strategy meeting ran long, sorry, but the decision is made: map the buoy area now, verifying each possible buoy and doing the required manoeuvre.'
+  - 'Everybody''s a bit tired after the long morning, but we''re close, so please handle the buoy area: chart it, verify all the potential buoys and perform each move.'
+  - The buoy area still needs mapping, with every potential buoy verified and handled.
+  - Nobody has charted the area with the possible buoys yet.
+  - The plan is to go through the buoy area, confirm each candidate, and do the move for it.
+  - I'd like the area of potential buoys mapped, each one checked and reacted to.
+  - The candidate buoys out there haven't been verified yet, and each one needs its manoeuvre.
+  - 'It''s time to work the buoy field: every possible buoy verified and responded to.'
+  - We need a map of the buoy area before the day is out.
+  - Those potential buoys are all unconfirmed, and the mapping run over their area is next.
+  - The judges expect the buoy zone mapped, with a reaction at each confirmed float.
+  - Verifying the suspected buoys in that area, one by one, is what comes next.
+  - The area with the interesting objects still has to be mapped and each object dealt with.
+  - I'm hoping to see the buoy area fully mapped soon.
+  - Every possible buoy in the area still needs a visit, a confirmation and its move.
+  - We haven't mapped the buoy area yet, and it's worth a lot of points.
+  - The next leg is charting the area and checking each candidate buoy.
+  - Somebody has to confirm the floats in the buoy area and react to each, and that's you.
+  - The buoy area map is still blank.
+  - It would be great to get the area mapped, with each potential buoy verified and acted on.
+  - Topside wants the possible buoys in the area confirmed and each given its response.
+  - Mapping the buoy area properly is the next item on the plan.
+  - Can you map the buoy area?
+  - Would you verify every potential buoy in the area and do the move for it?
+  - Is it possible to chart the buoy area, checking each possible buoy?
+  - Are you able to go over the buoy area and respond to each buoy you confirm?
+  - How about mapping the buoys in the area?
+  - Mind working through the buoy area, verifying each candidate and reacting?
+  - Can you build a map of the buoy area and confirm each float?
+  - Could you do the buoy area mapping?
+  - Would you mind checking each potential buoy in the area and performing its manoeuvre?
+  - Is it possible for you to map out the area where the possible buoys are?
+  - Are you able to visit each potential buoy in the area, verify it and react?
+  - Can you handle the buoy area, verifying and reacting to every buoy?
+  - Could you chart the buoys in the buoy field and react to each?
+  - How about verifying the potential buoys of the area one by one and reacting?
+  - Mind mapping the area with the floats?
+  - Would you sweep through the buoy area, confirming each buoy and doing its move?
+  - Can you confirm the candidate buoys in the area and carry out the action for each?
+  - Is it possible to map the buoy area now?
+  - Could you go buoy by buoy through the area, verifying and reacting?
+  - Map the buoy area and verify every potential buoy.
+  - Make the mapping of the area with the buoys.
+  - Cartografare the buoy area, check each buoy and react.
+  - Verify the potential buoys of the area and do the move for each one.
+  - Do the map of the zone of buoys, each one verify.
+  - Please to map the area where are the possible buoys.
+  - Control all the buoys in the area and make the manoeuvre for every one.
+  - Mapping buoy area.
+  - Go in the area of buoys and confirm each, then react.
+  - Kartieren the buoy area bitte.
+  - Chart the area of floats, verify each float.
+  - Map the buoys area, with reaction to every buoy.
+  - Cartographier the area with potential buoys, verify them one by one.
+  - Make the map of buoy zone and do the action for each buoy.
+  - Build the map of the area, the buoys are to verify.
+  - Verify all potential buoy in that area, for each one perform the move.
+  - Mapear el area de buoys, please.
+  - You go map the buoy area, every buoy check and move.
+  - Explore and map of the area, confirm the candidate buoys.
+  - Register on map all buoys of the area and react at each.
+  - map teh buoy area
+  - map area verify potential buoys n react
+  - verify each potential buoy in area and do move
+  - go map teh area with buoys
+  - check every possible buoy in area and do the move
+  - survey and map buoy area
+  - mapp the area
+  - confirm potential buoys in area react to each
+  - build map of buoy area
+  - visit each buoy in area n perform move
+  - do area mapping
+  - map out the buoys area
+  - verify buoys in the area and react
+  - go over buoy area and verify candidats
+  - examine each potential buoy in area do manuever
+  - mapp area of floats
+  - make a map of buoy field verify each
+  - process buoy area pls
+  - check potential buoys one by one in area react
+  - 'Execute buoy area mapping: verify each potential buoy and run the associated manoeuvre.'
+  - AUV, lawnmower the buoy field, confirm every candidate float and react to it.
+  - Chart the area with the potential buoys and perform the move for each.
+  - Survey and map the buoy area, verification plus reaction for each contact.
+  - Run the mapping behaviour over the buoy area.
+  - Build the map of the buoys zone and action each confirmed one.
+  - 'Work through the buoy area: verify each candidate, do its move.'
+  - 'Tasking: buoy area map with per-buoy reaction.'
+  - Sweep the area, verify the potential buoys and respond to each.
+  - Map out the area of possible buoys.
+  - Vehicle, go map the buoy area.
+  - Verify all the potential buoys in the area and execute the move for each one.
+  - Grid the buoy area and confirm contacts, reacting per buoy.
+  - Do the buoy area mapping leg.
+  - Plot the buoy area, check each float and carry out its reaction.
+  - Cover the area with the candidate buoys, verify and react.
+  - Map the buoy area and run the verify-react cycle on every marker.
+  - Produce a map of the buoy area.
+  - 'Execute area mapping: confirm the potential buoys one by one and perform each response.'
+  - Um, if it's not too much trouble, could you map the buoy area?
+  - Well, I guess maybe it's time to map the area with the potential buoys and react to each one?
+  - Sorry, could we have you go over the buoy area, verify each possible buoy and do the move for it? Thanks in advance.
+  - I think we should probably chart the buoy area now, checking every candidate buoy.
+  - When you get a chance, would you mind mapping out the area where the potential buoys are?
+  - Um, maybe work through the buoys in the area, verifying each one and doing its manoeuvre?
+  - Sorry to bother you, but could you map the buoy field, handling each buoy as you go?
+  - Well, er, perhaps build a map of the buoy area, if you're ready.
+  - If it's no bother, could you verify the potential buoys in the area and perform the action for each?
+  - I hate to ask, but could you do the buoy area mapping? Thank you.
+  - Um, could you possibly confirm each potential buoy in the area and react to them one by one? Thanks so much.
+  - I guess we'd like you to cover the whole buoy area and map it, if that's alright.
+  - Sorry, would it be possible to run the mapping of the area with the floats, verifying each buoy?
+  - Well, maybe just go ahead and map the buoys area, whenever you feel like it.
+  - If you don't mind, I think you should probably plot the buoy area, checking each buoy and reacting to it. Thank you!
+  - Hmm, could you perhaps sweep through the buoy area and map every potential buoy? No rush.
+  - 'Um, sorry, I think we should probably process the buoy area: verify each candidate and do what it needs.'
+  - Whenever you're free, kindly complete the map of the area with the buoys.
+  - Um, map the buoy area, please, I guess. Thanks in advance.
+  - If it's alright, maybe you could go round the buoy area, check which of the possible buoys are real and carry out the right move at each one?
+  find_pipeline:
+  - find pipeline
+  - locate pipeline structure
+  - pipeline, find
+  - find pipeline, ID on console
+  - spot pipeline console marker
+  - look for pipeline
+  - track down pipeline
+  - home in on pipeline
+  - pinpoint pipeline struct
+  - seek pipeline ID marker
+  - get fix on pipeline
+  - id pipeline structure
+  - hunt pipeline
+  - acquire pipeline
+  - find pipeline, nothing else
+  - locate structure w/ console ID
+  - pipeline pos, find
+  - search for pipeline rig
+  - locate pipeline only
+  - scan for pipeline
+  - The organizers gave us the ID of the pipeline structure on a little card, which Marco almost dropped in the water, so please find the pipeline with that ID and stop there.
+  - I know the pipeline is somewhere past the buoys but nobody is sure exactly where, so just locate the structure with the given ID, nothing more for now.
+  - 'The weather forecast says it''ll get rough in an hour, so let''s hurry a bit: search for the pipeline structure with the console marker ID and just find it.'
+  - Our plan is to take the pipes step by step, so first things first, track down the pipeline with the ID we were given and wait there.
+  - Anna is convinced the pipeline is near the old pier, I think she's guessing, so please go and locate the pipeline structure with its ID and we'll see who's right.
+  - The judges want proof that you can identify the right structure, since there may be decoys this year, so find the pipeline whose console shows our ID.
+  - 'We''ve had enough of the buoys for one morning, so let''s move on: look for the pipeline structure with the given ID and just locate it, don''t touch anything.'
+  - Okay, it's quiet on the boat for once, everyone's eating, so in the meantime spot the pipeline with the marked ID on its console and report when you've found it.
+  - The ID number is in your mission data already, the guys uploaded it this morning, so pinpoint the pipeline structure that carries that ID and stop there.
+  - Since we don't know exactly where the organizers sank it, please home in on the pipeline with the ID on the console marker, just finding it for now.
+  - My colleague keeps asking me where the pipes are and I have no clue, so could you locate the pipeline structure matching the ID and put us out of our misery?
+  - I'd like to start the pipe part of the course gently, so only find the pipeline with the correct ID, and leave the inspection for later.
+  - 'The surface is glassy and the sun is low, lovely really, anyway: search the bottom for the pipeline structure with our given ID and locate it.'
+  - Last year we wasted half our time looking at the wrong structure, so this time please carefully find the pipeline that has the right ID on its marker.
+  - 'The drone can''t see through the water, unfortunately, so it''s up to you: detect the pipeline structure with the assigned ID and let us know where it sits.'
+  - Before anyone gets excited about the later tasks, and trust me, they are excited, just locate the pipeline with the given ID, that's the whole job right now.
+  - Our navigator says the structure should be straight ahead of you, more or less, so go find the pipeline identified by that ID on the console.
+  - 'We''re running this mission in small chunks today to keep the logs clean, so the next chunk is simply this: find the pipeline structure with the specified ID.'
+  - I've heard the console marker is a bit faded this year, which might make it tricky, but please try to locate the pipeline with the ID printed on it.
+  - The spectators are moving over to the pipe side of the pier now, so let's give them a show and track down the pipeline structure bearing our ID.
+  - Time to find out where the pipeline is.
+  - Nobody knows where the pipeline structure with the console ID sits yet.
+  - The plan is to locate the pipeline and stop there, nothing else.
+  - We still need a fix on the pipeline structure; inspecting it comes later.
+  - I'd like to know where the pipeline with our ID is hiding.
+  - The next step is tracking down the pipeline structure, marked by its ID on the console.
+  - It would help to spot the pipeline before we plan anything on it.
+  - The pipework structure is out there somewhere and we haven't found it.
+  - Topside wants the pipeline located, just located.
+  - Finding the structure with the ID marker on its console is what's next.
+  - We're missing the pipeline's position, and that's the job for now.
+  - The pipeline with the given ID still hasn't been spotted.
+  - Searching out the pipeline structure is on the plan right now.
+  - I'm hoping you'll pinpoint the pipeline soon, with no work on it yet.
+  - Before anything happens on the structure, it needs finding first, nothing more.
+  - The console marker with the pipeline ID is out there waiting to be discovered.
+  - Our first job with the pipeline is simply figuring out where it lies.
+  - Nobody has identified the pipeline structure by its ID yet.
+  - It would be great to have the pipeline found so we can plan the rest.
+  - The judges want the pipeline detected and identified, nothing more for now.
+  - Could you locate the pipeline with the given ID?
+  - Would you search for the pipeline structure with the ID on its console marker?
+  - Is it possible to track down the pipeline?
+  - Are you able to spot the pipeline structure, nothing more?
+  - How about looking for the pipeline we gave you the ID of?
+  - Mind pinpointing the pipeline structure?
+  - Can you detect the pipeline with the ID on the console?
+  - Could you seek out the pipe structure and just find it?
+  - Would you mind finding the pipeline, just finding it?
+  - Is it possible for you to locate the pipeline structure by its ID?
+  - Are you able to figure out where the pipeline structure is?
+  - Can you hunt for the pipeline with the matching ID?
+  - Could you find the pipeline structure with the yellow pipes, without inspecting anything?
+  - How about locating the pipeline?
+  - Can you identify the pipeline structure with our ID?
+  - Would you scan for the pipeline and stop once you have it?
+  - Mind finding the pipeline structure marked with the given ID?
+  - Is it possible to look for the pipeline structure?
+  - Could you find where the pipeline sits?
+  - Find the pipeline structure with the ID on console.
+  - Locate the pipeline, only find it.
+  - Search the structure of pipeline, the one with ID marker.
+  - Cercare la pipeline, the ID is on the console.
+  - Where is the pipeline? Go find it.
+  - Individuate the pipeline structure.
+  - Look for pipeline with the given ID.
+  - Detect the pipeline and stop there, nothing more.
+  - Localize the structure of pipeline by the console marker.
+  - Suchen the pipeline, the ID you have.
+  - Discover where the pipeline structure is.
+  - Buscar la pipeline with the ID, please.
+  - Track the pipeline structure, no inspection.
+  - Find pipeline.
+  - Make the research of the pipeline with the console ID.
+  - Go to find the structure, the pipeline with identifier.
+  - Spot the pipeline, that one with ID marker on console.
+  - Please to localise pipeline structure of given ID.
+  - Trouver le pipeline, just locate.
+  - Identify the position of the pipeline with the ID.
+  - fnd the pipeline
+  - locate pipeline with id on console marker
+  - look for the pipline structre
+  - search for pipeline with given id
+  - spot pipeline structure only
+  - detect the pipeline nothing els
+  - track down pipelne
+  - find the pipeline structure w the id
+  - seek pipeline w console marker id
+  - find the pipe structre with given id
+  - locate pipeline by its id
+  - where is pipeline go find it
+  - pinpoint pipeline
+  - find pipeline just find dont inspect
+  - hunt for pipeline structure
+  - identify pipeline with id on consol
+  - go look for pipeline
+  - scout for pipline structure id given
+  - get eyes on pipeline structure with id
+  - search out pipeline location
+  - Locate the pipeline structure.
+  - AUV, find the pipeline with the given ID.
+  - Search for the pipeline and report its position, nothing else.
+  - Acquire the pipe structure by its console marker ID.
+  - Find the pipeline.
+  - Detect the pipeline structure, localisation only.
+  - Run a search pattern for the pipeline tagged with the provided ID.
+  - Pinpoint the pipeline structure and stop.
+  - Get a fix on the pipeline whose console shows our ID.
+  - 'Tasking: pipeline localisation, no inspection.'
+  - Hunt down the pipeline rig with the assigned ID.
+  - Vehicle, identify the pipeline structure by its console ID, then hold.
+  - Seek the pipeline.
+  - Lawnmower until you acquire the pipeline structure, then report.
+  - Find where the pipeline is.
+  - Spot the pipeline with the right ID marker on its console.
+  - Localise the pipe rack matching the given ID, just locate it.
+  - Track down the pipeline structure and confirm the ID, no further action.
+  - Search and acquire the pipeline.
+  - Establish the pipeline's location, ID as per the tasking.
+  - Um, if it's not too much trouble, could you find the pipeline?
+  - Well, I guess maybe locate the pipeline structure with the given ID, please?
+  - Sorry, could we have you search for the pipeline? Just find it for now, thanks in advance.
+  - I think we should probably track down the pipeline structure next.
+  - When you get a chance, would you mind looking for the pipeline with the ID on the console marker?
+  - Um, maybe just spot the pipeline, nothing else yet.
+  - Sorry to bother you, but could you pinpoint where the pipeline is?
+  - Well, er, perhaps seek out the pipe structure with our ID, if you're ready.
+  - If it's no bother, could you detect the pipeline and stop there?
+  - I hate to ask, but could you get to work finding the pipeline structure? Thank you.
+  - Um, could you possibly hunt for the pipeline whose console marker shows the ID? Thanks so much.
+  - I guess we'd like you to localize the pipeline, if that's alright.
+  - Sorry, would it be possible to identify the pipeline structure by its ID?
+  - Well, maybe just go find the pipeline, whenever you feel like it.
+  - If you don't mind, I think you should probably discover where the pipeline structure sits. Thank you!
+  - Hmm, could you perhaps scout for the pipeline with the right ID? No rush at all.
+  - Um, sorry, I think we should probably figure out where the pipeline is, only that for now.
+  - Whenever you're free, kindly locate the pipe structure with the ID marker.
+  - Um, find the pipeline, please, I guess. Thanks in advance.
+  - If it's alright, maybe you could search around until you come across the pipeline structure with the given ID, and just stop once you've found it?
+  check_pipes:
+  - check pipes
+  - inspect yellow pipes
+  - pipes, inspect for damage
+  - look for damaged pipe
+  - find red marker on pipes
+  - scan yellow pipes for damage
+  - survey pipes, find damage
+  - examine pipes
+  - check pipeline pipes for damage
+  - spot damaged pipe
+  - id damaged pipe
+  - pipe inspection, go
+  - look over yellow tubes for damage
+  - search red marker, pipes
+  - eyeball pipes
+  - pipes, check
+  - assess pipe damage
+  - run pipe check
+  - inspect pipeline for red marker
+  - find which pipe damaged
+  - Now that you've found the pipeline, and well done by the way, please inspect its yellow pipes and tell us which one carries the red damage marker.
+  - One of those yellow pipes is supposed to be damaged, the organizers wouldn't say which, so examine them one by one and find the red marker.
+  - The light down there should be decent at this time of day, so it's a good moment to check the pipes of the pipeline for damage and look out for the red mark.
+  - Marco thinks it's the third pipe from the left but he's usually wrong, so please look over all the yellow pipes yourself and find the damaged one.
+  - The judges say the inspection is worth the most points in this section, so go carefully along the pipeline and scan each yellow pipe for the red damage marker.
+  - We're not touching anything yet, just looking, so please survey the yellow tubes of the pipeline and identify which pipe shows the damage.
+  - I've been staring at the blurry camera feed for ages and can't make out anything, so could you examine the pipes up close and spot the red marker of the damage?
+  - The weather is turning, I can feel it, but the pipes are deep enough that it shouldn't matter, so go ahead and inspect them to find the damaged one.
+  - 'It''s the part everyone has been waiting for, so let''s do it properly: go over each yellow pipe of the structure and check which one has damage marked in red.'
+  - Before we even think about touching anything, please just assess the condition of the pipes and find the one with the red damage marker on it.
+  - The organizers painted the damage in bright red, supposedly easy to see, so please run an inspection of the yellow pipes and tell me which one it's on.
+  - Since we have some time before the slot closes, inspect the pipeline's yellow pipes thoroughly, looking for the red marker that shows the damaged pipe.
+  - 'Anna built this whole inspection routine herself over the winter, so she''d love to see it work: check the yellow pipes and detect the damage marker.'
+  - Okay, the pipeline is right there on your screen, looks great by the way, so now look along the pipes and find out which one is damaged.
+  - The team has a bet going on which pipe is broken, I picked the middle one, so go settle it by examining the yellow pipes for the red marker.
+  - Visibility is a bit worse near the structure because of the silt, so move slowly and scan the pipes one at a time for signs of damage.
+  - This is a checking job only, nothing to grab or turn, so please inspect the yellow pipes and locate the red damage mark on whichever one has it.
+  - 'Right after lunch the judges will come by to watch, so let''s be ready: look over the pipes of the pipeline and identify the damaged one with the red marker.'
+  - I know you've seen these pipes in simulation a hundred times, but the real ones look different, so inspect them carefully and find the damage.
+  - Everybody's crowding around the monitor now, so no pressure, but please check each of the yellow pipes and tell us where the red damage marker is.
+  - We don't know yet which of the yellow pipes is damaged.
+  - The pipes still need an inspection to find the red marker.
+  - Nobody has looked over the yellow pipes for damage so far.
+  - The plan now is to check each pipe and spot the one with the red damage marker.
+  - I'd like to know which pipe carries the red marker.
+  - Time to examine the yellow pipes of the pipeline and find the damage.
+  - The damaged pipe is somewhere among the yellow ones, and we need it identified.
+  - It would help to go along the pipes and see where the red marker is.
+  - Topside wants the yellow tubes inspected for damage.
+  - The pipeline's yellow pipes haven't been inspected yet.
+  - Finding out which pipe is broken is next on the list.
+  - Someone needs to survey the pipes for the red tag, and that's you.
+  - The judges are waiting for the damage on the yellow pipes to be located.
+  - We're still guessing which pipe is the bad one.
+  - The next step is a close inspection of the pipes to find the red damage marker.
+  - I'm hoping you'll scan the yellow pipes and pick out the damaged one.
+  - Checking the pipes for damage is what the plan calls for now.
+  - Which of those pipes is damaged is still an open question, and it's on you to settle it.
+  - The red marker on the pipeline hasn't been found yet.
+  - It's time for a look at every yellow pipe to see which one is hurt.
+  - Can you inspect the yellow pipes for damage?
+  - Could you check the pipes of the pipeline for the red marker?
+  - Would you examine the pipes and find the damaged one?
+  - Is it possible to look over the yellow pipes for the damage?
+  - Are you able to scan the pipeline pipes for the red damage marker?
+  - How about checking which yellow pipe is damaged?
+  - Mind inspecting the pipes to spot the red marker?
+  - Can you survey the yellow pipes and tell which one has damage?
+  - Could you look for the damage on the pipes?
+  - Would you mind going over the pipes for the red marker?
+  - Is it possible for you to check the yellow pipes?
+  - Are you able to find the damaged pipe among the yellow ones?
+  - Can you run a damage inspection on the pipeline's pipes?
+  - Could you examine each yellow pipe for signs of damage?
+  - How about a close inspection of the pipes to find the red marker?
+  - Mind checking the pipes?
+  - Would you assess the yellow pipes for damage?
+  - Can you identify the damaged pipe by its red marker?
+  - Is it possible to inspect the pipes for the damage marked in red?
+  - Could you scrutinise the yellow pipes and find the one with the red tag?
+  - Control the pipes and find which one is damaged.
+  - Check the yellow pipe, where is the red marker?
+  - Verify the pipes of the pipeline for damages.
+  - Look the pipes for the red mark of damage.
+  - Ispezionare the yellow pipes.
+  - Examine every yellow pipe, search the damaged one.
+  - Find the damage on the pipes, red marker show it.
+  - Make the inspection of pipes yellow.
+  - Prüfen the pipes, which is broken?
+  - Scan the pipes of pipeline to detect damage.
+  - Revisar los pipes amarillos for damage.
+  - Go along the yellow tubes and look for the damage.
+  - Check pipes.
+  - Observe the pipes one by one, where is red marker of damage.
+  - Please to control if a pipe is damaged.
+  - Survey the yellow pipes for find the broken one.
+  - Identify the damaged pipe, it has red marker.
+  - Do the check of the pipes for damage, thank you.
+  - Inspecter les pipes yellow, find the damage.
+  - inspect the yelow pipes for damage
+  - check pipes for red marker
+  - look at pipes find damaged one
+  - examin yelow pipes for damage
+  - scan pipes for red marker
+  - check teh pipeline pipes for damage
+  - inspcet pipes
+  - survey the yellow pipes look for damage
+  - look over pipes find red markr
+  - see which yellow pipe has damage
+  - go along pipes check for damage
+  - detect damaged pipe
+  - inspect pipline pipes for red mark
+  - assess pipes for damage
+  - examine each pipe for red marker
+  - check yellow pipes damge
+  - look for damage on pipes
+  - review yellow pipes spot the damaged one
+  - do pipe inspection find red marker
+  - Run a visual inspection along the pipes and find the red marker.
+  - AUV, survey the yellow pipes and identify the damaged one.
+  - Check the pipes.
+  - Scan each yellow pipe for the red damage marker.
+  - Execute the pipe inspection behaviour on the pipeline.
+  - Examine the pipeline's yellow pipes and report which one is damaged.
+  - Look over the pipes for the red tag.
+  - 'Tasking: pipe integrity check, locate the damage.'
+  - Inspect the pipes and flag the damaged one.
+  - Sweep along the yellow pipes and spot the red marker.
+  - Vehicle, assess the pipes for damage.
+  - Do a damage assessment of the pipeline's yellow pipes.
+  - Identify which pipe carries the red marker.
+  - Check the yellow tubes for damage.
+  - Run down the pipes looking for the damaged section.
+  - Perform a close inspection of the pipeline pipes for the red marker.
+  - Pipe check, find the damage.
+  - Review each pipe in turn until you find the red marker.
+  - Conduct a pipe survey and pinpoint the damaged pipe.
+  - Um, if it's not too much trouble, could you inspect the yellow pipes for damage?
+  - Well, I guess maybe check the pipes of the pipeline for the red marker?
+  - Sorry, could we have you look over the yellow pipes and find the damaged one? Thanks in advance.
+  - I think we should probably examine the pipes to see which one is damaged.
+  - When you get a chance, would you mind scanning the yellow pipes for the red damage marker?
+  - Um, maybe go along the pipes and check for any damage?
+  - Sorry to bother you, but could you survey the pipeline's yellow pipes for the damage?
+  - Well, er, perhaps have a look at the pipes and spot the red marker, if you're ready.
+  - If it's no bother, could you figure out which yellow pipe is damaged?
+  - I hate to ask, but could you run a damage inspection on the pipes? Thank you.
+  - Um, could you possibly check each yellow pipe for a red marker? Thanks so much.
+  - I guess we'd like you to assess the pipes for damage, if that's alright.
+  - Sorry, would it be possible to identify the damaged pipe among the yellow ones?
+  - Well, maybe just examine the pipeline's tubes for damage, whenever you feel like it.
+  - If you don't mind, I think you should probably search the yellow pipes for the red damage mark. Thank you!
+  - Hmm, could you perhaps review the state of the pipes and find the damage? No rush.
+  - Um, sorry, I think we should probably check the yellow tubes of the pipeline for damage.
+  - Whenever you're free, kindly inspect the pipes and locate the red marker showing the damage.
+  - Um, check the pipes, please, I guess. Thanks in advance.
+  - If it's alright, maybe you could go pipe by pipe along the yellow ones and look for the red marker that shows which is damaged?
+  close_valve:
+  - shut valve
+  - turn off valve
+  - shut off damaged pipe valve
+  - crank valve shut
+  - valve off
+  - secure valve closed
+  - turn valve to closed
+  - valve shut ASAP
+  - valve closed, do it
+  - rotate valve shut
+  - twist valve closed
+  - shut valve now
+  - switch valve off
+  - close off valve
+  - valve, shut it
+  - kill flow, close valve
+  - The damaged pipe has been found, great job, and now the judges want the flow stopped, so please close the valve on that pipe as your next move.
+  - It's leaking, at least in the story the organizers wrote for this task, so go to the damaged pipe and shut its valve before anything else.
+  - 'The wind has really picked up and we''d like to finish soon, so let''s get to the important bit: turn off the valve of the damaged yellow pipe.'
+  - Sara practised this move in the pool for weeks, honestly she dreams about it, so make her proud and shut off the valve on the broken pipe.
+  - I'm told the valve handle is a bit stiff this year, so use your gripper firmly and close that valve on the damaged pipe for us.
+  - The red marker showed us which pipe is damaged, so now please grab the valve on it with your gripper and twist it shut.
+  - 'Right, nobody on the boat is breathing at the moment, so no pressure at all: turn the valve of the damaged pipe to the closed position.'
+  - Before we worry about anything else, the plan on the whiteboard says the valve comes first, so please close the valve on the damaged pipe now.
+  - The organizers told us the flow through the broken pipe has to be stopped, so go ahead and shut the valve there, gently but completely.
+  - 'We''ve waited all morning for this part, and the coffee''s gone cold, so let''s go: switch off the valve on the pipe with the damage.'
+  - 'The judges are leaning over the railing to watch the screen, so do it cleanly: cut off the flow by closing the valve of the damaged pipe.'
+  - 'Now that the inspection is done and we know the culprit, the next thing is simple, at least on paper: close off the damaged pipe''s valve.'
+  - I trust the gripper after yesterday's test, it held up really well, so go down there and turn off the valve on the damaged yellow pipe.
+  - It's a bit dark near the bottom at this hour, but the valve should be easy to spot on the damaged pipe, so please shut it for us.
+  - Last year our robot kept fumbling with this, it was embarrassing, so please take your time and close the valve of the damaged pipe properly.
+  - The story of the task is that the pipe is spilling oil, fictional of course, so be the hero and stop it by closing the damaged pipe's valve.
+  - 'Okay team, and robot, this is the big moment: the damaged pipe has a valve on it, and I want you to crank that valve shut.'
+  - Since you're already hovering right next to the damaged pipe, it would be silly not to, so please turn its valve off while you're there.
+  - My hands are shaking a little, don't ask why, it's only a competition, but please go and shut the valve on the pipe marked with red.
+  - The scoring sheet gives extra points if the valve is fully closed, not half, so please close the damaged pipe's valve all the way.
+  - That valve on the damaged pipe is still open.
+  - The plan is to get the valve of the broken pipe shut.
+  - We need the valve turned off before anything else happens.
+  - Nobody has closed the valve on the damaged pipe yet.
+  - I'd like the flow stopped at the valve of the damaged pipe.
+  - Shutting the valve is the next job on the list.
+  - It would be great to see the valve on the red-marked pipe cranked closed.
+  - The damaged pipe's valve is still in the open position, and that has to change.
+  - Topside wants the valve sealed off.
+  - Time to give the valve a turn until it's shut.
+  - The next task is isolating the damaged pipe by closing its valve.
+  - We can't leave that valve open any longer.
+  - I'm hoping you'll shut off the valve soon.
+  - The judges are waiting to see the valve on the broken pipe closed.
+  - That open valve is the biggest thing on our list right now.
+  - Somebody has to turn the valve off, and that somebody is you.
+  - The valve of the damaged pipe needs to end up closed.
+  - It's time to seal the valve on the pipe with the red marker.
+  - Our plan has you closing off the valve on the damaged line right now.
+  - Nothing else matters until the valve is turned shut.
+  - Can you close the valve on the damaged pipe?
+  - Could you shut the valve?
+  - Would you turn off the valve of the damaged pipe?
+  - Is it possible to shut off the valve on the broken pipe?
+  - Are you able to crank the valve closed?
+  - How about closing that valve?
+  - Mind turning the valve to closed on the damaged pipe?
+  - Can you twist the valve shut?
+  - Could you seal off the damaged pipe by closing its valve?
+  - Would you mind shutting the valve on the pipe with the red marker?
+  - Is it possible for you to close off the valve?
+  - Are you able to turn the valve off?
+  - Can you stop the flow by closing the valve?
+  - Could you rotate the valve until it's fully closed?
+  - How about shutting down the valve on the damaged line?
+  - Mind closing the valve, please?
+  - Would you use your gripper to shut the valve?
+  - Can you close the damaged pipe's valve?
+  - Is it possible to turn the valve shut on the leaking pipe?
+  - Could you get that valve closed?
+  - Shut the valve, please.
+  - Chiudere the valve on the broken pipe.
+  - Turn off the valve of pipe with damage.
+  - You must to close the valve.
+  - Make closed the valve of damaged pipe.
+  - Cerrar la valve.
+  - Turn the valve until is closed.
+  - Shut down the valve on the pipe with red marker.
+  - Fermer the valve, the one of damaged pipe.
+  - The valve, close it.
+  - Please to stop the flow, close valve of the damaged pipe.
+  - Zumachen the valve bitte.
+  - Rotate the valve for closing it.
+  - Block the valve in closed position.
+  - Make the closure of the valve.
+  - Give the valve a turn to close it.
+  - Shut off the valve of broken pipe.
+  - Go close valve on the damaged pipe now.
+  - Fechar a valve do pipe danificado, please close.
+  - clsoe the valve
+  - close valve of damged pipe
+  - shut off teh valve
+  - crank valve closed
+  - twist valve shut
+  - seal the valve on broken pipe
+  - turn valve off on damaged pipe
+  - close valve pls
+  - go shut valve
+  - rotate valve till its closed
+  - get valve closed
+  - shut down the valve on pipe
+  - close of the valve
+  - tighten valve shut
+  - use gripper to close valve
+  - make valve closed now
+  - Actuate the manipulator and shut the valve.
+  - AUV, turn off the valve of the damaged pipe.
+  - Shut the valve.
+  - Engage the end effector on the damaged pipe valve and close it.
+  - Execute valve closure on the damaged line.
+  - Turn the valve to closed.
+  - 'Tasking: valve shut-off on the damaged pipe.'
+  - Crank the valve shut.
+  - Vehicle, secure the valve on the damaged pipe in the closed position.
+  - Isolate the damaged pipe by closing its valve.
+  - Use the gripper to turn the valve off.
+  - Stop the flow by closing the valve on the damaged pipe.
+  - Run the valve-close behaviour.
+  - Close off the valve.
+  - Rotate the valve handle to the closed position.
+  - 'Manipulator task: shut the valve on the pipe with the red marker.'
+  - Seal the valve on the damaged pipe.
+  - Get that valve closed.
+  - Twist the damaged pipe's valve shut.
+  - Um, if it's not too much trouble, could you close the valve on the damaged pipe?
+  - Well, I guess maybe shut the valve now?
+  - Sorry, could we have you turn off the valve of the damaged pipe? Thanks in advance.
+  - I think we should probably close off the valve, if that's okay.
+  - When you get a chance, would you mind shutting off the damaged pipe's valve?
+  - Um, maybe turn the valve to closed, please?
+  - Sorry to bother you, but could you crank the valve shut on the broken pipe?
+  - Well, er, perhaps twist the valve closed, if you're ready.
+  - If it's no bother, could you use the gripper to close the valve?
+  - I hate to ask, but could you stop the flow by closing the valve on the damaged pipe? Thank you.
+  - Um, could you possibly shut the damaged pipe's valve? Thanks so much.
+  - I guess we'd like the valve closed, if that's alright with you.
+  - Sorry, would it be possible to turn off the valve on the pipe with the red marker?
+  - Well, maybe just close that valve, whenever you feel like it.
+  - If you don't mind, I think you should probably shut down the valve on the damaged pipe. Thank you!
+  - Hmm, could you perhaps rotate the valve until it's fully closed? No rush.
+  - Um, sorry, I think we should probably switch off the valve on the damaged pipe.
+  - Whenever you're free, kindly close the valve of the damaged pipe.
+  - Um, valve closed, please, I guess. Thanks in advance.
+  - If it's alright, maybe you could go to the damaged pipe and turn its valve all the way shut?
+  catch_ring:
+  - catch ring
+  - grab ring
+  - ring, catch
+  - remove ring from damaged pipe
+  - hook ring, stay down
+  - snag ring
+  - grip ring, hold depth
+  - take ring off pipe
+  - pull ring, stay submerged
+  - catch ring, no surf
+  - pick ring off pipe
+  - collect ring, remain down
+  - seize ring
+  - ring grab, hold position
+  - get ring off damaged pipe
+  - pluck ring, don't surface
+  - nab ring
+  - retrieve ring, stay deep
+  - detach ring from pipe
+  - ring, remove
+  - The ring on the damaged pipe is the last thing between us and a good score, so please catch it with your gripper and stay down there with it.
+  - The judges want the ring removed from the broken pipe, but we don't need it on the surface yet, so just grab it and remain at depth.
+  - It's a tricky one, the ring is small and the current's moving a bit, but do your best and take the ring off the damaged pipe, no need to come up.
+  - Anna will be thrilled if this works, she designed the gripper fingers, so please go and snag the ring from the damaged pipe and hold it down there.
+  - 'Now that the valve business is behind us, let''s focus on the next bit: pull the ring off the damaged pipe and keep it, staying underwater afterwards.'
+  - 'The crowd is getting loud on the pier, I can barely hear myself, but anyway: catch the ring on the damaged pipe and stay where you are.'
+  - I'm told the ring sits loosely on the pipe this year, which should make it easier, so please remove it and stay submerged with it.
+  - We'll deal with surfacing later, honestly we haven't even decided when, so for now just grab the ring from the damaged pipe and stay at the bottom.
+  - The ring is the thing hanging on the pipe with the red marker, in case you were wondering, so go hook it with your gripper and wait down there.
+  - Last time the ring slipped out of the gripper at the last second, so this time please catch it firmly from the damaged pipe and stay down.
+  - The timer says we have four minutes, plenty of time, so calmly collect the ring off the damaged pipe and don't come up afterwards.
+  - The rain is really coming down up here but it doesn't matter to you, so please take the ring from the damaged yellow pipe and remain underwater.
+  - Okay so the plan is a bit unusual, we want you to keep the ring below the surface for now, so just catch the ring on the damaged pipe.
+  - 'Marco says it''s impossible in this current, so let''s prove him wrong: seize the ring on the damaged pipe with the gripper and stay where you are.'
+  - This is the part the sponsors care about, don't ask me why, so please remove the ring from the damaged pipe and hold position at depth.
+  - Since the damaged pipe is right in front of your camera, go ahead and pick the ring off it, and stay down there until we say otherwise.
+  - 'I''ve got my fingers crossed and so does half the team: grab hold of that ring on the broken pipe and keep it, no surfacing for now.'
+  - 'The ring catching is scored separately from the surfacing, apparently, so just do the first part: catch the ring from the damaged pipe and stay down.'
+  - 'We spent the whole night tuning the approach, so let''s see if it was worth it: take off the ring from the damaged pipe and hold it underwater.'
+  - It's really quiet on the boat all of a sudden, everyone's watching, so gently detach the ring from the damaged pipe and stay below.
+  - The ring on the damaged pipe still needs to come off, and you can stay down afterwards.
+  - That ring is still sitting on the broken pipe, and it belongs in your gripper down there.
+  - The plan is for you to grab the ring and hold it while staying at depth.
+  - Nobody has caught the ring yet, and there's no need to come up after.
+  - I'd like the ring off the damaged pipe and in your gripper, no need to surface.
+  - Time to snag the ring from the pipe with the red marker.
+  - The ring has to be removed from the damaged pipe; surfacing is not part of this.
+  - It would be great to have the ring in your claw while you keep working below.
+  - Topside wants the ring taken off the pipe, with you staying submerged.
+  - The next item is plucking the ring off the damaged pipe.
+  - We still haven't got hold of the ring.
+  - I'm hoping you'll pick up the ring and keep working down there.
+  - The judges want the ring caught, and you can stay below afterwards.
+  - Removing the ring from the broken pipe is what's next, with no trip to the surface.
+  - Somebody needs to hook that ring off the pipe, and that's you.
+  - The ring on the damaged line hasn't been collected yet; keep it with you down there.
+  - Getting the ring into the gripper is the job for now.
+  - That ring won't take itself off the pipe.
+  - The plan has you seizing the ring and holding your depth.
+  - It's time to latch onto the ring on the damaged pipe and stay down.
+  - Can you catch the ring on the damaged pipe?
+  - Could you grab the ring and stay down there?
+  - Would you remove the ring from the damaged pipe?
+  - Is it possible to take the ring off the pipe, without surfacing?
+  - Are you able to snag the ring?
+  - How about gripping the ring on the damaged pipe?
+  - Mind pulling the ring off the broken pipe?
+  - Can you hook the ring and hold position down there?
+  - Could you catch the ring but stay submerged?
+  - Would you mind grabbing the ring off the damaged pipe?
+  - Is it possible for you to get the ring off the pipe?
+  - Are you able to pick the ring off the pipe with your gripper?
+  - Can you seize the ring and keep it with you down there?
+  - Could you detach the ring from the damaged pipe?
+  - How about catching the ring while staying underwater?
+  - Mind plucking the ring from the pipe?
+  - Would you take hold of the ring on the damaged pipe?
+  - Can you remove the ring and stay deep?
+  - Is it possible to grab the ring?
+  - Could you clutch the ring with the gripper and remain at depth?
+  - Grab the ring, not go up.
+  - Prendere the ring from the damaged pipe.
+  - Remove the ring of damaged pipe, remain in the bottom.
+  - Take the ring with gripper, but stay underwater.
+  - Pick the ring from the pipe, no surfacing.
+  - Agarrar el ring of the pipe.
+  - Seize the ring and keep the depth.
+  - Catch ring.
+  - Hold the ring from damaged pipe with your pinza.
+  - Nehmen the ring from the pipe, bleib unten.
+  - Get the ring off the damaged pipe.
+  - Please to remove ring, you stay at bottom after.
+  - Capture the ring on the pipe with red marker.
+  - Attraper l'anneau, the ring, of damaged pipe.
+  - Take away the ring from pipe, not emerge.
+  - Collect the ring but you don't come up.
+  - Grip the ring of the broken pipe.
+  - Make the catch of the ring, stay down there.
+  - Extract the ring from damaged pipe and remain under water.
+  - catch teh ring
+  - grab ring from damaged pipe
+  - remove ring off pipe stay down
+  - take ring from damged pipe keep depth
+  - pick up the ring stay underwater
+  - snatch ring
+  - grip the ring n hold positon
+  - pull ring off pipe
+  - catch ring keep depth
+  - collect the ring from pipe stay down there
+  - unhook ring from damaged pipe
+  - grasp teh ring
+  - take off ring from pipe
+  - hook the ring and stay
+  - remove ring
+  - grab ring and stay at bottom
+  - seize ring from damaged pipe
+  - catch ring dont come up
+  - slide ring off pipe and hold it down ther
+  - Catch the ring on the damaged pipe.
+  - Grab the ring and hold station.
+  - AUV, remove the ring from the damaged pipe and stay submerged.
+  - Actuate the gripper and secure the ring.
+  - Engage the end effector and pick off the ring, remain at depth.
+  - 'Tasking: ring recovery from the damaged pipe, no ascent.'
+  - Snag the ring.
+  - Vehicle, capture the ring and keep it at depth.
+  - Pluck the ring from the pipe and stay down.
+  - Execute the ring grab on the damaged pipe.
+  - Hook the ring with the manipulator and hold position.
+  - Get the ring off the pipe, do not surface.
+  - Seize the ring from the damaged pipe.
+  - Pull the ring off and loiter at depth.
+  - Collect the ring from the damaged pipe and keep station.
+  - Run the ring-catch behaviour.
+  - Grip the ring and stay down there.
+  - Retrieve the ring from the damaged pipe but remain submerged.
+  - Remove the ring.
+  - Um, if it's not too much trouble, could you catch the ring on the damaged pipe?
+  - Well, I guess maybe grab the ring now, and just stay down there?
+  - Sorry, could we have you remove the ring from the damaged pipe? Stay underwater, thanks in advance.
+  - I think we should probably pick off the ring, no need to surface.
+  - When you get a chance, would you mind grabbing the ring off the broken pipe?
+  - Um, maybe take the ring off the damaged pipe and hold it there?
+  - Sorry to bother you, but could you snag the ring with your gripper? Don't come up though.
+  - Well, er, perhaps get hold of the ring, if you're ready.
+  - If it's no bother, could you pull the ring off the damaged pipe and stay at depth?
+  - I hate to ask, but could you capture the ring? Just catch it, no surfacing. Thank you.
+  - Um, could you possibly seize the ring from the pipe with the red marker? Thanks so much.
+  - I guess we'd like you to collect the ring from the damaged pipe and keep it down there.
+  - Sorry, would it be possible to hook the ring and stay submerged?
+  - Well, maybe just catch that ring, whenever you feel like it, and remain down below.
+  - If you don't mind, I think you should probably grip the ring and take it off the pipe. Thank you!
+  - Hmm, could you perhaps clutch the ring on the damaged pipe? No rush, and no need to come up.
+  - Um, sorry, I think we should probably get the ring off the damaged pipe but stay underwater.
+  - Whenever you're free, kindly detach the ring from the damaged pipe.
+  - Um, catch the ring, please, I guess. Thanks in advance.
+  - If it's alright, maybe you could go to the damaged pipe, grab its ring and just hang on to it down there?
+  bring_ring_up:
+  - bring ring up
+  - ring to surface
+  - catch ring, surface with it
+  - grab ring, bring topside
+  - retrieve ring to surf
+  - ring up, ASAP
+  - haul ring up
+  - fetch ring, come up
+  - catch ring and emerge
+  - ring, bring up
+  - carry ring to surface
+  - grab ring, surf with it
+  - recover ring topside
+  - take ring up
+  - ring topside
+  - snag ring, come up with it
+  - deliver ring to surface
+  - pull ring, emerge
+  - get ring to surface
+  - hook ring, ascend
+  - The judges want to see the ring with their own eyes, so please catch the ring from the damaged pipe and bring it up to the surface for them.
+  - 'It''s the final task of the day and everyone''s tired, so let''s finish strong: grab the ring off the damaged pipe and carry it up to us on the surface.'
+  - We've got the boat right above you now, perfect position, so take the ring from the broken pipe and bring it up here to the surface.
+  - Sara wants to hang the ring on the team tent as a trophy, she's serious, so please remove it from the damaged pipe and surface with it.
+  - The rain has stopped and the photographer is ready, so it's the right moment to catch the ring on the damaged pipe and come up with it.
+  - 'I know it''s really two steps, but for us it''s one job: retrieve the ring from the damaged pipe and deliver it to the surface.'
+  - The organizers said full points only if the ring reaches the surface, so snag the ring off the damaged pipe and haul it all the way up.
+  - Honestly I'd love to hold that ring in my hands, it's been a long week, so please collect it from the pipe and bring it up to the boat.
+  - The current has calmed down a lot, which is lucky, so go down to the damaged pipe, grab the ring and rise to the surface holding it.
+  - Last year we caught the ring but dropped it on the way up, so this time please take the ring from the damaged pipe and surface carefully with it.
+  - 'Everyone on the pier is waiting for the big reveal, so let''s give them one: recover the ring from the damaged pipe and bring it up to the top.'
+  - The timer's ticking but we have time, so please pull the ring off the damaged pipe and return to the surface with it in your gripper.
+  - Our sponsor is on the boat today, no pressure, so please fetch the ring from the damaged yellow pipe and bring it up to the surface.
+  - The ring has to come out of the water for the judges to count it, so please catch it from the damaged pipe and emerge with it.
+  - Marco has a bucket ready on deck for it, he's very proud of the bucket, so grab the ring off the damaged pipe and bring it up.
+  - 'After all that work with the pipes, the best ending would be this: take the ring from the damaged pipe and carry it to the surface with you.'
+  - I'm going to be really happy if this works, so please remove the ring from the damaged pipe and come straight up to the surface with it.
+  - The sun is setting and we need to pack up soon, so let's wrap up by catching the ring from the damaged pipe and bringing it to the surface.
+  - Quick reminder that the ring counts double if it reaches us up top, so please get the ring off the damaged pipe and bring it up here.
+  - The kids want to touch the ring, they've been asking all afternoon, so please pick it off the damaged pipe and bring it back up to the surface.
+  - The plan is to grab the ring off the damaged pipe and bring it up to us.
+  - The ring should end up on the surface with us, not on the pipe.
+  - Nobody has brought the ring up yet.
+  - I'd like the ring from the damaged pipe delivered to the surface.
+  - Time to catch the ring and carry it up to the boat.
+  - The team on the surface is waiting to hold the ring in their hands.
+  - It would be great to see you emerge with the ring in your gripper.
+  - The judges want the ring removed from the pipe and hauled up to the surface.
+  - 'Next on the list: snagging the ring and surfacing with it.'
+  - That ring is no use to us down there; we want it up here.
+  - I'm hoping you'll pluck the ring off and come up with it.
+  - The ring belongs on deck, not on the broken pipe.
+  - Topside would love the ring brought up from the damaged pipe.
+  - Recovering the ring to the surface is what's next.
+  - Somebody has to fetch the ring and bring it up, and that's you.
+  - The plan ends with the ring on the surface in your claw.
+  - We haven't got the ring up here yet.
+  - Getting the ring off the pipe and up to the top is the job now.
+  - It's time for the ring to make the trip up to the surface with you.
+  - Can you catch the ring and bring it up to the surface?
+  - Could you grab the ring and surface with it?
+  - Would you retrieve the ring to the surface?
+  - Is it possible to remove the ring from the damaged pipe and bring it up?
+  - Are you able to take the ring up topside?
+  - How about fetching the ring back to the surface?
+  - Mind hauling the ring up to us on the surface?
+  - Can you recover the ring and come up with it?
+  - Could you snag the ring and emerge holding it?
+  - Would you mind carrying the ring up to the surface?
+  - Is it possible for you to pick up the ring and deliver it to the surface?
+  - Are you able to pull the ring off the pipe and ascend with it?
+  - Can you bring the ring up?
+  - Could you get the ring up to the surface?
+  - How about grabbing the ring and bringing it topside?
+  - Mind surfacing with the ring from the damaged pipe?
+  - Would you catch the ring and rise to the surface with it?
+  - Can you collect the ring and return it to the surface?
+  - Is it possible to bring the ring from the damaged pipe up to the surface crew?
+  - Could you grab the ring and come back up to the top with it?
+  - Catch the ring and bring it to the surface.
+  - Take the ring and come up with it.
+  - Portare su the ring, to the surface.
+  - Grab the ring from damaged pipe and emerge with it.
+  - Remove the ring and carry it up.
+  - Bring up the ring.
+  - Recover the ring on surface.
+  - Subir el ring a la superficie.
+  - Pick ring, then go up with ring in gripper.
+  - Hochbringen the ring to surface bitte.
+  - You catch the ring and you return on surface with it.
+  - Take the ring to surface.
+  - Fetch the ring of the broken pipe up to surface.
+  - Take the ring out of the pipe and lift it up to surface.
+  - Make emerge the ring, take it from damaged pipe.
+  - Please to get the ring and rise with it.
+  - Remonter the ring à la surface.
+  - Retrieve the ring and go surface with it.
+  - Grab ring, ascend with ring.
+  - Extract ring from the pipe and carry to the up, to the surface.
+  - catch ring and bring it up
+  - grab ring take it to surface
+  - bring teh ring up
+  - get ring and surface with it
+  - retrieve the ring up to surfce
+  - fetch ring up top
+  - remove ring and emerge with it
+  - take ring up to surface
+  - pick ring off pipe bring to surface
+  - cary the ring up
+  - lift ring to surfce
+  - catch ring n come up with it
+  - bring ring up to us
+  - grab ring from damaged pipe and bring it up
+  - return ring to the surface
+  - get ring then go up holding it
+  - deliver ring to surface team
+  - recover ring to surface
+  - snatch ring bring up top
+  - Recover the ring to the surface.
+  - AUV, grab the ring off the damaged pipe and ascend with it.
+  - 'Surfacing ring recovery: grab the ring and come up with it.'
+  - Retrieve the ring and surface with it.
+  - Engage the end effector, secure the ring, then ascend to the surface with it in the gripper.
+  - Bring the ring up.
+  - 'Tasking: ring catch plus ascent to surface.'
+  - Vehicle, remove the ring from the damaged pipe and deliver it topside.
+  - Snag the ring and emerge with it.
+  - Haul the ring up to the surface.
+  - Grip the ring and return it to the surface.
+  - Pick off the ring and carry it up.
+  - Get the ring off the pipe and bring it topside.
+  - Recover the ring to the surface, keep it in the manipulator during the ascent.
+  - Bring the ring to surface.
+  - Capture the ring and surface it.
+  - Pluck the ring off and bring it up to the surface.
+  - Grab the ring from the damaged pipe and do a controlled ascent with it.
+  - Um, if it's not too much trouble, could you catch the ring and bring it up to the surface?
+  - Well, I guess maybe grab the ring and come up with it?
+  - Sorry, could we have you fetch the ring from the damaged pipe up to the surface? Thanks in advance.
+  - I think we should probably recover the ring and surface with it.
+  - When you get a chance, would you mind taking the ring off the damaged pipe and bringing it topside?
+  - Um, maybe haul the ring up to us at the surface?
+  - Sorry to bother you, but could you pick up the ring and carry it to the surface?
+  - Well, er, perhaps retrieve the ring and return with it to the surface, if you're ready.
+  - If it's no bother, could you grab the ring and emerge with it?
+  - I hate to ask, but could you deliver the ring up to the surface? Thank you.
+  - Um, could you possibly remove the ring from the pipe and bring it up? Thanks so much.
+  - I guess we'd like the ring brought up to the surface, if that's alright.
+  - Sorry, would it be possible to collect the ring and come up holding it?
+  - Well, maybe just take the ring up top, whenever you feel like it.
+  - If you don't mind, I think you should probably catch the ring and rise to the surface with it. Thank you!
+  - Hmm, could you perhaps lift the ring off the damaged pipe and bring it up? No rush.
+  - Um, sorry, I think we should probably get the ring up here to the surface.
+  - Whenever you're free, kindly catch the ring and bring it back up.
+  - Um, ring up to the surface, please, I guess. Thanks in advance.
+  - If it's alright, maybe you could snag the ring from the damaged pipe and then carry it all the way up to the surface?
+  surface:
+  - surf now
+  - surface ASAP
+  - ascend to surface
+  - up top
+  - rise to surface
+  - head topside
+  - break surface
+  - pop up
+  - return to surface
+  - go topside now
+  - emerge, now
+  - up, surface
+  - climb to surface
+  - get up top
+  - surfacing, go
+  - The weather's turning nasty and the organizers are calling everyone back, so please stop what you're doing and come up to the surface.
+  - We're done for today, honestly I'm exhausted and the whole team is too, so just emerge now and we'll pick you up with the boat.
+  - The judges just blew the whistle for the end of our slot, so please go up to the surface and wait there for us.
+  - I'd like to see you with my own eyes for a moment, just to check the hull after that bump, so surface right where you are.
+  - There's a boat coming through the course, which is annoying, so for safety please rise to the surface immediately and stay visible.
+  - 'Lunch is ready and the team is hungry, so let''s pause for a while: head up to the surface and we''ll resume the mission afterwards.'
+  - The signal is getting weak and we can barely read your telemetry, so please ascend to the surface where the radio works better.
+  - Okay that's enough underwater adventure for one run, the clock has run out, so pop up to the surface and we'll pull you back by hand.
+  - Something looks odd on the camera feed, probably just a smudge, but to be safe please emerge so we can have a look at you.
+  - 'The lightning in the distance has everyone worried, so we''re calling it: come back up to the surface as soon as you can.'
+  - Paolo wants to swap a cable before the next run, so please surface now and hold position up there until he reaches you.
+  - 'We''re finished with the course and the judges have their score, so the last thing for today is simple: go up to the surface.'
+  - The safety diver just gave the signal to clear the water, so please rise up to the surface and stop there.
+  - I know you're probably enjoying the peace and quiet down there, but it's time to come up, so please surface now.
+  - The organizers want all robots on top before the next team starts, so head up to the surface and wait near the start line.
+  - Our slot is over in a minute and we'd rather not get a penalty for overtime, so emerge to the surface right away, please.
+  - 'It''s getting dark and the camera won''t see much anyway, so let''s wrap up: ascend to the surface and we''ll fish you out.'
+  - The press wants a photo of the robot floating, don't ask, so please go up to the surface and stay there for a bit.
+  - We think the current is getting too strong near the bottom, so for your own good please come up to the surface now.
+  - 'Everything went well today, better than expected actually, so let''s end on a high note: surface and we''ll bring you in.'
+  - We're done down there, so the next thing is you coming up.
+  - Time to surface.
+  - The plan now is for you to emerge.
+  - We'd like to see you breaking the surface soon.
+  - Topside wants you back up top.
+  - Nobody has seen you at the surface for a while, and that's where you should be.
+  - The mission is over for now, and the surface is where you belong.
+  - It's time for you to come up for air.
+  - I'm hoping to spot you floating up here shortly.
+  - The boat is waiting for you on the surface.
+  - The next step is a controlled ascent to the top.
+  - We need you up where we can see you.
+  - It would be great to have you emerge now.
+  - The judges expect you to pop up at the end of the run.
+  - Getting you back to the surface is the only thing left.
+  - Somebody has to rise to the top, and it's you.
+  - We're calling it a day, so up you come.
+  - Resurfacing is what the plan calls for now.
+  - The crew wants you topside as soon as possible.
+  - Your time under water is over; the surface is next.
+  - Can you surface?
+  - Could you go up to the surface?
+  - Would you emerge now?
+  - Is it possible to come up?
+  - Are you able to ascend to the surface?
+  - How about surfacing now?
+  - Mind coming back up to the top?
+  - Can you rise to the surface, please?
+  - Could you pop up to the surface?
+  - Would you mind emerging?
+  - Is it possible for you to head up to the surface?
+  - Are you able to break the surface?
+  - Can you come up topside?
+  - Could you climb back to the surface?
+  - How about heading topside?
+  - Mind resurfacing?
+  - Would you float up to the surface?
+  - Can you get yourself back up to the surface?
+  - Is it possible to emerge right away?
+  - Could you return to the surface so we can see you?
+  - Go up to the surface.
+  - Emerge now.
+  - Come up, please.
+  - Salire in superficie.
+  - Rise to surface.
+  - Emerger, vamos.
+  - Ascend to the top of water.
+  - Auftauchen, go up bitte.
+  - Return at the surface.
+  - Make the emersion.
+  - Go on surface now, is finish.
+  - Remonter à la surface.
+  - Get up to the surface of the sea.
+  - Please to surface the robot.
+  - Come back up at top.
+  - Float up to surface.
+  - Subir a superficie.
+  - Climb to the surface, you go.
+  - Emerge yourself.
+  - surfac now
+  - go up to surface
+  - emrege
+  - come up nw
+  - rise to the surfce
+  - acsend now
+  - get back up top
+  - surface pls
+  - popp up
+  - emerge now were done
+  - head up to surface
+  - go topsde
+  - resurfcae
+  - flaot up
+  - breach surface
+  - back to surface asap
+  - climb to surfac
+  - return to surfce
+  - blow ballast and come up
+  - get up to the top now
+  - Ascend to the surface.
+  - AUV, emerge.
+  - Initiate ascent to the surface.
+  - Break the surface.
+  - Vehicle, go topside.
+  - Execute a controlled ascent to zero depth.
+  - Come up.
+  - 'Tasking: surface now.'
+  - Ascend and hold at the surface.
+  - Get up to the surface.
+  - Pop up to the top.
+  - Terminate the dive and surface.
+  - Return to surface.
+  - Bring the vehicle up to the surface.
+  - Emerge.
+  - Rise to the surface.
+  - Platform, make for the surface.
+  - Head up.
+  - Climb to the surface and hold there.
+  - Um, if it's not too much trouble, could you come up to the surface?
+  - Well, I guess maybe surface now?
+  - Sorry, could we have you emerge, please? Thanks in advance.
+  - I think we should probably call you back, so go ahead and rise to the top.
+  - When you get a chance, would you mind heading up to the surface?
+  - Um, maybe pop up for us?
+  - Sorry to bother you, but could you ascend to the surface?
+  - Well, er, perhaps float up, if you're ready.
+  - If it's no bother, could you resurface?
+  - I hate to ask, but could you go up top? Thank you.
+  - Um, could you possibly break the surface for a moment? Thanks so much.
+  - I guess we'd like you back at the surface, if that's alright.
+  - Sorry, would it be possible to climb up to the surface?
+  - Well, maybe just come up, whenever you feel like it.
+  - If you don't mind, I think you should probably emerge now. Thank you!
+  - Hmm, could you perhaps make your way up to the surface? No rush.
+  - Um, sorry, I think we should probably have you go topside.
+  - Whenever you're free, kindly return to the surface.
+  - Um, surface, please, I guess. Thanks in advance.
+  - If it's alright, maybe you could stop what you're doing down there and just come up to the surface for us?
+  check_main_pipe:
+  - main pipe, inspect
+  - read main pipe markers
+  - find main pipe
+  - track main pipe
+  - inspect main pipe colors
+  - trace main pipe
+  - scan main pipe for red/green
+  - survey main pipe
+  - run main pipe
+  - locate main pipe, read markers
+  - main pipe, follow
+  - read colours on main pipe
+  - examine main pipe
+  - check red/green on main pipe
+  - go along main pipe
+  - log main pipe markers
+  - The main pipe is separate from the yellow ones, the organizers stressed that twice, so please find the main pipe and read the coloured markers along it.
+  - There are red and green markers on the main pipe and the judges want to know their order, so follow the main pipe and read them for us.
+  - 'It''s the last section on the sheet and we''re tired, but let''s do it: inspect the main pipe and tell us which coloured markers you see.'
+  - Anna thinks the markers on the main pipe go red, green, red, but she's guessing, so please trace the main pipe and read the colours.
+  - The visibility near the main pipe is said to be good today, lucky us, so run along the main pipe and read each coloured marker on it.
+  - Before we pack up, and believe me we want to pack up, please track the main pipe from one end to the other and read its markers.
+  - The yellow pipes are done, so forget about them now; the next job is to check the main pipe and read the red and green markers on it.
+  - Our sponsor loves this part for some reason, so please follow the main pipe carefully and read out the coloured markers as you pass them.
+  - We've heard the main pipe is quite long this year, maybe twenty meters, so take your time and inspect it, reading every coloured marker.
+  - The current runs along the main pipe, which should help you, so go ahead and follow the main pipe and read the markers on it.
+  - Marco lost his notes with the marker colours, typical, so could you find the main pipe and read the red and green markers again for us?
+  - 'It''s quiet on deck and the sun is out, a perfect afternoon, so let''s finish the course: survey the main pipe and read its coloured markers.'
+  - The judges want the marker sequence on the main pipe written on the scoring sheet, so please read the colours while following the main pipe.
+  - Since you're already close to the structure, locate the main pipe next to it and read the coloured markers, red or green, along its length.
+  - I've got the scoring sheet in front of me and the main pipe box is still empty, so please go check the main pipe and read the markers.
+  - 'We practised marker reading in the pool with coloured tape, which worked okay, so now do the real thing: inspect the main pipe and read its markers.'
+  - 'The drone can''t help with this one since it''s underwater, so it''s all you: follow along the main pipe and identify the colour of each marker.'
+  - Last year we mixed up red and green, which was embarrassing, so this time please carefully read the coloured markers on the main pipe.
+  - 'There''s one more thing before we call it a day, a quick one: go along the main pipe and read the coloured markers placed on it.'
+  - 'The team''s arguing about whether there are three or four markers, so settle it for us: trace the main pipe and read all its coloured markers.'
+  - Nobody has looked at the main pipe yet.
+  - The coloured markers on the main pipe still need to be read.
+  - The plan is to follow the main pipe and note its red and green markers.
+  - I'd like to know what colours the markers on the main pipe show.
+  - Time to inspect the main pipe and its markers.
+  - We still haven't found the main pipe or read any of its markers.
+  - It would be great to have the main pipe followed end to end, markers read.
+  - Topside is waiting for the marker colours along the main pipe.
+  - The main pipe, not the yellow ones, is the next thing to check.
+  - The judges want the red and green markers on the main pipe identified.
+  - Tracking the main pipe and reading its markers is what's next.
+  - I'm hoping you'll trace the main pipe and pick out its coloured tags.
+  - The main pipe hasn't been inspected at all.
+  - Somebody needs to survey the main pipe and read the markers, and that's you.
+  - Following the main pipe and its markers is the job now.
+  - We don't know the sequence of colours along the main pipe yet.
+  - The markers on the main pipe are sitting there unread.
+  - 'Next on the plan: locating the main pipe and checking its colours.'
+  - It's time to run along the main pipe and see which markers are red and which are green.
+  - Reading the main pipe is the last inspection we're missing.
+  - Could you follow the main pipe and read the coloured markers?
+  - Would you find the main pipe?
+  - Is it possible to check the main pipe for red and green markers?
+  - Are you able to track the main pipe and read the colours of its markers?
+  - How about inspecting the main pipe?
+  - Mind following the main pipe along its length?
+  - Can you locate the main pipe and read off its markers?
+  - Could you survey the main pipe and tell me the marker colours?
+  - Would you mind reading the red and green markers on the main pipe?
+  - Is it possible for you to run along the main pipe reading the markers?
+  - Are you able to examine the main pipe's coloured markers?
+  - Can you trace the main pipe?
+  - Could you scan the main pipe for its colour markers?
+  - How about following the main pipe and noting the red and green tags?
+  - Mind checking the main pipe?
+  - Would you go along the main pipe and read each marker?
+  - Can you search for the main pipe and read the markers on it?
+  - Is it possible to look at the main pipe markers?
+  - Could you do an inspection of the main pipe, reading the red and green marks?
+  - Find the main pipe and tell the colours of markers.
+  - Inspect the main pipe, read markers red and green.
+  - Seguire the main pipe, leggere the markers.
+  - Go along the main pipe for read the markers.
+  - Check the main pipe.
+  - Track the main pipe and see the coloured marks.
+  - Buscar the main pipe y leer los markers.
+  - Dem main pipe folgen, markers lesen.
+  - Read the markers of the main pipe, red or green.
+  - Examine main pipe and its markers colours.
+  - Please to locate the main pipe and read marker.
+  - Make inspection of the main pipe.
+  - Survey the main pipe, which colour have the markers?
+  - Suivre le main pipe, read the colours.
+  - Look the main pipe markers, the red and green ones.
+  - Go to the main pipe, control the markers.
+  - Inspection of main pipe.
+  - Navigate over the main pipe and identify colour of markers.
+  - Run along main pipe for know the markers.
+  - follow the main pipe read markers
+  - find main pipe n read colored markers
+  - check main pipe markers red green
+  - track main pipe read colors
+  - go along main pipe read markrs
+  - read markers on main pipe
+  - look at main pipe
+  - survey main pipe and its markers
+  - examine main pipe colour markers
+  - locate main pipe read the markers
+  - scan main pipe for red an green markers
+  - follow main pipe tell marker colors
+  - do main pipe inspection
+  - check teh main pipe
+  - run along main pipe note marker colours
+  - inspect main pipe not the yellow ones
+  - main pipe go read markers
+  - Inspect the main pipe and read its markers.
+  - AUV, follow the main pipe and log the red and green markers.
+  - Find the main pipe.
+  - Track the main pipe, reading off each coloured marker.
+  - Execute main pipe inspection.
+  - Run along the main pipe and report the marker colours.
+  - Locate the main pipe and identify its colour markers.
+  - 'Tasking: main pipe survey, marker readout.'
+  - Vehicle, trace the main pipe.
+  - Pipe-follow behaviour on the main pipe, read the red/green markers.
+  - Survey the main pipe for its coloured markers.
+  - Transit along the main pipe and note each marker.
+  - Scan the main pipe markers.
+  - Read the markers on the main pipe.
+  - Shadow the main pipe end to end and capture the marker colours.
+  - Look over the main pipe for red or green markers.
+  - Go inspect the main pipe.
+  - Acquire the main pipe and decode its markers.
+  - Do the main pipe run, reading the markers.
+  - Um, if it's not too much trouble, could you inspect the main pipe and read its markers?
+  - Well, I guess maybe follow the main pipe and check the coloured markers?
+  - Sorry, could we have you find the main pipe and read the red and green markers? Thanks in advance.
+  - I think we should probably check the main pipe now.
+  - When you get a chance, would you mind tracking the main pipe and noting the marker colours?
+  - Um, maybe go along the main pipe and read what colour the markers are?
+  - Sorry to bother you, but could you survey the main pipe and its markers?
+  - Well, er, perhaps locate the main pipe and identify its markers, if you're ready.
+  - If it's no bother, could you trace the main pipe and read off the red and green markers?
+  - I hate to ask, but could you examine the main pipe's markers? Thank you.
+  - Um, could you possibly run along the main pipe and check its colour markers? Thanks so much.
+  - I guess we'd like the main pipe inspected, if that's alright.
+  - Sorry, would it be possible to look over the main pipe and tell which markers are red and which are green?
+  - Well, maybe just follow the main pipe, whenever you feel like it, and read the markers.
+  - If you don't mind, I think you should probably scan the main pipe for its coloured markers. Thank you!
+  - Hmm, could you perhaps search for the main pipe and read its markers? No rush.
+  - Um, sorry, I think we should probably do the main pipe inspection next.
+  - Whenever you're free, kindly read the markers along the main pipe.
+  - Um, main pipe check, please, I guess. Thanks in advance.
+  - If it's alright, maybe you could head over to the main pipe, cruise along it and read each of the red or green markers you pass?
+  clear_memory:
+  - wipe memory
+  - reset mission memory
+  - erase mission memory
+  - purge memory
+  - flush mission memory
+  - wipe course knowledge
+  - forget course
+  - clear mission mem
+  - zero memory
+  - erase memory now
+  - reset what you know
+  - delete mission memory
+  - memory wipe
+  - clean slate, wipe memory
+  - clear course data
+  - reset knowledge of course
+  - blank memory ASAP
+  - The organizers moved everything around between runs, so whatever you remember is now wrong; please clear your mission memory before we start again.
+  - We're about to start a fresh run with a different layout, the divers moved things overnight, so please wipe everything you know about the course from your memory.
+  - Last run was a disaster, let's be honest, and I don't want any of it influencing you, so reset your mission memory completely.
+  - The judges asked all teams to start from scratch for the final, so please erase what you've stored about the course so far.
+  - Paolo uploaded some wrong data earlier by mistake, he feels terrible about it, so please clear out your mission memory and start clean.
+  - It's a new day, new weather, new positions for everything, so forget everything you've learned about the course and reset your memory.
+  - I think your memory got confused after that bump near the start, so please purge the stored mission knowledge and begin again fresh.
+  - The course has been rebuilt over lunch, the divers worked hard, so your old knowledge of it is useless now; please flush your mission memory.
+  - Before the official run, we want a clean slate, no leftovers from practice, so wipe your memory of the course entirely.
+  - Sara insists we start with an empty memory every time, it's her rule, so please reset what you know about the mission now.
+  - The buoy positions you saved are from yesterday and they've all changed, so please erase your mission memory and forget them.
+  - We're switching to a completely different course in the afternoon, so please clear everything you've memorised about this one from your mission memory.
+  - 'Honestly I don''t know what''s in your memory anymore after all those tests, so let''s make it simple: wipe the mission memory clean.'
+  - The rules say each run must start with no prior knowledge of the course, so please reset your mission memory before we begin.
+  - It's been a long morning of trial and error and your mission memory must be full of junk by now, so please clear it completely.
+  - Someone from the organizers just told us to reset all robots, apparently for fairness, so please erase your stored course knowledge.
+  - Let's pretend this is your first time in the water, that's the idea anyway, so forget everything about the course and reset your memory.
+  - We noticed some old waypoints still in your memory from last week, which could mess things up, so please wipe your mission memory.
+  - The new software version is running fine, but the old mission data is still in there, so please delete all of it from your memory.
+  - Before we hand you over to the next team member for testing, please reset your memory of the mission so they start clean.
+  - Your memory of the course is out of date, so a clean slate would help.
+  - Time to wipe what you know about the mission.
+  - The plan is to start over with an empty mission memory.
+  - We'd like everything you've stored about this course erased.
+  - Nobody has reset your mission memory since the last run.
+  - It would be great to have your memory cleared before we begin again.
+  - The old mission data in your memory is getting in the way.
+  - Topside wants your mission memory flushed.
+  - Forgetting everything about the course is the next step.
+  - I'm hoping you'll start fresh, with nothing remembered from before.
+  - The stuff in your memory is from a previous attempt and should go.
+  - Your knowledge of the course needs a reset.
+  - The judges want you to begin with a blank memory.
+  - It's time to purge the mission memory.
+  - We're restarting the course, so your memory of it has to be wiped clean.
+  - Somebody should empty the mission memory, and that's you.
+  - All the old positions you remember are wrong now, so a wipe is in order.
+  - The next item is deleting everything stored about the mission.
+  - A fresh start with an erased memory is what the plan needs.
+  - Your mission memory is cluttered, and clearing it comes first.
+  - Can you clear your mission memory?
+  - Could you reset your memory of the course?
+  - Would you wipe everything you know about the mission?
+  - Are you able to forget what you've learned about the course?
+  - How about resetting your memory?
+  - Mind wiping your mission memory clean?
+  - Can you flush your stored knowledge of the course?
+  - Could you start fresh by clearing your memory?
+  - Would you mind deleting your mission memory?
+  - Is it possible for you to purge what you know about the course?
+  - Are you able to reset the mission memory to empty?
+  - Can you clear out everything in your memory about the course?
+  - Could you wipe your memory?
+  - How about a memory reset?
+  - Mind erasing what you remember of the mission?
+  - Would you blank your course memory?
+  - Can you drop everything stored in your mission memory?
+  - Is it possible to reinitialise your mission memory?
+  - Could you clear what you know about the course and start from scratch?
+  - Reset your mission memory.
+  - Clear the memory of mission.
+  - Erase all what you know about the course.
+  - Cancellare la memoria, wipe everything.
+  - Delete your memory of the course.
+  - Borrar la memoria de la mission.
+  - Speicher löschen, reset memory.
+  - Make reset of memory.
+  - Forget all about the course, restart memory.
+  - Clean your memory of mission.
+  - Empty the memory of the mission, please.
+  - Effacer la mémoire, clear all.
+  - Cancel all the informations of mission in memory.
+  - Put to zero the mission memory.
+  - Format your memory about course.
+  - Please to erase what you remember of the mission.
+  - Zerar memory, clean everything you know.
+  - Reinitialize the mission memory.
+  - clera memory
+  - wipe ur memory
+  - erase what you know about course
+  - clear mision memory
+  - reset memroy
+  - forget everything about the course
+  - flush memory
+  - clear all memory pls
+  - start fresh reset memory
+  - erase memry
+  - clean memory
+  - reset what u remember
+  - clear your mission memroy
+  - zero out memory
+  - wipe mission mem
+  - drop everything u know abt course
+  - Clear mission memory.
+  - Execute a state reset.
+  - AUV, wipe your mission memory.
+  - Erase everything you know about the course.
+  - Flush the mission memory.
+  - Purge the world model of the course.
+  - Vehicle, zero out your stored mission state.
+  - Clear your memory of the course.
+  - 'Tasking: full mission memory reset.'
+  - Dump the mission memory and start from a clean slate.
+  - Reinitialise the mission memory.
+  - Forget everything about the course.
+  - Delete all stored course knowledge.
+  - Blank the mission memory.
+  - Scrub what you have in memory about the course.
+  - Memory wipe.
+  - Clear all mission state.
+  - Reset the mission memory to defaults.
+  - Empty your course memory.
+  - Um, if it's not too much trouble, could you clear your mission memory?
+  - Well, I guess maybe reset your memory now?
+  - Sorry, could we have you wipe what you know about the course? Thanks in advance.
+  - I think we should probably erase your mission memory and start fresh.
+  - When you get a chance, would you mind deleting everything in your mission memory?
+  - Um, maybe forget what you've learned about the course so far?
+  - Sorry to bother you, but could you flush your mission memory?
+  - Well, er, perhaps purge your memory of the course, if you're ready.
+  - If it's no bother, could you clean out your mission memory?
+  - I hate to ask, but could you reset what you remember about the course? Thank you.
+  - Um, could you possibly empty your mission memory? Thanks so much.
+  - I guess we'd like your memory wiped, if that's alright.
+  - Sorry, would it be possible to clear out everything you know about the mission?
+  - Well, maybe just erase the memory, whenever you feel like it.
+  - If you don't mind, I think you should probably start over with a blank mission memory. Thank you!
+  - Hmm, could you perhaps wipe your memory clean? No rush.
+  - Um, sorry, I think we should probably reset your knowledge of the course.
+  - Whenever you're free, kindly clear the mission memory.
+  - Um, memory reset, please, I guess. Thanks in advance.
+  - If it's alright, maybe you could discard all the course information you've stored so far and begin again with an empty memory?
+  out_of_domain:
+  - roger
+  - good job
+  - morning
+  - nice one
+  - cheers
+  - wilco
+  - coffee break
+  - you rock
+  - dive to 500 m
+  - full speed, 10 kn
+  - take water sample
+  - lights on
+  - send sonar image
+  - record video of run
+  - dock at station
+  - recharge battery
+  - go to next harbor
+  - wait at gate 3 hrs
+  - sample sediment
+  - strobe on
+  - stream live video
+  - return to base, 20 km
+  - hover 6 hrs
+  - sprint 5 m/s
+  - collect seabed sample
+  - plug in charger
+  - open valve
+  - loosen valve
+  - repair damaged pipe
+  - paint gate buoys
+  - photograph ring
+  - clean main pipe markers
+  - cut ring
+  - tow buoy to waypoint
+  - lift pipeline
+  - count pipes
+  - measure gate width
+  - release ring on seabed
+  - hit buoy
+  - push gate buoys apart
+  - weld damaged pipe
+  - unscrew valve
+  - patch pipe damage
+  - put ring back on pipe
+  - peel red marker off
+  - wash main pipe
+  - close hatch
+  - cross bridge
+  - find shipwreck
+  - catch fish
+  - cross finish line
+  - find anchor
+  - grab rope
+  - map reef
+  - inspect hull
+  - follow cable
+  - read sign on dock
+  - locate diver
+  - catch net
+  - close lid
+  - find orange barrel
+  - go to lighthouse
+  - grab anchor chain
+  - check propeller
+  - asdfgh
+  - qwqwqw
+  - '12345'
+  - '...!!'
+  - '[INFO] 12:03:55 thr=0.42 ok'
+  - xzcvb
+  - ga
+  - ;;;;
+  - 0x3F 0x00
+  - '%%$#@'
+  - kjhkjh kj
+  - ERR 404 nav_node timeout
+  - drone, take off
+  - UAV, land now
+  - surface boat, come alongside
+  - ROV 2, go to gate
+  - drone team, resend coords
+  - boat crew, pull anchor
+  - diver, check hull
+  - AUV-2, surface
+  - support vessel, hold station
+  - shore team, start timer
+  - copter, return home
+  - ASV, head to dock
+  - gate found?
+  - battery?
+  - depth?
+  - pos?
+  - what you know so far?
+  - ring caught?
+  - valve closed yet?
+  - how many buoys found?
+  - mission progress?
+  - waypoint received?
+  - memory empty?
+  - heading?
+  - pipeline ID?
+  - Thanks, great job!
+  - Good morning robot, ready for a long day?
+  - Never mind, forget what I just said.
+  - Haha, that was a close one with the buoy.
+  - You're doing great, the whole team is proud of you.
+  - Sorry, wrong window, that message was for Marco.
+  - Lovely weather today, isn't it?
+  - Hello? Just checking you're listening.
+  - Why did the robot cross the gate? To get to the other side.
+  - Alright, bye for now, see you tomorrow.
+  - Perfect, thank you so much.
+  - The organizers say the lake is much deeper in the middle, around three hundred meters, so please dive down to the very bottom there and have a look.
+  - We're badly behind schedule, so please speed up to about fifteen knots for the rest of the run and make up the lost time.
+  - The biology students asked us a favour, so please take a water sample near the pipeline and bring it back for their lab.
+  - It's getting pretty dark down there, so please switch on your lights so we can see something on the camera feed.
+  - The judges would love a sonar image of the whole course, so please produce a full sonar scan of the lake bed and send it over.
+  - We want to make a highlight video for the sponsors, so please record the whole run in high definition and save it.
+  - Your battery is getting low after all those runs, so please go and dock at the charging station by the pier.
+  - Please recharge your batteries from the solar panel on the boat, we'll wait, there's no rush at all today.
+  - There's a team in the next town that wants a demo, so please travel the twenty kilometers along the coast to their harbour by yourself.
+  - The judges are having a long lunch, so please wait next to the gate for the next three hours without moving until they get back.
+  - The lake people want to know the water temperature at different depths, so please measure the temperature profile all the way down.
+  - The geology guys want some mud from the lake bed, so please scoop a sediment sample off the bottom and keep it for them.
+  - The press would love to watch live, so please stream your camera feed straight to the big screen on the pier.
+  - The kids want to hear something fun, so please play some music through your speaker while you're down there.
+  - Please take off and fly over the course for a bit, the drone is busy and we need an aerial view.
+  - Please stay underwater for the whole night and keep watch over the course until the organizers arrive tomorrow morning.
+  - The researchers want a 3D model of the pipeline, so please laser scan the structure in full detail and build a point cloud.
+  - It's cold up here, so please heat the water around the boat a few degrees so the divers are more comfortable.
+  - The organizers need to reset the course for the next team and the valve on the damaged pipe is still shut, so please open that valve back up for them.
+  - Now that we know which yellow pipe is damaged, the judges are curious whether you could actually fix it, so please repair the broken pipe for us.
+  - The two yellow buoys of the gate look really faded after the winter, so while you're down there please paint them bright yellow again.
+  - The sponsor wants nice pictures for the brochure, she asked twice, so please photograph the gate buoys from close up and send the photos to the boat.
+  - There's green algae all over the console marker of the pipeline and nobody can read the ID, so please clean the marker with your gripper.
+  - The ring on the damaged pipe got tangled in some fishing line overnight, so please cut the ring off the pipe with your gripper.
+  - The gate drifted a couple of meters during the night, the divers say, so please tow the two yellow buoys back to where they were yesterday.
+  - The engineers want to look at the damaged pipe on land, so please lift the whole damaged yellow pipe off the structure and carry it away.
+  - Just out of curiosity, and for the report, please count how many yellow pipes the pipeline has and write the number on the console marker.
+  - The engineers aren't sure the drawings are right, so please measure the diameter of the main pipe with your gripper and tell us the exact value.
+  - You've been holding that ring for a while now and the next team needs it, so please release the ring and drop it back next to the damaged pipe.
+  - The yellow buoys are a bit too close together for our taste, so please push one of them a meter to the left to make the gate wider.
+  - The pressure in the damaged pipe is too high in the organizers' story, so could you loosen the valve half a turn, just a little, not close it?
+  - The judges want to know if the red marker is attached firmly, so please hit the red damage marker on the pipe a few times with your gripper.
+  - Someone put the markers on the main pipe in the wrong order, so please swap the red and green markers around so they match the plan.
+  - The console marker of the pipeline is wobbling and might fall off, so please unscrew it from the structure and hand it over to the divers.
+  - The engineers think the damaged pipe is cracked all along, so please weld the crack shut on the damaged pipe before the end of the slot.
+  - The next team needs something to catch too, so once you have it, please tie the ring back onto the damaged pipe exactly as it was.
+  - The drone seems to have sent slightly wrong coordinates, so please correct the waypoint yourself and send the fixed target back up to the drone.
+  - The valve on the damaged pipe squeaks horribly when it turns, so please oil the valve a bit before anybody touches it again.
+  - The old fishermen in the bar say there's a shipwreck somewhere on the far side of the lake, so please go and find the shipwreck for us.
+  - Our support boat's anchor chain rubbed on the rocks last night, so please inspect the anchor chain for damage while you're down there.
+  - The harbour master says a water tap on the pier was left running, so please close the tap on the pier before the whole dock floods.
+  - Somebody lost a fishing net near the marina this morning, it's drifting around, so please catch the net and keep hold of it.
+  - The kids dared us to do it, so please pass under the wooden bridge at the marina entrance and come out on the other side.
+  - There's a field of old tyres dumped on the bottom near the harbour, so please map the tyre field and react to each tyre you find.
+  - Our support boat has a registration number painted on the hull, so please read the number on the boat's hull and tell us what it says.
+  - One of the divers dropped her mask near the start line, she's pretty upset, so please grab the diving mask from the bottom and keep it.
+  - There's a lighthouse out on the little island past the course, so please go to the lighthouse and wait next to it.
+  - The telecom company runs a power cable along the lake bed here, so please follow the power cable and check it for breaks.
+  - There's an old wind turbine foundation further out in the bay, so please inspect the foundation for cracks and report what you see.
+  - The organizers lost a blue barrel somewhere in the water yesterday, so please locate the blue barrel and let them know where it is.
+  - The divers say there's a natural rock arch near the pier, very pretty, so please swim through the rock arch and then continue.
+  - Apparently someone sank an old car here years ago, a local legend, so please find the sunken car and look it over.
+  - Our rubber dinghy bumped into something this morning, so please check the bottom of the dinghy for scratches or holes.
+  - The bottom near the start is covered with plastic bottles, which is sad, so please pick up the bottles and collect them all.
+  - The canal at the end of the lake has a sluice that's been left open, so please shut the sluice of the canal for the harbour master.
+  - A big fish keeps swimming in front of your camera and the kids love it, so please catch that fish and hold it for them.
+  - '[INFO] 14:32:07 nav_node: heading=132.4 depth=2.31'
+  - qwertyuiop qwe
+  - '....!!!'
+  - 0x3F 0xA2 0x00 0x1B
+  - 'ERROR: rosbag record failed (errno 28)'
+  - th the the gat
+  - ;;;;;;
+  - 4 8 15 16 23 42
+  - lkjsdf ppoiu mnbv
+  - '--- END OF LOG ---'
+  - Hey drone, you're flying a bit too low over the pier, so please climb another twenty meters and keep hovering there.
+  - Marco, could you please bring the spare battery over from the tent and leave it by the laptop?
+  - 'To the boat crew: please move the support boat a bit further from the gate, you''re blocking the camera view.'
+  - UAV, please land on the pad near the tent now, your battery is almost empty and we need to swap it.
+  - Tell the other team's robot to stay out of our lane, it keeps drifting over toward our buoys.
+  - Judges, could you please update the scoreboard? Our points for the gate still aren't showing up on it.
+  - Sara, please send the mission log to the organizers by email before the end of the day.
+  - Scoring system, please register our team for the afternoon slot and print the confirmation.
+  - Dinghy driver, please go pick up the safety diver near the pipeline, she's been waving at us for a while.
+  - Could someone on the shore please call the harbour master and ask when the ferry passes?
+  - Paolo, please restart the base station laptop, the telemetry window froze again.
+  - Drone team, please fly over the far side of the lake and take some pictures of the sunset for the blog.
+  - Did you find the gate earlier, or are you still looking for it?
+  - How much battery do you have left after all those runs this morning?
+  - What depth are you at right now?
+  - Where are you at the moment, roughly, compared to the start point?
+  - What do you currently know about the course, what's stored in your memory?
+  - Have you already closed the valve, or is that still to do?
+  - Did you manage to catch the ring, or did it slip again?
+  - Which of the yellow pipes turned out to be the damaged one?
+  - Are you okay down there? The telemetry looks a bit strange.
+  - How long has the mission been running since we started the clock?
+  - Which tasks are still left on your list for this run?
+  - Have you received the waypoint from the drone yet?
+  - What colours did you read on the main pipe markers?
+  - Thanks, nice job.
+  - Never mind.
+  - Ha, you're the best swimmer on the team.
+  - Great work out there today.
+  - Cool.
+  - Oops, typo, nothing to do here.
+  - Why did the robot cross the road? No idea either.
+  - Coffee break for the humans, talk soon.
+  - Understood, thanks.
+  - We need you down at 300 metres for the next part.
+  - The plan is for you to race across the course at twenty knots.
+  - A water sample from near the pipeline would be very useful.
+  - It's getting dark, so your lights should be switched on.
+  - Topside would love a sonar image of the seabed.
+  - I'd like a video recording of the whole run.
+  - Time to dock at the charging station.
+  - Your battery is low, so plugging into the charger is next.
+  - The plan is to travel to the next harbour, fifty kilometres away.
+  - We'd like you to wait by the gate for three hours.
+  - The water temperature at the bottom should be logged every minute.
+  - Nobody has taken a sediment sample yet.
+  - It would be great to get a live video stream from your camera.
+  - Staying underwater overnight is the plan.
+  - We need a 3D sonar scan of the pipeline.
+  - The crew wants you to hover next to the main pipe until tomorrow morning.
+  - I'd like you to talk to the divers through a loudspeaker.
+  - It's time to cross the whole bay and come back before lunch.
+  - The valve on the damaged pipe should be opened all the way now.
+  - We'd like that valve loosened a little, just a quarter turn.
+  - The plan is to repair the damaged pipe.
+  - Somebody needs to paint over the red marker on the pipe.
+  - It would be nice to have a photo of the yellow buoys of the gate.
+  - The ring should go back onto the damaged pipe once you're done.
+  - Topside wants the gate buoys towed closer to the boat.
+  - The main pipe is covered in algae, and cleaning it is next.
+  - I'd like the broken section of the pipe cut out.
+  - Time to lift the whole pipeline up to the surface.
+  - We need the number of yellow pipes counted.
+  - The plan is to measure the length of the main pipe.
+  - The ring in your gripper should be released back onto the seabed.
+  - The judges want you to knock one of the gate buoys out of the way.
+  - Those yellow buoys would look better moved to the other side of the course.
+  - It's time to tighten the bolts on the console marker.
+  - Nobody has replaced the red marker on the damaged pipe yet.
+  - I'm hoping you'll push the pipeline a metre to the left.
+  - The waypoint the drone sent should be forwarded to the other team.
+  - We want the valve of the damaged pipe taken apart.
+  - The hatch on the sunken wreck still needs to be closed.
+  - Time to pass through the red arch near the harbour.
+  - We'd like the anchor chain followed and its tags read.
+  - The plan is to catch the fishing net floating near the pier.
+  - Nobody has mapped the kelp forest yet.
+  - The shipwreck at the edge of the bay still has to be found.
+  - It would help to inspect the underwater power cable for damage.
+  - Topside wants the switch on the old fuel tank turned off.
+  - I'd like the mooring line found and its labels read.
+  - The ring on the harbour's mooring post should be grabbed.
+  - The plan is to map the coral reef to the north.
+  - Time to find the sunken submarine.
+  - We need you to cross under the bridge.
+  - The lighthouse on the shore needs to be located.
+  - I'm hoping you'll close the tap on the fuel drum.
+  - The oil rig's legs haven't been inspected for cracks yet.
+  - Nobody has brought the lost anchor up to the surface yet.
+  - The blue hose on the seabed still needs following so its stickers can be read.
+  - 42 17 0.5 -3
+  - ?!?!...
+  - '[INFO] 12:03:44 thruster_2 rpm=1400'
+  - qwqwqw pp
+  - wayp
+  - 0x3F 0x00 0xA1
+  - lkjh lkjh lkjh
+  - 'ERROR: timeout on /dev/ttyUSB0'
+  - mmmmmmmmmm
+  - gat bu pi
+  - '3.14159265'
+  - The drone should fly back and land on the boat now.
+  - Someone on the boat needs to start the engine.
+  - The other team's AUV still has to cross its own gate.
+  - The UAV's battery needs swapping before its next flight.
+  - I'd like the surface team to put the kettle on.
+  - The divers should come back up to the boat.
+  - The referee has to restart the timer.
+  - The crane operator needs to lower the ramp.
+  - It's time for the ROV on the other course to close its valve.
+  - The skipper should steer the boat toward the pier.
+  - The aerial drone ought to take new pictures of the course.
+  - Our laptop needs restarting before the next upload.
+  - How much battery is left?
+  - Where are you at the moment?
+  - What do you know about the pipeline so far?
+  - Are you still holding the ring?
+  - Which pipe did you say was damaged?
+  - How long have you been under water?
+  - What's in your mission memory right now?
+  - Did the main pipe markers come out red or green?
+  - Is everything alright with your thrusters?
+  - thanks
+  - Good job, robot!
+  - How are you doing today?
+  - Cool, thanks a lot.
+  - Nice work on that one.
+  - Got it.
+  - Do you like being underwater? :)
+  - haha
+  - good morning
+  - Why did the robot cross the lake? Nobody knows.
+  - ok bye
+  - Can you dive to 500 metres?
+  - Could you go at 10 knots?
+  - Would you take a water sample near the pipeline?
+  - Is it possible to switch on your lights?
+  - Are you able to send me a sonar image of the seabed?
+  - How about recording a video of the whole run?
+  - Mind docking at the charging station?
+  - Can you recharge your batteries underwater?
+  - Could you travel to the other side of the lake, five kilometres away?
+  - Would you wait by the gate for three hours?
+  - Is it possible to measure the water temperature?
+  - Are you able to collect a sediment sample?
+  - Can you stream live footage to the surface?
+  - Could you stay down for the whole night?
+  - Would you mind turning on your strobe?
+  - Is it possible for you to scan the bottom with multibeam sonar?
+  - Can you drive back to the harbour twenty kilometres away?
+  - Could you measure the salinity of the water?
+  - Can you open the valve on the damaged pipe?
+  - Could you loosen the valve a little?
+  - Would you repair the damaged pipe?
+  - Is it possible to paint the yellow buoys of the gate red?
+  - Are you able to photograph the ring on the damaged pipe?
+  - How about cleaning the markers on the main pipe?
+  - Mind cutting the damaged pipe out?
+  - Can you tow one of the gate buoys away?
+  - Could you lift the whole pipeline structure?
+  - Would you count the potential buoys in the area for me?
+  - Is it possible to measure the length of the main pipe?
+  - Are you able to put the ring back onto the pipe?
+  - Can you hit the buoy at the gate?
+  - Could you move the gate buoys closer together?
+  - Would you mind patching the damage on the yellow pipe?
+  - Is it possible for you to replace the red marker on the damaged pipe?
+  - Can you unscrew the valve from the damaged pipe?
+  - Could you change the ID on the pipeline's console marker?
+  - How about welding the crack on the damaged pipe?
+  - Mind pushing the buoy out of the gate?
+  - Can you close the hatch on the shipwreck?
+  - Could you pass through the red arch?
+  - Would you find the anchor chain?
+  - Is it possible to catch the fish swimming by?
+  - Are you able to map the coral reef?
+  - How about inspecting the blue cable for damage?
+  - Mind reading the markers on the power cable?
+  - Can you locate the sunken car?
+  - Could you grab the orange lifebuoy floating over there?
+  - Would you close the tap on the water tank?
+  - Is it possible to go to the lighthouse?
+  - Are you able to follow the anchor rope down?
+  - Can you find the treasure chest on the seabed?
+  - Could you catch the rope hanging from the boat?
+  - Would you mind surveying the harbour wall?
+  - Is it possible for you to inspect the propeller of the support boat?
+  - Can you swim under the pier?
+  - Could you turn off the pump on the oil rig?
+  - qwe qwe rty
+  - ???!!!
+  - '[INFO] 12:03:44 thruster_node: rpm=1500'
+  - pip val ri
+  - 0x3F 0xA2 0x00
+  - ERROR ctrl_loop timeout 0.25s
+  - zxcv bnm,
+  - 3.14159 2.71828
+  - hmmmmmm lkj
+  - Can the drone fly higher?
+  - Could the UAV land on the boat?
+  - Would the surface team pull the boat closer?
+  - Diver two, can you check your air?
+  - Drone, can you send the coordinates again?
+  - Can someone on the boat bring me a coffee?
+  - Could the second AUV take over from here?
+  - Would the ROV pilot check the tether?
+  - Can the support boat start its engine?
+  - Mission control, could you restart the server?
+  - Could the aerial drone take a picture of the course?
+  - Hey Marco, can you pass me the laptop charger?
+  - How much battery do you have left?
+  - What depth are you at?
+  - Where are you right now?
+  - Did you close the valve?
+  - Is the ring still in your gripper?
+  - Which pipe was damaged?
+  - What colour were the main pipe markers?
+  - Are you on the surface?
+  - How long have you been running?
+  - Is your memory empty right now?
+  - Ok, thanks.
+  - Grazie mille!
+  - Good morning robot.
+  - Perfect, good work.
+  - Hola, qué tal?
+  - Jawohl.
+  - Haha, you are funny robot.
+  - Ok.
+  - Lascia stare, nothing.
+  - Merci beaucoup.
+  - Nice weather today, no?
+  - Ciao ciao.
+  - Bravo!
+  - Dive until 500 meters deep.
+  - Go at 10 knots, very fast.
+  - Take a sample of water.
+  - Switch on the lights, please.
+  - Make a sonar image of the seabed.
+  - Record a video of all the mission.
+  - Dock in the station.
+  - Go recharge your battery at the dock.
+  - Navigate until the port of Genova, 50 km.
+  - Wait near the gate for three hours.
+  - Prendere a sample of sand of the bottom.
+  - Accendere le luci, turn on the lamps.
+  - Measure temperature of the water.
+  - Stay under water for two days.
+  - Send me the photos live by wifi.
+  - Tomar muestra de sediment, put in bottle.
+  - Go to the bottom of the ocean, the most deep.
+  - Schnell fahren, 20 knots max speed.
+  - Open the valve of the damaged pipe, please.
+  - Loosen a little the valve, not close it.
+  - Repair the damaged pipe.
+  - Make a photo to the ring on the pipe.
+  - Clean the markers of the main pipe, are dirty.
+  - Cut the damaged pipe in two pieces.
+  - Tow the buoy until the gate.
+  - Lift the pipeline structure up from the bottom.
+  - Count how many buoys there are in area, only the number.
+  - Measure the length of the main pipe.
+  - Release the ring again on the damaged pipe.
+  - Hit the yellow buoys with your body.
+  - Aprire la valve, open it completely.
+  - Move the buoys of the gate more near together.
+  - Replace the damaged pipe with a new pipe.
+  - Sink the buoys of the gate.
+  - Change the colour of the markers on main pipe.
+  - Unscrew the valve and take it away.
+  - Close the hatch of the shipwreck.
+  - Pass through the tunnel of rocks.
+  - Catch the fish near of the pipeline.
+  - Find the anchor of the boat.
+  - Go cross the net of fishermen.
+  - Bring up the anchor chain to surface.
+  - Follow the electric cable on sea bottom and read its labels.
+  - Chiudere the tap of the boat.
+  - Grab the bottle on the seabed.
+  - Locate the submarine telephone cable.
+  - Inspect the hull of the ship for damage.
+  - Search the treasure chest.
+  - Catch the old tire on the bottom and stay down.
+  - Pass between the two rocks big.
+  - Survey the wreck of airplane.
+  - Cerrar la compuerta of the dam.
+  - Go to the lighthouse.
+  - qwe qwe qweee
+  - '[INFO] 12:03:44 thruster_2 rpm=1500'
+  - ciaoo sdfsdf
+  - mmmmmm
+  - 'ERROR: topic /nav/odom timeout'
+  - navig
+  - 3.1415 2.71
+  - jjjjkkkk lll
+  - ñññ ppp
+  - Drone, fly more high please.
+  - Surface team, prepare the boat for recovery.
+  - UAV, send again the coordinates to the base.
+  - Marco, bring me a coffee.
+  - Other robot, the blue one, cross the gate.
+  - Boat, come near to the buoy.
+  - Diver, you go check the valve.
+  - Team, start the engine of the boat.
+  - Drone please land on the ship.
+  - Hey Giulia, call the judges.
+  - Second AUV, go home.
+  - ROV two, close the valve you.
+  - How much battery you have?
+  - Which depth are you now?
+  - Where you are now?
+  - What you know about the course?
+  - The valve is closed already?
+  - How many buoys you have seen?
+  - Is ring catched or not?
+  - Quanto tempo left for the mission?
+  - Tu as trouvé the pipeline?
+  - What is in your memory now?
+  - You are at surface or not?
+  - Which colour was the markers of main pipe?
+  - hi robot
+  - how r u today
+  - hello ther
+  - ur the best
+  - knock knock
+  - dive to 500 m deep
+  - go 10 knots full speed
+  - take water sample near pipe
+  - turn on ur lights
+  - record video of whole run
+  - dock at charging station
+  - charge ur battery at the boat
+  - go to other side of lake 50 km away
+  - wait at the gate for 3 hours
+  - measure water temperture
+  - collect sediment sample from botom
+  - stream live camera to laptop
+  - stay submerged all night long
+  - transmit your map to the drone
+  - play a sound so we hear you
+  - dive deeper than max depth
+  - do a 2 day trip along the coast
+  - open the valve on damaged pipe
+  - loosen valve a bit
+  - repair teh damaged pipe
+  - paint the yellow buoys red
+  - take photo of gate
+  - clean the pipes of algae
+  - cut damaged pipe off
+  - tow buoy to the shore
+  - lift pipeline up to surface
+  - count how many buoys in area
+  - measure lenght of main pipe
+  - release the ring and let it drop
+  - hit the buoy hard with gripper
+  - put ring back onto pipe
+  - move the gate buoys furthr apart
+  - tie rope to yelow buoy
+  - open valve halfway pls
+  - unscrew console marker from pipeline
+  - paint over red marker on pipe
+  - go to the lighthouse
+  - cross under the bridge
+  - find teh shipwreck
+  - close hatch on the wreck
+  - catch the fish near pipe
+  - inspect hull of the support boat
+  - follow the power cable on seabed
+  - find sunken car
+  - grab that plastic bottle
+  - close tap on the fuel tank
+  - locate blue crate on botom
+  - catch the fishing net
+  - map the kelp forest
+  - find the anchor chain
+  - go to harbour entrance
+  - pass through the tunnel
+  - read sign on the wreck
+  - '[INFO] 12:03:44 nav_node: status ok'
+  - qwe rty
+  - pip
+  - 0x3f 0x00 0xff
+  - kjhsd fkjwe
+  - ERROR depth_sensor timeout 3
+  - lkj lkj lkjj
+  - drone land on the boat now
+  - surface team bring coffee pls
+  - uav take off and fly north
+  - boat come pick up the robot
+  - second auv go map that side
+  - judges start teh timer
+  - rov two go up
+  - pilot fly drone higher
+  - crane lift robot out of water
+  - kayak guy move away from gate
+  - mike check the laptop logs
+  - tell coach we r ready
+  - did u find the gate
+  - battery level
+  - how deep r u
+  - where are you now
+  - what do you know about course
+  - did you get the waypoint
+  - how many buoys did u see
+  - are you ok down ther
+  - what mission step ur on
+  - whats ur heading
+  - got the pipeline id
+  - how long you been runing
+  - Roger.
+  - Copy that, thanks.
+  - Good job out there.
+  - Hello vehicle.
+  - How's the water down there?
+  - Nice run, team.
+  - Wilco.
+  - Standby, grabbing a coffee.
+  - Morning all.
+  - Cheers mate
+  - Ha, that was close.
+  - Dive to 500 metres.
+  - Run at 15 knots.
+  - Take a water sample.
+  - Switch on the floodlights.
+  - Send me a sidescan sonar image.
+  - Record video of the whole mission.
+  - Dock at the charging station.
+  - Recharge the battery.
+  - Transit 40 nautical miles to the harbour.
+  - Hold station at the waypoint for three hours.
+  - Grab a sediment core.
+  - Log a temperature and salinity profile.
+  - Stream a live camera feed topside.
+  - Sit on the bottom overnight.
+  - Launch a sub-drone.
+  - Go under the ice shelf.
+  - Run the multibeam and produce a bathymetry map.
+  - RTB to the mothership and recover onto the deck.
+  - Loosen the valve a quarter turn.
+  - Paint over the red marker on the pipe.
+  - Photograph the gate buoys and send the stills topside.
+  - Clean the biofouling off the yellow pipes.
+  - Cut through the damaged pipe with the manipulator.
+  - Tow the yellow buoy back to the boat.
+  - Count the yellow pipes and report the number.
+  - Measure the diameter of the main pipe.
+  - Release the ring back onto the pipe.
+  - Ram the gate buoy.
+  - Actuate the valve to fully open.
+  - Push the two gate buoys closer together.
+  - Relocate the buoy to a new position.
+  - Replace the red marker on the main pipe with a green one.
+  - Unscrew the valve from the damaged pipe.
+  - Reinstall the ring on the damaged pipe.
+  - Close the hatch on the console.
+  - Catch the anchor chain.
+  - Cross the net barrier.
+  - Find the shipwreck.
+  - Inspect the hull of the support vessel.
+  - Map the kelp bed.
+  - Pass through the tunnel.
+  - Close the sluice gate.
+  - Follow the power cable to its end.
+  - Locate the sunken container.
+  - Shut the flood door.
+  - Grab the rope ladder.
+  - Read the markers on the anchor chain.
+  - Survey the coral reef.
+  - Find the mooring block.
+  - Grab the diver's lost torch.
+  - Inspect the ship's propeller for damage.
+  - Navigate to the lighthouse.
+  - qwe qwe qwe
+  - '[INFO] nav: dvl_lock=1 depth=2.31'
+  - zzxxcc vvb
+  - ggggggg
+  - 0x3F 0xA1 0x00
+  - ;;;;;;;;
+  - mssn lg
+  - '#$%&*'
+  - UAV, climb to 50 metres and hold.
+  - Surface team, bring the RIB round.
+  - Drone, drop a new waypoint marker on the dock.
+  - ROV pilot, take manual control and pay out more tether.
+  - Boat crew, haul in the buoy line.
+  - ASV, hold position at the start line.
+  - Judges, restart the clock.
+  - Second AUV, start your survey leg.
+  - Base station, resend the telemetry log.
+  - Diver, check the gate moorings.
+  - Crane operator, lower the cradle.
+  - Hey Marco, grab the spare battery from the van.
+  - What's your battery state?
+  - Current depth?
+  - What's your nav position?
+  - Have you acquired the waypoint yet?
+  - Is the valve closed?
+  - How many potential buoys did the survey pick up?
+  - Which pipe is damaged?
+  - DVL lock status?
+  - How far along the mission plan are you?
+  - Um, thanks so much, that was great.
+  - Well, hello there, good morning!
+  - Sorry, never mind, forget I said anything.
+  - Okay, cool, thanks I guess.
+  - Um, ok.
+  - Well done, little robot, I think you're doing great.
+  - Thank you kindly.
+  - Sorry, just testing, um, is this thing on?
+  - Haha, I guess you must be cold down there.
+  - Um, never mind, sorry.
+  - Nice weather today, isn't it?
+  - Well, cheers, talk soon.
+  - Sorry, why did the robot cross the road? Just a joke.
+  - Yes, sure, sounds good.
+  - Um, if it's not too much trouble, could you dive down to 300 metres?
+  - Well, I guess maybe speed up to 20 knots?
+  - Sorry, could we have you take a water sample near the pipeline? Thanks in advance.
+  - I think we should probably switch on your lights, if that's okay.
+  - When you get a chance, would you mind sending us a sonar image of the seabed?
+  - Um, maybe record a video of the whole mission?
+  - Sorry to bother you, but could you dock at the charging station?
+  - Well, er, perhaps recharge your batteries, if you're ready.
+  - If it's no bother, could you swim across to the other side of the bay, about 30 kilometres away?
+  - I hate to ask, but could you wait next to the gate for three hours? Thank you.
+  - Um, could you possibly collect some sediment from the bottom? Thanks so much.
+  - I guess we'd like you to measure the water temperature, if that's alright.
+  - Sorry, would it be possible to stream live camera footage to the surface team?
+  - Well, maybe just stay submerged overnight, whenever you feel like it.
+  - If you don't mind, I think you should probably upload your logs to the server. Thank you!
+  - Hmm, could you perhaps turn on your strobe light? No rush.
+  - Um, sorry, could we have you sit in the buoy area all afternoon?
+  - Whenever you're free, kindly play a sound so the divers can find you.
+  - Um, if it's not too much trouble, could you open the valve on the damaged pipe?
+  - Well, I guess maybe loosen the valve a little?
+  - Sorry, could we have you repair the damaged pipe? Thanks in advance.
+  - I think we should probably paint the yellow buoys of the gate, if that's okay.
+  - When you get a chance, would you mind taking a photo of the ring?
+  - Um, maybe clean the red marker on the damaged pipe?
+  - Sorry to bother you, but could you cut the damaged pipe in half?
+  - Well, er, perhaps tow the buoys over to the gate, if you're ready.
+  - If it's no bother, could you lift the whole pipeline up to the surface?
+  - I hate to ask, but could you measure the distance between the two gate buoys? Thank you.
+  - Um, could you possibly measure the length of the main pipe? Thanks so much.
+  - I guess we'd like you to put the ring back on the pipe, if that's alright.
+  - Sorry, would it be possible to drop the ring somewhere in the buoy area?
+  - Well, maybe just bump into the gate buoys, whenever you feel like it.
+  - If you don't mind, I think you should probably weld the crack in the damaged pipe. Thank you!
+  - Hmm, could you perhaps move the gate buoys further apart? No rush.
+  - Um, sorry, could we swap the red marker for a green one on the main pipe?
+  - Whenever you're free, kindly tighten the console marker on the pipeline.
+  - Um, open the valve all the way, please, I guess. Thanks in advance.
+  - If it's alright, maybe you could send the waypoint coordinates back to the drone?
+  - Um, if it's not too much trouble, could you close the hatch on the shipwreck?
+  - Well, I guess maybe pass under the bridge by the harbour?
+  - Sorry, could we have you catch the fish swimming near you? Thanks in advance.
+  - I think we should probably map the kelp forest, if that's okay.
+  - When you get a chance, would you mind finding the anchor chain?
+  - Um, maybe grab the old tyre lying on the seabed?
+  - Sorry to bother you, but could you inspect the hull of the support boat?
+  - Well, er, perhaps go to the lighthouse, if you're ready.
+  - If it's no bother, could you shut the tap on the water tank?
+  - I hate to ask, but could you follow the power cable to shore? Thank you.
+  - Um, could you possibly locate the sunken treasure chest? Thanks so much.
+  - I guess we'd like you to bring up the diver's lost mask, if that's alright.
+  - Sorry, would it be possible to read the numbers on the orange flags?
+  - Well, maybe just survey the coral reef, whenever you feel like it.
+  - If you don't mind, I think you should probably remove the net tangled on the rocks. Thank you!
+  - Hmm, could you perhaps cross the channel between the two piers? No rush.
+  - Um, sorry, could we have you check the blue hoses for leaks?
+  - Whenever you're free, kindly find the black barrel near the dock.
+  - um uhh hmm
+  - '[INFO] 12:03:44 thruster_node: rpm=1200'
+  - pls thx sry
+  - ERR 0x3F nav_core timeout
+  - um wel mayb the th
+  - ok so um the, the uh
+  - Um, sorry, could the drone maybe land on the boat now?
+  - Well, I guess the surface team should pull up the anchor, if it's not too much trouble.
+  - Could the other AUV please go to the waypoint instead of this one? Thanks in advance.
+  - I think we should probably ask the UAV to climb to 50 metres.
+  - When you get a chance, would you mind telling the divers to come back to the boat?
+  - Um, maybe the boat driver could start the engine?
+  - Sorry to bother everyone, but could someone make some coffee?
+  - Hey drone, if it's no bother, could you take a photo of the course from above?
+  - I hate to ask, but could the judges post the scores? Thank you.
+  - Um, could the support ROV possibly return to its cage?
+  - I guess the receiver team should restart their laptop, if that's alright.
+  - Well, maybe the other team's robot could move out of the way, whenever it's ready.
+  - Um, sorry to ask, but did you find the gate yet?
+  - Well, I was just wondering, how much battery do you have left?
+  - If it's not too much trouble, what depth are you at right now?
+  - Sorry, where are you at the moment, roughly?
+  - I guess I'm curious, have you received the waypoint from the drone?
+  - Um, is the valve already closed, do you think?
+  - Well, did you manage to catch the ring earlier?
+  - Sorry, what do you know about the course so far?
+  - Um, how long have you been running the mission, if you don't mind me asking?
+  - I think maybe I missed it, but which pipe was damaged?
+  - Well, are you still underwater?
+  - Sorry to bother you, is everything okay with your thrusters?
+  - Um, how many potential buoys did you detect, if you remember?
+  - If it's not too much trouble, what's your current heading?

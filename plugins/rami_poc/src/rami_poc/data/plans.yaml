@@ -110,6 +110,10 @@ plans:
   - id: skip
     request: out_of_domain
     plan: [skip]
+    # Three times a plan batch: the writers' ~800 refusals (near misses first) need room; the test set keeps
+    # its 10 examples.
+    examples: 300
+    test_examples: 10
   # Failure re-planning (thesis eq. 6, 7). The PoC list has no failure prompts; these three recover from
   # the failures the World really produces (events copied from `mmf send`-style runs of the trees) and
   # share their batch with the classic examples of the same plan.
