@@ -156,6 +156,8 @@ dataset:
     - exactly, do it
     - affirmative
     - yes, that is the mission I meant
+  # Typos, casing, punctuation and fillers on 30% of the training commands.
+  augmentation: {share: 0.3}
   command_corrections:
     - "no, I meant: {{ command }}"
     - "wrong, my request was: {{ command }}"

@@ -1,3 +1,3349 @@
-# yaml-language-server: $schema=../../../../../schemas/dataset-file.schema.json
-# The writers' training phrasings, filtered (benchmarks/build_phrasings.py); none joins the dataset yet.
-phrasings: {}
+# Built by `benchmarks/build_phrasings.py` from the writers' folders that `data.phrasings.sources` names
+# (mmframework.dataset.phrasings): every phrasing equal or near (embedding similarity >= 0.95) to a test,
+# development or exam command is left out. Do not edit: change the writers' files and rebuild.
+phrasings:
+  survey_ne:
+  - survey NE
+  - NE quad, survey
+  - lawnmower NE quadrant
+  - sweep north-east sector, full
+  - cover NE area
+  - full coverage NE
+  - scan whole upper right quad
+  - mow NE, all lanes
+  - survey top right quadrant complete
+  - grid NE subarea
+  - NE sector sweep, go
+  - run lawnmower north east
+  - comb entire NE quad
+  - sweep upper right
+  - full pass pattern NE
+  - map whole north east quad
+  - 'NE: cover all'
+  - search pattern NE quadrant full
+  - box survey top right, whole thing
+  - start NE survey ASAP
+  - Morning Zeno, the wind has finally dropped and the surface is glassy, so this is a good window; please run a full lawnmower survey over the whole north-east quadrant for us.
+  - 'Okay, the team just finished coffee and everyone''s watching the screens, so let''s start with something simple: sweep the entire NE subarea in the usual back-and-forth pattern, edge to edge.'
+  - We lost half of yesterday's data to a corrupted log file, which was painful, so I need you to cover the upper right quadrant again with a complete lawnmower pattern, every lane.
+  - Hey, the professor is visiting this afternoon and wants to see coverage maps, so could you comb through the whole top right quadrant with your lawnmower survey, please?
+  - Right, batteries are charged, the boat is anchored, and the current looks mild today; go ahead and scan the full north east quadrant, lane by lane, not just its centre point.
+  - I was thinking we should get a baseline of the northeastern part of the field before the storm comes in tomorrow, so please grid out the whole NE quadrant with a lawnmower sweep.
+  - The divers reported the water is pretty murky near the surface but clearer below, which shouldn't bother you much; mow the lawn over the entire north-east area, start to finish.
+  - Alright Zeno, Maria wants fresh bathymetry for her thesis chapter and she's been nagging me all week, so survey the complete upper-right quadrant of the field in parallel tracks.
+  - So the last run got cut short because a boat passed by, nothing wrong on your side; let's redo it and have you sweep across all of the NE sector in the lawnmower pattern.
+  - 'It''s a bit chilly out here on deck but the sea is calm, and honestly I just want the coverage done early: do a full survey pass over the whole top-right quadrant, please.'
+  - We've been debating which area to map first and the majority voted for the north east, so go and cover every square metre of that quadrant with your standard lawnmower survey.
+  - 'Quick one before lunch, the sun''s out and everyone is in a good mood: run the back-and-forth coverage pattern across the entire northeast subarea, not only to the middle of it.'
+  - The client asked for a complete picture of the upper right part of the field, and I promised it by tonight, so please carry out a lawnmower survey of that whole quadrant.
+  - Our sonar guy thinks the seabed in the NE might have shifted after last week's swell, so I'd like you to survey the full north-east quadrant systematically, lane after lane.
+  - 'Okay, we''re good on comms and the support boat is standing by, so let''s get going: sweep the whole northeastern quadrant in a lawnmower pattern from one corner to the other.'
+  - I know we've done this before, but the new students haven't seen it yet and I want to show them how it works, so lawnmower the entire NE quadrant for us, please.
+  - The tide is turning in about an hour, which gives us a nice slack window; use it to scan all of the top right quadrant with parallel survey lines, full coverage.
+  - Zeno, after all the testing this morning I'd like some actual data, so run a complete coverage survey of the north east subarea, the whole thing, in your usual lawnmower tracks.
+  - 'Everyone keeps asking what the bottom looks like up in the north-east part of the field, so let''s find out: map out that entire quadrant with a lawnmower survey.'
+  - Weather's holding, the crew is ready and I've got a fresh notebook open, so please work through the whole NE quadrant in a back-and-forth lawnmower sweep until it's fully covered.
+  - The north-east quadrant still hasn't been swept end to end.
+  - Next on the list is a full lawnmower pass over the NE quadrant.
+  - Nobody has covered the upper right quadrant yet, every row of it.
+  - I'd like the whole north east subarea mapped before lunch.
+  - We still have no survey data from anywhere in the top right quadrant of the field.
+  - The plan now is to comb through the entire NE sector.
+  - It would be good to have the north-east area scanned from corner to corner.
+  - 'Reminder: the NE quadrant survey is still pending.'
+  - Our coverage map has a big empty hole where the upper right quadrant should be.
+  - Time to grid the whole north east quadrant in lawnmower lanes.
+  - The science team wants the full NE subarea surveyed, not just its centre point.
+  - We haven't mowed the north-east quadrant yet, lane by lane.
+  - The top right quadrant is the only one left without a full sweep.
+  - I'm hoping to see the whole NE area covered in back-and-forth lines.
+  - Seems like a good moment for the lawnmower pattern across the entire north-east.
+  - Survey of the upper-right quadrant, the whole thing, is what comes next.
+  - The northeast quadrant needs a complete survey pass.
+  - We'll want every square metre of the NE quadrant inspected.
+  - 'Still missing: wall-to-wall coverage of the north east quadrant.'
+  - If the NE quadrant got its full lawnmower sweep now, we'd be back on schedule.
+  - Can you survey the whole north-east quadrant?
+  - Could you run a lawnmower pattern over the NE subarea?
+  - Would you sweep the entire upper right quadrant for me, please?
+  - Is it possible to scan all of the northeast sector in lanes?
+  - Are you able to cover the full NE quadrant with a survey?
+  - How about mowing the lawn across the north east area?
+  - Mind surveying the top right quadrant end to end?
+  - Could you comb through the whole NE section, back and forth?
+  - Can you map the complete north-east subarea with a lawnmower sweep?
+  - Would you please do a full coverage survey of quadrant NE?
+  - Could you go over every bit of the upper-right quarter in parallel tracks?
+  - Is it possible for you to sweep NE from edge to edge?
+  - Can you do the lawnmower survey of the northeast quadrant now?
+  - Would you mind covering the entire top-right part of the field?
+  - How about a complete survey pass over the north east quarter?
+  - Are you able to scan the whole NE zone, not just its centre?
+  - Could you please run survey lines across all of the north-east quadrant?
+  - Can you grid out the upper right subarea completely?
+  - Would you survey NE, the whole quadrant, in a mowing pattern?
+  - Mind doing a full sweep of the northeast region before lunch?
+  - please make survey of all the north east quadrant
+  - you go to explore complete the zone NE, with lawnmower
+  - scan all the upper right area, every meters of it
+  - i want that you cover the whole north-east subarea, like tractor in the field
+  - do the lawn mower on quadrant nord-est, completo please
+  - Zeno, to survey the NE, all the surface of it
+  - inspect entire top right quadrant making the lines back and forth
+  - sweep the total north east part of the map
+  - you must to cover fully the quadrant of north-east
+  - make the exploration of all NE zone, not only the centre
+  - go over the whole upper right square with the survey pattern
+  - survey NE quadrant entero, por favor
+  - please to map all the area in north east, line after line
+  - cover complete the top-right, do the zigzag survey
+  - explore whole quadrant nordost, alle Bereiche
+  - do a survey completely of the northeast, from border to border
+  - pass all over the area NE with lawnmower pattern
+  - i ask you scanning the whole of north east subarea
+  - make lawnmower in upper right part, all of it, no only go to middle
+  - 'NE quadrant: survey total, please begin'
+  - survey teh north east quadrant
+  - do lawnmower surevy of whole NE quadrant
+  - sweep entire upper right area pls
+  - scan all northeast subarea lawnmower stlye
+  - cover top right quadrant with lawnmowr pattern
+  - mow the north east quad back n fourth
+  - comb thru whole NE quadrant
+  - run grid survey over upper right quadrnt
+  - lawnmower northeast quadrant all of it
+  - go over evry bit of top right area in survey mode
+  - need full coverage survey of north east quadrant asap
+  - start sweepin whole northeast subarea in lanes
+  - search whole upper right quadrant with lawnmower pattren
+  - do complete survey north east quater
+  - map out entire NE quadrant lawnmower lines
+  - plese survey all of top right quadrant not just center
+  - zig zag thru whole northeast quadrant
+  - kick off NE quadrant survey full area
+  - scan full north east area lawn mower survey
+  - survey NE quadrnt
+  - Task the AUV with a full lawnmower survey of the NE quadrant.
+  - Execute lawnmower pattern over the entire north-east subarea.
+  - Vehicle, sweep the whole NE box on standard lawnmower legs.
+  - Run complete area coverage of the upper right quadrant.
+  - 'Next tasking: survey NE, full coverage, boustrophedon track lines.'
+  - Kick off the NE survey behaviour and fly every track line in that quadrant.
+  - Mow the north east quadrant end to end.
+  - Load the lawnmower plan for the top right subarea from mission memory and execute.
+  - Asset to conduct a full-coverage survey of quadrant NE.
+  - 'Start survey leg: north-east quadrant, whole area, lawnmower.'
+  - Platform, grid the entire NE sector with parallel tracks.
+  - Commence lawnmower sweep across all of the north-east subarea.
+  - NE quadrant coverage survey, go.
+  - Do a back-and-forth sweep of the whole upper-right quadrant, not just its goal point.
+  - Initiate area survey NE, track spacing per mission memory.
+  - Cover the complete northeast quadrant with a mow-the-lawn pattern.
+  - 'Mission leg: full lawnmower of the top right quadrant.'
+  - Have the vehicle scan the entire NE subarea in a lawnmower pattern.
+  - Run the NE sweep behaviour over the full quadrant footprint.
+  - Survey the north east box edge to edge.
+  - Um, if it's not too much trouble, could you survey the whole north-east quadrant?
+  - Well, I guess we should probably do a lawnmower pass over the entire NE subarea, when you get a chance.
+  - Sorry, could we maybe sweep the upper right quadrant end to end? Thanks in advance.
+  - I think we should probably cover all of the north east area with a lawnmower pattern, if that's okay.
+  - Hmm, would you mind scanning the complete NE quadrant, please?
+  - If you don't mind, maybe mow the whole top right section back and forth?
+  - Um, sorry to bother you, but could you run a full survey of the north-east?
+  - I was wondering, maybe, if you could comb through the entire upper-right quadrant.
+  - Well, when you have a moment, please grid the whole NE zone with the lawnmower.
+  - Uh, I guess it would be nice to map out the whole north east quadrant, lane by lane.
+  - Sorry, could we please do the lawnmower survey of the NE, all of it?
+  - If it's no trouble at all, could you cover every bit of the top right subarea?
+  - I think, um, a complete sweep of the northeast quarter would be good, if you can.
+  - Maybe, just maybe, you could survey the full north-east quadrant for us? Thank you so much.
+  - Um, whenever you're ready, could you go back and forth over the whole NE area?
+  - I hate to ask, but would you scan all of the upper right quarter of the field?
+  - Well, I suppose we should probably survey the north-east subarea in full, please.
+  - Sorry, if possible, please run lawnmower lanes across the entire NE quadrant.
+  - Hmm, could you maybe examine the whole north east section with a survey pattern, if that's alright?
+  - If you get a chance, um, do a full-coverage survey up in the top-right quadrant, thanks.
+  survey_nw:
+  - NW survey, go
+  - lawnmower whole NW
+  - sweep top left quad
+  - cover entire north-west
+  - 'NW quadrant: full sweep'
+  - grid pattern NW, all of it
+  - comb upper left sector
+  - run full survey north west
+  - mow NW quad
+  - scan NW, complete coverage
+  - NW, survey
+  - full NW coverage ASAP
+  - start lawnmower upper left quadrant
+  - blanket NW subarea
+  - survey complete top-left area
+  - back-and-forth pass NW, whole quad
+  - sweep N-W sector end to end
+  - execute NW area survey
+  - cover top left, full lanes
+  - NW quad sweep now
+  - Good afternoon Zeno, the rain finally stopped and visibility is decent, so I'd like you to run a lawnmower survey across the whole north-west quadrant, covering it completely.
+  - The team lead wants full coverage of the upper left part of the field before Friday's report, so please sweep the entire NW quadrant in parallel lanes, edge to edge.
+  - We had a bit of a scare earlier with a fishing boat drifting in, but it's gone now; go ahead and scan the whole northwest subarea with your back-and-forth pattern.
+  - I've been staring at the map all morning and the top left quadrant is the only one without recent data, so comb through all of it with a lawnmower survey, please.
+  - Alright, fresh batteries, calm sea, and Luca has the logging running, so let's cover the complete north west quadrant, lane by lane, and not just its centre point.
+  - The biologists are curious about the seabed in the NW after the algae bloom last month, so could you survey that entire quadrant for them using the lawnmower pattern?
+  - Honestly it's freezing out here and I'd like to go home early, but first I need you to mow the whole north-western quadrant in tight parallel tracks, full coverage.
+  - Last week's run in the upper-left area had gaps because of the current, so this time please grid out the whole NW quadrant thoroughly with a complete lawnmower sweep.
+  - Okay, the visiting engineers want to see a proper coverage mission, and I think the northwest quadrant is perfect for it, so survey all of it in the usual back-and-forth pattern.
+  - Small swell today but nothing you can't handle; I'd like a lawnmower survey of the entire top-left quadrant, every lane, so we can compare it with the old charts.
+  - Zeno, we finally got the permit for the full field, which took ages, so let's start by sweeping across the whole north-west subarea with a standard coverage pattern.
+  - 'The sun is right in my eyes and I can barely see the laptop, but the plan is simple: scan the complete NW quadrant in parallel survey lines, start to finish.'
+  - My supervisor thinks there might be debris on the bottom in the upper left part of the field, so please cover that entire quadrant with a lawnmower survey and we'll check the data.
+  - We've got about forty minutes before the boat needs to head back, which should be enough to map out the whole northwest quadrant with your lawnmower tracks, please.
+  - 'Right, everybody''s had lunch and the wind is down, so let''s get some coverage done: lawnmower the full north-west quadrant for us, the whole area, not just the middle point.'
+  - I promised the kids from the school visit they'd see a robot at work, so could you comb the entire NW subarea in back-and-forth lanes while they watch the screen?
+  - After the sensor recalibration this morning I want a clean dataset, so run a systematic survey of the whole top left quadrant, covering every metre in parallel passes.
+  - Chiara is asking for seabed coverage of the northwestern part for her comparison plots, and she's been very patient, so survey that whole quadrant in a lawnmower pattern now.
+  - The forecast says clouds later but the water doesn't care, so go ahead and sweep the complete upper-left quadrant with your lawnmower survey while we keep an eye on things.
+  - 'Okay, let''s not overthink it today: work your way through the entire north west quadrant in a full lawnmower sweep, corner to corner, and we''ll look at the results afterwards.'
+  - The north-west quadrant is still a blank on our survey map.
+  - 'Up next: a full lawnmower sweep of the NW subarea.'
+  - Nobody has combed through the upper left quadrant yet.
+  - I'd really like the whole north west sector covered before the light goes.
+  - The NW quadrant hasn't been scanned from edge to edge.
+  - We're still waiting on complete survey data for the top left quadrant of the field.
+  - The plan is to grid out the entire north-west area in parallel lanes.
+  - Just a reminder that the upper-left quadrant needs its full survey.
+  - Every other quadrant has been mowed except the NW one.
+  - It'd be great to have the northwest quadrant swept lane by lane.
+  - The client is asking for full coverage of the north-west quadrant, not just the middle point.
+  - Time for the lawnmower pattern over the whole NW.
+  - Our picture of the top-left quadrant is patchy; it needs to be surveyed in full.
+  - The whole NW subarea is what we're mapping next.
+  - Seems the north west quadrant still hasn't had its back-and-forth pass.
+  - I want the upper left quadrant inspected square by square.
+  - The remaining job for this dive is complete coverage of the NW quadrant.
+  - The north-west area survey is overdue.
+  - We'd be done with mapping if the top left quadrant got a full sweep.
+  - Nothing from the NW quadrant is on the survey mosaic yet, and all of it needs to be.
+  - Can you survey the whole north-west quadrant?
+  - Could you run a lawnmower pattern over the NW subarea?
+  - Would you sweep the entire upper left quadrant, please?
+  - Is it possible to scan all of the northwest sector in lanes?
+  - Are you able to cover the full NW quadrant with a survey?
+  - How about mowing the lawn across the north west area?
+  - Mind surveying the top left quadrant from end to end?
+  - Could you comb through the whole NW section, back and forth?
+  - Can you map the complete north-west subarea with a lawnmower sweep?
+  - Would you please do a full coverage survey of quadrant NW?
+  - Could you go over every part of the upper-left quarter in parallel tracks?
+  - Is it possible for you to sweep NW from edge to edge?
+  - Can you do the lawnmower survey of the northwest quadrant now?
+  - Would you mind covering the entire top-left part of the field?
+  - How about a complete survey pass over the north west quarter?
+  - Are you able to scan the whole NW zone, not just its middle point?
+  - Could you please lay survey lines across all of the north-west quadrant?
+  - Can you grid out the upper left subarea completely?
+  - Would you survey NW, the whole quadrant, in a mowing pattern?
+  - Mind doing a full sweep of the northwest region next?
+  - go make the lawnmower in the north west, all quadrant
+  - explore totally NW subarea please
+  - i need the survey of whole upper-left zone
+  - cover all the quadrant of nord-ovest, from a side to other side
+  - scan complete the NW, not only the center of it
+  - Zeno you do survey in north-west, every part
+  - sweeping the entire top left square, with parallel lines
+  - please inspect all the area up left on the map
+  - make survey NW, toda la zona
+  - do the mowing pattern over whole northwest quadrant
+  - you are going to cover the upper left quadrant completely
+  - survey the totality of north west area
+  - to pass on all NW with lines go and come back
+  - explore the quadrant in high left, all of it
+  - i want full coverage of nordwest quadrant
+  - map all the quadrant north west doing lawnmower
+  - please to search across the entire NW subarea
+  - run survey for top-left, whole zone, thank
+  - cover NW quadrant, toute la surface
+  - do complete scanning of upper left part, row by row
+  - survey the north west quadrnt
+  - lawnmower survey of hole NW quadrant
+  - sweep entire upper left area plz
+  - scan all of northwest subarea in lanse
+  - cover teh top left quadrant fully
+  - mow whole north west quad
+  - comb through every part NW quadrant lawnmowr style
+  - grid survey upper left quadrant end to end
+  - run survey NW whole area
+  - do full lawn mower over top left quadrant
+  - surevy all northwest quadrant not only centre
+  - go back n forth across whole upper left quadrant surveyng
+  - search entire north west area with survey pattern
+  - need complete coverage of NW quadrnt
+  - map whole top left quarter lawnmower lines
+  - survey NW
+  - start lawnmowing northwest quadrant
+  - zigzag over entire upper left subarea
+  - sweep the north west quadrant wall to wal
+  - cover northwest quadrant compleetly with lanes
+  - Task the vehicle with a lawnmower survey of the entire NW quadrant.
+  - Execute full-coverage sweep of the north-west subarea.
+  - Run the NW lawnmower behaviour, all legs.
+  - AUV, mow the whole upper left quadrant.
+  - 'Tasking update: survey NW, complete area, parallel track lines.'
+  - Initiate a boustrophedon pass over the top left quadrant in its entirety.
+  - Commence area coverage of quadrant NW.
+  - Grid out the full north west sector, lawnmower style.
+  - Platform to sweep every metre of the NW box.
+  - Kick off the survey leg for the upper-left subarea, full footprint.
+  - Load NW survey from mission memory and run it.
+  - Cover the whole northwest quadrant with back-and-forth transects.
+  - Survey NW, lawnmower, full quadrant, execute.
+  - Have the asset scan the entire top-left quadrant on lawnmower tracks.
+  - Start the mow-the-lawn pattern across all of the north-west quadrant, not just the centre waypoint.
+  - Do a complete coverage run over the NW subarea.
+  - 'Next mission leg: lawnmower the upper left box end to end.'
+  - Sweep NW.
+  - Conduct a full survey of the north west quadrant using the standard lawnmower behaviour.
+  - Fly survey lines across the whole NW sector until it is fully covered.
+  - Hi, um, sorry, would it be possible to survey the NW quadrant, the whole thing?
+  - I think maybe the upper left area needs a full lawnmower sweep, if you wouldn't mind.
+  - Well, if you have a minute, could you scan all of the north-west subarea for me?
+  - Sorry to be a pain, but could we cover the entire north west quarter, back and forth?
+  - Um, I guess the next thing would be mowing the complete top-left quadrant, please.
+  - If it's okay with you, perhaps run the lawnmower pattern across all of NW?
+  - Could you, uh, possibly comb the whole northwest section? Thanks ever so much.
+  - I was thinking, maybe, we could do a full-area survey of the upper-left quadrant?
+  - Hmm, sorry, would you please grid out the entire NW zone when it suits you?
+  - Um, no rush at all, but could you sweep the whole north-west region lane by lane?
+  - Well, I suppose it makes sense to map the full top left quarter, if that's alright.
+  - Please, if you can, survey every part of the north west quadrant, not just the middle.
+  - I hope this isn't too much, but could you do the lawnmower coverage of the NW?
+  - Maybe, um, you could go over the complete upper left subarea in parallel tracks?
+  - Sorry, I think we'd probably want the whole north-west quadrant surveyed, please.
+  - If you get a moment, could you scan across all of the top-left area? Thanks.
+  - Uh, would you kindly run a complete survey over the NW quadrant?
+  - I guess, if it's no bother, we could look over the whole northwest patch with the mower pattern.
+  - Um, whenever convenient, please cover the entire north-west quarter of the field.
+  - Sorry, could you maybe sweep the NW quadrant fully? Thank you in advance.
+  survey_se:
+  - SE sweep
+  - survey whole SE quadrant
+  - lawnmower lower right
+  - cover south-east sector full
+  - SE, survey it
+  - mow entire SE quad
+  - grid bottom right, full coverage
+  - full scan S-E area
+  - run lawnmower pattern SE
+  - comb south east quad end to end
+  - 'SE quad: complete survey'
+  - sweep bottom right quadrant
+  - blanket SE
+  - begin SE area survey
+  - cover all of lower right quad
+  - SE lanes, full pass
+  - survey SE subarea ASAP
+  - execute full sweep south east
+  - scan entire bottom-right sector
+  - SE survey now
+  - 'Morning Zeno, the sea is flat as a mirror today, so let''s make use of it: run a lawnmower survey over the whole south-east quadrant, covering it from edge to edge.'
+  - The harbour office called to say no boat traffic until noon, which is great news, so please sweep the entire SE subarea in parallel lanes while the water is quiet.
+  - I've been meaning to get a full picture of the lower right part of the field for weeks, so comb through that whole quadrant with your back-and-forth survey pattern, please.
+  - Alright, Giulia fixed the logging script last night, bless her, so now we can finally scan the complete southeast quadrant in a lawnmower survey and actually keep the data.
+  - We're expecting a bit of wind after lunch, so before it picks up I'd like you to cover all of the bottom right quadrant with a lawnmower pattern, lane by lane.
+  - The previous survey of the south east had a strange gap near the edge, probably a logging hiccup, so please redo the whole quadrant with a full lawnmower sweep.
+  - Okay, the team's ready, the chase boat is out, and the current is mild; go ahead and survey the entire SE quadrant systematically, every lane, not just the centre point.
+  - My colleague from the geology department wants bottom coverage of the south-eastern area for his sediment study, so map out that whole quadrant in parallel tracks, please.
+  - 'It''s been a long day and everyone''s tired, but there''s one more job: mow the lawn across the full lower-right quadrant so we can close the dataset tonight.'
+  - Zeno, the visitors from the navy are here and they want to see a coverage mission, so could you grid out the whole south east subarea with your standard lawnmower survey?
+  - 'We haven''t touched the bottom right part of the field since the spring campaign, so it''s about time: sweep across the entire SE quadrant in a back-and-forth pattern.'
+  - The water temperature dropped a couple of degrees overnight, which is interesting but irrelevant for you; just run a complete lawnmower survey of the southeast quadrant, please.
+  - I've got the new chart software open and I'm dying to test it with fresh data, so please cover every part of the south-east quadrant in a full lawnmower sweep.
+  - 'Right, the rain is coming down hard but it''s calm underwater, so let''s do it anyway: scan the whole lower right quadrant with parallel survey lines, start to finish.'
+  - The boss wants all four quadrants done this week and we're starting with the SE, so lawnmower that whole quadrant for us and don't skip any of the lanes.
+  - Okay, quick reminder to myself to order more batteries, sorry, thinking aloud; Zeno, please work through the entire southeast subarea with a complete coverage survey.
+  - The students want to practise processing survey data and need a fresh set, so go ahead and comb the whole south east quadrant in lawnmower tracks from corner to corner.
+  - Since the wind shifted to the north the lower-right part of the field is sheltered now, so it's the perfect time to survey that entire quadrant with a lawnmower pattern.
+  - We were arguing about whether the seabed in the SE slopes or not, and only data will settle it, so please sweep the complete south-eastern quadrant in parallel passes.
+  - 'Alright, everything''s green on the dashboard and I''ve got my tea, so let''s begin: run your back-and-forth survey across the whole bottom-right quadrant, full coverage please.'
+  - The south-east quadrant hasn't been surveyed end to end yet.
+  - Next task is a lawnmower sweep over the whole SE subarea.
+  - The lower right quadrant is still uncovered on the map.
+  - I'd like every lane of the south east quadrant run today.
+  - We have no full scan of the SE sector so far.
+  - 'The plan now: comb the entire bottom-right quadrant of the field.'
+  - It would help a lot to have the southeast quadrant gridded out completely.
+  - Reminder that the SE quadrant still owes us a full survey.
+  - The lower-right quadrant is the last one without back-and-forth coverage.
+  - Time for the south-east quadrant to get mowed, all of it.
+  - Our survey mosaic stops at the edge of the SE quadrant, and it shouldn't.
+  - The team wants the complete south east area inspected, not just its centre point.
+  - 'Still on the to-do list: a full-quadrant lawnmower pass in the bottom right.'
+  - Once the SE quadrant is swept edge to edge, the map is finished.
+  - Nobody has scanned the whole lower right quadrant yet.
+  - We want wall-to-wall survey coverage of the south-east subarea.
+  - The SE quadrant is the one to survey in parallel tracks next.
+  - Looks like the bottom right quadrant is due for its full sweep.
+  - I'm hoping the whole southeast sector gets covered in lawnmower rows now.
+  - The south-east quadrant survey still needs doing, corner to corner.
+  - Can you survey the SE quadrant, all of it?
+  - Could you do a lawnmower run over the whole south-east subarea?
+  - Would you scan the lower right quarter completely, please?
+  - Is it possible to sweep the entire southeast part of the field?
+  - Are you able to mow the SE zone in back-and-forth lines?
+  - How about a full area survey of the bottom right quadrant?
+  - Mind covering every metre of the south east quadrant?
+  - Could you please criss-cross the whole SE sector in survey lanes?
+  - Can you map out all of the lower-right subarea?
+  - Would you run the full coverage pattern in quadrant SE?
+  - Can you go survey the southeast, the entire quadrant rather than the centre?
+  - Is it possible for you to comb the bottom-right quarter in parallel legs?
+  - Could you lawnmower the south-east area for me?
+  - Would you mind scanning SE wall to wall?
+  - How about sweeping the whole lower right region next?
+  - Are you able to survey all four corners of the south east quadrant?
+  - Can you do a boustrophedon survey of SE?
+  - Could you cover the entire southeast sector with your survey pattern?
+  - Would you please sweep the full bottom-right subarea line by line?
+  - Mind running a complete survey over the SE quarter of the field?
+  - survey the south east, all quadrant
+  - the whole SE you must explore with lawnmower pattern
+  - make for me the coverage of entire lower right zone
+  - scan totally quadrant sud-est, all the surface
+  - i want you sweep all south-east subarea, line after line
+  - Zeno, inspect complete the bottom right, not only to go center
+  - do lawnmower in SE, toda el area
+  - please explore every part of the quadrant down right
+  - run the survey on whole southeast
+  - cover all the lower-right square with back and forth lines
+  - to map the complete SE quadrant
+  - you go survey south east, from border to border
+  - make total scanning of the area in low right
+  - search across all the SE subarea, please
+  - the quadrant südost, make full survey of it
+  - do the mowing pattern over the whole bottom-right
+  - survey whole area of south east, tutta
+  - explore SE quadrant entirely, row by row
+  - i ask complete coverage of southeast quadrant
+  - please pass all over south east zone doing lawnmower
+  - survey south east quadrant
+  - lawnmower surevy whole SE quadrant
+  - sweep entire lower right area
+  - scan all of southeast subarea in lanse
+  - cover teh bottom right quadrant completly
+  - mow south east quad
+  - comb whole SE quadrant back and forht
+  - grid the lower right quadrant end to end
+  - survey SE full area
+  - do full lawn mower pattern bottom right quadrnt
+  - surevy entire southeast quarter not just middle point
+  - go up n down whole lower right quadrant survey style
+  - search whole south east area lawnmower
+  - full coverage of SE quadrant pls
+  - run lanes over all of bottom right quadrant
+  - SE quadrant survey go
+  - kick off southeast quadrant survey whole thng
+  - zigzag across entire lower right subarea
+  - sweep south east quadrant wall to wall
+  - lawnmower the southeast quadrant entirley
+  - 'Task the AUV: lawnmower survey of the whole SE quadrant.'
+  - Execute full area coverage of the south-east subarea.
+  - Run the SE sweep behaviour across the entire quadrant.
+  - Vehicle, mow the complete lower right box.
+  - Commence boustrophedon survey over quadrant SE, all track lines.
+  - Initiate the survey leg for the bottom right quadrant, full footprint.
+  - Grid the whole south east sector with parallel transects.
+  - Load SE lawnmower from mission memory and execute.
+  - Platform to cover every track line in the SE subarea.
+  - SE full coverage survey, go.
+  - Kick off a lawnmower pass over the entire lower-right quadrant.
+  - Have the asset sweep the southeast quadrant edge to edge.
+  - Conduct a complete lawnmower survey of the SE box, not a goal transit.
+  - Start mow-the-lawn tracks across all of the south-east quadrant.
+  - Survey SE, full quadrant, standard track spacing.
+  - Scan the whole bottom-right subarea on lawnmower legs.
+  - 'Next tasking: complete coverage of the south east quadrant.'
+  - Run a back-and-forth sweep over the full SE sector.
+  - Fly lawnmower lines through the entire lower right quadrant until covered.
+  - 'Execute survey_SE style coverage: whole south-east quadrant, lawnmower pattern.'
+  - Um, hello, if it's alright, could you do the lawnmower survey of the whole south-east quadrant?
+  - Well, I was hoping, maybe, you could sweep every part of the SE?
+  - Sorry to ask again, but could we cover the lower right quarter completely?
+  - I think it would probably be best to scan the entire south east subarea, if you don't mind.
+  - If it isn't a hassle, perhaps mow the full bottom-right section, lane after lane?
+  - Uh, could you possibly grid the whole SE zone for us? Thanks a bunch.
+  - Hmm, I guess we might want a complete survey of the southeast quadrant, please.
+  - Sorry, when it's convenient, would you comb the entire lower-right area?
+  - Maybe, um, run parallel survey lines across all of the south-east?
+  - If you could, please go back and forth over the whole bottom right quadrant.
+  - I'm sorry, would you mind mapping the full SE quarter with the lawnmower?
+  - Um, no hurry, but a whole-quadrant survey of the south east would be great.
+  - Well, if possible, could you survey all of the lower right subarea, edge to edge?
+  - I suppose, maybe, the entire SE quadrant should get swept, if that's fine with you.
+  - Sorry, could you kindly look over the complete south-east region in strips?
+  - Um, if you have a sec, scan the whole bottom-right quarter, please.
+  - I think we should probably cover the southeast subarea in full, thank you.
+  - Could we, uh, perhaps do the full lawnmower pass on SE? Thanks in advance.
+  - If it's not asking too much, please explore the entire lower right quadrant with a survey.
+  - Hmm, sorry, maybe survey the whole south east? The full quadrant, I mean.
+  survey_sw:
+  - lawnmower SW quad
+  - sweep whole lower left
+  - SW quadrant, full coverage
+  - cover south-west sector
+  - mow bottom left quad, all lanes
+  - grid SW area complete
+  - survey entire S-W quadrant
+  - run full lawnmower south west
+  - comb SW end to end
+  - 'SW: sweep it all'
+  - blanket bottom-left quadrant
+  - start SW area survey ASAP
+  - scan whole SW subarea
+  - survey lower left sector, full
+  - execute SW sweep
+  - back-and-forth whole SW quad
+  - SW quad, cover
+  - full pass pattern south-west
+  - SW coverage run now
+  - Hi Zeno, the fog has lifted and we can see the whole field from the boat now, so please run a lawnmower survey across the entire south-west quadrant, edge to edge.
+  - We need full coverage of the lower left part of the field for the end-of-month report, and the deadline is creeping up, so sweep that whole quadrant in parallel lanes.
+  - Okay, the current is weak this morning and the crew is in a good mood, so let's scan the complete SW subarea with your usual back-and-forth pattern, not just its centre.
+  - Last time the survey of the southwest stopped halfway because of a comms dropout, which was annoying, so please cover the whole quadrant again with a lawnmower sweep.
+  - Andrea wants to compare this season's seabed with last year's, so could you comb through the entire bottom left quadrant with a full lawnmower survey, lane by lane?
+  - It's windy on the surface but you won't feel it down there, so go ahead and survey all of the south west quadrant systematically in parallel tracks, start to finish.
+  - The new intern is shadowing me today and I want to show her a proper coverage run, so mow the lawn over the whole SW quadrant for us, every single lane.
+  - I've got a feeling there's something interesting on the bottom in the lower-left area, call it a hunch, so please grid out that entire quadrant with a lawnmower survey.
+  - 'Right, we''ve got the whole afternoon and nothing else planned, so let''s get the south-western quadrant done properly: sweep across all of it in a back-and-forth pattern.'
+  - The port authority wants a seabed check of the southwest part of our field after the dredging nearby, so survey that whole quadrant with your lawnmower tracks, please.
+  - Zeno, the sun's out, the sea's calm, and I finally have a working laptop again, so let's run a complete coverage survey of the bottom-left quadrant right now.
+  - We were going to do this yesterday but the boat engine acted up, long story; anyway, please scan the entire SW quadrant in parallel lanes until it's fully covered.
+  - 'The funding agency is asking for full-quadrant maps, so we''d better deliver: map out the whole south west subarea with a lawnmower survey, corner to corner.'
+  - Okay, coffee's done, logging is on, Marco is watching the telemetry; please lawnmower the complete south-west quadrant, covering everything rather than just going to its middle.
+  - There's a bit of swell rolling in from the south, nothing serious, so go ahead and cover all of the lower left quadrant with parallel survey passes, please.
+  - The map of the southwestern part looks really outdated compared to the rest, so I'd like you to sweep through that whole quadrant in a full lawnmower pattern today.
+  - We're testing the new navigation filter and need a long, regular track, so work your way across the entire SW quadrant in a back-and-forth lawnmower survey.
+  - 'My sister is visiting the lab and thinks robots are boring, so let''s prove her wrong: run a complete lawnmower sweep of the whole bottom left quadrant of the field.'
+  - The water's a bit cloudy after the storm but it should be fine for coverage, so survey every part of the south west quadrant with parallel lanes, start to finish.
+  - 'Alright, last mission before we pack up for the weekend: comb the entire southwest quadrant in your lawnmower pattern so we have something to process on Monday.'
+  - The south-west quadrant still needs a full lawnmower survey.
+  - Next up is sweeping the entire SW subarea.
+  - The lower left quadrant is a gap on our coverage chart.
+  - I'd like the whole south west sector combed before we surface.
+  - We never got complete survey data for the bottom-left quadrant of the field.
+  - The plan is to grid the whole SW quadrant in back-and-forth lines.
+  - 'Reminder: a whole-quadrant survey of the southwest is still outstanding.'
+  - Every quadrant but the lower-left one has been mowed.
+  - It'd be nice to have the SW area scanned from one edge to the other.
+  - The science folks want the full south-west quadrant covered, not only its centre.
+  - Time to run the lawnmower over the bottom left quadrant.
+  - The SW quadrant is still unsurveyed, every row of it.
+  - Our mosaic is missing the entire lower left subarea.
+  - Seems like the south west quadrant is ready for its full sweep.
+  - I want the whole SW sector inspected lane by lane.
+  - The last survey of the day should be the complete south-west quadrant.
+  - The bottom-left quadrant has only been glimpsed; it needs full coverage.
+  - We'd be done mapping once the SW quadrant gets its lawnmower pass.
+  - Nobody has covered the southwest quadrant in parallel tracks yet.
+  - The south-west survey, whole quadrant, is what's left.
+  - Can you give the whole south-west quadrant a survey?
+  - Could you mow the entire SW subarea in lanes?
+  - Would you please scan all of the lower left quarter?
+  - Is it possible to run the lawnmower pattern across the southwest sector?
+  - Are you able to sweep the SW quadrant from one side to the other?
+  - How about a complete coverage survey of the bottom left quadrant?
+  - Mind combing through every part of the south west area?
+  - Could you cover the full SW zone with parallel survey tracks?
+  - Can you map the entire lower-left subarea for us?
+  - Would you survey quadrant SW completely, not just its centre?
+  - Could you please go back and forth over all of the southwest quadrant?
+  - Is it possible for you to grid-survey the bottom-left quarter?
+  - Can you sweep SW in its entirety?
+  - Would you mind running survey legs through the whole south-west region?
+  - How about scanning the lower left quadrant end to end?
+  - Are you able to do a full lawnmower of the SW section?
+  - Could you survey all of the southwest, edge to edge?
+  - Can you cover the complete bottom-left part of the field in a mowing pattern?
+  - Would you run the whole-quadrant survey on the south west?
+  - Mind doing a back-and-forth sweep of the entire SW quarter?
+  - make lawnmower over all south west quadrant
+  - explore entire SW, every corner of it
+  - i need survey of whole lower-left zone
+  - cover the quadrant sud-ovest completely, side to side
+  - scan totally the SW subarea, no only centre
+  - Zeno survey the south-west, all the area
+  - sweeping whole bottom left square with parallel lines
+  - please inspect all area down left of map
+  - do survey SW, toda la zona completa
+  - run the mowing pattern on whole southwest quadrant
+  - you cover the lower left quadrant fully
+  - survey the totality of south west area
+  - pass on all SW with lines go and return
+  - explore quadrant in low left, complete
+  - i want full coverage of südwest quadrant
+  - map the entire quadrant south west with lawnmower
+  - please search across whole SW subarea
+  - start survey for bottom-left, all zone
+  - cover SW quadrant, toute la surface
+  - do complete scanning of lower left part, line per line
+  - survey south west quadrant
+  - lawnmowr survey of whole SW quadrant
+  - sweep entire lower left area
+  - scan all southwest subarea lanes
+  - cover the bottom left quadrant compltely
+  - mow whole south west quad pls
+  - comb every inch SW quadrant
+  - grid over lower left quadrant end to edn
+  - survey SW entire area
+  - full lawn mower patern on bottom left quadrant
+  - surevy whole southwest quarter not just goal point
+  - go back and fortth over lower left quadrant surveying
+  - search entire south west area lawnmower style
+  - get complete coverage of SW quadrnt
+  - run survey lanes all over bottom left quadrant
+  - SW survey whole quadrant
+  - start lawnmowin the southwest quadrant
+  - zigzag the entire lower left subarea
+  - sweep south west quadrant edge to edge
+  - map whole southwest quadrant with lawnmower lines
+  - Task the vehicle with a lawnmower survey of the entire SW quadrant.
+  - Execute full-coverage sweep of the south-west subarea.
+  - AUV, mow the whole lower left quadrant.
+  - Run SW lawnmower behaviour, all track lines.
+  - Commence area coverage over quadrant SW, edge to edge.
+  - Initiate a boustrophedon survey of the bottom left box.
+  - Grid the complete south west sector with parallel transects.
+  - Load the SW survey from mission memory and execute it.
+  - Platform to sweep every leg of the SW quadrant.
+  - SW coverage survey, full footprint, go.
+  - Kick off mow-the-lawn tracks across the whole lower-left quadrant.
+  - Have the asset cover the southwest quadrant in its entirety, lawnmower pattern.
+  - Conduct a complete survey of the SW subarea, not just a transit to its goal point.
+  - Start the survey leg for the bottom-left quadrant, full coverage.
+  - Survey SW, lawnmower, standard spacing.
+  - Scan the entire south-west box on back-and-forth legs.
+  - 'Next tasking: full lawnmower over the lower left sector.'
+  - Run complete coverage of quadrant SW.
+  - Fly survey lines across all of the SW quadrant until it is fully covered.
+  - Sweep the whole south west subarea with the lawnmower behaviour.
+  - Um, sorry, if you're free, could you survey the entire south-west quadrant?
+  - Well, I guess maybe we should sweep all of the SW, back and forth, please.
+  - If it's not too much bother, could we cover the whole lower left quarter?
+  - I think it's probably time to scan the complete south west subarea, if you're okay with that.
+  - Sorry, would you mind mowing the entire bottom-left section in lanes?
+  - Uh, perhaps you could grid the full SW zone when you get a chance? Thanks.
+  - Hmm, I was wondering if a complete survey of the southwest quadrant is possible, please.
+  - If you could, um, comb every bit of the lower-left area, that would be lovely.
+  - Maybe run the lawnmower pattern across all of the south-west? Sorry to ask.
+  - Well, whenever it works, please go up and down over the whole bottom left quadrant.
+  - Sorry, I think we'd like the whole SW quarter mapped with the lawnmower, if possible.
+  - Um, no pressure, but could you survey the full south west, edge to edge?
+  - I hope it's okay to ask, could you sweep the entire lower left subarea?
+  - I suppose, perhaps, the whole SW quadrant needs a full survey, please.
+  - Could you, um, kindly look over all of the south-west region in parallel passes?
+  - If you have a moment, scan the complete bottom-left quarter, thanks.
+  - Well, I guess we should probably cover the southwest subarea fully, thank you.
+  - Uh, sorry, maybe do the full lawnmower coverage on SW? Thanks in advance.
+  - If it's not asking too much, please explore the whole lower left quadrant with a survey pattern.
+  - Hmm, would you possibly survey all of the south west quadrant, not just its centre?
+  survey_center:
+  - spiral from center
+  - survey centre, spiral
+  - spiral survey map center
+  - start spiral at mid-field
+  - run spiral pattern from centre
+  - spiral out from middle
+  - centre, spiral survey
+  - expanding spiral from map center
+  - begin spiral survey at center pt
+  - spiral sweep from field centre
+  - mid-map spiral ASAP
+  - execute centre spiral
+  - launch spiral from center point
+  - spiral search, start middle
+  - circle out from map centre, spiral
+  - do spiral survey center
+  - spiral from where quads meet
+  - center spiral scan now
+  - kick off spiral survey mid-field
+  - Morning Zeno, the water is calm and the whole team is on deck, so let's start with a spiral survey that begins right at the centre of the map and winds outward.
+  - I'd like a different pattern today, the lawnmower tracks are getting boring to look at, so please run your spiral survey starting from the middle of the field.
+  - The professor wants to see the centre of the field covered first, right where the four quadrants meet, so spiral outward from that point in a survey, please.
+  - Okay, fresh batteries, clear skies, and the support boat is in position; go ahead and do the spiral survey from the map centre, circling out wider and wider.
+  - We've never really looked at the area around the middle of the field properly, so I'd like you to survey it with an expanding spiral starting at the centre point.
+  - Right, the visitors think a spiral looks cooler than straight lines, and honestly they're right, so start at the centre of the map and spiral out in a survey.
+  - Last week's spiral from the middle got interrupted by a radio glitch, not your fault at all, so please redo that spiral survey starting from the centre of the field.
+  - It's getting a bit windy up here, but underwater it should be quiet; launch the centre spiral survey, beginning where the four subareas meet and working outward.
+  - Zeno, Elena needs coverage around the field's midpoint for her calibration tests, so could you sweep it with a spiral pattern that starts right at the map centre?
+  - 'The data from the middle of the field is the oldest we have, so let''s refresh it: carry out a spiral survey outward from the centre of the map, please.'
+  - Alright, I'm thinking a spiral is the best way to cover the middle ground quickly, so begin at the map centre and scan outward in that spiral survey pattern.
+  - 'After all that trouble with the tether this morning, let''s do something smooth and simple: a spiral survey from the centre point of the field, circling outward.'
+  - We want to check whether the seabed in the middle of the field has changed since the storm, so please spiral out from the map centre and survey as you go.
+  - 'The grad students bet lunch on how the spiral will look on the map, so settle it for them: run the spiral survey starting at the centre of the field.'
+  - Okay, comms are solid and the logs are rolling; go ahead and map the central area with your spiral pattern, starting at the very centre where all the quadrants join.
+  - Honestly I just want a nice overview of the heart of the field, so cover it with an outward spiral survey beginning at the map's midpoint, please.
+  - The current is weak and steady today, perfect for curved tracks, so do the spiral survey from the centre of the map and let it grow outward.
+  - Our sponsor asked specifically for the spiral coverage around the middle, they saw it in a video apparently, so start your spiral survey at the field centre now.
+  - 'Zeno, before we do any quadrant work, I''d like the centre spiral: begin in the middle of the map and survey outward in widening loops until you finish.'
+  - The sun's setting soon but we've got time for one more, so let's do the central spiral survey, starting from the point where the four quadrants meet.
+  - The middle of the field still needs a spiral survey.
+  - Next on the plan is a spiral working outward from the map centre.
+  - Nobody has surveyed around the centre point where the quadrants meet.
+  - I'd like a spiral sweep starting at the centre of the map.
+  - The central area is still uncovered; a spiral from the middle would fix that.
+  - Time for the spiral survey out of the field centre.
+  - 'Reminder: the centre spiral hasn''t been run yet.'
+  - We're missing the spiral scan that starts where all four quadrants join.
+  - It'd be good to coil outward from the middle and survey on the way.
+  - The plan calls for surveying the centre of the field in an expanding spiral.
+  - Our map has no data from the spiral around the centre.
+  - The central spiral survey is what's left.
+  - Seems like a good moment to spiral out from the map centre and cover it.
+  - I want the area around the field's centre mapped with a spiral pattern.
+  - The team is waiting on the spiral survey from the middle of the map.
+  - We still haven't circled outward from the centre point for the survey.
+  - The centre spiral is next in the mission list.
+  - Nobody has scanned the heart of the field with the spiral yet.
+  - Starting at the crossing point of the quadrants, a spiral survey is what we need now.
+  - If the centre of the map got its outward spiral sweep, the survey would be complete.
+  - Could you spiral outward starting at the middle of the field?
+  - Would you run the centre spiral survey, please?
+  - Is it possible to start at the centre point and survey in a spiral?
+  - Are you able to sweep outward in a spiral from where the four quadrants meet?
+  - How about a spiral pattern around the centre of the map?
+  - Mind spiralling out from the middle of the field?
+  - Could you scan the central area with an expanding spiral?
+  - Can you kick off the spiral survey at the field centre?
+  - Would you please survey the centre of the map in a spiral?
+  - Could you coil outwards from the map's midpoint, surveying as you go?
+  - Is it possible for you to spiral-survey from the middle where all quadrants join?
+  - Can you run a spiral scan starting at the centre?
+  - Would you mind doing the spiral survey in the middle?
+  - How about circling out from the centre in a growing spiral?
+  - Are you able to cover the central region with a spiral sweep?
+  - Could you go to the map centre and spiral outward to survey?
+  - Can you map around the field centre using the spiral pattern?
+  - Would you start a centred spiral survey now?
+  - Mind running the spiral from the junction of the four subareas?
+  - make spiral survey from centre of map
+  - start at the center and do the spiral, please
+  - do survey in spiral beginning in middle of field
+  - Zeno, go to centro and explore making spiral
+  - spiral pattern from the map center, go
+  - you begin from middle point and turn around bigger and bigger
+  - please to scan in spiral starting by center of field
+  - explore the centre zone with the spiral
+  - make the escargot survey from the centre
+  - i want spiral survey, begin the middle where four quadrant meet
+  - survey centre with spirale
+  - from the center of map, do circles growing, survey mode
+  - run spiral search starting from the middle
+  - inspect in spiral around the centre of the field
+  - cover from centre going outside in spiral
+  - do the center survey, that one with spiral
+  - the spiral, start it at map centre please
+  - begin at point where all quadrants touch and survey in spiral
+  - make a spiral exploration, origin is the middle of area
+  - centre spiral survey now, por favor
+  - spiral survey from map centre
+  - do teh spiral starting at center
+  - start spiral from midle of field
+  - spiral out from map center pls
+  - survey in spiral from centre of map
+  - sweep outward in spiral from where quadrants meet
+  - run centre spiral survey
+  - scan spiral pattern startin at map centre
+  - coil out from the center doing survey
+  - spiral search from middle of map
+  - begin spiral surevy at centre
+  - go to center and spiral outwrds surveying
+  - expanding spiral from map centre
+  - spiral survey center
+  - do spiral sweep round center point going outwards
+  - cover area in spiral from middle where all four quadrants meet
+  - circle outward from map centre in spiral survey
+  - launch spirl survey from the centre
+  - spiral from centr
+  - map area spiral style startng at centre of field
+  - Execute a spiral survey starting from the map centre.
+  - 'Task the AUV: centre spiral, expanding outward.'
+  - Run the spiral behaviour from the point where the four quadrants meet.
+  - Vehicle, spiral out from map centre.
+  - Commence spiral coverage with the origin at the field centre.
+  - Kick off the center spiral survey.
+  - Initiate an outward spiral sweep seeded at the middle of the map.
+  - Load the centre spiral from mission memory and execute.
+  - Platform to fly a spiral survey around the map centre.
+  - Spiral survey, centre start, go.
+  - Start at the junction of NE, NW, SE and SW and survey in an expanding spiral.
+  - Have the asset conduct a spiral pattern beginning at the centre of the field.
+  - Conduct the centre-out spiral survey leg.
+  - 'Next tasking: spiral search from map centre.'
+  - Survey the middle of the field with a spiral track, starting dead centre.
+  - Transit to map centre and begin the spiral survey behaviour there.
+  - Do the spiral coverage run from the centre point of the map.
+  - Centre spiral.
+  - Scan outward in a spiral from the intersection of the four quadrants.
+  - Run a spiral-pattern survey, seed point at the map center.
+  - Um, if it's not too much trouble, could you do a spiral survey from the map centre?
+  - Well, I guess we should probably spiral outward starting at the middle of the field, when you get a chance.
+  - Sorry, could we maybe run the spiral pattern from the center point? Thanks in advance.
+  - I think we should probably survey around the centre of the map in a spiral, if that's okay.
+  - Hmm, would you mind starting at the middle where the quadrants meet and spiralling out, please?
+  - If you don't mind, maybe do the spiral sweep from the centre?
+  - Uh, sorry to bother you, but could you scan the central area with a spiral?
+  - I was wondering if you could maybe coil outward from the map center.
+  - Well, when you have a moment, please do the centre spiral survey.
+  - Um, I guess a spiral search from the middle of the field would be good.
+  - Sorry, could we please survey the center, spiral style?
+  - If it's no trouble, could you wind out in a spiral from where the four quadrants join?
+  - I think, um, a spiral pass starting from the map's middle point would help, if you can.
+  - Maybe you could cover the central region with a spiral survey for us? Thank you.
+  - Um, whenever you're ready, would you circle outward in a growing spiral from the centre?
+  - I hate to ask, but could you map the middle of the area with the spiral pattern?
+  - Well, I suppose we should probably start the spiral survey at the field centre, please.
+  - Sorry, if possible, please sweep from the centre of the map outward in a spiral.
+  - Hmm, could you perhaps explore around the map centre in a spiral, if that's alright?
+  - If you get a chance, um, kick off a spiral survey at the center, thanks so much.
+  cross_gate:
+  - gate, cross
+  - cross gate
+  - go through yellow buoys
+  - transit gate
+  - gate run, go
+  - find gate, pass between
+  - thread the gate
+  - through the two yellows
+  - shoot gate ASAP
+  - gate pass now
+  - slip between gate buoys
+  - traverse gate
+  - locate yellow pair, cross
+  - cross between yellow floats
+  - run through gate NE
+  - punch thru gate
+  - gate transit, execute
+  - 'yellow markers: pass between'
+  - drive through gate posts
+  - Morning Zeno, the divers say the two yellow buoys of the gate are still in place after last night's wind, so please find them and pass right between them.
+  - We've been waiting all week to test this, and the whole team is watching, so go locate the gate and drive through the gap between its two yellow floats.
+  - Okay, visibility is decent today and the current is weak, which should make it easier; look for the pair of yellow markers and go through the gate between them.
+  - The competition judges want to see a clean gate crossing, so find the two yellow balls three metres apart and thread your way between them, please.
+  - 'Last time you clipped one of the gate buoys, no harm done, but let''s try again: spot the yellow gate and slip through the middle of it carefully.'
+  - Right, the sponsor is on the boat and I'd love to impress them, so please search out the gate made of two yellow buoys and cross through it.
+  - It's a little choppy on the surface but that won't matter below; go ahead and navigate through the gate, passing between the two yellow floats.
+  - 'Zeno, Paolo just re-anchored the gate buoys this morning, so they should be easy to see: detect the two yellow markers and go straight through between them.'
+  - 'I keep telling the students this is the hardest bit, so let''s show them: find the yellow buoy gate and make your way through the opening between the two buoys.'
+  - The gate's been sitting out there in the NE for days without anyone using it, so please go find it and transit through the gap between the two yellow buoys.
+  - Alright, the new detection code is loaded and we're curious how it does, so locate the pair of yellow buoys forming the gate and pass between them, please.
+  - 'We had lunch late and everyone''s sleepy, so wake us up with something exciting: shoot the gate, finding the two yellow floats and going through the middle.'
+  - The forecast says the wind will pick up later, so before it does, please cross the gate by finding both yellow buoys and passing through the space between them.
+  - 'Okay, let''s get the gate done today, it''s been on the to-do list forever: look for the two yellow balls three metres apart and go through between them.'
+  - My supervisor wants a video from the boat of you going through the gate, so find the yellow buoys and cruise between them while we film from above.
+  - 'Honestly, after the survey work this feels like the fun part: find the gate, those two yellow markers out in the north-east quadrant, and slip between them.'
+  - The visiting team from Spain did the gate in one try yesterday, so no pressure, but please locate the two yellow buoys and pass cleanly through the gap.
+  - Right, comms are clear and the chase boat is well out of the way, so go ahead and search for the yellow gate buoys and drive straight through the gate.
+  - Somebody gave the gate buoys a fresh coat of bright yellow last week, so they should stand out; find that pair of floats and go through the opening between them.
+  - 'Zeno, last task for the morning session: seek out the gate made of two yellow buoys and navigate between them, and then we''ll all break for lunch.'
+  - The gate is next.
+  - We still haven't made it through the gate.
+  - The two yellow buoys up in the NE are waiting to be passed between.
+  - Next step on the course is threading the yellow gate.
+  - Nobody has gone through the gate yet today.
+  - I'd like the vehicle on the far side of the gate, having gone between the yellow floats.
+  - 'Reminder: crossing the gate is still on the list.'
+  - The yellow markers three metres apart still need to be threaded.
+  - Time to find those two yellow balls and slip through the middle of them.
+  - The gate run hasn't been done.
+  - We're scored on passing through the gate, and that's still pending.
+  - It'd be nice to see Zeno squeeze between the yellow gate buoys.
+  - The plan now is to locate the gate and cross it.
+  - Our next milestone is getting through the pair of yellow buoys.
+  - The gate in the north-east still has to be crossed.
+  - Seems like the right moment to tackle the gate passage.
+  - I want the gate transited before anything else.
+  - The judges are waiting for the pass between the yellow posts.
+  - We haven't navigated the gate yet, and that's the next task.
+  - The gap between the two yellow buoys is where we need to go through.
+  - Can you cross the gate?
+  - Could you pass through the gate, please?
+  - Would you go between the two yellow buoys?
+  - Is it possible to find the gate and drive through it?
+  - Are you able to thread between the yellow markers?
+  - How about slipping through the gate up in the NE?
+  - Mind going through the gate for us?
+  - Could you locate the pair of yellow floats and pass between them?
+  - Can you transit the gate, the two yellow balls three metres apart?
+  - Would you please navigate through the yellow buoy gate?
+  - Could you find the two yellow buoys and squeeze through the gap?
+  - Is it possible for you to run the gate crossing now?
+  - Can you get through the gate in the north-east quadrant?
+  - Would you mind passing between the gate posts?
+  - How about a gate pass between the yellow floats?
+  - Are you able to spot the gate buoys and go through the middle?
+  - Could you steer through the opening between the two yellow markers?
+  - Can you do the gate run?
+  - Would you cruise through the gap between the yellow spheres?
+  - Mind detecting the gate and crossing it?
+  - please pass through the gate
+  - find the two yellow buoys and go between of them
+  - cross the gate, the one of yellow balls
+  - you must to traverse the door with two buoy yellow
+  - go in the middle of the gate and pass
+  - search yellow floats and swim through them
+  - Zeno, attraversare the gate please
+  - make passage between the two yellow markers
+  - go across gate in north east
+  - localise the gate and pass it by the middle
+  - i want that you cross between two yellow buoy, 3 meter apart
+  - pass the porta, the yellow one
+  - find gate, then go through
+  - navigate trough the two yellows balls
+  - do the gate crossing
+  - detect the pair of yellow buoys and pass among them
+  - go pass the gate, cruzar la puerta
+  - traverse between the yellow floaters of the gate
+  - you cross the gate now
+  - look for the two yellow marker and transit between them
+  - cross teh gate
+  - pass between two yellow buoys
+  - find gate and drive through it
+  - shoot the gate pls
+  - navigate between yelow balls
+  - locate yellow markers and go between them
+  - thread between the two yellow floats
+  - gate crossing now
+  - slip through gap btween yellow buoys
+  - look for gate and pass it
+  - go between yelow posts of the gate
+  - run gate mision
+  - find two yellow buoys 3 m apart and cross betwen
+  - make it thru gate
+  - pass teh gate
+  - steer through yellow buoy gate
+  - head for gate and go through middle
+  - detect gate buoys and crss
+  - Transit through the gate between the two yellow buoys.
+  - Task the AUV with the gate crossing.
+  - Locate the yellow gate markers and pass between them.
+  - Vehicle, find the gate and thread it.
+  - 'Execute gate pass: detect both yellow floats, then transit the gap.'
+  - Run the cross-gate behaviour in the NE quadrant.
+  - Go through the gate.
+  - Acquire the two yellow buoys and drive through the 3 m opening.
+  - Commence gate transit, yellow buoy pair in the north-east.
+  - Kick off the gate leg.
+  - Platform to detect the gate buoys and fly between them.
+  - Navigate through the yellow buoy gate.
+  - Load the gate crossing from mission memory and execute.
+  - Have the asset pass between the two yellow spheres of the gate.
+  - Initiate gate traversal.
+  - Find the pair of yellow balls and cross between them.
+  - 'Next tasking: cross the gate, then hold.'
+  - Punch through the gate between the yellow markers.
+  - 'Conduct the gate run: search for the yellow floats and transit between them.'
+  - Thread the needle between the yellow gate buoys.
+  - Um, if it's not too much trouble, could you go through the gate?
+  - Well, I guess we should probably pass between the two yellow buoys, when you get a chance.
+  - Sorry, could we maybe cross the gate now? Thanks in advance.
+  - I think we should probably find the gate and drive through it, if that's okay.
+  - Hmm, would you mind threading between the yellow floats, please?
+  - If you don't mind, maybe slip through the gate buoys?
+  - Uh, sorry to bother you, but could you locate the two yellow markers and pass in between them?
+  - I was wondering if you could maybe transit the gate.
+  - Well, when you have a moment, please swim through the buoy gate.
+  - Um, I guess it's time to go between the yellow balls, if you're up for it.
+  - Sorry, could we please do the gate crossing?
+  - If it's no trouble, could you spot the pair of yellow buoys and go right through the middle?
+  - I think, um, getting through the gate would be a good next step, if you can.
+  - Maybe you could navigate through the gate for us? Thank you so much.
+  - Um, whenever you're ready, would you steer through the gap between the two yellow floats?
+  - I hate to ask, but could you head through the gate formed by the yellow buoys?
+  - Well, I suppose we should probably traverse the gate, please.
+  - Sorry, if possible, please search for the gate and pass through it.
+  - Hmm, could you perhaps fly between the two yellow markers, the ones three metres apart, if that's alright?
+  - If you get a chance, um, cross through the yellow gate, thanks.
+  goal_ne:
+  - goal NE
+  - go NE centre, hold
+  - NE goal pt
+  - move to north-east center, stop
+  - transit NE goal
+  - head to upper right centre
+  - proceed to NE quad center, stop there
+  - nav to NE goal ASAP
+  - WP NE centre
+  - drive to top right center pt
+  - NE mid, hold pos
+  - reach NE goal, stop
+  - go to centre of north east
+  - goto NE goal, no survey
+  - steer NE center
+  - NE quad middle, go and stop
+  - run to NE goal point
+  - sail to north-east goal
+  - relocate to upper right centre pt
+  - Morning Zeno, the weather looks good and we want to test the positioning, so just head to the centre point of the north-east quadrant and stop there, no survey needed.
+  - Okay, the team wants to check the acoustic link from a fixed spot, so please go to the goal point in the middle of the NE quadrant and hold there.
+  - We don't need any coverage today, the data from last week is fine; just navigate to the centre of the upper right quadrant and stay put once you arrive.
+  - Right, Sara is setting up a reference station on the boat and needs you somewhere predictable, so move to the north east quadrant's centre point and stop.
+  - 'The current is stronger than usual this afternoon, so I want to see how well you hold position: drive to the middle of the top right quadrant and wait there.'
+  - Zeno, no lawnmower this time, I know you love it, but just make your way to the goal at the centre of the NE subarea and park yourself there.
+  - The visiting engineers asked for a simple point-to-point run, so please proceed to the centre point of the northeastern quadrant and come to a stop.
+  - 'Alright, I''m a bit worried about the navigation drift we saw yesterday, so let''s test it: go straight to the middle of the north-east quadrant and halt there.'
+  - It's cold and grey out here but the sea is calm; please transit to the NE quadrant's goal point, right at its centre, and just stay there without surveying.
+  - We want to do some comms range tests from the upper right part of the field, so position yourself at the centre of that quadrant and stop, nothing more.
+  - 'Okay, quick and easy one while the boat repositions: head over to the goal point in the centre of the north east quadrant and wait there for us.'
+  - 'The students are curious how precise you are, so let''s find out: travel to the exact centre point of the top-right quadrant and stop once you reach it.'
+  - Last time you overshot the waypoint a little, which made Luca grumpy, so please go carefully to the middle of the NE quadrant and stop there.
+  - Right, the survey can wait until tomorrow; for now just navigate over to the centre of the northeastern subarea and remain at that point.
+  - The divers want to meet you at a known spot for a visual check, so move to the goal at the heart of the north-east quadrant and stop there.
+  - 'I''m thinking we start simple today since the new software is untested: go to the NE quadrant''s central goal point, stop, and we''ll take it from there.'
+  - Our sponsor wants to see you reach a target and stop dead on it, so please drive to the middle point of the upper right quadrant and hold position.
+  - 'The wind is pushing the boat around a bit, so I''d like you somewhere fixed: make your way to the centre of the north east quadrant and stay there.'
+  - Zeno, we just need you out of the way of the diving team for a while, so head to the goal point at the centre of the top right quadrant and park.
+  - 'Alright, final check of the day: proceed to the centre of the NE quadrant, just go there and stop, no lawnmower pattern, and then we''ll call it a day.'
+  - The north-east goal point is where I want the vehicle parked.
+  - Next stop is the centre of the NE quadrant.
+  - We should be sitting at the middle of the upper right quadrant now.
+  - The plan is to head over to the NE goal and hold there.
+  - I'd like Zeno waiting at the centre point of the north east.
+  - 'Reminder: the vehicle still has to reach the NE quadrant''s goal.'
+  - Our next waypoint is the middle of the top-right quadrant, nothing more.
+  - Time to make our way to the north-east centre point.
+  - It'd be good to end up at the goal in the NE subarea.
+  - The centre of the northeast quadrant is where we need to be, no survey needed.
+  - Nobody has visited the NE goal point yet.
+  - The upper right quadrant's centre is our destination.
+  - We want the AUV at the north-east goal and stopped.
+  - Seems like a good time to move to the middle of the NE.
+  - The next leg ends at the top right quadrant's centre point.
+  - I'm hoping to see the vehicle arrive at the NE goal shortly.
+  - The north east centre point is still unvisited and it's next.
+  - Just the NE goal for now; getting there and staying put is all we need.
+  - Our position should be the centre of the north-east quadrant.
+  - The goal in the upper-right quadrant is where the vehicle belongs next.
+  - Can you go to the NE goal point?
+  - Could you head to the centre of the north-east quadrant and stop there?
+  - Would you move to the upper right goal, please?
+  - Is it possible to drive to the middle of the northeast subarea?
+  - Are you able to reach the NE centre point and hold?
+  - How about heading over to the north east goal?
+  - Mind going to the top right quadrant's centre?
+  - Could you navigate to the NE waypoint at the quadrant centre?
+  - Can you transit to the centre of the upper-right quarter?
+  - Would you please travel to goal NE and stop?
+  - Could you make your way to the northeast goal and wait there?
+  - Is it possible for you to get to the midpoint of the NE zone?
+  - Can you sail to the north-east goal position?
+  - Would you mind proceeding to the middle of the top-right area?
+  - How about parking at the NE quadrant centre?
+  - Are you able to drive over to the northeast goal, no survey?
+  - Could you just go to the centre of NE?
+  - Can you reposition to the upper right goal point?
+  - Would you relocate to the north east centre and stay put?
+  - Mind moving to the northeast goal?
+  - go to centre of north east quadrant and stay
+  - navigate until the NE goal point
+  - please reach the middle of upper right zone, only go, no survey
+  - move you to the goal of NE and stop there
+  - go at center of quadrant nord-est
+  - you drive to the north-east goal
+  - travel to the middle point of top right and wait there
+  - reach NE centre, basta
+  - Zeno, go in the goal point of northeast
+  - i want you arrive to center of the upper right quadrant
+  - head to the NE goal and stop
+  - go to north east, just the central point
+  - move until middle of subarea NE, not explore
+  - to reach goal north east
+  - please go the NE quadrant centre and remain
+  - transit to point in the middle of top-right
+  - go ir al centro del cuadrante noreste
+  - the goal of nordost, go there
+  - arrive at north east quadrant center point, then stop
+  - sail to NE middle point
+  - go to north east goal
+  - head to centre of NE quadrant and stop
+  - drive to upper right goal piont
+  - navigate to northeast center point
+  - move to teh middle of top right quadrant then hold
+  - go NE goal
+  - transit to north east quadrant centre no survey
+  - proceed to northeast goal point and stay thre
+  - get to center of upper right quadrnt
+  - park at NE goal
+  - travel to top right goal and stop
+  - make way to north east centre point
+  - go middle of NE and stay put
+  - sail over to northeast quadrant goal
+  - just go to NE centre dont survey
+  - reach upper right goal point
+  - goto north east goal
+  - drive to centr of top right quad and stop
+  - move to northeast goal pt
+  - bring zeno to NE quadrant center
+  - Waypoint nav to the NE quadrant centre and hold station.
+  - Transit to the north-east goal point and stop.
+  - 'Task the AUV: go to the NE goal.'
+  - Vehicle, drive to the centre of the upper right quadrant and stop there.
+  - Navigate to the goal point of the north east subarea.
+  - Execute goal NE, no survey.
+  - Head for the top right quadrant's centre point and stop.
+  - Commence transit to the NE goal waypoint.
+  - Platform to proceed to the middle of quadrant NE and halt.
+  - Go to the northeast goal.
+  - Kick off a point transit to the NE quadrant centre.
+  - Move to the centre of the upper-right box, no sweep, just get there.
+  - Load NE goal from mission memory and execute.
+  - Have the asset transit to the north-east centre point and hold.
+  - 'Set waypoint: NE quadrant centre. Go.'
+  - Drive to the goal in the top right quadrant and stop once on it.
+  - 'Next mission leg: transit to goal NE.'
+  - Steer to the centre point of the north east quadrant.
+  - Run waypoint nav to the NE subarea goal and loiter there.
+  - Get yourself to the NE goal point.
+  - Um, if it's not too much trouble, could you go to the centre of the north-east quadrant and stop there?
+  - Well, I guess we should probably head over to the NE goal point, when you get a chance.
+  - Sorry, could we maybe move to the middle of the upper right quadrant? Thanks in advance.
+  - I think we should probably drive to the north east goal and just wait there, if that's okay.
+  - Hmm, would you mind navigating to the NE centre point, please? No survey needed.
+  - If you don't mind, maybe pop over to the top right quadrant's centre?
+  - Uh, sorry to bother you, but could you travel to the northeast goal?
+  - I was wondering if you could maybe make your way to the middle of the NE subarea.
+  - Well, when you have a moment, please transit to the north-east goal point and hold.
+  - Um, I guess just get yourself to the centre of the upper-right area, if you could.
+  - Sorry, could we please reach the NE goal? Just go there, nothing else.
+  - If it's no trouble, could you proceed to the top right quadrant's goal point and stop?
+  - I think, um, heading to the north east centre would be good, if you can.
+  - Maybe you could steer to the middle of the NE for us? Thank you.
+  - Um, whenever you're ready, would you swim over to the north-east goal?
+  - I hate to ask, but could you relocate to the centre of the upper right subarea?
+  - Well, I suppose we should probably go to goal NE, please.
+  - Sorry, if possible, just move to the northeast quadrant's centre point and park there.
+  - Hmm, could you perhaps head for the middle of the top-right quadrant, if that's alright?
+  - If you get a chance, um, go sit at the NE goal, thanks.
+  goal_nw:
+  - goal NW
+  - go to NW goal pt
+  - move north-west center, hold
+  - head upper left centre
+  - transit NW goal, stop
+  - NW goal ASAP
+  - WP NW center
+  - nav to top left centre pt
+  - proceed NW quad centre
+  - NW mid, stop there
+  - reach NW goal
+  - goto north west center, no survey
+  - drive to NW goal point
+  - steer for NW centre
+  - NW quad middle, hold pos
+  - run to NW goal
+  - relocate north-west goal
+  - upper left center, go stop
+  - sail NW goal pt
+  - Good morning Zeno, we're testing the new position filter today, so please head to the centre point of the north-west quadrant and stop there, no survey.
+  - The acoustic team wants you parked somewhere known while they calibrate their gear, so go to the goal point in the middle of the NW quadrant and hold there.
+  - We already have plenty of coverage data from last week, so just navigate to the centre of the upper left quadrant and stay put once you get there.
+  - Okay, the boat is drifting a little on its anchor but that's our problem, not yours; move to the north west quadrant's centre point and stop when you arrive.
+  - Right, Giorgio wants to measure how long a simple transit takes, so drive to the middle of the top left quadrant and wait there, nothing else.
+  - No lawnmower this time, I promise we'll survey tomorrow; for now just make your way to the goal at the centre of the NW subarea and park yourself.
+  - The visitors asked for a quick point-to-point demo before their bus leaves, so please proceed to the centre point of the northwestern quadrant and come to a full stop.
+  - 'Alright, yesterday''s navigation looked a bit off, so let''s check it properly: go straight to the middle of the north-west quadrant and halt right there.'
+  - It's drizzling and the crew is hiding under the tarp, but the sea is fine; please transit to the NW goal point at the quadrant's centre and just stay there.
+  - We want to test radio range from the upper left part of the field, so position yourself at the centre of that quadrant and stop, that's all.
+  - 'Quick one while we sort out the tangled cables on deck: head over to the goal point at the centre of the north west quadrant and wait there.'
+  - 'The students bet on how close to the target you''ll end up, so let''s see: travel to the exact centre of the top-left quadrant and stop once you reach it.'
+  - Last time you wandered a little on the way, which confused everyone watching, so please go carefully to the middle of the NW quadrant and stop there.
+  - Right, we'll do surveys later in the week; for now simply navigate over to the centre of the northwestern subarea and remain at that point.
+  - The divers want to inspect you at a known position, so move to the goal in the heart of the north-west quadrant and stop there until they arrive.
+  - 'I''m thinking we keep it simple while the new code settles in: go to the NW quadrant''s central goal point, stop, and we''ll decide what comes next.'
+  - The sponsor wants to see precision, not coverage, so please drive to the middle point of the upper left quadrant and hold your position there.
+  - 'The chase boat needs to refuel, so I''d like you somewhere safe and fixed: make your way to the centre of the north west quadrant and stay there.'
+  - Zeno, we just need a reference point for the new map overlay, so head to the goal point at the centre of the top left quadrant and park there.
+  - 'Alright, last run before dinner: proceed to the centre of the NW quadrant, just go there and stop, no survey pattern, and then we''ll pack up.'
+  - The north-west goal point is our next destination.
+  - I'd like the vehicle sitting at the centre of the NW quadrant.
+  - 'Next stop: the middle of the upper left quadrant.'
+  - We haven't reached the NW goal yet.
+  - The plan is to head to the north west centre point and wait there.
+  - Reminder that the AUV should end up at the NW quadrant's goal.
+  - The top-left quadrant's centre is where we need to be, no survey.
+  - Time to make our way over to the northwest goal.
+  - It'd be good to park at the centre of the NW subarea.
+  - Nobody has been to the north-west goal point today.
+  - The upper left centre point is the next waypoint, and only that.
+  - We want Zeno stopped at the middle of the north-west quadrant.
+  - Seems like the NW goal is due.
+  - The next leg finishes at the top left quadrant's centre.
+  - I'm hoping to see the vehicle arrive at the NW centre point shortly.
+  - Our position ought to be the goal in the north west quadrant.
+  - Just the NW goal point for now; reaching it and holding is enough.
+  - The centre of the upper-left quadrant still hasn't been visited, and it's next.
+  - The vehicle belongs at the north-west goal next.
+  - Going to the middle of the NW quadrant and stopping there is what's left.
+  - Can you go to the NW goal?
+  - Could you head to the centre of the north-west quadrant and stop?
+  - Would you move to the upper left goal point, please?
+  - Is it possible to drive to the middle of the northwest subarea?
+  - Are you able to reach the NW centre and hold there?
+  - How about heading over to the north west goal?
+  - Mind going to the top left quadrant's centre point?
+  - Could you navigate to the NW waypoint in the quadrant centre?
+  - Can you transit to the centre of the upper-left quarter?
+  - Would you please travel to goal NW and stop?
+  - Could you make your way to the northwest goal and wait?
+  - Is it possible for you to get to the midpoint of the NW zone?
+  - Can you cruise to the north-west goal position?
+  - Would you mind proceeding to the middle of the top-left area?
+  - How about parking at the NW quadrant centre?
+  - Are you able to go to the northwest goal without surveying?
+  - Could you just go to the centre of NW?
+  - Can you reposition to the upper left goal?
+  - Would you relocate to the north west centre point and stay there?
+  - Mind moving over to the northwest goal?
+  - the NW goal, you go there and stop
+  - bring yourself to middle of north west quadrant
+  - i need you in the centre point of upper left, no more
+  - navigate at the goal of quadrant nord-ovest
+  - go to point central of NW zone, don't survey
+  - Zeno, reach the north-west goal please
+  - move until the center of top left and stay there
+  - please to go in the NW middle
+  - head for goal point north west
+  - you travel to centre of upper-left subarea and wait
+  - go NW goal, solo ir allí
+  - drive until middle of northwest, then stop the motors
+  - arrive in centre of quadrant NW
+  - position yourself at north west goal
+  - to go at mid point of top-left quadrant
+  - sail to the goal of nordwest
+  - go toward centre of NW and remain
+  - please reach the NW quadrant centre only
+  - transit until north west central point
+  - make the goto to NW goal
+  - go to north west goal
+  - head to centre of NW quadrant and stopp
+  - drive to upper left goal point
+  - navigate to northwest centre piont
+  - move to middle of top left quadrant and hold ther
+  - go NW goal
+  - transit to north west quadrant center dont survey
+  - proceed to northwest goal and stay
+  - get to centre of upper left quadrnt
+  - park at NW goal point
+  - travel to top left goal then stop
+  - make way to north west center
+  - NW goal pls
+  - sail to teh northwest quadrant goal
+  - just go to NW centre no survey
+  - reach upper left goal
+  - goto north west goal point
+  - drive to midle of top left quad and stop
+  - move northwest goal pt
+  - bring zeno to NW quadrant centre
+  - Waypoint nav to the NW quadrant centre and hold station.
+  - Transit to the north-west goal point and stop.
+  - 'Task the vehicle: go to the NW goal.'
+  - AUV, drive to the centre of the upper left quadrant and stop there.
+  - Navigate to the goal point of the north west subarea.
+  - Execute goal NW, point transit only.
+  - Head for the top left quadrant's centre and halt.
+  - Commence transit to the NW goal waypoint.
+  - Platform to proceed to the middle of quadrant NW and stop.
+  - Go to the northwest goal.
+  - Kick off a transit to the NW quadrant centre point.
+  - Move to the centre of the upper-left box, no coverage, just get there.
+  - Load NW goal from mission memory and execute.
+  - Have the asset run to the north-west centre point and hold.
+  - 'Set waypoint: NW quadrant centre. Go.'
+  - Drive to the goal in the top left quadrant and stop on it.
+  - 'Next mission leg: transit to goal NW.'
+  - Steer for the centre point of the north west quadrant.
+  - Run waypoint nav to the NW subarea goal and loiter there.
+  - Get the vehicle onto the NW goal point.
+  - Hi, um, would you mind going to the centre point of the north-west quadrant?
+  - Sorry, I think maybe we should head to the NW goal, if that's okay.
+  - Well, when it suits you, could you move to the middle of the upper left quadrant and stop?
+  - If it's not a bother, perhaps drive over to the north west goal point?
+  - Uh, could you possibly navigate to the NW centre? Just go there, no survey. Thanks.
+  - I guess, um, the next thing is getting to the top left quadrant's centre, please.
+  - Sorry to ask, but would you travel to the northwest goal and hold position?
+  - Maybe, if you could, make your way to the middle of the NW subarea?
+  - Hmm, please transit over to the north-west goal point when you have a moment.
+  - I was hoping you could go to the upper-left goal, if that's no trouble.
+  - Um, no rush, but could you reach the centre of the north west quarter and wait?
+  - Well, I suppose you could head to goal NW now, please.
+  - If possible, um, proceed to the top-left quadrant's centre point and stop there.
+  - Sorry, could you kindly steer toward the middle of the NW quadrant?
+  - I think it'd probably be best to relocate to the north-west centre, thank you.
+  - Could we, uh, maybe just go sit at the northwest goal? Thanks in advance.
+  - If you get a chance, would you swim to the centre of the upper left area?
+  - Um, sorry, please go to the NW goal point, only that.
+  - I hope it's alright, but could you move over to the north west quadrant's middle?
+  - Well, if you don't mind, head for the top left goal and park there, cheers.
+  goal_se:
+  - goal SE
+  - proceed SE goal pt
+  - lower right center, hold there
+  - SE quad mid, stop
+  - transit to south-east goal
+  - nav SE centre ASAP
+  - 'WP: SE center'
+  - head bottom right centre pt
+  - reach SE goal, park
+  - goto S-E goal, no sweep
+  - drive to SE quad centre
+  - SE centre pt, move
+  - steer for south east center, stop
+  - run SE goal
+  - relocate bottom right goal
+  - SE goal now, hold pos
+  - make for SE centre
+  - sail SE center and stop
+  - shift to SE goal point
+  - Hi Zeno, the sea is calm and the modem guys want you sitting somewhere predictable, so please head to the centre point of the south-east quadrant and stop there.
+  - We finished the coverage work for this week, thank goodness, so today I only need you to travel to the goal in the middle of the SE quadrant and hold still.
+  - Federica is timing transits for her report and wants a clean run, so navigate to the centre of the lower right quadrant and stay put when you arrive, no survey.
+  - 'The harbour master is watching from the pier with binoculars, apparently, so give him a neat demo: drive over to the southeast quadrant''s centre point and come to a halt.'
+  - Okay, the current is running a bit stronger than forecast, which is a good test of station keeping; move to the middle of the bottom right quadrant and wait there.
+  - 'No lawnmower today, just a short hop while we fix the winch on deck: make your way to the SE subarea''s goal point at its centre and park there.'
+  - Alright, the compass readings were odd yesterday and I want to rule out a calibration problem, so go straight to the middle of the south east quadrant and stop.
+  - 'It''s scorching out here and everyone is already sunburnt, so let''s keep things short: transit to the centre of the southeastern quadrant and simply stay there.'
+  - We need a signal strength reading from the lower-right part of the field, so please position yourself at the centre of that quadrant and stop, nothing more than that.
+  - While the boat swings around on its anchor, head over to the goal point in the middle of the south-east quadrant and wait for us there, please.
+  - 'The students keep asking how accurate your navigation really is, so let''s show them: proceed to the exact centre of the SE quadrant and stop right on it.'
+  - Last time you took a strange detour on the way there, which nobody could explain, so please go carefully to the bottom right quadrant's centre point and stop.
+  - The survey plan is on hold until the weather service gets back to us, so meanwhile just navigate to the centre of the south east subarea and remain there.
+  - Our divers want a look at your hull at a known location, so steer to the goal at the heart of the southeast quadrant and stop until they swim over.
+  - 'I''m watching the battery curve closely today and a short run is ideal: go to the SE quadrant''s central goal point and stop there, and we''ll see how it looks.'
+  - The sponsor cares more about precision than coverage, so please drive to the middle point of the lower right quadrant and hold position, without surveying anything.
+  - 'Someone has to fetch a colleague from the pier with the chase boat, so I''d like you parked meanwhile: move to the centre of the south-east quadrant and stay.'
+  - Zeno, we need a reference fix for the new chart overlay Tommaso is building, so head to the goal point at the centre of the bottom-right quadrant and stop.
+  - 'Honestly, I''ve had enough excitement for one day after that engine scare, so let''s keep it boring: just go to the middle of the SE quadrant and stop there.'
+  - 'Last task before we pack the laptops: proceed to the centre of the southeastern quadrant, go there and halt, nothing fancy, and then we''ll call it a day.'
+  - The south-east goal point is where the vehicle should be next.
+  - Next stop is the centre of the SE quadrant.
+  - I'd like Zeno parked at the middle of the lower right quadrant.
+  - We still haven't reached the SE goal.
+  - The plan is to travel to the south east centre point and hold.
+  - 'Reminder: the goal in the bottom-right quadrant is still open.'
+  - The southeast centre is our destination, just the point, no sweep.
+  - Time to head over to the SE goal.
+  - It'd be nice to end up at the centre of the SE subarea.
+  - Nobody has visited the south-east goal point yet.
+  - The lower-right quadrant's middle is the next waypoint.
+  - We want the AUV stopped at the SE goal.
+  - Seems like a good time to move to the south-east centre point.
+  - The next leg ends at the centre of the bottom right quadrant.
+  - I'm waiting to see the vehicle arrive at the SE goal.
+  - Our position should be the middle of the south east quadrant.
+  - Just the SE goal for now; getting there and staying is all.
+  - The centre of the lower right quadrant is still unvisited and comes next.
+  - The vehicle belongs at the south-east goal point.
+  - Heading to the SE quadrant's centre and stopping is what remains.
+  - Can you go to the SE goal?
+  - Could you head for the centre of the south-east quadrant and stop there?
+  - Would you move to the lower right goal point, please?
+  - Is it possible to drive to the middle of the southeast subarea?
+  - Are you able to reach the SE centre and hold position?
+  - How about going over to the south east goal?
+  - Mind heading to the bottom right quadrant's centre?
+  - Could you navigate to the SE waypoint at the centre of that quadrant?
+  - Can you transit to the centre of the lower-right quarter?
+  - Would you please travel to goal SE and halt?
+  - Could you make your way to the southeast goal and wait there?
+  - Is it possible for you to get to the midpoint of the SE zone?
+  - Can you sail to the south-east goal position?
+  - Would you mind proceeding to the middle of the bottom-right area?
+  - How about parking at the SE quadrant centre?
+  - Are you able to drive over to the southeast goal, just go there?
+  - Could you simply go to the centre of SE?
+  - Can you reposition to the lower right goal point?
+  - Would you relocate to the south east centre and stay put?
+  - Mind moving to the southeast goal now?
+  - you go to SE goal and stop there
+  - bring yourself in middle of south east quadrant
+  - i need you at centre point of lower right, nothing else
+  - navigate at goal of quadrant sud-est
+  - go to point central of SE zone, no survey
+  - Zeno, reach south-east goal please
+  - move until the center of bottom right and stay
+  - please to go in SE middle
+  - head for goal point south east
+  - you travel to centre of lower-right subarea and wait there
+  - go SE goal, solo ir allí
+  - drive until middle of southeast, then stop
+  - arrive in centre of quadrant SE
+  - position yourself at south east goal
+  - to go at mid point of bottom-right quadrant
+  - sail to goal of südost
+  - go toward centre of SE and remain
+  - please reach the SE quadrant centre only
+  - transit until south east central point
+  - make goto to SE goal
+  - go to south east goal
+  - head to centre SE quadrant and stop
+  - drive to lower right goal point
+  - navigate to southeast center piont
+  - move to teh middle of bottom right quadrant and hold
+  - go SE goal
+  - transit to south east quadrant centre no survey
+  - proceed to southeast goal and stay thre
+  - get to center of lower right quadrnt
+  - park at SE goal
+  - travel to bottom right goal then stop
+  - make way to south east centre point
+  - SE goal now
+  - sail over to southeast quadrant goal
+  - just go to SE center dont survey
+  - reach lower right goal point
+  - goto south east goal
+  - drive to centr of bottom right quad and stop
+  - move to southeast goal pt
+  - bring zeno to SE quadrant centre
+  - Waypoint nav to the SE quadrant centre and hold station.
+  - Transit to the south-east goal point and stop.
+  - 'Task the AUV: go to the SE goal.'
+  - Vehicle, drive to the centre of the lower right quadrant and stop there.
+  - Navigate to the goal point of the south east subarea.
+  - Execute goal SE, no survey.
+  - Head for the bottom right quadrant's centre point and halt.
+  - Commence transit to the SE goal waypoint.
+  - Platform to proceed to the middle of quadrant SE and stop.
+  - Go to the southeast goal.
+  - Kick off a point transit to the SE quadrant centre.
+  - Move to the centre of the lower-right box, no sweep, just get there.
+  - Load SE goal from mission memory and execute.
+  - Have the asset transit to the south-east centre point and hold.
+  - 'Set waypoint: SE quadrant centre. Go.'
+  - Drive to the goal in the bottom right quadrant and stop once on it.
+  - 'Next mission leg: transit to goal SE.'
+  - Steer to the centre point of the south east quadrant.
+  - Run waypoint nav to the SE subarea goal and loiter there.
+  - Put the vehicle on the SE goal point.
+  - Um, sorry, if you could, please go to the centre of the south-east quadrant.
+  - Well, I guess maybe we should head to the SE goal point now, if that's alright.
+  - If it's no trouble, could you move to the middle of the lower right quadrant and stop?
+  - I think, um, driving to the south east goal would probably be best, thanks.
+  - Hmm, would you kindly navigate to the SE centre point? No survey, just go there.
+  - Sorry to bother you, perhaps pop down to the bottom right quadrant's centre?
+  - Uh, if you have a moment, could you travel to the southeast goal and hold?
+  - I was wondering if you might make your way to the middle of the SE subarea.
+  - Maybe transit to the south-east goal point when you can? Thank you so much.
+  - Um, no hurry, but please get to the centre of the lower-right area.
+  - Well, could we perhaps reach the SE goal? Just the goal, please.
+  - If it's okay, proceed to the bottom right quadrant's goal point and wait there.
+  - Sorry, I think we should probably head to the south east centre, if you can.
+  - Could you, um, steer over to the middle of the SE? Thanks in advance.
+  - I hate to ask, but would you swim down to the south-east goal?
+  - If you get a chance, relocate to the centre of the lower right subarea, please.
+  - Hmm, I suppose goal SE would be next, if you don't mind.
+  - Sorry, if possible, just move to the southeast quadrant's centre point and stay.
+  - Um, maybe head for the middle of the bottom-right quadrant, if that works?
+  - Well, whenever you're ready, go park at the SE goal, thanks.
+  goal_sw:
+  - goal SW, go
+  - lower left centre, move
+  - SW quad center, stop there
+  - nav to south-west goal pt
+  - transit SW centre ASAP
+  - WP SW goal
+  - head bottom left center
+  - reach SW centre, park
+  - SW mid pt, hold
+  - goto S-W goal, no sweep
+  - drive SW quad centre
+  - run to south west center, stop
+  - steer SW goal
+  - make for bottom left centre pt
+  - relocate to SW goal
+  - SW centre now
+  - proceed SW goal, hold pos
+  - sail to SW center
+  - shift to SW goal point, stop
+  - Hey Zeno, the fog is rolling in and I'd rather keep things simple, so please head to the centre point of the south-west quadrant and stop there, no survey.
+  - The acoustic positioning crew is recalibrating their transponders and needs you at a known spot, so go to the goal in the middle of the SW quadrant and hold.
+  - We've done enough mapping this week, honestly my eyes hurt from looking at sonar plots, so just navigate to the centre of the lower left quadrant and stay put.
+  - Okay, Davide is writing a paper on transit times and begged for one more run, so drive to the south west quadrant's centre point and come to a stop.
+  - There's a mild current from the west today, a nice station-keeping test, so move to the middle of the bottom-left quadrant and wait there until told otherwise.
+  - Skip the lawnmower for now, we'll survey another day; make your way to the goal point at the centre of the SW subarea and park yourself there.
+  - 'The coast guard boat passed by and seemed interested, so let''s show off a bit: proceed to the centre point of the southwestern quadrant and stop neatly on it.'
+  - Alright, the depth sensor gave weird numbers yesterday and I want a quiet run to check it, so go straight to the middle of the south-west quadrant and halt.
+  - 'It''s windy and the deck is soaking wet, so I''d like a short mission: transit to the SW goal point at the centre of that quadrant and just stay there.'
+  - We need a radio range check from the lower left part of the field, so position yourself at the centre of that quadrant and stop, nothing else required.
+  - 'Quick one while we untangle the tow line on deck: head over to the goal point in the centre of the south west quadrant and wait there for us.'
+  - 'The high school group is guessing how close to the target you''ll stop, so let''s settle the bet: travel to the exact centre of the bottom left quadrant and stop.'
+  - You drifted off track a little on the last transit, probably the current, so please go carefully to the middle of the SW quadrant and stop there.
+  - The next survey is on hold until the new batteries arrive, so in the meantime simply navigate to the centre of the southwestern subarea and remain at that point.
+  - The divers want to check the thruster guard at a known location, so steer to the goal at the heart of the south-west quadrant and stop until they reach you.
+  - 'I''m thinking we ease back in after the software update: go to the SW quadrant''s central goal point and stop, and then we''ll figure out what''s next.'
+  - Our sponsor wants to see pinpoint accuracy rather than coverage, so please drive to the middle point of the lower-left quadrant and hold your position there.
+  - 'The chase boat is heading in for fuel, so I''d like you parked somewhere sensible: make your way to the centre of the south west quadrant and stay there.'
+  - Zeno, Tommaso needs one more reference position for his map overlay, so head to the goal point in the middle of the bottom left quadrant and stop there.
+  - 'Alright, we''re losing the light, so last thing today: proceed to the centre of the SW quadrant, simply get there and halt, and then we''ll recover you.'
+  - The south-west goal point is our next stop.
+  - I'd like the vehicle waiting at the centre of the SW quadrant.
+  - 'Next destination: the middle of the lower left quadrant.'
+  - We haven't made it to the SW goal yet.
+  - The plan is to head to the south west centre point and stay there.
+  - Reminder that the bottom-left quadrant's goal is still unreached.
+  - The southwest centre point is where we need to be, nothing else.
+  - Time to make our way to the SW goal.
+  - It'd be good to park at the middle of the SW subarea.
+  - Nobody has been to the south-west goal point so far.
+  - The lower-left quadrant's centre is the next waypoint.
+  - We want Zeno at the SW goal, stopped.
+  - Seems the south west goal is due now.
+  - The next leg should finish at the centre of the bottom left quadrant.
+  - I'm hoping the vehicle reaches the SW centre point soon.
+  - Our position ought to be the goal in the south-west quadrant.
+  - Just the SW goal for now; arriving and holding is enough.
+  - The centre of the lower left quadrant is still unvisited, and that's next.
+  - The vehicle belongs at the south-west goal point next.
+  - Going to the SW quadrant's middle and stopping there is what's left.
+  - Can you go to the SW goal point?
+  - Could you head to the centre of the south-west quadrant and stop?
+  - Would you move to the lower left goal, please?
+  - Is it possible to drive to the middle of the southwest subarea?
+  - Are you able to reach the SW centre point and hold?
+  - How about heading over to the south west goal?
+  - Mind going to the bottom left quadrant's centre?
+  - Could you navigate to the SW waypoint at the quadrant centre?
+  - Can you transit to the centre of the lower-left quarter?
+  - Would you please travel to goal SW and stop there?
+  - Could you make your way to the southwest goal and wait?
+  - Is it possible for you to get to the midpoint of the SW zone?
+  - Can you cruise to the south-west goal position?
+  - Would you mind proceeding to the middle of the bottom-left area?
+  - How about parking at the SW quadrant centre?
+  - Are you able to go to the southwest goal, no survey needed?
+  - Could you just go to the centre of SW?
+  - Can you reposition to the lower left goal point?
+  - Would you relocate to the south west centre and stay there?
+  - Mind moving over to the southwest goal?
+  - SW goal, go there and stop
+  - bring yourself to the middle of south west quadrant
+  - i need you in centre point of lower left, only that
+  - navigate at the goal of quadrant sud-ovest
+  - go to point central of SW zone, without survey
+  - Zeno, reach the south-west goal please
+  - move until center of bottom left and stay there
+  - please to go in SW middle
+  - head for goal point south west
+  - travel you to centre of lower-left subarea and wait
+  - go SW goal, solo ir allí
+  - drive until middle of southwest, then stop
+  - arrive in centre of quadrant SW
+  - position yourself at south west goal
+  - to go at the mid point of bottom-left quadrant
+  - sail to goal of südwest
+  - go toward centre of SW and remain there
+  - please reach SW quadrant centre only
+  - transit until south west central point
+  - make goto to the SW goal
+  - go to south west goal
+  - head to centre of SW quadrant and stop
+  - drive to lower left goal piont
+  - navigate to southwest center point
+  - move to middle of bottom left quadrant and hold
+  - go SW goal
+  - transit to south west quadrant center no survey
+  - proceed to southwest goal and stay ther
+  - get to centre of lower left quadrnt
+  - park at SW goal
+  - travel to bottom left goal and stopp
+  - make way to south west centre point
+  - SW goal pls
+  - sail to teh southwest quadrant goal
+  - just go to SW centre dont survey
+  - reach lower left goal point
+  - goto south west goal
+  - drive to midle of bottom left quad then stop
+  - move to southwest goal pt
+  - bring zeno to SW quadrant center
+  - Waypoint nav to the SW quadrant centre and hold station.
+  - Transit to the south-west goal point and stop.
+  - 'Task the vehicle: go to the SW goal.'
+  - AUV, drive to the centre of the lower left quadrant and stop there.
+  - Navigate to the goal point of the south west subarea.
+  - Execute goal SW, point transit only.
+  - Head for the bottom left quadrant's centre and halt.
+  - Commence transit to the SW goal waypoint.
+  - Platform to proceed to the middle of quadrant SW and stop.
+  - Go to the southwest goal.
+  - Kick off a transit to the SW quadrant centre point.
+  - Move to the centre of the lower-left box, no coverage, just get there.
+  - Load SW goal from mission memory and execute.
+  - Have the asset run to the south-west centre point and hold.
+  - 'Set waypoint: SW quadrant centre. Go.'
+  - Drive to the goal in the bottom left quadrant and stop on it.
+  - 'Next mission leg: transit to goal SW.'
+  - Steer for the centre point of the south west quadrant.
+  - Run waypoint nav to the SW subarea goal and loiter there.
+  - Get the vehicle onto the SW goal point.
+  - Um, if it's alright, could you go to the centre of the south-west quadrant?
+  - Sorry, I guess we should probably head to the SW goal point, when you get a chance.
+  - Well, would you mind moving to the middle of the lower left quadrant and stopping there?
+  - I think maybe driving to the south west goal would be good, if that's okay.
+  - Hmm, if it's no trouble, navigate to the SW centre point, please. No survey needed.
+  - Uh, could you perhaps pop over to the bottom left quadrant's centre?
+  - Sorry to bother you, but would you travel to the southwest goal and hold there?
+  - I was wondering if you could make your way to the middle of the SW subarea, maybe.
+  - If you have a moment, please transit to the south-west goal point.
+  - Um, no rush, but just get yourself to the centre of the lower-left area, if you could.
+  - Well, could we please reach the SW goal? Only that, thanks.
+  - If possible, proceed to the bottom left quadrant's goal point and stop, please.
+  - Sorry, I think heading to the south west centre would probably help, if you can.
+  - Maybe you could steer to the middle of the SW for us? Thank you kindly.
+  - I hate to ask, but could you swim over to the south-west goal?
+  - Um, whenever you're ready, relocate to the centre of the lower left subarea.
+  - Hmm, I suppose we should go to goal SW now, please.
+  - If it's okay, just move to the southwest quadrant's centre point and wait.
+  - Sorry, could you maybe head for the middle of the bottom-left quadrant?
+  - Well, if you get a chance, go sit at the SW goal, cheers.
+  goal_received:
+  - go to rcvd goal
+  - received WP, go
+  - nav to UAV pos
+  - goto sent coords
+  - UAV tgt, proceed
+  - head to received goal
+  - surf team WP, go
+  - move to goal from receiver
+  - transit rcvd coords ASAP
+  - steer to radioed pos
+  - drive to msg goal
+  - new WP received, execute
+  - proceed to UAV goal
+  - run to incoming coords
+  - received tgt, go now
+  - follow surface team goal
+  - go to operator's sent WP
+  - head for goal from drone
+  - nav rcvd position
+  - relay goal in, go there
+  - Zeno, the drone has been circling for ten minutes and it just sent down a goal position, so please head to those received coordinates and we'll see what it spotted.
+  - Okay, the surface team finally agreed on a location after a lot of arguing, and they've transmitted it to you, so go to the goal you just received.
+  - The UAV pilot says he pushed a waypoint over the radio a moment ago, and the link looks good on our end, so navigate to that received goal, please.
+  - We're trying out the new air-to-sea coordination today, which is the whole point of the trial, so drive to the position the UAV sent you a minute ago.
+  - Right, the receiver on your mast should have picked up a target location by now; the boat crew can see it on their screen too, so make your way there.
+  - Honestly I don't know what the drone saw, they just messaged us coordinates, so please proceed to the goal point that came in from the UAV.
+  - The guys on the surface vessel sent you a goal about a minute ago, and Marco double-checked it, so move to those received coordinates now.
+  - 'It''s a bit hectic up here with two boats and a drone in the air, but the plan is clear: go to whatever goal position you''ve just been sent.'
+  - Alright, the aerial team marked a spot from above and beamed it down to you, so head over to that received location and stop there.
+  - The operator on the other laptop has sent you a waypoint over the acoustic modem, and it went through fine, so please travel to that transmitted goal.
+  - We're testing whether the message relay works end to end, which it seems to, so navigate to the coordinates that arrived in the last message.
+  - Zeno, the drone pilot is waving at us, which I think means she sent the target; go ahead and steer to the goal you received from the UAV.
+  - The surface team has been staring at the water all morning and finally picked a point and radioed it over, so proceed to that received goal, please.
+  - Okay, the new coordinates just arrived through your receiver, I can see the acknowledgement here on my screen, so make your way to that goal position.
+  - 'The UAV spotted something shiny from the air, probably just a reflection, but let''s be sure: go to the location it sent down to you.'
+  - Right, the goal from the surface crew came in over the radio a second ago; no need to wait for us, just head to those received coordinates now.
+  - The flight team is running low on drone battery and wants a result quickly, so please move straight to the goal position they transmitted to you.
+  - 'We set this whole demo up so the drone could guide you, and it just did its part: drive to the received waypoint and hold there when you arrive.'
+  - Giulia sent you a goal from the base station laptop, fingers crossed it's in the right frame, so navigate to that received target, please.
+  - 'After all the fiddling with antennas this morning, we finally have a target: go to the coordinates the UAV just passed to you over the link.'
+  - The UAV just sent a goal position, and that's where we need to be.
+  - The surface team's coordinates came through; they're our next destination.
+  - The receiver picked up a goal a minute ago, and it's waiting to be reached.
+  - There's a fresh waypoint from the drone that nobody has driven to yet.
+  - I'd like the vehicle at the position the UAV radioed down.
+  - The coordinates in the last message are where we're heading.
+  - 'Reminder: the received goal still hasn''t been reached.'
+  - The plan is to go wherever the surface team's goal points.
+  - We got a target over the radio; time to get there.
+  - The operator's sent waypoint is the next place to be.
+  - Our next destination is whatever goal the receiver has stored.
+  - The drone marked a spot for us and it's still unvisited.
+  - It'd be good to make our way to the goal we were just sent.
+  - The location the aerial vehicle transmitted is where I want Zeno.
+  - Nobody has travelled to the goal from the surface team yet.
+  - A new position came in over the acoustic link, and that's our destination.
+  - We're supposed to end up at the received coordinates.
+  - The UAV's goal point is the next stop.
+  - The message from topside gave a goal, and the vehicle should be there.
+  - Seems the received waypoint is due; heading there is what's left.
+  - Can you go to the received goal?
+  - Could you head to the position the UAV just sent you?
+  - Would you drive to the coordinates from the surface team, please?
+  - Is it possible to navigate to the goal the receiver picked up?
+  - Are you able to move to the waypoint we radioed over?
+  - How about heading for the goal that came in over the radio?
+  - Mind going to the location in the last message?
+  - Could you travel to the drone's target point?
+  - Can you proceed to the coordinates the operator sent?
+  - Would you please transit to the goal received from the aerial drone?
+  - Could you make your way to the spot the surface crew transmitted?
+  - Is it possible for you to reach the incoming goal position?
+  - Can you steer to the point the UAV passed along?
+  - Would you mind driving to the received waypoint?
+  - How about going where the topside team told you to go?
+  - Are you able to follow the goal that just arrived and get there?
+  - Could you go to the new target coordinates you received?
+  - Can you relocate to the goal the acoustic receiver got?
+  - Would you move to the position in the uplinked message?
+  - Mind heading to the goal the surface vessel sent you?
+  - go to the goal that UAV has sended
+  - navigate to position received from drone
+  - the surface team give you coordinates, go there
+  - please go at the point what you received
+  - move to received goal
+  - reach the waypoint that i sended you
+  - you go to coordinate arrived by radio
+  - the receiver has a goal, go to it
+  - Zeno, ir a la posición recibida
+  - drive until goal of the message
+  - the drone send position, you must go
+  - head to the target received from surface
+  - go the received coordinates please
+  - travel at the point communicated from UAV
+  - arrive to new goal which come from receiver
+  - we sended a waypoint, go on it
+  - go to position that operator transmitted
+  - the goal received, execute going there
+  - please to reach coordinates given by the aerial drone
+  - navigate until received point, adesso
+  - go to recieved goal
+  - go to goal from uav
+  - head to coords surface team sent
+  - navigate to position teh drone gave
+  - drive to recieved waypoint
+  - move to goal the receiver got
+  - go to goal point from radio
+  - proceed to coordinates in the mesage
+  - follow uav goal
+  - travel to waypoint i jsut sent
+  - go where UAV told you
+  - make way to surface teams goal
+  - got new goal from drone go there
+  - head to recevied coords
+  - go to sent target postion
+  - transit to goal received over radio
+  - steer to point uav gave u
+  - navigate to latest received goal
+  - go to operator waypoint just sent
+  - reach goal position from the reciever
+  - Navigate to the goal received from the UAV.
+  - Transit to the received goal position.
+  - 'Task the AUV: go to the coordinates the surface team just sent.'
+  - Vehicle, execute waypoint nav to the uplinked goal.
+  - Proceed to the position passed over the acoustic modem.
+  - Go to the received goal.
+  - Commence transit to the UAV-provided waypoint.
+  - Head for the goal the receiver picked up.
+  - Platform to drive to the coordinates in the latest message.
+  - 'Kick off goal_received: transit to the sent position.'
+  - Run to the waypoint the operator just pushed.
+  - Load the received goal and execute.
+  - Have the asset transit to the target fix relayed by the drone.
+  - Steer for the goal position from the radio uplink.
+  - 'Next tasking: navigate to the externally supplied goal.'
+  - Move to the lat/long the surface crew transmitted.
+  - Fly to the coordinates the UAV dropped on us and stop there.
+  - Drive to the remote goal we received over comms.
+  - Take the vehicle to the waypoint in the incoming goal message.
+  - Set nav target to the received goal and go.
+  - Um, if it's not too much trouble, could you go to the goal the UAV sent?
+  - Well, I guess we should probably head to the received goal, when you get a chance.
+  - Sorry, could we maybe move to the coordinates the surface team just sent? Thanks in advance.
+  - I think we should probably navigate to the position from the receiver, if that's okay.
+  - Hmm, would you mind driving to the waypoint the drone passed us, please?
+  - If you don't mind, maybe travel to the goal we got over the radio?
+  - Uh, sorry to bother you, but could you proceed to the received position?
+  - I was wondering if you could maybe make your way to the target the UAV transmitted.
+  - Well, when you have a moment, please go to the location in the message we received.
+  - Um, I guess just head for the coordinates the aerial drone gave us, if you could.
+  - Sorry, could we please reach the goal that came in from the surface team?
+  - If it's no trouble, could you steer toward the received waypoint and stop there?
+  - I think, um, going to the point the operator sent you would be good, if you can.
+  - Maybe you could swim to the goal position from the receiver for us? Thank you.
+  - Um, whenever you're ready, would you transit to the received coordinates?
+  - I hate to ask, but could you relocate to the spot the UAV marked for us?
+  - Well, I suppose we should probably follow the goal that was sent over, please.
+  - Sorry, if possible, just move to the position we received by radio.
+  - Hmm, could you perhaps head to the incoming goal from the boat crew, if that's alright?
+  - If you get a chance, um, go to the received goal, thanks so much.
+  map_buoys:
+  - map buoys
+  - buoy map, go
+  - locate all colour buoys
+  - map buoy area
+  - find every coloured float
+  - plan A buoy map
+  - chart buoy field
+  - pinpoint black, red, white buoys
+  - standard buoy mapping
+  - survey buoy area, log all
+  - map markers, plan A
+  - locate colored buoys SE
+  - spot all buoys, primary plan
+  - detect and map every buoy
+  - get fix on all colour buoys
+  - map coloured markers ASAP
+  - run buoy mapping
+  - find red black white floats
+  - first plan, map buoys
+  - Morning Zeno, the team dropped the coloured buoys in the water last night and nobody wrote down where, typical, so please map the buoy area and locate every one of them.
+  - Okay, the black, red and white floats are somewhere out there and we need their positions for the report, so go search the buoy area and pin down each one.
+  - 'Let''s go with the standard plan today since it''s what we''ve practised: map the buoys and find all the coloured markers, logging where each of them sits.'
+  - The sponsor wants a chart of where the coloured floats are, nothing more than that, so please survey the buoy area with plan A and detect every buoy.
+  - Right, the weather is calm and the water is clear, which should help your detection, so locate all the black, red and white buoys and map their positions.
+  - We're running the usual buoy mission first, the primary plan, as agreed in the briefing, so look for the coloured buoys in the south-east and map them all.
+  - I'm curious how many of the coloured balls you'll spot this time, the last run was a bit patchy, so chart the buoy area and find every single one.
+  - The students need buoy positions for their localisation exercise, so please do the buoy mapping mission and pinpoint each coloured marker you can detect.
+  - 'Zeno, after that long morning of surveys, let''s switch to buoys for a change: map the buoy field and locate the black, the red and the white floats.'
+  - 'Alright, plan A as usual, nothing fancy, we''ll see how it goes: search the SE quadrant for the coloured buoys and record where each of them is.'
+  - Our partner lab asked for a list of buoy coordinates by tonight, so please run the buoy mapping and identify all the coloured buoys in the area.
+  - 'The divers swear they put three coloured floats out there, black, red and white, so let''s check their story: map the buoy area and locate every one of them.'
+  - It's grey and drizzly, not great weather for us on deck, but you'll be fine down there; go detect all the coloured markers and build a map of their positions.
+  - 'Okay, first plan first, as the checklist says: map the buoys, finding each coloured one and noting its position so we can plot them later tonight.'
+  - Right, I promised Elisa a buoy map for her slides tomorrow, so please scan the buoy area and pin down where every coloured buoy is sitting.
+  - 'The new detector has been trained on red, black and white floats, so let''s give it a real test: find all of them and map the buoy area.'
+  - We just want to know where the coloured buoys are, no need to do anything around them, so locate each one and put them all on the map.
+  - Following the default plan, head out and look for the coloured buoys in the south east quadrant, then chart every one you detect, please.
+  - The chief scientist has asked me twice already where the coloured markers ended up, so please map the buoy area and find out where each one is.
+  - 'Alright, last mission before lunch: do the standard buoy mapping run, locate every black, red and white buoy, and log all of their positions.'
+  - We still don't know where the coloured buoys are.
+  - The buoy area hasn't been mapped yet.
+  - 'Next on the list: charting every coloured buoy.'
+  - Nobody has located the black, red and white buoys so far.
+  - I'd like a map of all the coloured floats.
+  - Plan A says the buoys should be found in the SE, and that's next.
+  - Reminder that the coloured markers still need to be pinpointed.
+  - Our map has no positions for the red, white and black buoys yet.
+  - Time to find out where each coloured buoy sits.
+  - The standard plan calls for mapping the buoy field now.
+  - It'd help to have every coloured marker's position logged.
+  - The team is waiting for the buoy map.
+  - Seems like a good time to scout out the coloured balls.
+  - The first plan for the buoys, mapping them all, hasn't been run.
+  - We want all the coloured buoys spotted and put on the chart.
+  - The locations of the coloured floats are still a mystery.
+  - 'The primary buoy plan is next: find every one of them.'
+  - Per plan A, the south-east should be searched for the coloured buoys.
+  - Without the buoy positions mapped, we can't go on.
+  - The red, black and white markers need to show up on our map.
+  - Can you map the buoys?
+  - Could you locate all the coloured buoys, please?
+  - Would you chart the buoy area?
+  - Is it possible to find every coloured float?
+  - Are you able to pinpoint the black, red and white buoys?
+  - How about mapping the buoy field with plan A?
+  - Mind searching out each of the coloured markers?
+  - Could you survey the buoy area and log where every buoy sits?
+  - Can you run the standard buoy mapping mission?
+  - Would you please detect and position all the colored buoys?
+  - Could you look for the buoys in the SE quadrant and map them?
+  - Is it possible for you to plot the positions of the coloured balls?
+  - Can you do the default buoy mapping?
+  - Would you mind charting where the red, white and black floats are?
+  - How about going with the primary plan and mapping the buoys?
+  - Are you able to spot and record every coloured marker buoy?
+  - Could you build a map of the buoy area, first plan?
+  - Can you find out where all the coloured buoys lie?
+  - Would you scout the buoy zone and geolocate each buoy?
+  - Mind mapping the colored buoys using the usual plan?
+  - map the buoys area please
+  - find all the colored buoys and make map
+  - localize every buoy of colour, black red and white
+  - make the mapping of the floats
+  - you search the coloured markers and put them in map
+  - Zeno, cartografare le boe
+  - do the buoy map with plan A
+  - locate all buoys, the red, the white, the black
+  - please to explore buoy zone and find each ball of colour
+  - detect every coloured float in the area
+  - plan A, mapping of buoys
+  - search all the buoys, standard plan
+  - make map of the markers in SE
+  - identify where are the coloured buoy
+  - i want map of all balls colored
+  - mapear las boyas de colores
+  - do the first plan, find the buoys and map
+  - scan area of buoys for locate each one
+  - the coloured floaters, you map them all
+  - position of every buoy, find it and write in map
+  - locate evry coloured buoy
+  - find all teh colored buoys
+  - chart black red and white buoys
+  - survey buoy area find the buoys
+  - detect all colour markers plan A
+  - pinpoint every coloured float
+  - find black red white balls
+  - log positions of all colord markers
+  - look for the coloured buoys in SE
+  - spot every buoy in buoy area
+  - map buoy feild with default plan
+  - search for buoys and mark where they are
+  - locate all colored floats first plan
+  - run buoy mappign
+  - plan A map the buoys
+  - find where red black and white buoys are
+  - scan buoy area locate each coloured marker
+  - Map the buoy area and locate every coloured buoy.
+  - Task the AUV with buoy mapping, plan A.
+  - 'Execute the standard buoy survey: find the black, red and white buoys.'
+  - Vehicle, localise all coloured markers in the buoy field.
+  - Run the buoy-mapping behaviour.
+  - Commence buoy area mapping using the primary plan.
+  - 'Kick off plan A: map the buoys in the SE.'
+  - Build a map of the coloured floats and fix each position.
+  - Platform to detect and position every buoy in the buoy area.
+  - Buoy map, default plan, go.
+  - Load the buoy-mapping mission from mission memory and execute.
+  - Have the asset chart the buoy field and log each buoy colour and location.
+  - Initiate the first-plan buoy search in the south-east quadrant.
+  - Survey the buoy area until all coloured buoys are localised.
+  - 'Next tasking: map the marker buoys, standard plan.'
+  - Find and georeference the black, red and white floats.
+  - Conduct the plan A buoy map.
+  - Scan the buoy area and pin down where each coloured ball sits.
+  - Locate all the coloured buoys.
+  - Generate a buoy map of the field using the standard plan.
+  - Um, if it's not too much trouble, could you map the buoy area and find all the coloured buoys?
+  - Well, I guess we should probably locate the black, red and white buoys, when you get a chance.
+  - Sorry, could we maybe chart where every coloured float is? Thanks in advance.
+  - I think we should probably survey the buoy field and pin down each buoy, if that's okay.
+  - Hmm, would you mind mapping the buoys with plan A, please?
+  - If you don't mind, maybe find every coloured marker for us?
+  - Uh, sorry to bother you, but could you do the standard buoy mapping?
+  - I was wondering if you could maybe look for the buoys in the south-east and mark where they are.
+  - Well, when you have a moment, please map out the coloured buoys.
+  - Um, I guess it's time to pinpoint the red, white and black floats, if you're up for it.
+  - Sorry, could we please run the first plan and locate all the buoys?
+  - If it's no trouble, could you search the buoy area and record every coloured ball?
+  - I think, um, getting the positions of all the coloured buoys would help, if you can.
+  - Maybe you could detect and map each buoy for us? Thank you so much.
+  - Um, whenever you're ready, would you go find the coloured markers and log their spots?
+  - I hate to ask, but could you plot the locations of the buoys using the default plan?
+  - Well, I suppose we should probably identify where each coloured buoy sits, please.
+  - Sorry, if possible, please hunt down all the coloured floats in the buoy zone.
+  - Hmm, could you perhaps scout the SE for the buoys and build a map of them, if that's alright?
+  - If you get a chance, um, do the primary buoy mapping mission, thanks.
+  map_buoys_b:
+  - backup buoy mapping
+  - map buoys SW area
+  - alt area, locate buoys
+  - buoy map, backup plan
+  - locate colour floats, plan B
+  - chart buoys in SW buoy area
+  - 'fallback: map buoys'
+  - map markers, alternative area
+  - secondary plan, find all buoys
+  - other area, map coloured buoys
+  - plan B, pinpoint black red white
+  - detect buoys SW zone
+  - buoy mapping backup area ASAP
+  - spot every buoy, fallback plan
+  - run buoy map alt plan
+  - find colored markers SW, map
+  - switch to plan B, locate buoys
+  - Zeno, plan A came up empty in the south-east again, which we half expected, so please switch to plan B and map the coloured buoys in the south-west buoy area.
+  - 'Okay, the first attempt found nothing, so let''s use the backup plan: go locate every black, red and white float in the alternative buoy area and map them.'
+  - The divers now think the buoys drifted to the other area during the night, so please run the buoy mapping with plan B and find each coloured marker.
+  - Right, we're skipping the standard search today because we know it fails; go straight to the fallback and chart the coloured buoys in the SW buoy area.
+  - 'Since the primary area turned out to be empty, let''s try the secondary one: search the alternative buoy zone and pinpoint all the coloured floats there.'
+  - The team lead says to go with plan B from the start this time, it saves us time, so map the buoy area in the south west and locate every buoy.
+  - Last run looked in the wrong place, my fault for trusting the old notes, so please map the buoys in the backup area and detect each coloured one.
+  - It's a bit windy but the other buoy area is sheltered, so use the alternative plan and find the black, red and white buoys there, logging every position.
+  - 'Alright, plan B it is, as we discussed over coffee: survey the south-western buoy area and map all the coloured markers you come across.'
+  - We know the buoys really sit down in the SW, so there's no point pretending otherwise; do the plan B buoy mapping and locate every coloured ball.
+  - 'The sponsor is asking why we keep failing in the first area, so let''s show them the fallback works: map the coloured buoys in the alternative area.'
+  - Zeno, the primary plan is off the table today, so switch to the secondary plan and chart where each black, red and white float is sitting.
+  - 'Okay, we''re going straight to plan B because time is short: search the buoy area in the south west quadrant and pin down every coloured buoy.'
+  - The first area gave us nothing but empty water, so please try the other buoy area, the backup one, and map all the coloured markers there.
+  - Right, Chiara suggested going to the fallback buoy field right away, and I agree with her, so locate each coloured float there and put them on the map.
+  - The buoys were moved to the south-west area last week, I only just found out, so use plan B and find all the coloured ones and map them.
+  - We'll skip plan A this time since we already know it fails; run the backup buoy mapping instead and detect every black, red and white buoy.
+  - I'm thinking the alternative area is where the real action is, so please use the alternative plan to map the coloured buoys and log their positions.
+  - 'After that empty search in the standard area, let''s not waste more time: go with the secondary plan and locate every coloured marker in the SW buoy area.'
+  - 'Alright, last try of the day, and let''s make it count: plan B buoy mapping, find all the coloured floats in the other area and chart each one.'
+  - Plan A found nothing, so the buoys should be mapped with plan B.
+  - The coloured buoys are really in the SW buoy area, and they still need mapping.
+  - 'Backup plan for the buoys: chart them in the south-west.'
+  - Since the SE came up empty, the alternative area is where we locate the buoys.
+  - I'd like the buoy map done with the secondary plan.
+  - 'Reminder: the fallback buoy area hasn''t been mapped yet.'
+  - Plan B for mapping the coloured floats is next.
+  - Nobody has searched the other buoy area for the markers yet.
+  - The buoys turned out to be in the south-west; we still need their positions.
+  - Time to switch to the backup and pinpoint every coloured buoy.
+  - Our first search missed them; the second buoy area should be mapped.
+  - It'd be good to locate the red, white and black buoys in the SW area.
+  - The alternative plan is to find the coloured balls in the lower left buoy area.
+  - The fallback mapping of the buoys is what's left.
+  - We want every coloured marker charted using plan B.
+  - Seems the buoys are actually in the SW, so that's where the mapping happens.
+  - The secondary buoy plan still has to find all three coloured buoys.
+  - Plan A failed; the buoys need locating in the other area.
+  - The south-west buoy area is still unmapped, and that's where the floats are.
+  - The backup buoy mapping needs to happen now that the SE was empty.
+  - Can you map the buoys with plan B?
+  - Could you locate the coloured buoys in the backup area, please?
+  - Would you chart the buoys in the SW buoy area?
+  - Is it possible to find every coloured float using the alternative plan?
+  - Are you able to map the buoys in the secondary area?
+  - How about mapping the buoy field with the fallback plan?
+  - Mind searching the other buoy area for the coloured markers?
+  - Could you survey the south-west buoy area and log every buoy?
+  - Can you run buoy mapping plan B?
+  - Would you please detect the colored buoys using the second plan?
+  - Could you try the backup buoy area and map the black, red and white buoys?
+  - Is it possible for you to plot the coloured balls down in the southwest buoy zone?
+  - Can you switch to plan B and map the buoys?
+  - Would you mind charting the floats over in the alternative area?
+  - How about going with the fallback and locating all the buoys?
+  - Are you able to pinpoint the coloured markers in the lower left buoy area, plan B?
+  - Could you map the buoys again, this time in the other area?
+  - Can you use the secondary plan to find where the coloured buoys are?
+  - Would you scout the SW buoy area and geolocate each buoy?
+  - Mind doing the buoy mapping with the backup plan instead?
+  - map the buoys with plan B
+  - do plan B, find all coloured buoy
+  - use backup plan for the mapping of floats
+  - locate the buoys in the SW buoy area
+  - make map of the markers in the alternative zone
+  - Zeno, go other area and localize the coloured balls
+  - plan A not work, make plan B for map buoys
+  - search coloured buoys in south west buoy area
+  - please to map floats with secondary plan
+  - 'fallback plan: find black red white buoy'
+  - cartografare le boe, piano B
+  - detect every buoy in the alternative area
+  - mapear las boyas con el plan B
+  - explore the other buoy area and map all markers
+  - locate buoys, use the plan of backup
+  - identify coloured floaters in SW zone
+  - you do the second plan, mapping of buoys
+  - find position of buoys, alternative plan
+  - the buoy in south-west, map them please
+  - scan SW buoy area for localize each coloured buoy
+  - map the buoys in SW buoy area
+  - locate all coloured buoys with backup plan
+  - find colored floats in the alternative area
+  - chart buoys fallback plan
+  - plan B buoy mappng
+  - survey other area for teh buoys
+  - detect black red white markers in SW buoy area
+  - use secondary plan to map buoys
+  - buoys not in SE try backup area and map them
+  - pinpoint every colour buoy plan B
+  - look for buoys in alternative area
+  - map buoy area with plan B
+  - find the colored balls in SW
+  - switch to backup and locate all buoys
+  - log buoy positons in other area
+  - spot all coloured markers fallback area
+  - go to SW buoy area and map buoys
+  - run plan B find evry buoy
+  - scan secondary buoy area locate each coloured float
+  - Map the buoys with plan B.
+  - Task the AUV with buoy mapping in the SW buoy area.
+  - Execute the backup buoy survey and locate every coloured buoy.
+  - Vehicle, switch to plan B and localise the black, red and white markers.
+  - Run the fallback buoy-mapping behaviour in the south-west.
+  - Commence buoy mapping in the alternative area.
+  - 'Kick off plan B: map the buoys in the SW.'
+  - Plan A came up empty, go to the secondary area and map the floats.
+  - Platform to detect and position every buoy using the backup plan.
+  - Load the plan B buoy mapping from mission memory and execute.
+  - Have the asset chart the coloured floats in the other buoy area.
+  - Initiate the second-plan buoy search in the lower left quadrant.
+  - Survey the south-west buoy area until all coloured buoys are localised.
+  - 'Next tasking: fallback plan, map the marker buoys.'
+  - Find and georeference the coloured balls in the SW buoy field.
+  - Conduct the alternative buoy map.
+  - Scan the backup buoy area and pin down each coloured buoy.
+  - Buoys are not in the SE, try the other area and map them there.
+  - Generate a buoy map using the secondary plan.
+  - Um, if it's not too much trouble, could you map the buoys using plan B?
+  - Well, I guess we should probably locate the coloured buoys in the south-west buoy area, when you get a chance.
+  - Sorry, could we maybe try the backup plan and chart all the buoys? Thanks in advance.
+  - I think we should probably switch to the alternative and find every buoy, if that's okay.
+  - Hmm, would you mind searching the SW buoy area for the coloured floats, please?
+  - If you don't mind, maybe map the markers with the fallback plan?
+  - Uh, sorry to bother you, but the buoys weren't in the southeast, so could you look in the other area?
+  - I was wondering if you could maybe do the secondary buoy mapping.
+  - Well, when you have a moment, please pinpoint the black, red and white buoys over in the SW.
+  - Um, I guess plan A didn't work out, so maybe find the buoys with plan B?
+  - Sorry, could we please go with the second plan to locate the coloured balls?
+  - If it's no trouble, could you survey the south west buoy area and record each buoy?
+  - I think, um, the backup buoy map would be good now, if you can.
+  - Maybe you could detect all the coloured markers in the alternative area for us? Thank you.
+  - Um, whenever you're ready, would you plot the buoys using plan B?
+  - I hate to ask, but could you hunt for the floats in the lower left buoy zone instead?
+  - Well, I suppose we should probably map the coloured buoys in the backup area, please.
+  - Sorry, if possible, please run the fallback mission to identify every buoy.
+  - Hmm, could you perhaps scout the other buoy area, the SW one, and map the buoys, if that's alright?
+  - If you get a chance, um, locate the buoys with the secondary plan, thanks.
+  buoy_moves:
+  - buoy moves
+  - react to buoys
+  - diamond each buoy by colour
+  - circle buoys per colour
+  - buoy manoeuvres, go
+  - turn around each float
+  - run colour moves on buoys
+  - plan A buoy reactions
+  - 'buoys: do moves'
+  - loop each marker per colour
+  - standard buoy manoeuvres
+  - diamond round coloured buoys
+  - execute buoy reactions ASAP
+  - respond to each buoy colour
+  - orbit every buoy, colour rule
+  - colour-based moves, all buoys
+  - manoeuvre at each buoy
+  - primary plan, buoy turns
+  - do diamond per buoy
+  - buoy react sequence, start
+  - Morning Zeno, the judges want to see the colour reactions today, so please find each coloured buoy and do the matching manoeuvre around it, a diamond or a turn depending on the colour.
+  - 'Okay, we''ve mapped the floats enough times, now let''s make it interesting: react to every coloured buoy with the move that belongs to its colour.'
+  - 'The standard plan is fine for this one, as we agreed: go to each black, red and white buoy and perform the colour-specific manoeuvre around it.'
+  - Right, the visitors want to see more than straight lines, so please run a diamond or a turn around each coloured marker, whichever its colour calls for.
+  - 'I''ve been looking forward to this all week: carry out the buoy reactions, circling or diamonding each coloured float according to its colour.'
+  - 'Plan A as usual, nothing special: look for the coloured buoys in the south-east and execute the right manoeuvre at each one based on its colour.'
+  - 'The students wrote the colour-to-manoeuvre table themselves, so let''s test it: find every coloured ball and do the corresponding move around it.'
+  - Zeno, the sea is flat and the cameras are rolling on the boat, so please react to each of the coloured buoys with its own manoeuvre, the diamond or the turn.
+  - Alright, after the mapping this morning we know roughly where they are; now do the buoy moves, going around every coloured marker the way its colour says.
+  - Our sponsor really likes the diamond pattern, don't ask me why, so perform the colour reactions at every buoy, diamonds and turns as the colours require.
+  - 'We''re following the default plan today: detect the black, red and white buoys and loop around each one in the manoeuvre assigned to its colour.'
+  - The competition rules say each buoy colour needs its own reaction, so please handle every coloured float with the appropriate manoeuvre around it.
+  - 'It''s a bit chilly but everyone is excited for this part: run the buoy manoeuvres, a turn or a diamond around each coloured buoy depending on colour.'
+  - 'Right, Luca spent all night tuning the turning controller, so let''s put it to use: go around each coloured marker with the manoeuvre that matches its colour.'
+  - 'The primary plan should do fine here: find each coloured buoy and react to it, doing the diamond or the turn that its colour calls for.'
+  - I'm thinking this is the best demo we have, so please perform a colour-dependent manoeuvre at every one of the buoys, black, red and white alike.
+  - Okay, no more mapping, the buoy positions are old news; now I want you to manoeuvre around each coloured float according to its colour code.
+  - The professor asked to see the reactive behaviour before the conference, so please execute the per-colour moves, circling each coloured buoy in its own way.
+  - Alright, let's stick with plan A and search the SE for the buoys, then do a diamond or turn around each one depending on whether it's black, red or white.
+  - 'Last show of the day, so make it pretty: react to the coloured buoys one by one, doing the manoeuvre each colour demands, and then we''ll wrap up.'
+  - Each coloured buoy still needs its manoeuvre.
+  - The buoys are waiting for their colour-specific turns.
+  - 'Next up: a diamond around every coloured float, depending on its colour.'
+  - Nobody has done the buoy reactions yet.
+  - I'd like to see the vehicle circle each buoy the way its colour demands.
+  - 'Reminder: the red, white and black buoys each get their own manoeuvre.'
+  - Plan A still has the buoy manoeuvres pending.
+  - Time for the per-colour moves at the buoys.
+  - The standard plan wants a turn around each coloured marker.
+  - It'd be great to have all the buoy reactions done this dive.
+  - The coloured balls are there for the robot to respond to, one manoeuvre each.
+  - We haven't reacted to the buoys by colour yet.
+  - Seems like the moment to loop around each coloured buoy in turn.
+  - The judges want a manoeuvre at each buoy, with the pattern chosen by its colour.
+  - Our next task is the colour-dependent manoeuvres around the floats.
+  - The buoy routine, one move per colour, hasn't been run.
+  - Every marker should get its own turn around it, based on its colour.
+  - The primary plan's buoy manoeuvres are still to do.
+  - I want each of the coloured buoys answered with its manoeuvre.
+  - Around the black, red and white buoys is where the manoeuvres still have to happen.
+  - Can you do the buoy manoeuvres?
+  - Could you react to each coloured buoy with its manoeuvre, please?
+  - Would you circle each buoy depending on its colour?
+  - Is it possible to run a diamond around every coloured buoy?
+  - Are you able to perform the colour-based moves at each buoy?
+  - How about doing the buoy reactions with plan A?
+  - Mind turning around each of the coloured floats?
+  - Could you go round each marker buoy the way its colour says?
+  - Can you execute the standard buoy manoeuvre mission?
+  - Would you please do a diamond at every red, white and black buoy?
+  - Could you loop around each coloured ball according to its colour?
+  - Is it possible for you to respond to each buoy with the matching manoeuvre?
+  - Can you carry out the default buoy reactions?
+  - Would you mind doing the per-colour turns around the buoys?
+  - 'How about the primary plan: a manoeuvre at each coloured buoy?'
+  - Are you able to orbit every coloured marker in its own pattern?
+  - Could you handle the buoys one by one with their colour manoeuvres?
+  - Can you trace a diamond around each float, depending on the colour?
+  - Would you run the buoy reaction mission, first plan?
+  - Mind reacting to the coloured buoys with the usual manoeuvres?
+  - make the manoeuvre for each buoy, depend on colour
+  - do diamond around every coloured buoy
+  - react to the buoys, for each one its move
+  - turn around the floats according to colour
+  - you go around each marker with the right manoeuvre
+  - Zeno, fare le manovre sulle boe
+  - for every coloured ball make his movement
+  - plan A, reactions to buoys
+  - execute the buoy moves, standard plan
+  - please to circle each buoy like the colour say
+  - do the diamonds on the red, black and white buoys
+  - maniobrar alrededor de cada boya segun el color
+  - the buoys, make reaction to all of them
+  - perform moves on coloured markers with plan A
+  - go round every float, manoeuvre of its colour
+  - make the turn around each buoy
+  - realize buoy manoeuvres in SE
+  - answer to each buoy colour with a diamond or turn
+  - do the dance around coloured buoy, one for each
+  - first plan, react to every coloured floater
+  - diamond around each buoy by colour
+  - perform manouvres for each colored buoy
+  - turn around every buoy dependng on colour
+  - circle each coloured float per its colour
+  - run buoy reactions plan A
+  - execute colour moves on teh buoys
+  - respond to every buoy with its manoeuvre
+  - loop around black red white buoys each its own way
+  - do diamonds round colored markers
+  - buoy reaction mission standard plan
+  - go around each buoy depending what colour
+  - make a diamond at every buoy based on colur
+  - per buoy manoeuvre by colour
+  - react to buoys in SE
+  - turn round each colored marker for its colour
+  - do colour based moves on all buoys default plan
+  - perform buoy manoeuvers plan A
+  - buoy colour reactoins go
+  - 'Task the AUV: react to each coloured buoy, plan A.'
+  - Execute a diamond or turn around every buoy according to its colour.
+  - Vehicle, run the per-buoy reaction behaviours.
+  - Commence buoy reactions using the standard plan.
+  - Kick off the buoy manoeuvres.
+  - For each coloured float, fly the manoeuvre its colour calls for.
+  - Platform to circle or diamond each marker based on colour.
+  - Buoy reactions, default plan, go.
+  - Load the buoy-move sequence from mission memory and execute.
+  - Have the asset do the colour-coded manoeuvre around the black, red and white buoys.
+  - Initiate plan A buoy interactions in the SE.
+  - Visit each buoy and perform its colour-specific pattern.
+  - 'Next tasking: buoy manoeuvres, primary plan.'
+  - Go round each coloured ball with the move assigned to its colour.
+  - Conduct the plan A buoy reaction leg.
+  - Run a diamond or orbit on each buoy depending on what colour it is.
+  - Actuate the buoy response behaviours, one per buoy.
+  - 'Do the buoy dance: one manoeuvre per coloured buoy.'
+  - Engage each coloured marker with its colour-mapped turn.
+  - Um, if it's not too much trouble, could you do the colour manoeuvre around each buoy?
+  - Well, I guess we should probably react to every coloured buoy with its move, when you get a chance.
+  - Sorry, could we maybe circle each float according to its colour? Thanks in advance.
+  - I think we should probably do a diamond around each buoy depending on the colour, if that's okay.
+  - Hmm, would you mind running the buoy reactions with plan A, please?
+  - If you don't mind, maybe perform the per-colour turns around the markers?
+  - Uh, sorry to bother you, but could you go around each coloured buoy the way its colour says?
+  - I was wondering if you could maybe do the standard buoy manoeuvres.
+  - Well, when you have a moment, please loop around the red, white and black buoys by colour.
+  - Um, I guess it's time to respond to each buoy with the right move, if you're up for it.
+  - Sorry, could we please run the first plan and do a manoeuvre at each buoy?
+  - If it's no trouble, could you trace a diamond around every coloured ball?
+  - I think, um, reacting to the buoys by colour would be the next step, if you can.
+  - Maybe you could execute the colour-based moves around each float for us? Thank you.
+  - Um, whenever you're ready, would you turn around each buoy as its colour requires?
+  - I hate to ask, but could you carry out the buoy reaction mission with the default plan?
+  - Well, I suppose we should probably orbit each coloured marker with its manoeuvre, please.
+  - Sorry, if possible, please handle every buoy with its colour-specific turn.
+  - Hmm, could you perhaps do the buoy dance, a move for each colour, in the south-east, if that's alright?
+  - If you get a chance, um, do the primary buoy reactions, thanks.
+  buoy_moves_b:
+  - backup buoy manoeuvres
+  - react to buoys SW area
+  - diamond each buoy, plan B
+  - alt area, buoy moves
+  - circle floats per colour, backup
+  - buoy turns in SW buoy area
+  - 'fallback: react to buoys'
+  - other area, do buoy moves
+  - secondary plan, manoeuvre each buoy
+  - loop markers by colour, plan B
+  - execute buoy reactions alt plan ASAP
+  - respond to buoy colours SW
+  - orbit each buoy, fallback plan
+  - colour moves, backup area
+  - plan B, diamond round buoys
+  - turn around each marker, alternative area
+  - switch plan B, buoy manoeuvres
+  - buoys SW, react
+  - 'Plan A found nothing in the south-east again, so let''s switch to plan B: go to the SW buoy area and do the colour manoeuvre around each coloured buoy there.'
+  - Okay, the buoys are actually in the other area, we confirmed it with the divers, so use the backup plan and react to each coloured float with its diamond or turn.
+  - 'Right, we''re going straight to the fallback today to save time: find every black, red and white buoy in the alternative area and perform the matching manoeuvre.'
+  - The sponsor wants the colour reactions and we know the primary area is empty, so please run the buoy moves with plan B, circling each buoy according to its colour.
+  - Zeno, since the standard search failed, switch to the secondary plan and go around each coloured marker in the south-west with the manoeuvre its colour calls for.
+  - It's windy up here but the alternative buoy area is calm, so use the alternative plan and do a diamond or a turn around each coloured ball, depending on colour.
+  - We'll skip the first plan because it never works; do the plan B buoy reactions, executing the right move at every coloured float in the backup area.
+  - Alright, the team agreed over lunch to use the backup area from the start, so please react to each coloured buoy there with its colour-specific manoeuvre.
+  - The buoys drifted to the south west overnight, which is annoying, so go with plan B and loop around each one the way its colour says.
+  - 'Okay, let''s try the other area this time, the SW buoy area: find the coloured buoys and carry out the diamond or turn that each colour requires.'
+  - 'After that empty run in the first area, let''s not waste the afternoon: use the fallback plan and perform the colour manoeuvres around every buoy.'
+  - The students want to see the reactive behaviour where the buoys really are, so please do the buoy moves with plan B, one manoeuvre per coloured marker.
+  - 'Right, plan B, as written on the whiteboard: search the south-western buoy area and manoeuvre around each black, red and white buoy according to its colour.'
+  - I'm pretty sure the floats are in the secondary area, everyone is, so please use the secondary plan and react to every coloured float with its own move.
+  - The judges are waiting and we can't afford another empty search, so go to the backup buoy field and execute a colour-dependent manoeuvre at each buoy.
+  - Zeno, the primary plan is off for today; switch to plan B and circle or diamond each coloured buoy in the alternative area, whichever its colour needs.
+  - We finally know the buoys sit in the SW, thanks to the drone photos, so run the plan B reactions and do the matching manoeuvre at each coloured ball.
+  - 'Okay, last attempt at the colour reactions, and this time with the fallback: find the coloured markers in the other area and go around each one properly.'
+  - The first plan looked in the wrong quadrant again, so please use the backup plan and react to every black, red and white buoy with its assigned manoeuvre.
+  - 'Alright, let''s finish strong: plan B buoy moves, head to the south-west buoy area and perform the diamond or turn around each coloured buoy by colour.'
+  - The buoy manoeuvres should be done with plan B.
+  - Plan A failed, so the buoy reactions move to the backup area.
+  - The coloured buoys in the SW still need their colour-specific turns.
+  - Next is a diamond around each buoy, using the alternative plan.
+  - I'd like the per-colour moves done in the south-west buoy area.
+  - 'Reminder: the fallback plan still owes us the buoy manoeuvres.'
+  - Nobody has circled the buoys in the other area yet.
+  - Time for plan B's reactions at each coloured float.
+  - The buoys are really in the south-west, and each one needs its manoeuvre.
+  - The secondary plan wants a turn around every coloured marker.
+  - Since the SE was empty, the buoy routine moves to the backup area.
+  - It'd be good to see the colour-dependent turns in the SW.
+  - We still haven't reacted to the buoys with the alternative plan.
+  - The backup buoy manoeuvres are what's left.
+  - Around each coloured ball in the lower left buoy area there's still a manoeuvre to do.
+  - 'Seems plan B is the way to handle the buoys: one move per colour.'
+  - The other buoy area is where the diamonds around the floats should happen.
+  - Our first plan found nothing, so the buoy reactions need the second one.
+  - I want the red, white and black buoys in the SW each answered with their move.
+  - The fallback plan's loop around each buoy, by colour, is next.
+  - Can you do the buoy manoeuvres with plan B?
+  - Could you react to each coloured buoy in the backup area, please?
+  - Would you circle each buoy in the SW buoy area depending on its colour?
+  - Is it possible to run a diamond around every coloured buoy using the alternative plan?
+  - Are you able to perform the colour-based moves at the buoys in the secondary area?
+  - How about doing the buoy reactions with the fallback plan?
+  - Mind turning around each coloured float in the other area?
+  - Could you go round each marker buoy in the south-west buoy area the way its colour says?
+  - Can you execute buoy manoeuvres plan B?
+  - Would you please do a diamond at every red, white and black buoy, second plan?
+  - Could you switch to the backup and loop around each coloured ball by colour?
+  - Is it possible for you to respond to each buoy with its manoeuvre down in the southwest buoy zone?
+  - Can you carry out the alternative buoy reactions?
+  - Would you mind doing the per-colour turns around the buoys in the other buoy area?
+  - 'How about the fallback: a manoeuvre at each coloured buoy?'
+  - Are you able to orbit every coloured marker in its own pattern, plan B?
+  - Could you handle the buoys in the SW one by one with their colour manoeuvres?
+  - Can you use the secondary plan and trace a diamond around each float by colour?
+  - Would you run the buoy reaction mission in the backup area?
+  - Mind reacting to the coloured buoys with plan B manoeuvres instead?
+  - make the manoeuvre for each buoy with plan B
+  - 'plan B: do diamond around every coloured buoy'
+  - react to buoys in the SW buoy area
+  - turn around the floats by colour, backup plan
+  - use alternative plan and do the buoy moves
+  - Zeno, fare le manovre sulle boe col piano B
+  - in the other area, make movement for each coloured ball
+  - fallback plan, reactions to buoys
+  - execute buoy moves in south west
+  - please to circle each buoy like the colour say, secondary plan
+  - do the diamonds on red black white buoys in SW
+  - maniobrar alrededor de cada boya con el plan B
+  - plan A is failed, make buoy reactions with plan B
+  - perform moves on coloured markers in alternative area
+  - go round every float of the south-west, manoeuvre of its colour
+  - second plan, make the turn around each buoy
+  - the backup plan, do buoy manoeuvres
+  - answer to each buoy colour with diamond, in the other buoy zone
+  - do reactions to the coloured floaters, plan of backup
+  - for the buoys in SW area, manoeuvre one per colour
+  - react to each coloured buoy in SW buoy area
+  - diamond around each buoy backup plan
+  - perform manouvres per buoy colour alternative area
+  - turn around every buoy in other area dependng on colour
+  - circle each colored float fallback plan
+  - do colour moves on buoys in SW
+  - respond to evry buoy with its manoeuvre secondary plan
+  - use backup and loop around each buoy by colour
+  - diamonds around coloured markers plan B
+  - buoy reaction mission in alternative area
+  - go round each buoy in SW buoy area per colour
+  - switch to plan B do buoy moves
+  - make diamond at every buoy other area
+  - react to buoys fallback area
+  - turn round each colored ball in backup area
+  - execute colour manoeuvres plan B
+  - SW buoys do teh reactions for each colour
+  - run secondary plan buoy moves
+  - Perform the colour-dependent manoeuvre at each buoy using plan B.
+  - 'Task the AUV: react to each coloured buoy in the SW buoy area.'
+  - Execute the backup buoy reactions, a diamond or turn per buoy by colour.
+  - Vehicle, run the per-buoy reaction behaviours in the alternative area.
+  - Commence buoy reactions with the fallback plan.
+  - Kick off plan B buoy manoeuvres.
+  - In the south-west buoy field, fly each float's colour manoeuvre.
+  - Platform to circle or diamond each marker based on colour, secondary plan.
+  - Buoy reactions, plan B, go.
+  - Load the plan B buoy-move sequence from mission memory and execute.
+  - Have the asset do the colour-coded manoeuvre around each buoy in the other area.
+  - Initiate second-plan buoy interactions in the lower left quadrant.
+  - Plan A failed, visit each buoy in the backup area and perform its colour pattern.
+  - 'Next tasking: buoy manoeuvres, alternative plan.'
+  - Go round each coloured ball in the SW with the move for its colour.
+  - Conduct the plan B buoy reaction leg.
+  - Run a diamond or orbit on each buoy by colour, backup plan.
+  - Actuate the buoy response behaviours in the south-west buoy area.
+  - Do one manoeuvre per coloured buoy using the fallback area.
+  - Switch to plan B and engage each coloured marker with its turn.
+  - Um, if it's not too much trouble, could you do the buoy manoeuvres using plan B?
+  - Well, I guess we should probably react to the coloured buoys in the south-west area, when you get a chance.
+  - Sorry, could we maybe try the backup plan for circling each buoy by colour? Thanks in advance.
+  - I think we should probably switch to the alternative and do a diamond around every buoy, if that's okay.
+  - Hmm, would you mind doing the colour moves around the floats in the SW buoy area, please?
+  - If you don't mind, maybe run the fallback buoy reactions?
+  - Uh, sorry to bother you, but could you do the per-colour turns around the buoys in the other area?
+  - I was wondering if you could maybe perform the secondary buoy manoeuvres.
+  - Well, when you have a moment, please loop around the red, white and black buoys over in the SW.
+  - Um, I guess plan A didn't pan out, so maybe react to each buoy with plan B?
+  - Sorry, could we please go with the second plan and turn around each coloured marker?
+  - If it's no trouble, could you trace a diamond around every coloured ball in the south west buoy area?
+  - I think, um, the backup buoy reactions would be good now, if you can.
+  - Maybe you could execute the colour-based moves in the alternative area for us? Thank you.
+  - Um, whenever you're ready, would you orbit each buoy as its colour says, using plan B?
+  - I hate to ask, but could you handle the floats in the lower left buoy zone with their manoeuvres?
+  - Well, I suppose we should probably respond to each coloured buoy in the backup area, please.
+  - Sorry, if possible, please run the fallback mission of a move per buoy colour.
+  - Hmm, could you perhaps go to the other buoy area, the SW one, and circle each buoy by colour, if that's alright?
+  - If you get a chance, um, do the buoy turns with the secondary plan, thanks.
+  out_of_domain:
+  - thanks
+  - nice work
+  - morning Zeno
+  - lol
+  - wilco
+  - good bot
+  - brb
+  - all good here
+  - how's the water?
+  - cheers mate
+  - dive to 200 m
+  - full speed 10 knots
+  - take water sample
+  - lights on
+  - send sonar image
+  - record video of gate
+  - dock and charge
+  - go to port, 20 km
+  - wait at NE goal 3 hrs
+  - sample sediment SE
+  - surface and fly
+  - dive 300 m, max depth
+  - strobe on ASAP
+  - stream camera feed
+  - log audio, hydrophone
+  - leave field, go north 5 km
+  - recharge at base
+  - loiter overnight SW
+  - photograph gate buoys
+  - tow red buoy to NE
+  - lift white float
+  - cut gate line
+  - paint yellow buoys
+  - repair gate buoy
+  - clean black marker
+  - count buoys, report number
+  - measure gate width
+  - release marker at SE centre
+  - hit red buoy
+  - push black buoy to centre
+  - untangle gate rope
+  - move white buoy 5 m north
+  - grab red float
+  - tag each buoy with paint
+  - inflate yellow buoys
+  - sink black marker
+  - anchor new buoy at SW goal
+  - pick up gate buoys, bring back
+  - map pipeline
+  - survey shipwreck
+  - cross under bridge
+  - go to dock
+  - find green buoy
+  - pass between pier pilings
+  - locate lost anchor
+  - map seagrass bed
+  - circle the ferry
+  - goto harbour mouth
+  - spiral around oil rig
+  - survey reef NE of field
+  - find diver, go to him
+  - map mines in SE
+  - diamond round blue buoy
+  - cross cable line
+  - locate valve SW
+  - nav to the boat ramp
+  - asdfgh
+  - ???
+  - 1234 5678
+  - qwqwqwqw
+  - '[INFO] 12:03:44 nav_node: tick'
+  - lkj;lkj
+  - '000000'
+  - sur
+  - '!!!'
+  - xkcd zzz pffft
+  - gggggg hhh
+  - ERR 0x3F ret=-1
+  - UAV, land now
+  - drone, climb 50 m
+  - boat crew, pull anchor
+  - surface team, bring coffee
+  - ROV 2, go NE
+  - ship, head back to port
+  - diver, check gate rope
+  - UAV return to base
+  - support vessel, start engine
+  - shore station, reboot server
+  - helo, hover over SW
+  - kayak team, paddle to dock
+  - gate found?
+  - batt level?
+  - depth?
+  - pos?
+  - how many buoys so far?
+  - red buoy seen?
+  - mission status?
+  - where are you?
+  - heading?
+  - ETA?
+  - which quad now?
+  - any faults?
+  - got the UAV goal?
+  - what plan running?
+  - Thanks Zeno, great job today, really, the whole team is impressed.
+  - Good morning everyone, coffee's on the table if anyone wants some.
+  - Okay.
+  - Never mind, forget what I said, I was talking to Marco.
+  - Haha, the drone pilot just dropped his sandwich in the sea.
+  - Hello Zeno, how are you doing today? Lovely weather, isn't it?
+  - Why did the robot go to the beach? To catch some micro-waves. Sorry, couldn't resist.
+  - Cheers, nice work.
+  - Hmm, let me think for a second about what we do next.
+  - Oops, wrong window, sorry about that.
+  - Good night everyone, see you tomorrow at eight on the pier.
+  - Yes.
+  - I love this job some days, you know? Sun, sea, and a robot that mostly works.
+  - Zeno, the scientists want to know what's at the bottom of the deep trench offshore, so dive down to two hundred metres and have a good look around.
+  - We're running really late today, so please cross the whole field at fifteen knots, as fast as you possibly can, we need to save every minute.
+  - The biologists need a water sample from the centre of the north-east quadrant, so fill a bottle with water there and bring it back to the boat.
+  - It's getting dark out here and we keep losing sight of you, so please switch on your headlights so we can see where you are from the boat.
+  - Okay, during the next survey could you record a full sonar image of the seabed and send it to my laptop as a picture file when you're done?
+  - Right, your battery must be low after all that work, so go and dock at the charging station under the pier and top yourself up.
+  - The sponsor wants a recording of what it sounds like down there, so switch on a hydrophone and record the underwater noise for an hour.
+  - Zeno, once you're done with the missions, please drive all the way back to the harbour on your own, it's about twelve kilometres along the coast.
+  - We'd like you to wait at the centre of the south-west quadrant for six hours and keep an eye on things there until tomorrow morning.
+  - The divers need a hand with the heavy stuff, so please pick up the toolbox from the seabed with your arm and bring it to the surface.
+  - Okay, please measure the water temperature and salinity every metre from the surface down to the bottom and send us the full profile.
+  - 'Right, the drone team has a crazy idea: jump out of the water and fly over the gate so they can take a picture of you in the air.'
+  - It would be great if you could take a sediment core from the seabed in the buoy area for the geology students, they need it for their lab.
+  - Zeno, please follow the research ship out to the open sea tonight and shadow it for the whole crossing to the island.
+  - We need live high-definition video from underwater during the gate crossing, so stream your camera feed to the public website, please.
+  - Please hover motionless exactly half a metre above the seabed for the next three hours while the divers film around you.
+  - The divers' torches ran out right in the middle of the dive, so can you charge their batteries from your own power pack down there?
+  - Okay, the divers aren't answering the radio, so please speak to them through an underwater speaker and tell them to come back to the boat.
+  - Zeno, the divers say one of the yellow gate buoys is leaking air and looks half sunk, so please go to the gate and patch up that buoy before it goes under.
+  - The coloured buoys have gotten covered in algae over the summer, it's pretty gross, so could you go out to the buoy area and scrub every one of them clean?
+  - Okay, the red buoy drifted a bit overnight, so please push it back towards its original spot in the buoy area, nudging it along with your nose.
+  - The sponsor wants nice pictures for the brochure, so go to the gate and take some high-resolution photographs of the two yellow buoys from underwater.
+  - Right, we need the gate wider for the bigger vehicle next week, so please move the two yellow buoys further apart, five metres instead of three.
+  - Alright, the white buoy is in the way of the new survey lines, so tow it out of the field and leave it next to the boat for us to pick up.
+  - The black buoy's anchor line is tangled and nobody wants to dive today, so please go down there and cut the rope so we can pull the buoy up.
+  - I'd like the exact size of each coloured buoy for the report, so please go to the buoy area and measure the diameter of the black, red and white ones.
+  - The paint on the gate floats is fading badly, so take the yellow buoys one by one and repaint them a brighter colour while you're down there.
+  - Zeno, we need the buoys out of the water before the storm hits tonight, so please lift each coloured buoy and carry it back to the boat.
+  - The students want to know how many fish hang around the gate, so go there and count every fish swimming between the two yellow buoys.
+  - Okay, we think one of the coloured buoys went missing, so please go and drop a brand new green buoy in the buoy area to replace it.
+  - Right, the gate looks slightly crooked on the drone photos, so please straighten it by dragging the two yellow buoys back into a neat line.
+  - The red buoy keeps confusing the detector, so just ram it hard, knock it loose from its mooring, and let it drift away out of the field.
+  - The surface team wants the received goal marked physically, so go to the position the UAV sent and drop a marker buoy there for them.
+  - Alright, once you're in the north-east quadrant, I'd like you to collect any rubbish you find lying on the seabed there and bring it back to the boat.
+  - Zeno, the white buoy has a little tag with a serial number on it, so please swim up close and read the number off the tag for us.
+  - The gate buoys need new anchors, so please go to the gate, untie the yellow buoys from their old weights and attach them to the new ones.
+  - Okay, the white and red buoys are sitting too close together, so please swap them around so the red one ends up where the white one is now.
+  - When you get to the centre of the north-west quadrant, please release the little drifter we clipped to your hull so it floats up from there.
+  - The other team set up a second gate made of green poles over by the harbour entrance yesterday, so please go find it and pass through between the poles.
+  - Okay, we've heard there's an old shipwreck just outside the field to the east, so please run a lawnmower survey over the whole wreck site for us.
+  - Right, the divers dropped a blue buoy near the pier this morning, no idea why, so go map the blue buoy and record its position on the chart.
+  - Zeno, head to the centre of the fifth quadrant, the one beyond the southern boundary of the field, and stop there for a while.
+  - The pipeline contractors called and want a survey, so please follow the underwater pipeline across the bay and map it from end to end.
+  - Alright, there's a sunken car somewhere in the lagoon next door, which sounds crazy, so do your spiral survey around it starting from the car.
+  - The harbour master asked us to check the breakwater wall, so sweep along the whole length of the breakwater in a lawnmower pattern, please.
+  - Okay, the kids from the school trip threw a purple beach ball into the water, so please find it and do a diamond manoeuvre around it.
+  - Please go to the goal point at the centre of the marina, right next to the fuel dock, and stop there until we come to pick you up.
+  - The coral reef on the far side of the bay needs mapping for the biologists, so survey the entire reef in your usual lawnmower pattern.
+  - Zeno, go and pass through the bridge arches under the coastal road, between the two concrete pillars, just like you do with the gate.
+  - We anchored a research raft out past the edge of the field this morning, so please navigate to the raft and stop right underneath it.
+  - There's an old mooring chain lying on the seabed near the sailing club, so find the chain and map its whole length, logging where it starts and ends.
+  - Right, the green and orange buoys the other lab uses are in their test area across the bay, so go locate them all and map their positions.
+  - Okay, please do a spiral survey starting from the lighthouse at the end of the pier, circling outward over the harbour basin.
+  - The fishermen lost a crab trap near the rocks on the shore, so please sweep the rocky area outside the field and find the trap for them.
+  - Zeno, head to the middle of the river mouth, where the fresh water comes in, and stop there so we can see how the current moves you.
+  - The yacht club put a racing mark out in the channel, a big orange triangle float, so please turn around it like you do with the coloured buoys.
+  - qwqwqw eeee rrrr
+  - 1234 5678 90
+  - ?!?!...
+  - '[INFO] 12:04:33 nav: ekf update dt=0.101 cov=0.0032'
+  - ERROR thruster_3 timeout (code 0x1F)
+  - zzzzzzzzzzzz
+  - ;;;;;;;;;;
+  - lkj lkj lkj poiu
+  - 3.14159 2.71828 1.41421
+  - '>>> ^C ^C'
+  - mmmmmmmmmmmmmmmmmmmm
+  - ple... wa... hm
+  - '%%%% ### @@@'
+  - Hey drone team, could you fly your UAV over the north-east quadrant and send us some aerial photos of the gate? Zeno can stay where it is.
+  - Marco, when you get a second, can you start the boat engine and bring the support vessel closer to the pier before the wind picks up?
+  - 'Okay, message for the UAV: please take off, climb to fifty metres, and hover over the field until I tell you to land.'
+  - Giulia, could you please copy the base station logs to the server and then restart the ground control software on your laptop?
+  - Divers, please swim down to the gate and check whether the yellow buoys are still tied properly, then come back up to the boat.
+  - 'To the other lab''s surface drone: please return to your own dock across the bay, you''re drifting into our test area again.'
+  - Can someone on the boat please pull up the anchor and move us fifty metres west, we're sitting right on top of the survey lines.
+  - Alexa, play some music on deck, something upbeat please, we've got a long afternoon of testing ahead of us.
+  - Robot arm in the lab, please put the spare thruster back on the shelf and close the tool drawer when you're done.
+  - 'Note for the drone pilot: your battery is at twenty percent, so bring the quadcopter back to the boat and swap it before the next flight.'
+  - Luca, could you call the harbour office and ask whether the ferry schedule changed today? They usually let us know by email.
+  - The rover on the beach should drive along the shoreline and take pictures of the waves for the coastal team, can someone switch it on?
+  - Zeno, just curious, since we lost telemetry for a minute there, did you actually find the gate or are you still looking for it?
+  - How much battery do you have left after the survey this morning? Marco wants to know before we plan the afternoon.
+  - What depth are you at right now? The plot on my screen froze and I can't tell anymore.
+  - Where exactly are you at the moment, which quadrant? The map display on the boat is showing two different positions.
+  - How many coloured buoys have you spotted so far? The students have a bet going and they're getting very impatient.
+  - Did the goal from the UAV actually reach you, or do we need to ask the drone team to send it again?
+  - Which mission are you running right now? I came back from lunch and nobody can tell me what was started.
+  - How long ago did you start the lawnmower survey, and how much of the quadrant have you covered so far?
+  - Is your navigation still healthy after that bump against the boat's fender, or is something showing an error on your side?
+  - What do you currently know about where the buoys are, did plan A find any of them in the south-east?
+  - Zeno, are you still moving or have you stopped? The telemetry says zero speed but I'm not sure I trust it.
+  - What's your heading right now, roughly? We want to line up the boat so the drone gets a good view.
+  - Did you finish the spiral survey from the centre, or did it get cut short when the radio dropped out?
+  - How warm is the water down there, by the way, and is your internal temperature still fine?
+  - Thanks, good job.
+  - Hello Zeno!
+  - Never mind.
+  - Nice work down there.
+  - Good morning, team.
+  - Haha, the buoys look like candy.
+  - What a lovely day for a dive.
+  - Got it, thanks.
+  - You're the best little sub.
+  - Bye for now.
+  - The seabed is at 300 metres, and we need a look down there.
+  - We'd like a water sample from the SW quadrant.
+  - The field is dark; the lights should be on.
+  - A sonar image of the whole field would be great.
+  - We need a video recording of the next hour underwater.
+  - The vehicle should be back in the docking station by noon.
+  - The batteries ought to be charging now.
+  - The next job is a trip to the harbour ten kilometres away.
+  - I'd like the vehicle waiting at the NE goal for six hours.
+  - We need 15 knots for the next run.
+  - The science team wants a sediment core from the bottom.
+  - A temperature profile down to 500 m is what's needed.
+  - Resting motionless on the bottom overnight is the plan.
+  - The mission log should be emailed to the harbour office.
+  - A 3D model of the seabed is required for the report.
+  - Sitting at the surface broadcasting our position all night is the plan.
+  - A dive to 1000 m is next on the list.
+  - We'd like water clarity readings every ten seconds for the next week.
+  - The red buoy's paint is peeling and could use a fresh coat.
+  - One of the yellow gate buoys has drifted; it needs to be towed back into place.
+  - We still need a close-up photo of the white buoy for the report.
+  - The black float's mooring line has to be cut.
+  - The gate buoys are covered in algae and ought to be scrubbed clean.
+  - Somebody should lift the red buoy out of the water.
+  - The white marker is leaking air and needs repairing.
+  - We'd like the exact diameter of the black buoy measured.
+  - The gate would be better a metre further north, so its buoys need shifting.
+  - The left yellow buoy should get a good knock to free it.
+  - It's time to release the red buoy from its anchor.
+  - The coloured buoys need tying together with a rope.
+  - The white float has to be pushed over to the SE quadrant.
+  - The gate buoys need filming from every side.
+  - The black buoy still needs its weight checked.
+  - The yellow buoys of the gate should be swapped for bigger ones.
+  - The red marker ought to be picked up and brought to the boat.
+  - The gap between the gate buoys needs widening to four metres.
+  - Someone has to tighten the chain on the white buoy.
+  - The UAV's last goal message needs forwarding to the shore station.
+  - The pipeline still needs a lawnmower survey.
+  - Nobody has gone through the green gate yet.
+  - The shipwreck in the north-east is waiting to be mapped.
+  - The orange buoy hasn't been located so far.
+  - Next stop is the harbour pier.
+  - The coral reef still needs a spiral survey.
+  - We should be parked next to the support ship's hull.
+  - The blue markers need their manoeuvres, one per colour.
+  - The anchor chain's position still needs mapping.
+  - The fifth quadrant is the only one left unsurveyed.
+  - Time to pass between the two concrete pillars.
+  - The kelp forest still needs a full sweep.
+  - The underwater cable route has to be mapped next.
+  - The marina entrance is where we need to be.
+  - A diamond around the submerged car is next.
+  - The sunken container hasn't been surveyed yet.
+  - The dock on the east shore is the next destination.
+  - The valve station still needs to be found.
+  - qwe qwe qwerty
+  - 12345 678
+  - '[INFO] 14:02:11 nav: hdg 271.4 depth 1.82 m'
+  - lkjh;;'p
+  - ERR 0x3F ctrl loop timeout
+  - 0.0 0.0 0.0 1.0
+  - mmmmmmmmm
+  - thh ngg
+  - '#### ----'
+  - ttyUSB0 115200 8N1
+  - xq zzr pl
+  - The UAV should land on the boat now.
+  - The surface team ought to pull up the anchor.
+  - The drone's battery needs swapping before it flies again.
+  - The support boat should head back to the harbour.
+  - Dr. Lee needs to send the report by five.
+  - The second AUV, not this one, should take the NE quadrant survey.
+  - The crane operator needs to lower the frame.
+  - The divers should get back on the boat.
+  - The UAV needs to climb to 50 metres.
+  - The shore station's server should reboot tonight.
+  - The ROV team ought to end their dive now.
+  - The kayak crew should paddle out to the gate and check the buoys.
+  - How much battery is left?
+  - What depth are you at right now?
+  - Where are you at the moment?
+  - Have the coloured buoys been found yet?
+  - Which mission is running now?
+  - Is the NE survey finished?
+  - What's your heading?
+  - Did the UAV goal arrive?
+  - How long have you been underwater?
+  - Which buoys do you know about so far?
+  - Is plan B already done?
+  - Are you in the SW quadrant?
+  - What's the water temperature reading?
+  - Good job, Zeno.
+  - Hello there.
+  - How are you doing today?
+  - Cheers, that was great.
+  - Haha, nice one.
+  - Are you a fish or a robot?
+  - Whatever, forget it.
+  - See you later!
+  - Can you dive to 200 metres?
+  - Could you go at 10 knots through the field?
+  - Would you take a sediment sample from the seabed?
+  - Is it possible to turn on your floodlights?
+  - Are you able to send me a sonar image of the SW quadrant?
+  - How about recording audio of the whales nearby?
+  - Mind docking at the base station?
+  - Could you recharge your battery at the surface buoy?
+  - Can you travel to the next harbour, 30 km away?
+  - Would you please wait in the NE quadrant for six hours?
+  - Could you measure the water temperature and salinity?
+  - Is it possible for you to fly above the water for a bit?
+  - Can you stream live video to the control room?
+  - Would you mind staying submerged for three days?
+  - How about surfacing and sending a text to my phone?
+  - Are you able to lay a cable across the field?
+  - Could you hover at the seabed overnight?
+  - Can you analyse the water for oil contamination?
+  - Can you photograph the gate buoys?
+  - Could you push the red buoy closer to the white one?
+  - Would you paint the black buoy yellow?
+  - Is it possible to cut the mooring line of the white buoy?
+  - Are you able to tow the yellow gate buoys into the NW quadrant?
+  - How about lifting the red buoy out of the water?
+  - Mind cleaning the algae off the coloured buoys?
+  - Could you count how many fish swim through the gate?
+  - Can you measure the diameter of each coloured buoy?
+  - Would you please repair the broken gate buoy?
+  - Could you pick up the white float and bring it back?
+  - Is it possible for you to hit the black buoy on purpose?
+  - Can you release a marker buoy at the NE goal point?
+  - Would you mind moving the gate three metres to the south?
+  - How about taking a video while you survey the SE quadrant?
+  - Are you able to tie the two yellow buoys together?
+  - Could you sink the red marker buoy?
+  - Can you collect a water sample at the SW goal?
+  - Would you film the spiral survey from the map centre?
+  - Mind anchoring the loose yellow ball back in place?
+  - Can you survey the shipwreck?
+  - Could you go to the dock and stop there?
+  - Would you pass through the tunnel, please?
+  - Is it possible to map the green buoys?
+  - Are you able to cross the red gate?
+  - How about mapping the pipeline?
+  - Mind doing a diamond around the moored boat?
+  - Could you go to the centre of the harbour?
+  - Can you spiral survey around the oil rig?
+  - Would you please head to the lighthouse?
+  - Could you locate all the blue buoys in the NE?
+  - Is it possible for you to survey the reef outside the field?
+  - Can you navigate to the charging station?
+  - Would you mind going between the two pier pillars?
+  - How about a lawnmower survey of the river mouth?
+  - Are you able to circle the orange buoy?
+  - Could you go to the beach goal point?
+  - Can you map the underwater cables?
+  - qwe qwe rty
+  - ???!!!
+  - '[INFO] 2024-05-12 10:32:11 nav: dvl lock ok'
+  - wh th hm ok nn
+  - hjkjhkjh ghfg
+  - 0.0 0.0 -1.5 3.14
+  - ;;;;;;;;
+  - ERROR rc=137 killed
+  - mmmmmmmmmm
+  - lat 43.2 lon
+  - xkcd zzz plop
+  - Can the UAV fly over the NE quadrant and take photos?
+  - Could the surface boat come pick up Zeno?
+  - Would the drone land on the support vessel, please?
+  - Is it possible for the second AUV to survey the SW quadrant?
+  - Could the divers check the gate buoys?
+  - Can the crane lower the boat into the water?
+  - Would the ROV pilot grab the red buoy?
+  - How about the surface team heading back to shore?
+  - Mind telling the other vehicle to return to base?
+  - Are the technicians able to swap the UAV's battery?
+  - Could the ground station restart the radio link?
+  - Can somebody on deck make coffee for the crew?
+  - How much battery do you have left?
+  - Have you located the red buoy yet?
+  - Which mission are you running?
+  - How many buoys have you detected so far?
+  - Did plan A work?
+  - What is your current heading?
+  - Are you done with the spiral survey?
+  - Do you know where the white buoy is?
+  - thank you very much
+  - grazie mille Zeno
+  - good morning robot
+  - perfect, bravo
+  - how are you today?
+  - hola
+  - you are very good robot
+  - nothing, forget it
+  - ahah funny
+  - merci beaucoup
+  - danke schön
+  - ciao ciao
+  - go down to 200 meter depth
+  - please go at speed of 10 knots
+  - take sample of water at the gate
+  - turn on the lights, is too dark
+  - record video of all mission
+  - go to dock and charge the battery
+  - navigate until the port of the city, 30 km
+  - wait at centre of NE for three hours
+  - measure temperature of water in each quadrant
+  - collect sand from bottom in SW
+  - go outside of the field to the island
+  - stay under water all the night
+  - send me a live streaming of the camera
+  - jump out of water like dolphin
+  - make the mission also tomorrow morning automatic
+  - fly up to look the field from the air
+  - analyse the salinity in the buoy area
+  - go to the gate and paint the yellow buoys in red
+  - take photo of every coloured buoy and send me
+  - cut the rope of the red buoy
+  - tow the white buoy until the centre of map
+  - lift the black buoy out of water please
+  - tie together the two yellow buoys of the gate with a rope
+  - measure the distance between the two yellow buoy with precision and tell me
+  - push the red float to the NE quadrant
+  - repair the broken buoy in the buoy area
+  - hit the black marker for make it move
+  - release a new buoy in the middle of SE
+  - change the colour of the white buoy
+  - Zeno, recover the yellow balls and bring them to the boat
+  - count the fishes that swim near the red buoy
+  - move the gate buoys more far apart, 5 meter
+  - fotografare il cancello giallo
+  - pick up the red buoy and carry it on surface
+  - put a marker at centre of north west
+  - inflate the white buoy, it is little deflated
+  - go through the pipeline tunnel
+  - survey the shipwreck in north east
+  - find the orange buoys and map them
+  - pass between the two green poles
+  - go to the docking station
+  - make spiral survey around the oil platform
+  - locate all the rocks in the field
+  - go to the centre of the harbour
+  - cross the net of the fish farm
+  - map the anchors at bottom of sea
+  - follow the cable on the seabed
+  - react to every blue flag with a diamond
+  - go at the goal of the fifth quadrant
+  - search the divers and put them in map
+  - survey the river out of the field
+  - pass under the bridge
+  - find the valve and go near it
+  - ?????
+  - '[INFO] 12:03:44 nav: heading 093.2 depth 1.8'
+  - '....,,,,'
+  - ksjdhf ksjd
+  - 0.0 0.0 0.0
+  - goa
+  - '!!!???!!!'
+  - mmmmmmmm
+  - xzxzxz vvv
+  - 'ERROR: timeout on /dev/ttyUSB0'
+  - ;;;;;;
+  - UAV, take off and fly over the gate
+  - drone, please land on the boat
+  - surface team, bring the coffee
+  - boat, go back to the harbour
+  - diver, check the red buoy for me
+  - other AUV, do the survey of north east
+  - captain, turn the ship on right
+  - Marco, send me the log files by email
+  - crane, lift the robot out of water
+  - ground station, restart the computer
+  - the second robot must go to the SW
+  - ROV, grab the white buoy with the arm
+  - how much battery you have still?
+  - which depth you are now?
+  - where you are in this moment?
+  - you have seen the red buoy or not?
+  - what mission you are doing now?
+  - the survey of NE is finish?
+  - is all ok with the motors?
+  - what do you know about the buoy area?
+  - which quadrant you are?
+  - you received the goal from UAV?
+  - how much time until you finish?
+  - plan A is work or failed?
+  - ok thx
+  - thanks zeno
+  - hi
+  - good mornin
+  - nice job
+  - tell me a joke
+  - how r u
+  - 'yes'
+  - great wrk buddy
+  - bye
+  - go 10 knots to NE goal
+  - take a water smaple at the gate
+  - turn on ur lights
+  - send me sonar image of SW quadrant
+  - record video of whole mission
+  - dock at charging station
+  - charge the battery now
+  - go to other side of the lake 5 km away
+  - wait at NE goal for 3 hours
+  - fly up out of teh water
+  - measure water temprature at map centre
+  - grab sediment sample from the bottom
+  - stream live camera to my laptop
+  - leave the field and go to harbour
+  - stay at gate overnight
+  - run full speed 20 m per sec
+  - hover at 50 m depth for a day
+  - paint the gate buoys blu
+  - take a photo of teh red buoy
+  - push black buoy over to the gate
+  - tow the white float to NE goal
+  - cut the rope on black buoy
+  - clean algae off the yellow gate buoys
+  - hit the white marker hard
+  - drop a new buoy at map centre
+  - repair teh broken yellow buoy
+  - pick up the red float and bring it back
+  - sink the black buoy
+  - measure distance between the two gate buoys
+  - grab white buoy in SW buoy area
+  - deflate the red ball
+  - spread gate buoys further apart
+  - knock over teh yellow gate buoys
+  - release a marker at the NW goal
+  - count how many yelow buoys the gate has
+  - cross teh bridge
+  - go thru the tunnel
+  - survey the harbour
+  - map the shipwreck
+  - go to the dock
+  - find the orange buoy
+  - do diamond around the green buoy
+  - go to lighthouse and stop
+  - follow the pipeline
+  - spiral survey around the anchor
+  - locate the purple markers
+  - pass under the pier
+  - head to the boat ramp
+  - survey the kelp forest lawnmower style
+  - go through the hoop
+  - map the coral reef
+  - navigate to teh oil rig
+  - find the blue floats and circle them
+  - qwe qwe qwe
+  - '[INFO] 12:03:44 dvl ok'
+  - '!!!!'
+  - ghfjt
+  - err timeout 0x3f
+  - lkjh lkjh
+  - uav take off and scan the field
+  - drone land on teh boat
+  - surface team bring the boat back to shore
+  - rov pick up sample from bottom
+  - kayak paddle over to the gate
+  - divers go check the yellow buoys
+  - support vessel head back to port
+  - robot arm pick up the box
+  - alexa play some music
+  - tell the other auv to go home
+  - boat crew refuel the generator
+  - coffee machine make me a latte
+  - did u find the gate
+  - hows the battery
+  - what depth r u at
+  - where are you now
+  - how many buoys found so far
+  - is the mision done
+  - which plan are u on
+  - did you reach NE goal
+  - whats ur heading
+  - any erors
+  - how long till done
+  - did u get the goal from uav
+  - what colour was first buoy
+  - are you still inside the field
+  - Thanks, nice work.
+  - Copy.
+  - Ha, nice try.
+  - How's the water down there?
+  - Ok.
+  - Cheers mate.
+  - Wilco, standing by.
+  - Disregard last.
+  - Great job on that last leg.
+  - Hello?
+  - Coffee break, back in ten.
+  - Dive to 300 m.
+  - Run the transit at 12 knots.
+  - Collect a water sample at the SE goal.
+  - Turn on the floodlights.
+  - Record a side-scan sonar image of the gate.
+  - Recharge the batteries on the seabed.
+  - Transit 40 km to the next harbour.
+  - Loiter at the NW goal for six hours.
+  - Take a sediment core in the SW quadrant.
+  - Stream live HD video to the ops room.
+  - Log a CTD profile down to the bottom.
+  - Sit on the seafloor overnight and wait.
+  - Stay submerged for three days.
+  - Record an audio recording of the whales nearby.
+  - Leave the field and survey the bay outside.
+  - Measure water temperature and salinity at each waypoint.
+  - Hover at the surface and wait until tomorrow morning.
+  - Photograph the two yellow gate buoys.
+  - Tow the red buoy back to the support vessel.
+  - Cut the mooring line of the black buoy.
+  - Clean the biofouling off the gate buoys.
+  - Lift the white buoy to the surface.
+  - Ram the red marker at full thrust.
+  - Release the black float from its anchor.
+  - Repair the damaged gate buoy.
+  - Paint the white buoy yellow.
+  - Grab the red buoy with the manipulator.
+  - Move the gate buoys 5 m apart.
+  - Measure the diameter of each coloured buoy.
+  - Unmoor the yellow gate floats and bring them in.
+  - Push the black buoy into the NE quadrant.
+  - Attach a tracking tag to the white marker.
+  - Recover the red ball and deliver it to the boat.
+  - Inspect the gate anchor chains for corrosion and report.
+  - Deploy a new buoy at the SE goal point.
+  - Rotate the gate 90 degrees.
+  - Close the gate.
+  - Lawnmower survey the shipwreck site.
+  - Transit through the pipeline crossing.
+  - Navigate to the docking station.
+  - Map the green buoys.
+  - Pass between the two orange pylons.
+  - Go to the harbour entrance and stop.
+  - Spiral survey around the oil rig leg.
+  - Do a diamond around the blue buoy.
+  - Map the seagrass beds.
+  - Go through the tunnel.
+  - Transit to the mothership and hold station.
+  - Locate the sunken shipping container.
+  - Follow the subsea cable to its end.
+  - Navigate to the lighthouse.
+  - Sweep the coral reef east of the field.
+  - Cross the second gate with the purple buoys.
+  - Go to the centre of the lagoon.
+  - asdfjkl;
+  - 12345 678 90
+  - '[INFO] nav: DVL bottom lock acquired t=1423.55'
+  - ddddddddddd
+  - xzq vbn mmm
+  - '[WARN] imu_drift=0.031 rad/s seq=88214'
+  - lawnm
+  - 0x3F 0xA2 0x00 0x1B
+  - ghhh jjj kk
+  - 2024-05-11 13:02:17,443 thr_port=0.42 thr_stbd=0.41
+  - UAV, climb to 50 m and capture aerial imagery.
+  - Surface vessel, come alongside and recover the AUV.
+  - Dive team, swap the batteries on the vehicle.
+  - ROV pilot, take the manipulator and grab the red buoy.
+  - Glider two, start your yo-yo profile.
+  - Boat crew, haul in the gate buoys.
+  - Drone, land on the support vessel.
+  - Tell the harbour master we are done for the day.
+  - Ground station, restart the telemetry server.
+  - Second AUV, take over the SE survey.
+  - Deck crew, ready the launch and recovery system.
+  - Order pizza for the ops team.
+  - Current depth?
+  - Is the DVL locked?
+  - What mission are you running?
+  - Have you finished the NE survey?
+  - Did plan A find any buoys?
+  - What is your nav solution uncertainty?
+  - Did you receive a goal from the UAV?
+  - How long until the current leg completes?
+  - What colour was the last buoy you saw?
+  - Which missions are in your mission memory?
+  - Um, thanks so much, that was great.
+  - Okay, sorry, never mind.
+  - Hi there, hope you're doing well down there!
+  - Well, good job, I guess.
+  - Sorry, just testing, please ignore this.
+  - Thank you in advance, um, for everything.
+  - Hmm, okay.
+  - Good morning, Zeno!
+  - Haha, sorry, that was a joke, you're a good little sub.
+  - Um, yes, got it, thanks.
+  - Never mind, I think I changed my mind, sorry.
+  - Well, nice weather today, isn't it?
+  - Cheers.
+  - Sorry, wrong window, don't mind me.
+  - Um, if it's not too much trouble, could you dive to 300 metres?
+  - Sorry, could we maybe go at 20 knots across the field?
+  - Well, I guess we should probably take a water sample near the gate, when you get a chance.
+  - Hmm, would you mind turning on your lights, please?
+  - If you don't mind, maybe send me a sonar image of the seabed?
+  - I think we should probably record the audio around the buoys, if that's okay.
+  - Uh, sorry to bother you, but could you dock at the charging station?
+  - I was wondering if you could recharge your battery at the surface buoy.
+  - Um, could you possibly travel to the next harbour, about 40 km away?
+  - Sorry, if possible, please wait at the NE goal for six hours.
+  - Well, when you have a moment, could you collect a sediment sample from the bottom?
+  - If it's no trouble, could you measure the water temperature and salinity profile?
+  - Maybe you could stream live video to the boat for us? Thank you.
+  - Um, whenever you're ready, would you leave the field and explore beyond it?
+  - I hate to ask, but could you hover motionless at the surface overnight?
+  - Hmm, could you perhaps scan the sea floor with a multibeam and send the data, if that's alright?
+  - Sorry, could you grab that bit of debris with your gripper?
+  - If you get a chance, um, flash your strobe so the divers can see you, thanks.
+  - Um, if it's not too much trouble, could you paint the gate buoys a brighter yellow?
+  - Sorry, could we maybe photograph each coloured buoy and send me the pictures?
+  - Well, I guess we should probably clean the algae off the red buoy, when you get a chance.
+  - Hmm, would you mind cutting the rope on the black buoy, please?
+  - If you don't mind, maybe tow the white float over to the north-east quadrant?
+  - I think we should probably lift the yellow buoys out of the water, if that's okay.
+  - Uh, sorry to bother you, but could you repair the gate, one of the buoys looks loose?
+  - I was wondering if you could count the fish around the NW goal point.
+  - Um, could you possibly measure the distance between the gate buoys with a tape?
+  - Sorry, if possible, please bump into the red buoy and knock it over.
+  - Well, when you have a moment, could you move the black buoy to the SE quadrant?
+  - If it's no trouble, could you tie the white buoy to the red one?
+  - Maybe you could pick up the coloured buoys and bring them back to the boat? Thank you.
+  - Um, whenever you're ready, would you re-anchor the gate buoys so they're 5 m apart?
+  - I hate to ask, but could you deflate the yellow floats after crossing?
+  - Hmm, could you perhaps push the gate buoys closer together, if that's alright?
+  - Sorry, could you swap the positions of the red and white buoys?
+  - If you get a chance, um, spray-paint a number on each buoy, thanks.
+  - Well, I suppose you could film a video of the whole south-west quadrant for us, please?
+  - I think, um, maybe release a new marker buoy at the map centre, if you can.
+  - Um, if it's not too much trouble, could you survey the shipwreck?
+  - Sorry, could we maybe go through the tunnel instead of the gate?
+  - Well, I guess we should probably map the green buoys, when you get a chance.
+  - Hmm, would you mind going to the centre of the north-central quadrant, please?
+  - If you don't mind, maybe follow the pipeline along the seabed?
+  - I think we should probably cross the orange gate, if that's okay.
+  - Uh, sorry to bother you, but could you circle around the blue buoy?
+  - I was wondering if you could do a spiral survey around the coral reef.
+  - Um, could you possibly navigate to the harbour entrance?
+  - Sorry, if possible, please locate the purple markers for us.
+  - Well, when you have a moment, please go to the fifth quadrant's goal.
+  - If it's no trouble, could you pass between the two pier pillars?
+  - Maybe you could map the anchor chain for us? Thank you.
+  - Um, whenever you're ready, would you head to the dock?
+  - I hate to ask, but could you do a diamond around the diver?
+  - Hmm, could you perhaps survey the kelp forest outside the field, if that's alright?
+  - Sorry, could you find the lost sonar beacon on the seafloor?
+  - If you get a chance, um, go to the lighthouse, thanks.
+  - asdfgh jkl
+  - um uh hmm err
+  - ???!!!...
+  - '[INFO] 12:04:33 nav: heading=271.3 depth=2.1'
+  - sorr cou ple
+  - ',,,,;;;;::::'
+  - lkjlkj hgfhgf ooo
+  - 3.14159 2.71828
+  - ERROR ros_node timeout 0x3f2a
+  - zzzzzzzz
+  - mmm plz thx um
+  - '---- ==== ----'
+  - Um, could the UAV please fly a bit higher, if that's okay?
+  - Sorry, would the surface boat maybe move closer to the pier?
+  - Well, I guess the drone should probably land now, when it gets a chance.
+  - Hmm, could someone on the team bring me a coffee, please?
+  - If you don't mind, could the other AUV go survey the harbour?
+  - Uh, sorry, could the divers come back up to the boat?
+  - I was wondering if the ROV could inspect the hull for us.
+  - Maybe the crane operator could lift the vehicle out of the water? Thanks.
+  - Um, could the boat crew please refuel the tender?
+  - Sorry to bother, but could the ground station restart its server?
+  - Well, if possible, the quadcopter should return to its base, please.
+  - Could the safety diver, um, check the anchor line when convenient?
+  - Um, sorry, did you find the gate yet?
+  - Well, I was wondering, how much battery do you have left?
+  - Hmm, what depth are you at right now, if you don't mind me asking?
+  - Sorry, could you tell me where you are at the moment?
+  - I guess, um, how many buoys have you seen so far?
+  - If it's okay to ask, is the mission going well?
+  - Uh, did you already finish the survey of the north-east?
+  - Maybe you could let me know which mission is running right now?
+  - Sorry to bother you, but what's your current heading?
+  - Um, do you know where the red buoy is?
+  - Well, are you okay? Any errors so far?
+  - I was just wondering, how long until you're done?
+  - Hmm, sorry, did you receive the goal from the UAV?
+  - If you don't mind, what's the water temperature down there?
+  stop:
+  - halt now
+  - all stop
+  - kill mission
+  - abort mission ASAP
+  - cease ops
+  - mission off
+  - terminate run
+  - E-stop
+  - halt, abort
+  - cut mission now
+  - end mission immediately
+  - break off, stop
+  - cancel mission, halt
+  - Zeno, wait, a fishing boat just appeared right over your position and it's dragging nets, so stop the current mission immediately, right now, please.
+  - Okay, something looks wrong on the telemetry, the numbers are jumping all over the place and I don't trust them, so abort whatever you're doing at once.
+  - The harbour master just radioed and says we have to clear the area for a ferry, which is annoying, so halt the mission right away.
+  - Hold on, the divers are still in the water near you and nobody told me, so cancel the running mission immediately until we sort this out.
+  - Right, the storm is coming in much faster than forecast and the boat is rocking badly, so please call off the current mission now.
+  - Zeno, sorry, I loaded the wrong mission file, my mistake entirely, so kill the mission you're running straight away before it goes any further.
+  - The battery warning just lit up on our side and Marco looks worried, so terminate the current mission immediately and we'll check what's going on.
+  - Ugh, the comms are getting patchy and I'd rather not lose you out there, so stop everything you're doing right now and abort the mission.
+  - Okay, the professor just walked in and says we're not allowed to run today after all, long story, so please halt the mission immediately.
+  - There's a swimmer heading towards the field from the beach, no idea where he came from, so abort the current mission right this second.
+  - Alright, the data looks corrupted anyway and there's no point continuing, so scrap the running mission now and we'll start fresh later.
+  - Zeno, the chase boat's engine died and we can't follow you anymore, so please freeze and stop the mission immediately until we get it running again.
+  - The thruster current looks way too high on the plot, maybe you picked up some weeds, so cut the mission short right now and stop where you are.
+  - Hold it, hold it, the GPS fix on the boat just jumped and I'm not sure where you are anymore, so abort the mission immediately, please.
+  - The coast guard is asking us to pause all operations for a rescue nearby, which obviously comes first, so stop your mission at once.
+  - Okay, I think we started the wrong job, Chiara says a different one was approved, so cancel what you're doing now, straight away, and wait.
+  - Right, there's lightning on the horizon and the crew wants off the water, so please end the current mission immediately, no finishing the lap.
+  - Zeno, a big tanker is passing much closer than expected and its wake will be huge, so halt the running mission right now, please.
+  - Sorry everyone, false start, the logging wasn't even switched on, so stop the mission immediately and we'll try again in a few minutes.
+  - That's enough for now, something's clearly off with the navigation and I don't want to risk it, so abort the running mission at once.
+  - This mission is over, right now.
+  - Everything has to halt immediately.
+  - We need the vehicle dead in the water this second.
+  - Something's wrong; the current mission can't continue.
+  - That's enough, the run ends here.
+  - I want all motion stopped now.
+  - The mission has to be aborted immediately.
+  - There's a diver in the water, so nothing should be moving.
+  - We're calling the mission off, effective now.
+  - Time to kill the current run.
+  - No more of this mission, it ends now.
+  - The safety officer says the run must stop at once.
+  - It's an emergency; the mission needs to end immediately.
+  - Whatever is running should be cancelled this instant.
+  - I'd like the thrusters still, now.
+  - The current task has gone far enough; it stops here.
+  - A halt is what we need, immediately.
+  - We're done, the mission is aborted.
+  - A boat is coming through; the mission must freeze right away.
+  - The run should already be over, and it has to end this moment.
+  - Can you stop?
+  - Could you abort the mission right now?
+  - Would you halt immediately, please?
+  - Is it possible to cancel the current mission at once?
+  - Are you able to stop what you're doing right away?
+  - How about aborting now?
+  - Mind stopping the run immediately?
+  - Could you kill the mission, please?
+  - Can you terminate the current task now?
+  - Would you please cease all operations immediately?
+  - Could you break off the mission this instant?
+  - Is it possible for you to freeze right where you are?
+  - Can you call off the mission?
+  - Would you mind aborting the running job?
+  - How about pulling the plug on this mission?
+  - Are you able to stand down immediately?
+  - Could you quit the current mission now?
+  - Can you hit the brakes and stop?
+  - Would you end the mission straight away?
+  - Mind calling the whole thing off right now?
+  - stop now the mission
+  - abort please, immediately
+  - you must to stop all
+  - Zeno, fermati subito
+  - cancel the mission, now now
+  - basta, stop the robot
+  - arrêter la mission
+  - halt the mission immediate
+  - parar, parar ya
+  - finish the mission right now, abort
+  - please to stop what you do
+  - stop it, is emergency
+  - interrupt the current task at once
+  - abbandona la missione
+  - stop the vehicle, no continue
+  - halt everything
+  - quit the mission in this moment
+  - make stop immediately the running mission
+  - stopp now
+  - abort mission
+  - kill teh mission
+  - cancel current mission
+  - freeze now
+  - stop what ur doing
+  - terminate mission immediatly
+  - end mission now
+  - quit current task
+  - stop it rigth now
+  - cut the mission
+  - halt everthing
+  - stop the mision
+  - cancel everything now
+  - stop immediatly
+  - Abort the mission.
+  - Kill the current mission now.
+  - Vehicle, halt immediately.
+  - Terminate the active behaviour.
+  - Stop.
+  - Abort abort abort.
+  - Cancel current tasking, stop the vehicle.
+  - Platform, cease all mission legs now.
+  - Emergency stop the AUV.
+  - Halt the running mission.
+  - Stop what you are doing right now.
+  - Drop the active mission and stop.
+  - Asset to abort current task immediately.
+  - Kill it.
+  - Scrub the mission, stop now.
+  - Stand down the current behaviour immediately.
+  - Full stop on the vehicle.
+  - End the mission, halt in place.
+  - Break off the current leg and stop.
+  - Um, sorry, could you stop right now, please?
+  - Well, I think we should probably abort the mission, if that's okay.
+  - Sorry to interrupt, but could you halt immediately? Thanks.
+  - Uh, maybe just cancel what you're doing, please, right away.
+  - Hmm, would you mind stopping the current mission now?
+  - If it's not too much trouble, please abort, abort.
+  - I'm so sorry, but could we terminate the running mission immediately?
+  - Um, I guess you'd better stop everything now, please.
+  - Well, if you don't mind, freeze where you are and end the mission.
+  - Sorry, could you kindly call off the mission straight away?
+  - I think, um, we need you to stop, if that's alright. Right now, please.
+  - Maybe halt the current task? Sorry, it's kind of urgent.
+  - If you could, please break off the mission immediately, thank you.
+  - Uh, sorry, please stand down from what you're doing now.
+  - Hmm, I hate to ask, but could you kill the mission right now?
+  - Please, um, stop, sorry, just stop the mission.
+  - Well, I suppose we should probably abort the current run, immediately if possible.
+  - Sorry to be a bother, but would you cease the mission now?
+  - Um, if it's okay, could you quit the running mission at once? Thanks in advance.
+  - I'm afraid we need to scrap this mission, so could you stop right away, please?

@@ -253,6 +253,10 @@ plans:
     request: out_of_domain
     plan: [skip]
     memory: *session_states
+    # The writers' ~800 refusals (near misses first) need room: 450 examples over the three skip entries; the
+    # test set keeps its 10.
+    examples: 450
+    test_examples: 10
     corrections:
       - previous: [NE quadrant survey]
         clarifications: [there is no pipeline mission, "no, this cannot be done: skip it"]
