@@ -145,8 +145,10 @@ class ExampleMaker:
         settings = self.spec.dataset.augmentation
         if settings is None:
             return None
-        keywords = self.keywords if self.filtering is not False else ()
-        return CommandNoise(settings, keywords, random.Random(rng.getrandbits(64)))
+        keywords = self.keywords if self.filtering is not False else []
+        mirrored = {w for mirror in self.spec.dataset.mirrors for pair in mirror.words.items() for w in pair}
+        protected = sorted({*keywords, *mirrored, *settings.protected_words})
+        return CommandNoise(settings, protected, random.Random(rng.getrandbits(64)))
 
     def _situation(self, entry: PlanEntry, decks: dict[str, CommandDeck], rng: random.Random) -> _Situation:
         k, state = self.draw_state(entry, rng)

@@ -6,9 +6,10 @@ batch's stream, so the same spec and seed give the same noisy commands.
 
 A keyword of the keyword filter is never edited, and no filler may be one (the spec check refuses it): the
 filter chooses the memory the prompt shows from the command, so a typo in "valve" would show another context
-than the plan was drawn for. Casing and punctuation cannot change it (the filter ignores case and matches
-whole words). At run time an operator's typo in a keyword shows the context of the keywords that did match;
-the confidence check and the novelty limit see the rest.
+than the plan was drawn for. Nor is a word of the spec's mirrors ("NE", "east"), nor one of ``protected_words``:
+such words alone tell one request from another. Casing and punctuation cannot change the context (the filter
+ignores case and matches whole words). At run time an operator's typo in a keyword shows the context of the
+keywords that did match; the confidence check and the novelty limit see the rest.
 """
 
 from __future__ import annotations
@@ -35,7 +36,8 @@ class CommandNoise:
 
     Args:
         settings: the spec's ``dataset.augmentation``.
-        keywords: the keyword filter's keywords (empty when the filter is off): never edited.
+        keywords: words never edited nor made by a typo: the keyword filter's keywords (when it is on), the
+            mirrors' words and ``protected_words``.
         rng: the stream of this deck of commands.
     """
 

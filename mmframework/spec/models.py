@@ -389,7 +389,8 @@ class NoiseSpec(StrictModel):
     """Noise the dataset builder adds to training commands, so that the model meets what operators type.
 
     A keyword of the keyword filter is never edited: a typo there would change which memory the prompt shows
-    and teach a plan the prompt no longer supports (docs/training.md).
+    and teach a plan the prompt no longer supports (docs/training.md). Nor is a word of ``dataset.mirrors``
+    (``NE``, ``east``): such words alone tell one request from another.
     """
 
     share: float = Field(
@@ -414,6 +415,11 @@ class NoiseSpec(StrictModel):
     )
     filler_chance: float = Field(
         0.3, ge=0, le=1, allow_inf_nan=False, description="Chance that a noisy command gains a filler."
+    )
+    protected_words: list[str] = Field(
+        default_factory=list,
+        description="Words a typo never touches, besides the keyword filter's keywords and the words of "
+        "dataset.mirrors (compass words and the like decide the request).",
     )
 
 

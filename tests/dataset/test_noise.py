@@ -65,3 +65,13 @@ def test_a_filler_that_is_a_keyword_is_refused(rami: VehicleSpec) -> None:
         SpecError, match=r"dataset\.augmentation\.fillers\.1: filler 'the gate' holds the keyword 'gate'"
     ):
         VehicleSpec.model_validate(data)
+
+
+def test_the_words_that_tell_requests_apart_are_never_edited() -> None:
+    zeno = make_host().load_vehicle("zeno_ros")
+    mirrored = sorted({w for m in zeno.dataset.mirrors for pair in m.words.items() for w in pair})
+    noise = CommandNoise(NoiseSpec(share=1.0, typos=1.0), [*mirrored, "plan"], random.Random(3))
+    for command in ("survey the north east quadrant", "reach the southwest goal", "map the buoys with plan B"):
+        words = {w.lower() for w in command.split() if w.lower() in {*map(str.lower, mirrored), "plan"}}
+        for _ in range(50):
+            assert words <= {w.lower().strip(".!?,") for w in noise(command).split()}

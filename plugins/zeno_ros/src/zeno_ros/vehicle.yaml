@@ -170,11 +170,11 @@ dataset:
 # written; hard_dev_ood is built from a blind writer's requests by `benchmarks/build_dev_sets.py`.
 data:
   dataset: [data/requests.yaml, data/plans.yaml, data/phrasings.yaml]
-  # Training phrasings of eight blind writers, one style each (data/phrasings/briefs/), filtered against every
+  # Training phrasings of nine blind writers, one style each (data/phrasings/briefs/), filtered against every
   # held-out command into data/phrasings.yaml by `benchmarks/build_phrasings.py`.
   phrasings:
     file: data/phrasings.yaml
-    sources: [data/phrasings/terse, data/phrasings/chatty, data/phrasings/indirect, data/phrasings/questions, data/phrasings/nonnative, data/phrasings/typos, data/phrasings/jargon, data/phrasings/polite]
+    sources: [data/phrasings/terse, data/phrasings/chatty, data/phrasings/indirect, data/phrasings/questions, data/phrasings/nonnative, data/phrasings/typos, data/phrasings/jargon, data/phrasings/polite, data/phrasings/formal]
   dev_sets:
     hard_dev:
       file: data/dev/hard_dev.jsonl

@@ -163,6 +163,26 @@ phrasings:
   - Well, whenever you're free, kindly go on to the destination the receiver got.
   - Um, I guess just reach the goal, please, thanks in advance.
   - If it's alright, maybe you could swim over to the target coordinates from the surface team?
+  - The vehicle shall proceed to the waypoint coordinates transmitted by the aerial drone once acquisition is complete.
+  - Navigation to the designated target position, as relayed by the UAV, is the next task in the mission sequence.
+  - Authorisation is given for transit to the destination supplied by the surface team.
+  - Phase one calls for acquisition of the waypoint from the receiver, followed by travel to that position.
+  - Proceed to goal.
+  - The procedure requires the vehicle to navigate to the received coordinates without deviation.
+  - Upon receipt of the target location from the airborne relay, the vehicle shall transit directly to it.
+  - 'Tasking for this step: relocation of the vehicle to the waypoint issued by the external source.'
+  - The next task is to make way to the destination coordinates broadcast by the drone overhead.
+  - Arrival at the goal position communicated by the surface team is required before further steps are initiated.
+  - In accordance with the briefing, the vehicle shall head for the target point once it has been received.
+  - 'Step two: the vehicle is to travel to the transmitted waypoint.'
+  - Movement to the coordinates relayed by the unmanned aerial vehicle is hereby authorised.
+  - The mission plan calls for the vehicle to reach the destination position forwarded by the receiver.
+  - Acquire the waypoint from the UAV and navigate to it; this constitutes the opening phase of the mission.
+  - Per protocol, the vehicle shall steer towards the goal coordinates as soon as they are acquired.
+  - Transit to target coordinates is approved.
+  - The supervisor directs that the vehicle go to the position designated as the destination in the latest drone transmission.
+  - Completion of the navigation leg to the received waypoint is the current priority of this phase.
+  - The vehicle shall advance to the target location once the external source has delivered the coordinates.
   cross_gate:
   - cross gate
   - gate, cross
@@ -324,6 +344,25 @@ phrasings:
   - Whenever you're free, kindly move through the opening between the yellow buoys.
   - Um, go through the gate, please, I guess. Thanks in advance.
   - If it's alright, maybe you could squeeze through between the two yellow buoys and come out the other side?
+  - The vehicle shall pass through the gate formed by the two yellow buoys.
+  - Transit between the paired yellow floats of the gate is the next task in the sequence.
+  - Authorisation is given for the crossing of the buoy gate.
+  - The procedure calls for navigation through the opening delimited by the two yellow buoys.
+  - Phase two requires the vehicle to traverse the gate, keeping clear of the yellow markers on either side.
+  - Passage through the yellow buoy gate shall be executed in accordance with the course briefing.
+  - The vehicle is to thread the gap between the two yellow spheres that constitute the gate.
+  - 'Tasking for this step: clearance of the gate by way of the channel between its twin buoys.'
+  - In line with protocol, the vehicle shall go through the gate and continue on the far side.
+  - The next task is the transit of the two-buoy gate from one side to the other.
+  - Negotiation of the gate, defined by a pair of yellow balls, is hereby authorised.
+  - The vehicle shall move between the yellow buoys, thereby completing the gate passage.
+  - Completion of the gate crossing is required before the vehicle proceeds to subsequent phases.
+  - Per the mission order, the vehicle is to drive through the gap separating the two yellow buoys.
+  - Gate passage is approved.
+  - The briefing specifies that the vehicle shall swim through the gate marked by twin yellow floats.
+  - 'Step three of the procedure: the vehicle shall cross between the two yellow marker buoys forming the gate.'
+  - It is directed that the vehicle travel through the buoy gate without contacting either float.
+  - The supervisor requires the vehicle to transit the gate along the centre line between the yellow buoys.
   find_gate_buoys:
   - find gate buoys, no cross
   - locate yellow buoys
@@ -484,6 +523,26 @@ phrasings:
   - Whenever you're free, kindly detect the pair of yellow buoys forming the gate, just detect.
   - Um, find the gate buoys, please, only find them. Thanks in advance.
   - If it's alright, maybe you could hunt for the two yellow buoys of the gate and leave the crossing for later?
+  - The vehicle shall locate the two yellow buoys of the gate; crossing is not authorised at this stage.
+  - Detection of the gate buoys is the next task; passage through the gate shall not be attempted.
+  - The procedure calls for identification of the yellow floats marking the gate, without transit between them.
+  - Find the gate buoys only.
+  - Authorisation is given for a search for the paired yellow buoys; the vehicle shall remain on the near side of the gate.
+  - Tasking for this phase is limited to establishing the positions of the two yellow markers that form the gate.
+  - The vehicle is to spot the yellow balls of the gate and hold off from passing through.
+  - Localisation of the gate's twin buoys is required; the crossing itself is deferred to a later step.
+  - Per protocol, the vehicle shall search for the yellow buoys and report their positions without crossing the gate.
+  - The next task is to pinpoint the two yellow spheres delimiting the gate, with no passage between them.
+  - 'Step four: visual contact with the gate buoys only; no crossing manoeuvre is to be executed.'
+  - The vehicle shall determine where the yellow gate floats are situated, stopping short of the gate itself.
+  - Discovery of the buoys forming the gate is required, and the gate shall not be crossed in this phase.
+  - Locate the gate buoys; do not transit.
+  - It is directed that the vehicle detect the pair of yellow buoys, refraining from any passage through the gate.
+  - The briefing requires the vehicle to seek out the gate markers, namely the two yellow buoys, and go no further.
+  - Identification of the two yellow buoys is authorised; the vehicle shall not proceed between them.
+  - The mission order calls for the vehicle to track down the gate's yellow buoys while remaining clear of the opening.
+  - Sighting of the yellow buoys that mark the gate constitutes the whole of this task; crossing is excluded.
+  - The supervisor requires the positions of both gate buoys to be established, with the gate left uncrossed.
   generic_survey:
   - generic survey
   - survey surroundings
@@ -644,6 +703,26 @@ phrasings:
   - Whenever you're free, kindly carry out a generic survey to find objects of interest.
   - Um, look around, please, I guess. Just a general survey. Thanks in advance.
   - If it's alright, maybe you could do a quick reconnaissance of the surroundings and detect whatever interesting objects are out there, without mapping anything?
+  - The vehicle shall conduct a generic survey of its surroundings to detect any objects of interest.
+  - A general look-around of the environment is the next task; mapping and reactions are not required.
+  - The procedure calls for a broad sweep of the vicinity to identify potential buoys, with no further action on them.
+  - Perform a generic survey.
+  - Authorisation is given for a routine scan of the surroundings for interesting objects.
+  - 'Tasking for this phase: an overall inspection of the nearby seabed and water column to register candidate objects.'
+  - The vehicle is to look around its current position and note any objects that may be of interest.
+  - Execution of a generic reconnaissance of the surroundings is required at this step; no mapping shall follow.
+  - Per protocol, a survey of the immediate surroundings shall be carried out to detect potential buoys.
+  - The next task is a general observation sweep around the vehicle to spot anything worth attention.
+  - 'Step five: the vehicle shall survey the environment in general terms and log detected objects of interest.'
+  - A circular scan of the surroundings, for the purpose of detecting interesting objects, is hereby authorised.
+  - The vehicle shall scout the surrounding waters for candidate objects without verifying or reacting to them.
+  - Generic survey of surroundings is approved.
+  - The mission order requires an initial look-about to detect interesting objects, potential buoys included.
+  - It is directed that the vehicle examine its surroundings generally so that objects of interest may be detected.
+  - Detection of interesting objects by way of a generic survey constitutes the current tasking.
+  - The briefing calls for a general survey of the surroundings only; verification of findings is not part of this order.
+  - The vehicle shall sweep its surroundings once to pick up any potential buoys or other notable objects.
+  - The supervisor orders a preliminary survey of the surroundings to establish which objects merit interest.
   map_buoy_area:
   - map buoy area
   - buoy area, map
@@ -802,6 +881,25 @@ phrasings:
   - Whenever you're free, kindly complete the map of the area with the buoys.
   - Um, map the buoy area, please, I guess. Thanks in advance.
   - If it's alright, maybe you could go round the buoy area, check which of the possible buoys are real and carry out the right move at each one?
+  - The vehicle shall map the buoy area, verifying each potential buoy and executing the assigned move for it.
+  - Mapping of the buoy area is the next task in the mission sequence.
+  - The procedure calls for verification of every candidate buoy within the area, followed by the corresponding reaction.
+  - Authorisation is given for a complete charting of the area containing the potential buoys.
+  - 'Tasking for this phase: confirmation of the suspected floats in the buoy area and performance of the required manoeuvre at each.'
+  - The vehicle is to chart the zone of possible buoys, checking each one and responding as the protocol prescribes.
+  - Per protocol, each potential buoy shall be verified and reacted to as part of the area mapping procedure.
+  - The next task is to plot the buoy field, confirming each possible buoy and performing its move.
+  - 'Step six: a full mapping pass over the area of interesting objects, with verification and reaction for every buoy.'
+  - The vehicle shall build a map of the buoy area, validating all candidate markers and carrying out the associated moves.
+  - Buoy area mapping, including verification of all potential buoys, is hereby authorised.
+  - Completion of the buoy area map is required, each suspected buoy being checked and handled in turn.
+  - Verify and react to the potential buoys in the area.
+  - It is directed that the vehicle cover the buoy area systematically, confirming each candidate buoy and executing the prescribed move.
+  - The briefing requires the area of potential buoys to be mapped, with a reaction performed at each verified float.
+  - The vehicle shall work through the buoy area, establishing which of the possible buoys are genuine and manoeuvring accordingly.
+  - The mission order calls for the cartography of the buoy area and the corresponding action at every buoy identified.
+  - The supervisor requires that the area holding the interesting objects be mapped and each object verified as a buoy.
+  - Systematic mapping of the buoy sector, with the verification of every potential buoy, constitutes the present phase.
   find_pipeline:
   - find pipeline
   - locate pipeline structure
@@ -962,6 +1060,25 @@ phrasings:
   - Whenever you're free, kindly locate the pipe structure with the ID marker.
   - Um, find the pipeline, please, I guess. Thanks in advance.
   - If it's alright, maybe you could search around until you come across the pipeline structure with the given ID, and just stop once you've found it?
+  - The vehicle shall locate the pipeline structure bearing the ID shown on the console marker.
+  - Identification of the pipeline structure is the next task; no inspection is required at this stage.
+  - The procedure calls for a search for the pipeline with the designated identifier.
+  - Authorisation is given for localisation of the pipeline installation marked with the given ID.
+  - Tasking for this phase is limited to finding the pipeline structure identified on its console.
+  - The vehicle is to track down the pipeline structure carrying the specified ID and go no further.
+  - Detection of the pipeline structure with the assigned identification number is required before subsequent phases.
+  - Per protocol, the vehicle shall seek out the pipeline whose ID appears on the console marker.
+  - The next task is to pinpoint the position of the pipeline structure referenced in the briefing.
+  - 'Step seven: establishing the location of the pipeline with the given ID; nothing further is tasked.'
+  - The vehicle shall search for and identify the pipeline assembly designated by the console identifier.
+  - Discovery of the pipeline structure is hereby authorised.
+  - Locate the pipeline with the given ID.
+  - It is directed that the vehicle find the pipeline installation whose console marker displays the assigned ID.
+  - The briefing requires that the pipeline structure be spotted and its ID confirmed against the one provided.
+  - Location of the pipeline is the sole objective of this step.
+  - The mission order calls for the vehicle to home in on the pipeline structure labelled with the specified ID.
+  - The supervisor requires the pipeline carrying the given identification to be found.
+  - Acquisition of the position of the pipeline structure, identified by the ID on its console, constitutes the current tasking.
   check_pipes:
   - check pipes
   - inspect yellow pipes
@@ -1120,6 +1237,26 @@ phrasings:
   - Whenever you're free, kindly inspect the pipes and locate the red marker showing the damage.
   - Um, check the pipes, please, I guess. Thanks in advance.
   - If it's alright, maybe you could go pipe by pipe along the yellow ones and look for the red marker that shows which is damaged?
+  - The vehicle shall inspect the yellow pipes of the pipeline for evidence of damage.
+  - Examination of the yellow pipes for the red damage marker is the next task.
+  - The procedure calls for a check of each pipe in the structure to identify the damaged one.
+  - Inspect the pipes for damage.
+  - Authorisation is given for a visual survey of the yellow tubes to locate the red marker indicating damage.
+  - 'Tasking for this phase: assessment of the pipeline''s yellow pipes and identification of the one bearing the red marker.'
+  - The vehicle is to look over the yellow pipework and determine which pipe is damaged.
+  - Per protocol, each yellow pipe shall be examined for the red marker that denotes damage.
+  - The next task is to scan the pipes of the pipeline for the damaged section.
+  - 'Step eight: inspection of all yellow pipes, with the aim of finding the red damage indicator.'
+  - The vehicle shall review the condition of the yellow pipes and report which one is damaged.
+  - A damage inspection of the pipeline's yellow pipes is hereby authorised.
+  - Identification of the damaged pipe by means of its red marker is required in this phase.
+  - Check the yellow pipes for the red marker.
+  - It is directed that the vehicle survey the yellow conduits one by one until the damaged pipe is identified.
+  - The briefing requires the yellow pipes to be checked for damage, the red marker serving as the indicator.
+  - The vehicle shall examine the pipeline in order to establish which yellow pipe carries the red damage marker.
+  - The mission order calls for a damage assessment of the yellow pipes.
+  - The supervisor requires a close inspection of the pipes so that the damage marked in red may be located.
+  - Verification of the integrity of each yellow pipe, with attention to the red marker, constitutes the current tasking.
   close_valve:
   - shut valve
   - turn off valve
@@ -1271,6 +1408,25 @@ phrasings:
   - Whenever you're free, kindly close the valve of the damaged pipe.
   - Um, valve closed, please, I guess. Thanks in advance.
   - If it's alright, maybe you could go to the damaged pipe and turn its valve all the way shut?
+  - The vehicle shall close the valve fitted to the damaged pipe.
+  - Closure of the valve on the damaged yellow pipe is the next task.
+  - The procedure calls for the valve of the damaged pipe to be shut using the gripper.
+  - Close the valve.
+  - Authorisation is given for shutting off the valve located on the pipe marked in red.
+  - 'Tasking for this phase: turning off the damaged pipe''s valve to isolate the section.'
+  - The vehicle is to turn the valve on the damaged pipe to the closed position.
+  - Per protocol, the valve on the damaged section shall be closed before any further work.
+  - The next task is to seal off the flow at the valve of the pipe bearing the red damage marker.
+  - 'Step nine: valve closure on the damaged pipe.'
+  - The vehicle shall secure the valve of the damaged pipe in the shut position.
+  - Shut-off of the valve at the damaged pipe is hereby authorised.
+  - Isolation of the damaged pipe by closing its valve is required in this phase.
+  - It is directed that the vehicle rotate the valve handle of the damaged pipe until it is fully closed.
+  - The briefing requires the valve on the red-marked pipe to be turned off.
+  - The vehicle shall cut off the flow by closing the valve on the damaged yellow pipe.
+  - The mission order calls for the valve of the damaged pipe to be brought to the closed state.
+  - The supervisor requires that the damaged pipe's valve be shut without delay.
+  - Closing of the valve, situated on the pipe identified as damaged, constitutes the current tasking.
   catch_ring:
   - catch ring
   - grab ring
@@ -1429,6 +1585,26 @@ phrasings:
   - Whenever you're free, kindly detach the ring from the damaged pipe.
   - Um, catch the ring, please, I guess. Thanks in advance.
   - If it's alright, maybe you could go to the damaged pipe, grab its ring and just hang on to it down there?
+  - The vehicle shall catch the ring on the damaged pipe and remain submerged.
+  - Retrieval of the ring from the damaged pipe is required; the vehicle shall stay at depth afterwards.
+  - The procedure calls for the ring to be grasped with the gripper and removed from the damaged pipe.
+  - Grab the ring and stay down.
+  - Authorisation is given for removal of the ring fitted to the damaged pipe; surfacing is not authorised.
+  - 'Tasking for this phase: capture of the ring from the damaged pipe, the vehicle remaining below the surface.'
+  - The vehicle is to seize the ring on the damaged yellow pipe and hold position underwater.
+  - Per protocol, the ring shall be detached from the damaged pipe and kept in the gripper at depth.
+  - The next task is to pick the ring off the damaged pipe without ascending.
+  - 'Step ten: catching of the ring from the pipe marked in red; no ascent is to follow.'
+  - The vehicle shall take hold of the ring on the damaged pipe and stay submerged.
+  - Collection of the ring from the damaged pipe is hereby authorised; the vehicle shall remain at working depth.
+  - Removal of the ring is required in this phase, with the vehicle staying down on completion.
+  - Catch the ring.
+  - It is directed that the vehicle grip the ring of the damaged pipe and pull it free while remaining underwater.
+  - The briefing requires the ring to be taken off the damaged pipe; return to the surface is not part of this order.
+  - The vehicle shall clasp the ring attached to the red-marked pipe and draw it clear, staying at depth.
+  - The mission order calls for the gripper to secure the ring from the damaged pipe, the vehicle remaining submerged.
+  - The supervisor requires the ring to be caught and held, without surfacing.
+  - Extraction of the ring from the damaged pipe constitutes the current tasking; the vehicle shall not emerge.
   bring_ring_up:
   - bring ring up
   - ring to surface
@@ -1586,6 +1762,26 @@ phrasings:
   - Whenever you're free, kindly catch the ring and bring it back up.
   - Um, ring up to the surface, please, I guess. Thanks in advance.
   - If it's alright, maybe you could snag the ring from the damaged pipe and then carry it all the way up to the surface?
+  - The vehicle shall catch the ring on the damaged pipe and bring it up to the surface.
+  - Retrieval of the ring to the surface is the next task.
+  - The procedure calls for the ring to be removed from the damaged pipe and carried to the surface.
+  - Bring the ring to the surface.
+  - Authorisation is given for recovery of the ring from the damaged pipe and its delivery to the surface.
+  - 'Tasking for this phase: capture of the ring followed by ascent with it to the surface.'
+  - The vehicle is to grab the ring and surface while keeping it in the gripper.
+  - Per protocol, the ring shall be extracted from the damaged pipe and transported topside.
+  - The next task is to take the ring off the damaged pipe and emerge with it.
+  - 'Step eleven: ring recovery to the surface.'
+  - The vehicle shall seize the ring and return it to the surface.
+  - Lifting of the ring from the damaged pipe up to the surface is hereby authorised.
+  - Recovery of the ring to the surface is required; the ring shall not be left at depth.
+  - Fetch the ring up to the surface.
+  - It is directed that the vehicle collect the ring from the red-marked pipe and ascend with it.
+  - The briefing requires the ring to be caught and brought to the surface for the surface team.
+  - The vehicle shall hoist the ring to the surface after removing it from the damaged pipe.
+  - The mission order calls for the ring to be surfaced following its removal from the damaged yellow pipe.
+  - The supervisor requires the ring to be caught and raised to the surface in a single operation.
+  - Delivery of the ring, once caught, to the water surface constitutes the current tasking.
   surface:
   - surf now
   - surface ASAP
@@ -1740,6 +1936,25 @@ phrasings:
   - Whenever you're free, kindly return to the surface.
   - Um, surface, please, I guess. Thanks in advance.
   - If it's alright, maybe you could stop what you're doing down there and just come up to the surface for us?
+  - The vehicle shall proceed to the surface.
+  - Ascent to the surface is the next task in the mission sequence.
+  - The procedure calls for the vehicle to emerge at the end of this phase.
+  - Surface now.
+  - Authorisation is given for the vehicle to come up to the surface.
+  - 'Tasking for this phase: a controlled ascent until the vehicle breaks the surface.'
+  - The vehicle is to rise to the surface and remain there.
+  - Per protocol, the vehicle shall emerge upon completion of the current step.
+  - The next task is to return to the surface.
+  - 'Step twelve: emersion of the vehicle.'
+  - The vehicle shall ascend to the water surface.
+  - Surfacing is hereby authorised.
+  - Emergence of the vehicle at the surface is required before the next phase.
+  - It is directed that the vehicle surface immediately.
+  - The briefing requires the vehicle to go up to the surface.
+  - The vehicle shall make for the surface.
+  - The mission order calls for the vehicle to leave depth and surface.
+  - The supervisor requires the vehicle to be brought to the surface at once.
+  - An ascent to the surface constitutes the current tasking.
   check_main_pipe:
   - main pipe, inspect
   - read main pipe markers
@@ -1891,6 +2106,25 @@ phrasings:
   - Whenever you're free, kindly read the markers along the main pipe.
   - Um, main pipe check, please, I guess. Thanks in advance.
   - If it's alright, maybe you could head over to the main pipe, cruise along it and read each of the red or green markers you pass?
+  - The vehicle shall locate the main pipe and read the coloured markers along it.
+  - Inspection of the main pipe and reading of its red and green markers is the next task.
+  - The procedure calls for the main pipe to be followed and each coloured marker recorded.
+  - Authorisation is given for tracking the main pipe to identify its coloured markers.
+  - 'Tasking for this phase: survey of the main pipe, distinct from the yellow pipes, with reading of its markers.'
+  - The vehicle is to trace the main pipe and note the colour of each marker.
+  - Per protocol, the main pipe shall be examined and its red and green markers read.
+  - The next task is to find the main pipe and determine the sequence of coloured markers.
+  - 'Step thirteen: main pipe inspection with marker reading.'
+  - The vehicle shall run along the main pipe, reading off the red and green markers.
+  - Examination of the main pipe markers is hereby authorised.
+  - Reading of the coloured markers on the main pipe is required in this phase.
+  - Follow the main pipe and read the markers.
+  - It is directed that the vehicle inspect the main pipe and report the colours of its markers.
+  - The briefing requires the main pipe, separate from the yellow pipework, to be followed and its markers identified.
+  - The vehicle shall scan the main pipe for coloured indicators and log each reading.
+  - The mission order calls for the vehicle to search out the main pipe and interpret its colour markers.
+  - The supervisor requires a reading of every red or green marker positioned on the main pipe.
+  - Tracking of the main pipe and classification of its coloured markers constitutes the current tasking.
   clear_memory:
   - wipe memory
   - reset mission memory
@@ -2041,6 +2275,26 @@ phrasings:
   - Whenever you're free, kindly clear the mission memory.
   - Um, memory reset, please, I guess. Thanks in advance.
   - If it's alright, maybe you could discard all the course information you've stored so far and begin again with an empty memory?
+  - The vehicle shall reset its mission memory.
+  - Erasure of the stored course knowledge is the next task.
+  - The procedure calls for the vehicle's mission memory to be wiped before the next run.
+  - Clear memory.
+  - Authorisation is given for deletion of all information held in mission memory.
+  - 'Tasking for this phase: purging of the vehicle''s record of the course.'
+  - The vehicle is to clear everything it has learned about the course from its memory.
+  - Per protocol, the mission memory shall be reset to its initial state.
+  - The next task is to flush the mission memory of all course data.
+  - 'Step zero: memory reset.'
+  - The vehicle shall discard all stored knowledge of the course.
+  - A full wipe of the mission memory is hereby authorised.
+  - Reinitialisation of the mission memory is required before the next attempt.
+  - Erase the mission memory.
+  - It is directed that the vehicle forget all course information currently stored.
+  - The briefing requires the vehicle's memory of the course to be cleared.
+  - The vehicle shall empty its mission memory completely.
+  - The mission order calls for the robot's knowledge of the course to be reset.
+  - The supervisor requires that all mission memory be erased.
+  - Restoration of the mission memory to a blank state constitutes the current tasking.
   out_of_domain:
   - roger
   - good job
@@ -2822,3 +3076,109 @@ phrasings:
   - Sorry to bother you, is everything okay with your thrusters?
   - Um, how many potential buoys did you detect, if you remember?
   - If it's not too much trouble, what's your current heading?
+  - Acknowledged.
+  - Thank you, the briefing is concluded.
+  - Good morning to the vehicle and all personnel.
+  - Noted, no further action.
+  - Well done.
+  - The weather is most agreeable on the surface today.
+  - Understood.
+  - Compliments to the engineering team on an excellent run.
+  - That concludes the formalities.
+  - Hello.
+  - Apologies, that message was sent in error.
+  - Has anyone brought the coffee to the control tent?
+  - The vehicle shall descend to a depth of 300 metres and hold there.
+  - A water sample is to be collected near the pipeline for laboratory analysis.
+  - The procedure calls for the vehicle to switch on its floodlights for the remainder of the phase.
+  - Authorisation is given for a sonar image of the seabed to be produced and transmitted.
+  - The vehicle is to record the entire mission on video and archive the footage.
+  - Docking at the recharge station is the next task.
+  - Per protocol, the vehicle shall recharge its batteries at the subsea charging station.
+  - The next task is a transit to the neighbouring island, some forty kilometres to the east.
+  - The vehicle shall remain stationary near the gate for six hours before proceeding.
+  - Operation at a speed of ten knots is hereby authorised for this leg.
+  - It is directed that the vehicle take a sediment core from the seabed.
+  - The briefing requires a temperature and salinity profile to be logged at one-metre intervals.
+  - 'Step nine: the vehicle shall broadcast a live video feed to the control room.'
+  - The vehicle shall deploy an acoustic beacon beside the pipeline and leave it there.
+  - The mission order calls for the vehicle to remain on station overnight and resume at dawn.
+  - Activation of the strobe light for visibility to divers is required.
+  - The supervisor requires the vehicle to dive below the thermocline to 500 metres.
+  - A three-dimensional sonar reconstruction of the pipeline structure constitutes the current tasking.
+  - The vehicle shall open the valve on the damaged pipe to restore flow.
+  - Loosening of the valve fitted to the damaged yellow pipe is the next task.
+  - The procedure calls for repair of the damaged pipe at the location of the red marker.
+  - Authorisation is given for painting over the red damage marker on the yellow pipe.
+  - The vehicle is to photograph the two yellow buoys of the gate for the inspection record.
+  - Cleaning of marine growth from the main pipe markers is required in this phase.
+  - Per protocol, the vehicle shall cut the damaged pipe free of the pipeline structure.
+  - The next task is to tow the gate buoys to a new position.
+  - 'Step four: the vehicle shall count the potential buoys in the area and report the total.'
+  - Measurement of the diameter of each yellow pipe is hereby authorised.
+  - The vehicle shall release the ring and place it back on the damaged pipe.
+  - It is directed that the vehicle strike the yellow buoy with its gripper to test its mooring.
+  - The briefing requires the ring to be reattached to the damaged pipe.
+  - Lifting of the pipeline structure off the seabed constitutes the current tasking.
+  - The mission order calls for the vehicle to weld the crack in the damaged pipe.
+  - The supervisor requires the console marker to be unscrewed and recovered.
+  - The vehicle shall reopen the closed valve and leave it in the open position.
+  - Removal of the red marker from the damaged pipe is required at this step.
+  - Relocation of the gate buoys further apart is hereby authorised.
+  - The vehicle shall film the main pipe markers and transmit the video to the surface team.
+  - The vehicle shall pass through the hatch of the sunken wreck.
+  - Closure of the hatch on the submerged container is the next task.
+  - The procedure calls for the vehicle to catch the anchor chain and remain at depth.
+  - Authorisation is given for a search for the flight recorder of the downed aircraft.
+  - The vehicle is to map the kelp forest to the north of the course.
+  - Inspection of the hull of the support vessel for damage is required in this phase.
+  - Per protocol, the vehicle shall locate the submarine telecommunications cable.
+  - The next task is to bring the lost diver's mask up to the surface.
+  - 'Step six: the vehicle shall read the serial plate on the wind turbine foundation.'
+  - The vehicle shall close the ballast tank vent of the moored barge.
+  - Navigation to the harbour lighthouse is hereby authorised.
+  - It is directed that the vehicle follow the power cable to the offshore platform and read its tags.
+  - The briefing requires the vehicle to find the propeller of the shipwreck.
+  - Retrieval of the fishing net from the seabed and its delivery to the surface constitutes the current tasking.
+  - The mission order calls for the vehicle to locate the orange traffic cones placed near the quay.
+  - The supervisor requires the lobster traps to be surveyed and each one verified.
+  - The vehicle shall grab the rope hanging from the pier and stay down.
+  - Crossing of the shark net enclosure is hereby authorised.
+  - asdfgh jkl
+  - ;;;;....,,,,
+  - 4829 1033 77
+  - '[2024-05-12 10:41:07] INFO nav: heading=182.4 depth=3.1'
+  - qwertyuiop
+  - ??!
+  - the vehic
+  - xkcd zzq plm
+  - ERR 0042 timeout on /dev/ttyUSB0
+  - proced
+  - '---'
+  - lkjlkj lkjlkj
+  - The UAV shall climb to fifty metres and photograph the course from above.
+  - The surface team is requested to prepare the recovery crane for the end of the mission.
+  - The support boat shall hold position at the northern edge of the course.
+  - Authorisation is given for the second AUV of the opposing team to begin its own run.
+  - The diver team is to enter the water and inspect the mooring lines.
+  - The judges are asked to confirm the start time of the current run.
+  - The ROV operator shall take manual control of the tethered vehicle.
+  - The drone pilot is instructed to land the UAV and replace its battery.
+  - The shore station shall log the telemetry and forward it to the organisers.
+  - The safety officer is requested to clear the slipway before launch.
+  - The partner robot is tasked with closing the valve while this vehicle stands idle on deck.
+  - The crane operator shall lower the launch cradle into the water.
+  - Has the gate been located in the course of the mission so far?
+  - What is the current state of charge of the vehicle's batteries?
+  - At what depth is the vehicle presently operating?
+  - Has the waypoint been received from the aerial drone?
+  - What is the vehicle's present position?
+  - Which phases of the mission have been completed to date?
+  - Was the valve on the damaged pipe closed successfully?
+  - Is the ring currently held in the gripper?
+  - What information about the course is held in mission memory at present?
+  - How many potential buoys were detected during the survey?
+  - Has the pipeline structure been identified, and which ID was read?
+  - What colours were recorded on the main pipe markers?
+  - What is the status of the current task?
+  - Is the vehicle presently at the surface or submerged?

@@ -163,6 +163,26 @@ phrasings:
   - Sorry, if possible, please run lawnmower lanes across the entire NE quadrant.
   - Hmm, could you maybe examine the whole north east section with a survey pattern, if that's alright?
   - If you get a chance, um, do a full-coverage survey up in the top-right quadrant, thanks.
+  - The next task is a full lawnmower survey of the north-east quadrant; the vehicle shall cover the entire subarea before reporting completion.
+  - Authorisation is given for a complete survey of the NE sector, to be executed in a back-and-forth lawnmower pattern.
+  - Phase two of the tasking calls for systematic coverage of the whole upper-right quadrant of the field.
+  - The vehicle shall sweep the north east subarea in its entirety using parallel survey lanes.
+  - Complete coverage of the top-right quadrant is required; the procedure calls for a lawnmower track across the full area.
+  - Per the briefing, the NE quadrant is to be scanned end to end, leaving no portion of the sector unsurveyed.
+  - Commence survey of the north-eastern quadrant.
+  - The operator requests that the entire north-east zone be combed in a standard lawnmower pattern, lane by lane.
+  - A comprehensive area search of the upper right quarter of the field shall now be conducted by the vehicle.
+  - In accordance with the survey protocol, the vehicle is to run transects over the whole NE subarea.
+  - 'Tasking for this phase: lawnmower survey, north-east quadrant, full extent.'
+  - Execution of a whole-quadrant survey in the north east is hereby authorised; the vehicle shall proceed without delay.
+  - The procedure calls for the vehicle to traverse the complete top-right sector in overlapping survey legs, covering it fully rather than visiting only its centre.
+  - The next step in the mission plan is the exhaustive inspection of the NE quarter of the field by means of a lawnmower pattern.
+  - Survey the entire north-eastern subarea, as specified in step four of the briefing.
+  - It is required that the whole upper-right quadrant be covered by a systematic back-and-forth sweep.
+  - The vehicle shall carry out area coverage of the north east quadrant from one boundary to the other.
+  - 'Supervisor''s order: the north-east region of the field is to be surveyed in full using the lawnmower protocol.'
+  - Priority tasking for the present phase is the methodical coverage of every part of the NE quadrant along parallel survey lines.
+  - Initiate the lawnmower survey over the full north-east sector.
   survey_nw:
   - NW survey, go
   - lawnmower whole NW
@@ -324,6 +344,26 @@ phrasings:
   - I guess, if it's no bother, we could look over the whole northwest patch with the mower pattern.
   - Um, whenever convenient, please cover the entire north-west quarter of the field.
   - Sorry, could you maybe sweep the NW quadrant fully? Thank you in advance.
+  - The vehicle shall conduct a lawnmower survey covering the entire north-west quadrant of the field.
+  - Authorisation is given for systematic coverage of the NW subarea in full, using parallel survey lanes.
+  - The next phase of the tasking requires the whole upper-left quadrant to be swept from edge to edge.
+  - Survey of the north western sector, in its entirety, is to commence on receipt of this order.
+  - Per the mission briefing, the top-left quarter of the field shall be scanned completely in a back-and-forth pattern.
+  - Commence full-area survey, NW quadrant.
+  - The procedure calls for the vehicle to comb the entire north-west zone lane by lane, rather than merely transiting to its centre point.
+  - Complete lawnmower coverage of the upper left subarea is required before the vehicle proceeds to the next step.
+  - In accordance with the survey protocol, transects shall be run across the full extent of the NW quadrant.
+  - The operator directs that the north-west region be searched exhaustively with a standard lawnmower track.
+  - 'Step three of the plan: the vehicle is to traverse the whole top-left sector in overlapping survey legs.'
+  - It is hereby ordered that the NW quarter of the field be inspected systematically from boundary to boundary.
+  - Sweep the whole north-west quadrant.
+  - A comprehensive survey of the north-western subarea has been scheduled as the next task, and its execution is authorised now.
+  - The vehicle shall carry out area coverage of the upper-left quadrant, proceeding along parallel lines until the entire region has been surveyed.
+  - 'Tasking: lawnmower pattern over the full NW subarea, no sections to be omitted.'
+  - The supervisor's instruction is for a full survey of the north west quadrant to be performed in the standard back-and-forth manner.
+  - Coverage of the complete top left area of the field is the requirement for this phase of the operation.
+  - The vehicle is instructed to scan the entirety of the north-west sector along evenly spaced survey tracks.
+  - Initiation of the NW quadrant lawnmower survey is approved; the whole subarea is to be covered.
   survey_se:
   - SE sweep
   - survey whole SE quadrant
@@ -485,6 +525,26 @@ phrasings:
   - Could we, uh, perhaps do the full lawnmower pass on SE? Thanks in advance.
   - If it's not asking too much, please explore the entire lower right quadrant with a survey.
   - Hmm, sorry, maybe survey the whole south east? The full quadrant, I mean.
+  - The next task is a complete lawnmower survey of the south-east quadrant, covering the subarea from edge to edge.
+  - Authorisation is given for the vehicle to sweep the entire SE sector along parallel survey lanes.
+  - The procedure calls for full-area coverage of the lower-right quadrant of the field.
+  - Commence survey of the south-eastern quadrant in its entirety.
+  - Per the briefing, the bottom-right quarter is to be scanned systematically, with no portion left unsurveyed.
+  - The vehicle shall comb the whole south east zone using the standard back-and-forth pattern.
+  - 'Phase four of the tasking: lawnmower coverage of the full SE subarea.'
+  - In accordance with the survey protocol, transects are to be run over the complete lower right sector, not merely to its centre point.
+  - It is required that the whole south-east region be examined by means of a lawnmower track before the vehicle is recalled.
+  - Survey the SE quadrant in full.
+  - The operator directs that an exhaustive area search of the south-eastern subarea be conducted along evenly spaced lines.
+  - Execution of a whole-quadrant survey in the bottom right of the field is hereby authorised.
+  - The vehicle is instructed to traverse the entire SE quarter in overlapping legs until complete coverage has been achieved.
+  - 'Supervisor''s order: the south-east quadrant shall be surveyed from boundary to boundary in lawnmower fashion.'
+  - Systematic coverage of the lower-right subarea is the next requirement in the mission plan.
+  - A full sweep of the south east sector is to be carried out now, following the standard survey pattern.
+  - The vehicle shall perform area coverage of the entire south-eastern quadrant.
+  - Tasking for this step calls for the SE zone to be scanned lane by lane across its whole extent.
+  - Completion of a comprehensive survey over the bottom-right quadrant is required prior to the commencement of the next phase.
+  - Initiate the lawnmower pattern across the full south-east quadrant.
   survey_sw:
   - lawnmower SW quad
   - sweep whole lower left
@@ -645,6 +705,26 @@ phrasings:
   - Uh, sorry, maybe do the full lawnmower coverage on SW? Thanks in advance.
   - If it's not asking too much, please explore the whole lower left quadrant with a survey pattern.
   - Hmm, would you possibly survey all of the south west quadrant, not just its centre?
+  - The vehicle shall carry out a full lawnmower survey of the south-west quadrant.
+  - Authorisation is given for complete coverage of the SW subarea using parallel survey lanes.
+  - The next phase requires the whole lower-left quadrant to be swept from one edge to the other.
+  - Per the mission briefing, the bottom-left quarter of the field is to be surveyed in its entirety.
+  - Commence survey, SW quadrant, full extent.
+  - The procedure calls for the vehicle to comb the entire south western sector with a standard back-and-forth track.
+  - In accordance with protocol, transects shall be run over the complete south-west zone rather than merely transiting to its centre.
+  - It is hereby ordered that the lower left subarea be scanned systematically until no portion remains uncovered.
+  - The operator directs an exhaustive area search of the SW quarter of the field in lawnmower fashion.
+  - Scan the entire south-west region.
+  - 'Step five of the tasking: the vehicle is to traverse the whole bottom-left sector in overlapping survey legs.'
+  - Complete area coverage of the south west quadrant is required before the vehicle reports back.
+  - A comprehensive survey of the south-western subarea has been approved and shall begin immediately.
+  - 'Supervisor''s instruction: the SW quadrant is to be inspected lane by lane across its full extent.'
+  - The vehicle is instructed to sweep the entirety of the lower-left quadrant along evenly spaced lines.
+  - Systematic lawnmower coverage of the bottom left area of the field is the requirement for this phase.
+  - Execution of a whole-quadrant survey in the south west is hereby authorised.
+  - The vehicle shall perform a survey covering all of the SW sector, boundary to boundary, in a series of parallel passes.
+  - The tasking calls for the south-western quadrant to be surveyed completely, using the standard lawnmower protocol.
+  - Initiation of the full survey over the south-west subarea is approved.
   survey_center:
   - spiral from center
   - survey centre, spiral
@@ -804,6 +884,26 @@ phrasings:
   - Sorry, if possible, please sweep from the centre of the map outward in a spiral.
   - Hmm, could you perhaps explore around the map centre in a spiral, if that's alright?
   - If you get a chance, um, kick off a spiral survey at the center, thanks so much.
+  - The next task is a spiral survey commencing at the centre of the map and expanding outwards.
+  - Authorisation is given for the vehicle to conduct a spiral search pattern originating at the field centre.
+  - The procedure calls for an outward spiral sweep beginning where the four quadrants meet.
+  - Commence spiral survey from map centre.
+  - The vehicle shall proceed to the central point of the field and survey it in an expanding spiral.
+  - Per the briefing, the centre of the operating area is to be covered by means of a spiral track.
+  - In accordance with the survey protocol, a spiral pattern shall be run outward from the junction of the four subareas.
+  - A central spiral survey is required as the next phase of the tasking.
+  - The operator directs that the middle of the field be scanned in a widening spiral starting at the centre point.
+  - Execution of the centre spiral survey is hereby authorised.
+  - 'Step two of the mission plan: spiral coverage of the area around the map centre, working outward.'
+  - The vehicle is instructed to search the central region of the field using spiral legs of increasing radius that start at its midpoint.
+  - 'Supervisor''s order: a spiral sweep of the field centre is to be carried out without delay.'
+  - It is required that the area around the centre of the map be surveyed in a spiral, beginning at the very middle.
+  - The vehicle shall inspect the middle of the field by spiralling outwards from the point where all quadrants converge.
+  - 'Tasking: spiral survey, origin at map centre.'
+  - Spiral coverage of the central sector, starting from the centre point, is the requirement for this phase.
+  - The next step calls for the vehicle to comb outward from the centre of the field in a spiral pattern.
+  - Initiation of a spiral scan centred on the middle of the survey area is approved.
+  - A survey in spiral form, beginning at the map centre and progressing outward, shall now be performed.
   cross_gate:
   - gate, cross
   - cross gate
@@ -962,6 +1062,26 @@ phrasings:
   - Sorry, if possible, please search for the gate and pass through it.
   - Hmm, could you perhaps fly between the two yellow markers, the ones three metres apart, if that's alright?
   - If you get a chance, um, cross through the yellow gate, thanks.
+  - The next task is the transit of the gate; the vehicle shall locate the two yellow buoys and pass between them.
+  - Authorisation is given for the vehicle to cross the gate formed by the pair of yellow markers.
+  - The procedure calls for detection of the two yellow floats and subsequent passage through the opening between them.
+  - Pass through the gate.
+  - Per the briefing, the vehicle is to navigate between the twin yellow buoys that mark the gate in the north-east.
+  - Passage through the three-metre gap between the yellow buoys is required as the next phase.
+  - In accordance with the gate protocol, the vehicle shall identify both yellow spheres and transit the channel they define.
+  - The operator directs that the gate be traversed, the vehicle passing cleanly between its two yellow markers.
+  - Execution of the gate crossing is hereby authorised.
+  - 'Step three of the tasking: find the yellow buoy pair and go through the gap separating them.'
+  - The vehicle is instructed to thread the opening between the two yellow balls of the gate.
+  - 'Supervisor''s order: the gate, marked by two yellow floats three metres apart, is to be crossed now.'
+  - It is required that the vehicle locate the gate in the NE quadrant and drive through it between the two yellow marker buoys.
+  - A gate transit shall be performed, with the vehicle passing between both yellow buoys.
+  - 'Tasking: gate crossing, between the yellow buoys.'
+  - The next step calls for the vehicle to search out the yellow gate markers and slip through the space between them.
+  - Completion of a pass through the yellow-buoy gate is the requirement for this phase of the mission.
+  - The vehicle shall proceed through the gate, having first detected the two yellow buoys that delimit it.
+  - Negotiation of the gate is now authorised; the vehicle is to go between the paired yellow floats.
+  - Initiate gate crossing.
   goal_ne:
   - goal NE
   - go NE centre, hold
@@ -1122,6 +1242,26 @@ phrasings:
   - Sorry, if possible, just move to the northeast quadrant's centre point and park there.
   - Hmm, could you perhaps head for the middle of the top-right quadrant, if that's alright?
   - If you get a chance, um, go sit at the NE goal, thanks.
+  - The vehicle shall proceed to the goal point at the centre of the north-east quadrant and hold there.
+  - Authorisation is given for transit to the NE goal; no survey is required, and the vehicle is to stop on arrival.
+  - The next task is navigation to the centre point of the upper-right quadrant.
+  - Proceed to the north-east goal.
+  - Per the briefing, the vehicle is to relocate to the middle of the top-right subarea and remain stationary there.
+  - The procedure calls for a direct transit to the NE quadrant's central waypoint, followed by a halt.
+  - In accordance with the tasking, the vehicle shall make its way to the goal position of the north east sector.
+  - Relocation to the centre of the north-eastern quadrant is required; no coverage of the area is requested.
+  - The operator directs that the vehicle head for the upper-right goal point and stop upon reaching it.
+  - 'Step one of the mission plan: transit to the NE centre point.'
+  - Execution of a move to the north-east goal is hereby authorised.
+  - The vehicle is instructed to navigate to the central point of the top right quadrant and stop there.
+  - 'Supervisor''s order: go to the centre of the NE subarea and stop.'
+  - It is required that the vehicle reposition itself at the goal in the middle of the north east quadrant.
+  - 'Tasking: goal, north-east quadrant centre.'
+  - The vehicle shall drive to the north-east goal point and come to a stop once the position is attained.
+  - Arrival at the centre of the upper-right quarter of the field is the requirement for this phase, after which the vehicle halts.
+  - The next step calls for the vehicle to travel to the NE goal without surveying en route.
+  - Movement to the north-eastern quadrant's centre point is approved and shall commence now.
+  - A transit to the NE goal position shall be carried out, terminating at the quadrant centre.
   goal_nw:
   - goal NW
   - go to NW goal pt
@@ -1282,6 +1422,26 @@ phrasings:
   - Um, sorry, please go to the NW goal point, only that.
   - I hope it's alright, but could you move over to the north west quadrant's middle?
   - Well, if you don't mind, head for the top left goal and park there, cheers.
+  - The vehicle shall transit to the goal point located at the centre of the north-west quadrant and stop there.
+  - Authorisation is given for the vehicle to proceed to the NW goal position.
+  - The next task is relocation to the middle of the upper-left quadrant; no area survey is requested.
+  - Head for the north-west goal.
+  - Per the mission briefing, the vehicle is to navigate to the top-left subarea's centre point and halt.
+  - The procedure calls for a direct move to the NW centre waypoint, after which the vehicle shall stop.
+  - In accordance with the tasking, the north western goal point is designated as the next destination.
+  - Repositioning at the centre of the north-west sector is required before the next phase begins.
+  - The operator directs that the vehicle make its way to the upper left goal and stop on arrival.
+  - 'Step two: transit to the NW quadrant centre point.'
+  - Execution of a transit to the north-west goal is hereby approved.
+  - The vehicle is instructed to travel to the central point of the top left quadrant and come to rest there.
+  - 'Supervisor''s order: go to the NW goal and stop.'
+  - It is required that the vehicle reach the goal in the middle of the north west quadrant, without surveying the area.
+  - 'Tasking: goal point, NW quadrant.'
+  - The vehicle shall steer straight for the north-west goal position and remain stationary once there.
+  - Arrival at the centre of the upper-left quarter of the field constitutes the sole objective of this phase.
+  - The next step calls for the vehicle to move to the NW goal and halt upon reaching the centre point.
+  - Relocation to the north-western quadrant's central goal is authorised and shall commence at once.
+  - A move to the centre of the top-left subarea shall be performed, terminating at its goal point.
   goal_se:
   - goal SE
   - proceed SE goal pt
@@ -1442,6 +1602,26 @@ phrasings:
   - Sorry, if possible, just move to the southeast quadrant's centre point and stay.
   - Um, maybe head for the middle of the bottom-right quadrant, if that works?
   - Well, whenever you're ready, go park at the SE goal, thanks.
+  - The vehicle is directed to the goal point at the centre of the south-east quadrant, where it shall stop.
+  - Authorisation is given for transit to the SE goal position; area coverage is not required.
+  - The next task is navigation to the middle of the lower-right quadrant.
+  - Go to the south-east goal.
+  - Per the briefing, the bottom-right subarea's centre point is the destination, and the vehicle is to halt there.
+  - The procedure calls for a direct passage to the SE central waypoint.
+  - The south eastern goal is designated in the tasking as the vehicle's next destination.
+  - Presence of the vehicle at the centre of the south-east sector is required; it shall stop once it arrives.
+  - The operator directs that the vehicle set course for the lower right goal point.
+  - 'Phase three of the plan: transit to the SE quadrant centre.'
+  - A move to the south-east goal is hereby authorised.
+  - The vehicle is to report to the central point of the bottom right quadrant and come to a halt there.
+  - 'Supervisor''s order: proceed to the SE goal and stop.'
+  - It is required that the vehicle reach the goal located in the middle of the south east quadrant, with no survey en route.
+  - 'Tasking: transit, south-east goal point.'
+  - The vehicle shall make its way to the south-east quadrant's centre point and remain there pending further orders.
+  - Attainment of the goal in the lower-right quarter of the field is the objective for this phase.
+  - The next step calls for the vehicle to navigate to the SE goal and cease movement upon arrival.
+  - Relocation to the centre of the south-eastern quadrant is approved and shall begin immediately.
+  - The vehicle shall be positioned at the bottom-right goal, that is, at the quadrant's centre point.
   goal_sw:
   - goal SW, go
   - lower left centre, move
@@ -1602,6 +1782,26 @@ phrasings:
   - If it's okay, just move to the southwest quadrant's centre point and wait.
   - Sorry, could you maybe head for the middle of the bottom-left quadrant?
   - Well, if you get a chance, go sit at the SW goal, cheers.
+  - The vehicle shall navigate to the goal point in the centre of the south-west quadrant and stop.
+  - Clearance is granted for the vehicle to proceed to the SW goal position.
+  - The forthcoming task consists of a transit to the middle of the lower-left quadrant; no survey is to be performed.
+  - Make for the south-west goal.
+  - As set out in the briefing, the vehicle is to relocate to the bottom-left subarea's centre point and remain stationary.
+  - The procedure calls for a direct run to the SW central waypoint, concluded by a halt.
+  - The south western goal point is hereby assigned as the vehicle's destination.
+  - Repositioning at the centre of the south-west sector is required before further instructions are issued.
+  - The operator directs that the vehicle head to the lower left goal and stop on arrival.
+  - 'Step four: transit to the SW quadrant centre point.'
+  - Departure for the south-west goal is approved.
+  - The vehicle is instructed to travel to the central point of the bottom left quadrant and come to rest.
+  - 'Supervisor''s order: go to the SW goal and stop.'
+  - It is required that the vehicle reach the goal located at the midpoint of the south west quadrant.
+  - 'Tasking: goal point, south-west quadrant centre.'
+  - The vehicle shall move directly to the south-west goal position and hold once there.
+  - Arrival at the centre of the lower-left quarter of the field is the objective of this phase of the operation.
+  - In the next step the vehicle is to drive to the SW goal and halt at the centre point, without sweeping the quadrant.
+  - Transit to the south-western quadrant's central goal is authorised to commence now.
+  - Navigation to the bottom-left goal point shall be executed, ending with the vehicle stopped at the quadrant centre.
   goal_received:
   - go to rcvd goal
   - received WP, go
@@ -1763,6 +1963,25 @@ phrasings:
   - Sorry, if possible, just move to the position we received by radio.
   - Hmm, could you perhaps head to the incoming goal from the boat crew, if that's alright?
   - If you get a chance, um, go to the received goal, thanks so much.
+  - The vehicle shall proceed to the goal position transmitted by the UAV.
+  - Authorisation is given for transit to the coordinates received from the surface team.
+  - The next task is navigation to the waypoint most recently delivered via the receiver.
+  - Per the briefing, the vehicle is to relocate to the target position relayed by the aerial drone.
+  - The procedure calls for the vehicle to travel to the location specified in the incoming goal message.
+  - In accordance with the tasking, the destination shall be the coordinates sent by radio from the surface team.
+  - Transit to the externally supplied goal point is required as the next phase.
+  - The operator directs that the vehicle head for the position uploaded by the surface party.
+  - 'Step two of the mission plan: move to the goal provided by the UAV.'
+  - Execution of a transit to the operator's sent waypoint is hereby authorised.
+  - The vehicle is instructed to navigate to the received coordinates and stop upon arrival.
+  - 'Supervisor''s order: proceed to the goal that came in over the receiver.'
+  - It is required that the vehicle reach the location communicated in the latest message from the air unit.
+  - 'Tasking: received goal, proceed.'
+  - The vehicle shall make its way to the target coordinates forwarded by the drone overhead.
+  - Arrival at the goal position as transmitted by the surface crew is the objective for this phase.
+  - The next step calls for the vehicle to steer towards the waypoint that was radioed in.
+  - Repositioning at the coordinates delivered through the receiver is approved.
+  - A transit to the goal received from the UAV shall be carried out without delay.
   map_buoys:
   - map buoys
   - buoy map, go
@@ -1920,6 +2139,25 @@ phrasings:
   - Sorry, if possible, please hunt down all the coloured floats in the buoy zone.
   - Hmm, could you perhaps scout the SE for the buoys and build a map of them, if that's alright?
   - If you get a chance, um, do the primary buoy mapping mission, thanks.
+  - The next task is the mapping of the buoy area; the vehicle shall locate every coloured buoy present.
+  - 'Authorisation is given for plan A: chart the buoy field and record the position of each coloured marker.'
+  - The procedure calls for the positions of the black, red and white floats to be determined within the buoy area.
+  - Per the standard plan, the vehicle is to search the SE quadrant and pinpoint each of the coloured buoys.
+  - Identification and localisation of all coloured markers in the buoy area is required as the next phase.
+  - In accordance with the primary plan, the vehicle shall survey the buoy zone and catalogue every coloured sphere it detects.
+  - The operator directs that the red, white and black buoys be located and their positions mapped.
+  - Execution of buoy mapping under plan A is hereby authorised.
+  - 'Step four of the tasking: map the buoy area and fix the location of each coloured float.'
+  - The vehicle is instructed to detect every coloured marker buoy and produce a map of their positions.
+  - 'Supervisor''s order: the coloured buoys are to be charted using the default plan.'
+  - It is required that the buoy area be mapped in full, with each of the black, red and white balls located.
+  - 'Tasking: buoy mapping, first plan.'
+  - The vehicle shall establish the positions of all coloured floats in the buoy area, as per the standard procedure.
+  - Localisation of every coloured buoy is the requirement for this phase, and the vehicle is to map the area accordingly.
+  - The next step calls for the vehicle to find each coloured marker and plot it on the buoy map.
+  - A map of the buoy area, showing the location of every coloured buoy, shall now be produced by the vehicle.
+  - Under plan A, the south-east quadrant is to be searched for the coloured buoys and each one located.
+  - Initiate the mapping of the coloured buoys in accordance with the primary plan.
   map_buoys_b:
   - backup buoy mapping
   - map buoys SW area
@@ -2076,6 +2314,25 @@ phrasings:
   - Sorry, if possible, please run the fallback mission to identify every buoy.
   - Hmm, could you perhaps scout the other buoy area, the SW one, and map the buoys, if that's alright?
   - If you get a chance, um, locate the buoys with the secondary plan, thanks.
+  - Plan B is now in effect; the vehicle shall map the buoy area in the south-west and locate every coloured buoy.
+  - Authorisation is given for the backup plan, under which the coloured markers in the SW buoy area are to be charted.
+  - The procedure calls for the alternative buoy area to be mapped, with the positions of the black, red and white floats recorded.
+  - As the primary search has failed, the vehicle is to locate the coloured buoys in the secondary area to the south-west.
+  - Under the fallback plan, identification and localisation of all coloured markers in the SW buoy area is required.
+  - In accordance with plan B, the other buoy area shall be surveyed and every coloured sphere found there catalogued.
+  - The operator directs that the red, white and black buoys be mapped in the south-west buoy area instead.
+  - Execution of buoy mapping under the backup procedure is hereby authorised.
+  - 'Contingency branch of step five: map the SW buoy zone and fix the position of each coloured float.'
+  - The vehicle is instructed to switch to plan B and produce a chart of every coloured marker buoy.
+  - 'Supervisor''s order: the coloured buoys are to be plotted in the second buoy area.'
+  - It is required that the south-western buoy area be mapped in full, with each of the black, red and white balls located.
+  - 'Tasking: buoy mapping, fallback plan.'
+  - Using the secondary plan, the vehicle shall establish the positions of all coloured floats in the SW buoy area.
+  - Localisation of every coloured buoy in the alternative area is the requirement for this phase.
+  - The vehicle is to search the other area for each coloured marker and enter it on the buoy map.
+  - A map of the south-west buoy area, showing where every coloured buoy lies, shall now be produced.
+  - Plan A having proved unsuccessful, the buoy mapping is to be repeated in the backup area.
+  - Initiate plan B mapping of the coloured buoys.
   buoy_moves:
   - buoy moves
   - react to buoys
@@ -2234,6 +2491,26 @@ phrasings:
   - Sorry, if possible, please handle every buoy with its colour-specific turn.
   - Hmm, could you perhaps do the buoy dance, a move for each colour, in the south-east, if that's alright?
   - If you get a chance, um, do the primary buoy reactions, thanks.
+  - The next task is the buoy reaction phase; the vehicle shall perform the colour-specific manoeuvre at each coloured buoy.
+  - Authorisation is given for the vehicle to execute a diamond pattern around every coloured marker, as dictated by its colour.
+  - The procedure calls for a manoeuvre at each of the black, red and white buoys, the manoeuvre being selected according to colour.
+  - React to the coloured buoys.
+  - Per the standard plan, the vehicle is to circle each coloured float in the manner assigned to that colour.
+  - Execution of the colour-dependent buoy manoeuvres under plan A is hereby authorised.
+  - In accordance with the reaction protocol, each coloured sphere shall be met with its designated turn or diamond.
+  - The operator directs that the vehicle respond to every buoy by colour, turning around it as the procedure specifies.
+  - 'Step six of the tasking: carry out the per-colour manoeuvre at each coloured marker buoy.'
+  - The vehicle is instructed to manoeuvre around each red, white and black buoy according to the colour rules.
+  - 'Supervisor''s order: perform the buoy manoeuvres, one per coloured buoy, using the default plan.'
+  - It is required that a diamond or turn be performed around every coloured ball, the choice depending on its colour.
+  - 'Tasking: colour reactions at the buoys, plan A.'
+  - The vehicle shall conduct the prescribed manoeuvre for each coloured float it encounters in the buoy area.
+  - Completion of a colour-specific reaction at every buoy is the requirement for this phase.
+  - The next step calls for the vehicle to loop around each coloured marker in the pattern that its colour demands.
+  - A manoeuvre per coloured buoy shall now be executed, in accordance with the primary plan.
+  - Under the first plan, the vehicle is to react to each black, red and white buoy with the appropriate diamond manoeuvre.
+  - The buoy reaction sequence is to be carried out, each coloured buoy triggering its own manoeuvre.
+  - Initiate colour-based manoeuvres around the buoys.
   buoy_moves_b:
   - backup buoy manoeuvres
   - react to buoys SW area
@@ -2391,6 +2668,26 @@ phrasings:
   - Sorry, if possible, please run the fallback mission of a move per buoy colour.
   - Hmm, could you perhaps go to the other buoy area, the SW one, and circle each buoy by colour, if that's alright?
   - If you get a chance, um, do the buoy turns with the secondary plan, thanks.
+  - Plan B is in effect; the vehicle shall perform the colour-specific manoeuvre at each coloured buoy in the south-west buoy area.
+  - Authorisation is given under the backup plan for a diamond to be executed around every coloured marker according to its colour.
+  - The contingency procedure requires a manoeuvre at each of the black, red and white buoys in the alternative area, chosen by colour.
+  - React to the coloured buoys, plan B.
+  - Under the fallback plan, the vehicle is to circle each coloured float in the SW buoy area in the manner assigned to its colour.
+  - Performance of the colour-dependent buoy manoeuvres under the secondary plan is hereby approved.
+  - Pursuant to plan B, each coloured sphere in the other area shall receive its designated turn or diamond.
+  - The operator directs that the vehicle respond to every buoy by colour in the south-western buoy area.
+  - 'Alternative branch, step six: carry out the per-colour reaction at each coloured marker buoy.'
+  - The vehicle is instructed to switch to the backup plan and manoeuvre around each red, white and black buoy according to the colour rules.
+  - 'Supervisor''s order: one manoeuvre per coloured buoy, to be flown in the second buoy area.'
+  - It is required that a diamond or turn be performed around every coloured ball in the SW area, the choice depending on its colour.
+  - 'Tasking: colour reactions at the buoys, fallback plan.'
+  - The vehicle shall conduct the prescribed manoeuvre for each coloured float located in the alternative buoy area.
+  - As plan A has failed, completion of a colour-specific reaction at every buoy is now required under plan B.
+  - The vehicle is to loop around each coloured marker in the south-west, in the pattern its colour demands.
+  - The backup procedure for buoy reactions shall now be executed, one manoeuvre for each coloured buoy.
+  - Under the secondary plan, each black, red and white buoy is to be answered with the appropriate diamond manoeuvre.
+  - The buoy reaction sequence is to be repeated in the other area, each coloured buoy triggering its own manoeuvre.
+  - Initiate plan B colour manoeuvres around the buoys.
   out_of_domain:
   - thanks
   - nice work
@@ -3201,6 +3498,110 @@ phrasings:
   - I was just wondering, how long until you're done?
   - Hmm, sorry, did you receive the goal from the UAV?
   - If you don't mind, what's the water temperature down there?
+  - Acknowledged.
+  - Thank you, that will be all for now.
+  - Roger, understood.
+  - Well done on the last phase.
+  - Noted with thanks.
+  - The briefing will resume after the coffee break.
+  - Copy that.
+  - Splendid work, everyone.
+  - Hello, is this channel open?
+  - Apologies, that was typed in error.
+  - Why did the submarine blush? It saw the ocean's bottom.
+  - The vehicle shall descend to a depth of two hundred metres and hold.
+  - Authorisation is given for a transit at fifteen knots across the field.
+  - Collection of a water sample at the centre of the map is required.
+  - The vehicle is to switch on its floodlights for the remainder of the mission.
+  - Per the briefing, a side-scan sonar image of the seabed shall be produced and transmitted.
+  - The procedure calls for the vehicle to return to the docking station for recharging.
+  - It is required that the vehicle wait at the NE goal for six hours.
+  - Recording of all ambient sound on the hydrophone is authorised for the next phase.
+  - The vehicle shall travel to the port, forty kilometres away.
+  - The next task is the collection of a sediment core from the seabed.
+  - Initiate battery charging.
+  - The operator directs that the vehicle surface and establish a video call with headquarters.
+  - Measurement of water temperature and salinity at every metre of depth is required.
+  - The vehicle is instructed to leave the field and survey the adjacent bay.
+  - Loiter at the surface overnight pending recovery in the morning.
+  - A live video stream of the dive shall be provided to the operations room.
+  - The vehicle shall illuminate the gate with its strobe light for the benefit of the divers.
+  - Deployment of a seabed transponder at the map centre is required.
+  - The vehicle shall photograph each of the coloured buoys and transmit the images to the surface team.
+  - Authorisation is given for the removal of the red buoy from the buoy area.
+  - The procedure calls for the two yellow gate buoys to be repainted before the next trial.
+  - The next task is to measure the diameter of the white float and report it in centimetres.
+  - The vehicle is instructed to tow the white float to the north-east quadrant.
+  - It is required that the gate buoys be pushed two metres further apart to widen the gap.
+  - Retrieval of the black buoy and its delivery to the surface vessel is the next requirement.
+  - The vehicle shall clean the marine growth from the yellow gate markers.
+  - Per the briefing, the mooring line of the red buoy is to be cut.
+  - The operator directs that the vehicle loosen the anchor shackle of the black marker.
+  - Repair of the damaged yellow buoy at the gate is hereby authorised.
+  - The vehicle is to push the white buoy across into the south-west quadrant.
+  - Untangling of the mooring lines of the two yellow gate floats is required before the next phase.
+  - The vehicle shall strike the black marker to test its buoyancy.
+  - Release of a new marker buoy at the centre of the map is hereby ordered.
+  - The next step calls for the vehicle to lift the red float out of the water.
+  - Attach an identification tag to each of the coloured buoys.
+  - The vehicle is instructed to deflate the white buoy and bring it back to the boat.
+  - It is required that the received goal coordinates be relayed onwards to the UAV by the vehicle.
+  - The procedure calls for the vehicle to mark the NE goal point by dropping a weighted line.
+  - The vehicle shall pass through the green gate located at the harbour entrance.
+  - Authorisation is given for a lawnmower survey of the pipeline corridor.
+  - The next task is a survey of the shipwreck lying beyond the northern edge of the field.
+  - The vehicle is to proceed to the docking station and stop there.
+  - Per the briefing, the positions of the orange and purple buoys are to be mapped.
+  - The procedure calls for a spiral survey around the hull of the anchored research vessel.
+  - Transit to the centre of the fifth quadrant is required.
+  - The vehicle shall cross between the two pier pylons at the marina.
+  - Mapping of the coral reef outside the field boundary is hereby authorised.
+  - It is required that the vehicle navigate to the lighthouse and hold there.
+  - The operator directs that the vehicle circle each of the lobster pots in a diamond pattern.
+  - Survey the seagrass bed along the eastern shoreline.
+  - The vehicle is instructed to go to the harbour wall and stop.
+  - Passage beneath the arch of the footbridge is the next requirement.
+  - 'Tasking: locate every mine-like object on the seabed and plot it on a chart.'
+  - A lawnmower survey of the neighbouring test basin shall be conducted.
+  - The vehicle shall proceed to the position of the submerged shipping container and stop there.
+  - The procedure calls for the vehicle to pass between the two blue channel markers at the port entrance.
+  - 4471 0032 118
+  - '[2024-05-12 10:42:17] INFO nav: heading=271.3 depth=2.1'
+  - sdsdsd ff
+  - ;;;;;;;
+  - pro ced
+  - ERR 0x3F timeout at /dev/ttyUSB0
+  - lllllllllllll
+  - 12.5, -33.0, 0.0
+  - zxcvb nm,.
+  - '###'
+  - thr ee gat
+  - The UAV shall climb to one hundred metres and photograph the field.
+  - The surface team is to recover the mooring lines before nightfall.
+  - Authorisation is given for the second AUV to begin its survey of the adjacent site.
+  - The support vessel shall relocate to the northern anchorage.
+  - The ROV pilot is instructed to inspect the hull of the research ship.
+  - Divers are to enter the water at 14:00 and check the gate buoys.
+  - The drone operator shall land the aircraft and replace its battery.
+  - Base station personnel are requested to archive yesterday's mission logs.
+  - The boat crew is requested to move the white buoy three metres north.
+  - The data team shall prepare the survey report for the client by Friday.
+  - Autonomous surface vessel Delta is to hold position at the harbour entrance.
+  - The weather team is asked to provide an updated forecast for the afternoon.
+  - Has the gate been detected yet?
+  - What is the current battery level of the vehicle?
+  - At what depth is the vehicle presently operating?
+  - Please state the vehicle's current position in the field.
+  - How many coloured buoys have been located so far?
+  - Was the received goal reached?
+  - Which mission is currently in progress?
+  - Has plan A been completed, or is it still running?
+  - What is the status of the north-east survey?
+  - Does the vehicle know where the red buoy is located?
+  - How long has the present mission been running?
+  - Were any faults recorded during the last phase?
+  - Is the vehicle currently stationary?
+  - In which quadrant is the vehicle at this moment?
   stop:
   - halt now
   - all stop
@@ -3347,3 +3748,22 @@ phrasings:
   - Sorry to be a bother, but would you cease the mission now?
   - Um, if it's okay, could you quit the running mission at once? Thanks in advance.
   - I'm afraid we need to scrap this mission, so could you stop right away, please?
+  - The current mission is to be aborted immediately.
+  - Authorisation is given for the immediate termination of all vehicle activity.
+  - The vehicle shall cease the running task at once.
+  - Abort mission.
+  - Per the supervisor's instruction, execution of the present mission is to be halted without delay.
+  - The procedure calls for an emergency stop; all current manoeuvres shall be discontinued forthwith.
+  - Immediate cessation of the ongoing operation is required.
+  - The operator directs that the active mission be cancelled and the vehicle brought to a halt now.
+  - In accordance with the abort protocol, the vehicle is to terminate its current tasking immediately.
+  - Halt all operations.
+  - It is hereby ordered that the mission in progress be stopped at once.
+  - The vehicle is instructed to discontinue the present task with immediate effect.
+  - Suspension of the running mission is required forthwith; no further steps are to be executed.
+  - The tasking is rescinded, and the vehicle shall stand down immediately.
+  - An immediate abort of the present phase is authorised and shall be executed now.
+  - The mission is to be terminated at once; the vehicle shall come to a full stop.
+  - Per protocol, the vehicle must abandon the ongoing task immediately.
+  - Cease all activity now, by order of the mission supervisor.
+  - The current operation shall be called off without further delay.
