@@ -212,7 +212,7 @@ data:
 # (docs/training.md). About 15 minutes on 2 cores.
 model:
   training:
-    epochs: 8
+    epochs: 7
     frozen_encoder_epochs: 5
     group_by_length: true
   # RAMI's requests differ in meaning, which the pooled sentence embedding catches; the decoder reads
