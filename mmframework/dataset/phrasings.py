@@ -108,9 +108,11 @@ def build_phrasings(spec: VehicleSpec, *, embed: Embed | None = None) -> Phrasin
     Raises:
         DatasetError: no sources, an unreadable file, or a held-out set that cannot be read.
     """
+    every = writer_sources(spec)  # raises without a recipe
     recipe = spec.data.phrasings
-    sources = writer_sources(spec)
-    assert recipe is not None  # writer_sources raised otherwise
+    assert recipe is not None
+    wanted = set(spec.dataset.requests if recipe.requests is None else recipe.requests)
+    sources = [s for s in every if s.request in wanted]
     own = {command_key(t) for g in spec.dataset.requests.values() for t in g.train}
     tests = [t for g in spec.dataset.requests.values() for t in g.test]
     held_out = [*tests, *held_out_commands(spec)]
@@ -143,7 +145,7 @@ def build_phrasings(spec: VehicleSpec, *, embed: Embed | None = None) -> Phrasin
             kept.setdefault(source.request, []).append(command)
         else:
             dropped.append(Dropped(source.label, command, f"near the held-out command {closest!r}"))
-    order = list(spec.dataset.requests)
+    order = [g for g in spec.dataset.requests if recipe.requests is None or g in recipe.requests]
     return Phrasings({g: tuple(kept[g]) for g in order if g in kept}, tuple(dropped))
 
 

@@ -617,6 +617,11 @@ class PhrasingSourcesSpec(StrictModel):
     out_of_domain: str = Field(
         "out_of_domain", description="The request group the `ood/` files ask for (its plan is the skip tag)."
     )
+    requests: list[str] | None = Field(
+        None,
+        description="The request groups whose writers' phrasings are kept (e.g. only the refusals, "
+        "[out_of_domain]); null keeps every group's.",
+    )
     near_duplicate: float = Field(
         0.95,
         gt=0,

@@ -180,6 +180,12 @@ def _check_phrasings(spec: VehicleSpec) -> None:
             f"unknown request group {recipe.out_of_domain!r} (known: {_known(groups)})",
             field="data.phrasings.out_of_domain",
         )
+    kept = recipe.requests if recipe is not None and recipe.requests is not None else []
+    for i, name in enumerate(kept):
+        if name not in spec.dataset.requests:
+            raise SpecError(
+                f"unknown request group {name!r} (known: {_known(groups)})", field=f"data.phrasings.requests.{i}"
+            )
     noise = spec.dataset.augmentation
     if noise is None or not spec.keyword_filters.enabled:
         return

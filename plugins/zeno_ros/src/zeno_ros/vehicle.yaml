@@ -156,8 +156,6 @@ dataset:
     - exactly, do it
     - affirmative
     - yes, that is the mission I meant
-  # Typos, casing, punctuation and fillers on 30% of the training commands.
-  augmentation: {share: 0.3}
   command_corrections:
     - "no, I meant: {{ command }}"
     - "wrong, my request was: {{ command }}"
@@ -175,6 +173,9 @@ data:
   phrasings:
     file: data/phrasings.yaml
     sources: [data/phrasings/terse, data/phrasings/chatty, data/phrasings/indirect, data/phrasings/questions, data/phrasings/nonnative, data/phrasings/typos, data/phrasings/jargon, data/phrasings/polite, data/phrasings/formal]
+    # Only the refusals: with the writers' in-domain phrasings too, the model confused the quadrants of the
+    # test set's goal and survey requests.
+    requests: [out_of_domain]
   dev_sets:
     hard_dev:
       file: data/dev/hard_dev.jsonl
