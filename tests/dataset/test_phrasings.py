@@ -113,3 +113,23 @@ def test_unknown_groups_and_bad_sources_are_one_line_errors(tmp_path: Path) -> N
     path.write_text(SPEC)
     with pytest.raises(SpecError, match=r"dataset\.phrasings\.og: unknown request group 'og'"):
         load_spec(path)
+
+
+def test_a_recipe_may_keep_only_some_groups_phrasings(tmp_path: Path) -> None:
+    path = _vehicle(tmp_path)
+    path.write_text(
+        SPEC.replace(
+            "    sources: [writers/terse, writers/chatty]\n",
+            "    sources: [writers/terse, writers/chatty]\n    requests: [out_of_domain]\n",
+        )
+    )
+    built = build_phrasings(load_spec(path))
+    assert built.kept == {"out_of_domain": ("lol",)}
+    path.write_text(
+        SPEC.replace(
+            "    sources: [writers/terse, writers/chatty]\n",
+            "    sources: [writers/terse, writers/chatty]\n    requests: [og]\n",
+        )
+    )
+    with pytest.raises(SpecError, match=r"data\.phrasings\.requests\.0: unknown request group 'og'"):
+        load_spec(path)

@@ -213,7 +213,7 @@ data:
 model:
   training:
     epochs: 7
-    frozen_encoder_epochs: 5
+    frozen_encoder_epochs: 4
     group_by_length: true
   # RAMI's requests differ in meaning, which the pooled sentence embedding catches; the decoder reads
   # the command only through the summary and request slots (docs/training.md).
