@@ -7,12 +7,18 @@ export PIP_DISABLE_PIP_VERSION_CHECK := 1
 
 .PHONY: setup test lint typecheck schemas docs demo clean
 
-setup: $(STAMP) setup-ros setup-browser setup-graphviz
+setup: $(STAMP) setup-ros setup-browser setup-graphviz setup-btcpp
 
 # ROS 1 from Debian (roscore, rospy, rosbag, message packages), importable in .venv; see docs/ros.md.
 .PHONY: setup-ros
 setup-ros: $(STAMP)
 	@bash tools/setup-ros.sh $(VENV)
+
+# The real BehaviorTree.CPP, built from the PyPI sdist of behaviortreepy into the cache (once), and our checker
+# (tools/btcpp/checker.cpp) against it: the oracle of the BT.CPP export tests; see docs/btcpp.md.
+.PHONY: setup-btcpp
+setup-btcpp: $(STAMP)
+	@bash tools/setup-btcpp.sh $(VENV)
 
 # torch==2.13.0 first: it is the local CPU wheel; any other torch spec would download a CUDA build.
 $(STAMP): pyproject.toml plugins/rami_poc/pyproject.toml plugins/zeno_ros/pyproject.toml

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import threading
 from pathlib import Path
 from typing import Any
@@ -11,6 +12,7 @@ from pydantic import ValidationError
 
 from mmframework.errors import SpecError
 
+from .btcpp import import_btcpp_trees
 from .data_files import SourceMap, merge_dataset_files
 from .models import VehicleSpec
 from .positions import node_lines
@@ -156,9 +158,12 @@ def read_sources(path: Path) -> SourceMap:
         data, lines = read_yaml(path)
         if not isinstance(data, dict):
             return SourceMap(where, lines)
-        return merge_dataset_files(data, path, where, lines)[1]
+        merged, sources = merge_dataset_files(data, path, where, lines)
     except SpecError:
         return SourceMap(where, {})
+    with contextlib.suppress(SpecError):  # the positions recorded before the problem are kept
+        import_btcpp_trees(merged, path, sources)
+    return sources
 
 
 def one_file_data(path: Path) -> dict[str, Any]:
@@ -187,6 +192,7 @@ def _load_spec(path: Path) -> tuple[VehicleSpec, list[Path]]:
     if not isinstance(data, dict):
         raise SpecError(f"top level must be a mapping, got {type(data).__name__}", file=where, line=1)
     data, sources = merge_dataset_files(data, path, where, lines)
+    data, xml_files = import_btcpp_trees(data, path, sources)
     try:
         spec = VehicleSpec.model_validate(data, context={"spec_dir": path.parent})
     except ValidationError as exc:
@@ -200,4 +206,4 @@ def _load_spec(path: Path) -> tuple[VehicleSpec, list[Path]]:
     from .templates_check import check_templates
 
     check_templates(spec, path, lines)
-    return spec, [path.parent / name for name in spec.data.dataset]
+    return spec, [*(path.parent / name for name in spec.data.dataset), *xml_files]

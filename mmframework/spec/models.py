@@ -601,6 +601,27 @@ class DataFiles(StrictModel):
 
 # --------------------------------------------------------------------------- the spec
 
+_BTCPP_ENTRY_SCHEMA: dict[str, Any] = {
+    "type": "object",
+    "title": "BtcppSubtree",
+    "description": "A subtree given as a BehaviorTree.CPP v4 XML file; the loader reads it into tree nodes.",
+    "properties": {
+        "btcpp": {"type": "string", "description": "The XML file, relative to the spec, inside its folder or package."},
+        "id": {
+            "type": "string",
+            "description": "ID of the <BehaviorTree> to take; default the file's main_tree_to_execute or only tree.",
+        },
+    },
+    "required": ["btcpp"],
+    "additionalProperties": False,
+}
+
+
+def _allow_btcpp_entries(schema: dict[str, Any]) -> None:
+    # The loader replaces a {btcpp: ...} entry by the tree it names before validation, so the model sees tree
+    # nodes only; the schema, which validates the YAML as written, accepts both.
+    schema["additionalProperties"] = {"anyOf": [schema["additionalProperties"], _BTCPP_ENTRY_SCHEMA]}
+
 
 class VehicleSpec(StrictModel):
     """The whole vehicle spec, one YAML file."""
@@ -611,7 +632,12 @@ class VehicleSpec(StrictModel):
     operations_source: str | None = Field(
         None, description="Plugin hook that supplies extra operations at every call (e.g. a missions file)."
     )
-    behavior_trees: dict[str, TreeNode] = Field(default_factory=dict, description="Named subtrees.")
+    behavior_trees: dict[str, TreeNode] = Field(
+        default_factory=dict,
+        description="Named subtrees: a tree node, or {btcpp: FILE, id: ID} for a <BehaviorTree> of a BehaviorTree.CPP "
+        "v4 XML file beside the spec, read into the same nodes (docs/btcpp.md).",
+        json_schema_extra=_allow_btcpp_entries,
+    )
     memory: list[MemoryField] = Field(default_factory=list, description="Mission memory fields.")
     keyword_filters: KeywordFilters = Field(default_factory=KeywordFilters, description="Context filter.")
     prompts: PromptSpec = Field(default_factory=PromptSpec, description="Prompt texts and templates.")

@@ -91,7 +91,7 @@ def _check_backend(spec: VehicleSpec, host: PluginHost) -> None:
     backends = host.model_backends().items
     _check_registered(spec.model.backend, backends, "model backend", "model.backend")
     options = spec.model.backend_options
-    accepted = _keyword_parameters(backends[spec.model.backend])
+    accepted = keyword_parameters(backends[spec.model.backend])
     if accepted is None:
         return
     for key, value in options.items():
@@ -103,7 +103,7 @@ def _check_backend(spec: VehicleSpec, host: PluginHost) -> None:
         _check_type(accepted[key], value, field)
 
 
-def _keyword_parameters(factory: Callable[..., Any]) -> dict[str, inspect.Parameter] | None:
+def keyword_parameters(factory: Callable[..., Any]) -> dict[str, inspect.Parameter] | None:
     """The keyword parameters of a factory, or None when it takes any keyword (``**options``)."""
     try:
         params = inspect.signature(factory).parameters
@@ -166,7 +166,7 @@ def _walk(node: TreeNode, path: str) -> Iterator[tuple[str, str, dict[str, Any]]
 def _check_behaviour(path: str, behaviour: str, params: dict[str, Any], host: PluginHost) -> None:
     leaves = host.behaviours().items
     _check_registered(behaviour, leaves, "behaviour", f"{path}.behaviour")
-    accepted = _keyword_parameters(leaves[behaviour])
+    accepted = keyword_parameters(leaves[behaviour])
     if accepted is None:
         return
     for key in params:

@@ -28,7 +28,7 @@ LAYERS: list[set[str]] = [
     {"prompts", "planner"},
     {"confidence", "store"},
     {"bt", "dataset"},
-    {"manager", "link", "training"},
+    {"manager", "link", "training", "btcpp"},
     {"evaluation"},
     {"suggest", "docgen", "scaffold", "builtins", "testing", "web"},
     {"cli"},
