@@ -15,7 +15,8 @@
 //   end                                           STATUSES a string of S, F, R: SUCCESS, FAILURE, RUNNING)
 // Output for each run: "run\tTREE_ID", then "tick\tINDEX\tID\tNAME\tSTATUS" per leaf tick in tick order, then
 // "status\tFINAL" (RUNNING when the tree still ran after the tick limit). A leaf ticked more often than its
-// trace says answers FAILURE and is printed with status EXHAUSTED. Errors go to stderr with exit code 2.
+// trace says answers FAILURE and is printed with status EXHAUSTED. A tree is created once and kept for every
+// run of its ID, as the executor keeps its trees. Errors go to stderr with exit code 2.
 #include <behaviortree_cpp/bt_factory.h>
 #include <tinyxml2.h>
 
@@ -377,9 +378,18 @@ BT::NodeStatus statusOf(char letter, const std::string& where)
   }
 }
 
+// Trees are created once and kept, as mmframework's executor keeps its trees for the mission (a OneShot
+// that succeeded stays done); each run starts from a halted tree.
+std::map<std::string, std::unique_ptr<BT::Tree>> g_trees;
+
 void replay(BT::BehaviorTreeFactory& factory, const Run& run)
 {
-  BT::Tree tree = factory.createTree(run.tree_id);
+  auto& kept = g_trees[run.tree_id];
+  if(!kept)
+  {
+    kept = std::make_unique<BT::Tree>(factory.createTree(run.tree_id));
+  }
+  BT::Tree& tree = *kept;
   const auto leaves = leavesOf(tree);
   for(const auto& [index, leaf] : run.leaves)
   {
@@ -402,6 +412,7 @@ void replay(BT::BehaviorTreeFactory& factory, const Run& run)
            ") is a built-in BT.CPP leaf; exported trees have none");
     }
     state->index = int(i);
+    state->statuses.clear();
     auto found = run.leaves.find(int(i));
     if(found != run.leaves.end())
     {
@@ -441,9 +452,9 @@ int main(int argc, char** argv)
     std::cerr << "usage: mmf-btcpp-check FILE.xml [TRACE.tsv] | --version\n";
     return 2;
   }
+  BT::BehaviorTreeFactory factory;
   try
   {
-    BT::BehaviorTreeFactory factory;
     registerModel(factory, argv[1]);
     factory.registerBehaviorTreeFromFile(argv[1]);
     if(argc == 2)
@@ -461,9 +472,11 @@ int main(int argc, char** argv)
     {
       replay(factory, run);
     }
+    g_trees.clear();  // before the factory they were made by
   }
   catch(const std::exception& exc)
   {
+    g_trees.clear();
     std::cerr << "error: " << exc.what() << '\n';
     return 2;
   }
