@@ -448,7 +448,13 @@ class _TreeReader:
         return SpecError(f"{element.describe()}: {problem}", file=self.document.where, line=element.line, hint=hint)
 
     def node(self, element: XmlElement, path: tuple[str, ...]) -> dict[str, Any]:
-        self.sources.add(path, (self.document.where, element.line))
+        node = self.convert(element, path)
+        # The node's keys too: a tree's root has the path of its YAML entry, whose position stays the spec's.
+        for key in (None, *node, *(("params",) if node["type"] == "behaviour" else ())):
+            self.sources.add(path if key is None else (*path, key), (self.document.where, element.line))
+        return node
+
+    def convert(self, element: XmlElement, path: tuple[str, ...]) -> dict[str, Any]:
         kind = element.attrs.get("ID") if element.tag in _GENERIC_TAGS else element.tag
         if kind is None:
             raise self.error(element, f"<{element.tag}> needs an ID")
@@ -541,8 +547,6 @@ class _TreeReader:
     def leaf(
         self, element: XmlElement, kind: str, attrs: dict[str, str], named: dict[str, Any], path: tuple[str, ...]
     ) -> dict[str, Any]:
-        if element.children:
-            raise self.error(element, f"the leaf {kind} has {len(element.children)} children")
         model = self.document.models.get(kind)
         if model is not None and model.kind not in {"Action", "Condition"}:
             raise self.error(
@@ -550,6 +554,8 @@ class _TreeReader:
                 f"the custom {model.kind.lower()} {kind} has no mmframework implementation",
                 hint=f"custom decorators mmframework knows: {', '.join(CUSTOM_DECORATORS)}",
             )
+        if element.children:
+            raise self.error(element, f"the leaf {kind} has {len(element.children)} children")
         params: dict[str, Any] = {}
         for key, text in attrs.items():
             port = model.ports.get(key) if model is not None else None
