@@ -10,10 +10,12 @@ is defined here once; ``mmframework.btcpp`` writes the same table the other way 
 
 from __future__ import annotations
 
+import functools
 import json
 import math
 import re
 import xml.parsers.expat
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -372,10 +374,15 @@ def import_btcpp_trees(data: dict[str, Any], spec_path: Path, sources: SourceMap
     converted = dict(trees)
     for name, (path, ident) in entries.items():
         document = documents[path]
-        reader = _TreeReader(document, fields, lambda sub, p=path: imported_as.get((p, sub), sub), sources)
+        reader = _TreeReader(document, fields, functools.partial(_spec_name, imported_as, path), sources)
         root = document.trees[ident]
         converted[name] = reader.node(root.children[0], ("behavior_trees", name))
     return {**data, "behavior_trees": converted}, list(documents)
+
+
+def _spec_name(imported_as: dict[tuple[Path, str], str], path: Path, ident: str) -> str:
+    """The spec subtree a ``<SubTree ID>`` of the file at ``path`` names."""
+    return imported_as.get((path, ident), ident)
 
 
 def _is_entry(value: Any) -> bool:
@@ -438,7 +445,9 @@ def _entry_tree(name: str, entry: dict[str, Any], document: BtcppDocument, sourc
 class _TreeReader:
     """Turns the elements of one BehaviorTree into spec node data, recording each node's XML line."""
 
-    def __init__(self, document: BtcppDocument, fields: set[Any], subtree_name: Any, sources: SourceMap) -> None:
+    def __init__(
+        self, document: BtcppDocument, fields: set[Any], subtree_name: Callable[[str], str], sources: SourceMap
+    ) -> None:
         self.document = document
         self.fields = fields
         self.subtree_name = subtree_name
