@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import sys
+from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
@@ -14,6 +15,16 @@ from mmframework.testing.components import missing_component
 sys.path.insert(0, str(Path(__file__).parent))
 
 from btcpp_helpers import EXAMPLES
+
+
+@pytest.fixture(autouse=True)
+def _forget_example_modules() -> Iterator[None]:
+    """Drop the ``hull_inspector`` modules a test imported from examples/: a later test (the porting guide's
+    ``mmf new-vehicle hull_inspector``) must find no such module."""
+    before = {m for m in sys.modules if m.split(".")[0] == "hull_inspector"}
+    yield
+    for module in [m for m in sys.modules if m.split(".")[0] == "hull_inspector" and m not in before]:
+        del sys.modules[module]
 
 
 @pytest.fixture

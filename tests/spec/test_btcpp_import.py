@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import re
+import sys
+from collections.abc import Iterator
 from pathlib import Path
 
 import py_trees
@@ -21,6 +23,16 @@ from mmframework.spec.loader import load_spec, one_file_data
 ROOT = Path(__file__).resolve().parents[2]
 EXAMPLES = ROOT / "examples"
 RAMI_SPEC = ROOT / "plugins" / "rami_poc" / "src" / "rami_poc" / "vehicle.yaml"
+
+
+@pytest.fixture(autouse=True)
+def _forget_example_modules() -> Iterator[None]:
+    """Drop the ``hull_inspector`` modules a test imported from examples/: a later test (the porting guide's
+    ``mmf new-vehicle hull_inspector``) must find no such module."""
+    before = {m for m in sys.modules if m.split(".")[0] == "hull_inspector"}
+    yield
+    for module in [m for m in sys.modules if m.split(".")[0] == "hull_inspector" and m not in before]:
+        del sys.modules[module]
 
 
 @pytest.fixture
