@@ -38,16 +38,15 @@ _EMBED_BATCH = 64
 
 @lru_cache(maxsize=1)
 def _sentence_encoder() -> tuple[Any, Any]:
-    """The packaged MiniLM and its tokenizer, loaded once per process."""
-    from transformers import AutoTokenizer
+    """The packaged MiniLM and its tokenizer, loaded once per process (no transformers import).
 
-    from mmframework.planner.minilm_seq2seq import default_encoder_path, load_encoder
+    Its weights are memory-mapped and shared with the planner's encoder, whose lower layers they are.
+    """
+    from mmframework.planner.fast_tokenizer import FastTokenizer
+    from mmframework.planner.minilm_planner import base_encoder, default_encoder_path
 
     folder = default_encoder_path()
-    tokenizer = AutoTokenizer.from_pretrained(str(folder), local_files_only=True)
-    encoder = load_encoder(folder)
-    encoder.train(False)  # inference: no dropout
-    return tokenizer, encoder
+    return FastTokenizer(folder), base_encoder(folder)
 
 
 def embed_commands(commands: Sequence[str]) -> npt.NDArray[np.float32]:
@@ -60,7 +59,7 @@ def embed_commands(commands: Sequence[str]) -> npt.NDArray[np.float32]:
         for start in range(0, len(commands), _EMBED_BATCH):
             batch = [normalise_command(c) for c in commands[start : start + _EMBED_BATCH]]
             enc = tokenizer(batch, padding=True, truncation=True, max_length=128, return_tensors="pt")
-            hidden = model(**enc).last_hidden_state
+            hidden = model(enc["input_ids"], enc["attention_mask"])
             mask = enc["attention_mask"].unsqueeze(-1).to(hidden.dtype)
             pooled = (hidden * mask).sum(1) / mask.sum(1).clamp(min=1.0)
             out.append(torch.nn.functional.normalize(pooled, dim=-1).numpy().astype(np.float32))

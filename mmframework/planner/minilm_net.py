@@ -12,6 +12,8 @@ import torch
 import torch.nn.functional as F
 from torch import nn
 
+from mmframework.planner.bert_encoder import BertEncoder
+
 REQUEST_LOGIT_SCALE = 10.0  # cosine-style logits: unit-length summaries times this
 
 
@@ -83,7 +85,7 @@ class PlannerNet(nn.Module):
     layers run forward and backward.
 
     Args:
-        encoder: The peft-wrapped BERT encoder.
+        encoder: The peft-wrapped BERT encoder (training), or the merged ``BertEncoder`` (run time).
         vocab_size: Output vocabulary size.
         layers: Decoder layers.
         heads: Attention heads per decoder layer.
@@ -129,6 +131,9 @@ class PlannerNet(nn.Module):
         nn.init.normal_(self.pos.weight, std=0.02)
 
     def _bert(self) -> Any:
+        """The BERT model: the encoder itself at run time, inside peft's wrapper in training."""
+        if isinstance(self.encoder, BertEncoder):
+            return self.encoder
         return self.encoder.base_model.model  # type: ignore[union-attr]
 
     @staticmethod
