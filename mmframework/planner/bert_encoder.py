@@ -52,15 +52,62 @@ class BertShape:
         return cls(**{name: config[name] for name in cls.__dataclass_fields__})
 
 
+def _placeholder(*size: int) -> nn.Parameter:
+    """An unfilled weight of the right shape; ``build_bert`` puts the loaded tensor in its place.
+
+    ``torch.empty`` only reserves the memory (no page is touched), and nothing is drawn at random:
+    ``nn.Linear`` and ``nn.Embedding`` would initialise every weight first, the meta device would
+    import torch's compiler (seconds) to do it.
+    """
+    return nn.Parameter(torch.empty(*size), requires_grad=False)
+
+
+class _Linear(nn.Module):
+    """``nn.Linear``'s forward (``F.linear``) without its initialisation."""
+
+    def __init__(self, width_in: int, width_out: int) -> None:
+        super().__init__()
+        self.weight = _placeholder(width_out, width_in)
+        self.bias = _placeholder(width_out)
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        return F.linear(x, self.weight, self.bias)
+
+
+class _LayerNorm(nn.Module):
+    """``nn.LayerNorm``'s forward (``F.layer_norm``) without its initialisation."""
+
+    def __init__(self, width: int, eps: float) -> None:
+        super().__init__()
+        self.width = (width,)
+        self.eps = eps
+        self.weight = _placeholder(width)
+        self.bias = _placeholder(width)
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        return F.layer_norm(x, self.width, self.weight, self.bias, self.eps)
+
+
+class _Embedding(nn.Module):
+    """``nn.Embedding``'s forward (``F.embedding``) without its initialisation."""
+
+    def __init__(self, rows: int, width: int) -> None:
+        super().__init__()
+        self.weight = _placeholder(rows, width)
+
+    def forward(self, ids: torch.Tensor) -> torch.Tensor:
+        return F.embedding(ids, self.weight)
+
+
 class BertEmbeddings(nn.Module):
     """Word, position and token-type embeddings, summed and normalised."""
 
     def __init__(self, shape: BertShape) -> None:
         super().__init__()
-        self.word_embeddings = nn.Embedding(shape.vocab_size, shape.hidden_size)
-        self.position_embeddings = nn.Embedding(shape.max_position_embeddings, shape.hidden_size)
-        self.token_type_embeddings = nn.Embedding(shape.type_vocab_size, shape.hidden_size)
-        self.LayerNorm = nn.LayerNorm(shape.hidden_size, eps=shape.layer_norm_eps)
+        self.word_embeddings = _Embedding(shape.vocab_size, shape.hidden_size)
+        self.position_embeddings = _Embedding(shape.max_position_embeddings, shape.hidden_size)
+        self.token_type_embeddings = _Embedding(shape.type_vocab_size, shape.hidden_size)
+        self.LayerNorm = _LayerNorm(shape.hidden_size, shape.layer_norm_eps)
 
     def forward(self, input_ids: torch.Tensor) -> torch.Tensor:
         """Embeddings of ``input_ids`` ``(batch, length)``; token type 0 throughout, as in one-sentence input."""
@@ -78,8 +125,8 @@ class _Projection(nn.Module):
 
     def __init__(self, width_in: int, width_out: int, eps: float) -> None:
         super().__init__()
-        self.dense = nn.Linear(width_in, width_out)
-        self.LayerNorm = nn.LayerNorm(width_out, eps=eps)
+        self.dense = _Linear(width_in, width_out)
+        self.LayerNorm = _LayerNorm(width_out, eps)
 
     def forward(self, h: torch.Tensor, residual: torch.Tensor) -> torch.Tensor:
         out: torch.Tensor = self.LayerNorm(self.dense(h) + residual)
@@ -92,9 +139,9 @@ class _SelfAttention(nn.Module):
         self.heads = shape.num_attention_heads
         self.head_size = shape.hidden_size // shape.num_attention_heads
         self.scaling = self.head_size**-0.5
-        self.query = nn.Linear(shape.hidden_size, shape.hidden_size)
-        self.key = nn.Linear(shape.hidden_size, shape.hidden_size)
-        self.value = nn.Linear(shape.hidden_size, shape.hidden_size)
+        self.query = _Linear(shape.hidden_size, shape.hidden_size)
+        self.key = _Linear(shape.hidden_size, shape.hidden_size)
+        self.value = _Linear(shape.hidden_size, shape.hidden_size)
 
     def forward(self, h: torch.Tensor, mask: torch.Tensor | None) -> torch.Tensor:
         batch, length = h.shape[:2]
@@ -117,7 +164,7 @@ class _Attention(nn.Module):
 class _Intermediate(nn.Module):
     def __init__(self, shape: BertShape) -> None:
         super().__init__()
-        self.dense = nn.Linear(shape.hidden_size, shape.intermediate_size)
+        self.dense = _Linear(shape.hidden_size, shape.intermediate_size)
 
 
 class BertLayer(nn.Module):
@@ -174,8 +221,7 @@ def build_bert(shape: BertShape, weights: Mapping[str, torch.Tensor]) -> BertEnc
     Raises:
         ValueError: A weight is missing or left over.
     """
-    with torch.device("meta"):
-        model = BertEncoder(shape)
+    model = BertEncoder(shape)
     missing, unexpected = model.load_state_dict(dict(weights), strict=False, assign=True)
     if missing or unexpected:
         msg = f"encoder weights do not fit a BERT encoder (missing {missing[:3]}, unexpected {unexpected[:3]})"

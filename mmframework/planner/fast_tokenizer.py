@@ -85,6 +85,11 @@ class FastTokenizer:
             out["offset_mapping"] = torch.tensor([e.offsets for e in encodings], dtype=torch.long)
         return out
 
+    def decode(self, ids: torch.Tensor | list[int]) -> str:
+        """The text of token ids, special tokens kept (as transformers decodes a BERT tokenizer's ids)."""
+        values = ids.tolist() if isinstance(ids, torch.Tensor) else list(ids)
+        return str(self._tokenizer.decode(values, skip_special_tokens=False))
+
 
 def _pad_token(folder: Path) -> str:
     """The padding token named by ``tokenizer_config.json`` (BERT's ``[PAD]`` when it names none)."""

@@ -349,10 +349,7 @@ def load_minilm_planner(directory: Path) -> MiniLMPlanner:
 
 
 def planner_net(config: Mapping[str, Any], encoder: torch.nn.Module, *, hidden: int, depth: int) -> PlannerNet:
-    """The ``PlannerNet`` a planner config describes around ``encoder``.
-
-    Around a ``BertEncoder`` (run time) the decoder is made on the meta device: its weights are loaded
-    right after, so nothing is drawn or allocated twice.
+    """The ``PlannerNet`` a planner config describes around ``encoder`` (its decoder freshly initialised).
 
     Args:
         config: The ``planner.json`` content.
@@ -361,22 +358,20 @@ def planner_net(config: Mapping[str, Any], encoder: torch.nn.Module, *, hidden: 
         depth: The encoder's layers.
     """
     dec = config["decoder"]
-    device = torch.device("meta") if isinstance(encoder, BertEncoder) else None
-    with device or contextlib.nullcontext():
-        return PlannerNet(
-            encoder,
-            len(config["vocab"]),
-            layers=dec["layers"],
-            heads=dec["heads"],
-            ff=dec["ff"],
-            dropout=dec["dropout"],
-            max_len=int(config["max_new_tokens"]) + 1,
-            hidden=hidden,
-            split=lora_split(config, depth),
-            requests=len(config.get("requests", [])),  # absent before format 3
-            hide_command_tokens=bool(config.get("hide_command_tokens", False)),
-            request_forcing=bool(config.get("request_forcing", False)),
-        )
+    return PlannerNet(
+        encoder,
+        len(config["vocab"]),
+        layers=dec["layers"],
+        heads=dec["heads"],
+        ff=dec["ff"],
+        dropout=dec["dropout"],
+        max_len=int(config["max_new_tokens"]) + 1,
+        hidden=hidden,
+        split=lora_split(config, depth),
+        requests=len(config.get("requests", [])),  # absent before format 3
+        hide_command_tokens=bool(config.get("hide_command_tokens", False)),
+        request_forcing=bool(config.get("request_forcing", False)),
+    )
 
 
 def lora_split(config: Mapping[str, Any], depth: int) -> int:

@@ -274,3 +274,69 @@ def test_validation_scores_plans_apart_from_self_reflection_answers(
     assert scores.sequence_accuracy == pytest.approx((plans_right + answers_right) / (2 * len(plans)))
     assert evaluate(_MiniLMJob(model), Accelerator(cpu=True), answers, SETTINGS).plan_accuracy is None
     assert all(h.plan_accuracy is not None and 0 <= h.plan_accuracy <= 1 for h in trained[0].history)
+
+
+def test_the_run_time_planner_computes_the_peft_models_numbers(
+    trained: tuple[TrainResult, Path, list[tuple[int, int]]],
+) -> None:
+    """The run-time load (own BERT, LoRA merged by hand, tokenizers) against peft's merged model, bit for bit."""
+    from mmframework.planner.minilm_seq2seq import load_reference_planner
+
+    reference = load_reference_planner(trained[1])
+    runtime = MiniLMSeq2SeqBackend().load(trained[1])
+    assert type(runtime.net.encoder).__name__ == "BertEncoder" and type(reference.net.encoder).__name__ != "BertEncoder"
+    prompts = [ex.prompt for ex in VAL] + ["Command: surface", "Current knowledge: 2 buoys found\nCommand: x" * 40]
+    for batch in (prompts, prompts[:1], prompts[-2:]):
+        expected, expected_mask = reference.encode(batch)
+        got, got_mask = runtime.encode(batch)
+        assert torch.equal(got_mask, expected_mask) and torch.equal(got, expected)
+    for constraint in (TagSequence(syn.TAGS), OneOf(["1.0", "0.5", "0.0"]), None):
+        assert runtime.generate(prompts, constraint=constraint) == reference.generate(prompts, constraint=constraint)
+    sampled = {"constraint": TagSequence(syn.TAGS), "temperature": 1.0, "seed": 3}
+    assert runtime.generate(prompts, **sampled) == reference.generate(prompts, **sampled)  # type: ignore[arg-type]
+    targets = [ex.target for ex in VAL] + ["surface", "survey"]
+    assert runtime.score(prompts, targets) == reference.score(prompts, targets)
+
+
+def test_the_lora_merge_is_pefts_and_changes_only_the_adapted_layers(
+    trained: tuple[TrainResult, Path, list[tuple[int, int]]],
+) -> None:
+    from mmframework.planner.minilm_seq2seq import load_reference_planner
+
+    reference = load_reference_planner(trained[1]).net.encoder.base_model.model.state_dict()  # type: ignore[union-attr]
+    runtime = MiniLMSeq2SeqBackend().load(trained[1])
+    merged = runtime.net.encoder.state_dict()
+    merged_names = {k.replace(".base_layer", "") for k in reference if "lora" not in k}
+    assert set(merged) == merged_names
+    for name, tensor in reference.items():
+        if "lora" not in name:
+            assert torch.equal(merged[name.replace(".base_layer", "")], tensor), name
+    from mmframework.planner.minilm_planner import base_weights, default_encoder_path
+
+    base = base_weights(default_encoder_path())
+    changed = {k for k in merged if not torch.equal(merged[k], base[k])}
+    split = runtime.net.split
+    assert changed and all(int(k.split(".")[2]) >= split for k in changed)  # LoRA sits in the top layers only
+    # the unadapted tensors are the mapped base weights themselves, shared with the novelty encoder
+    words = "embeddings.word_embeddings.weight"
+    assert merged[words].data_ptr() == base[words].data_ptr()
+
+
+def test_loading_a_planner_imports_neither_transformers_nor_peft(
+    trained: tuple[TrainResult, Path, list[tuple[int, int]]],
+) -> None:
+    import subprocess
+    import sys
+
+    code = (
+        "import sys\n"
+        "from mmframework.planner.minilm_seq2seq import MiniLMSeq2SeqBackend\n"
+        f"model = MiniLMSeq2SeqBackend().load({str(trained[1])!r})\n"
+        "from mmframework.planner.backend import TagSequence\n"
+        f"print(model.generate(['Command: surface'], constraint=TagSequence({syn.TAGS!r})))\n"
+        "from mmframework.confidence.novelty import embed_commands\n"
+        "print(embed_commands(['surface now']).shape)\n"
+        "print(sorted(m for m in ('transformers', 'peft', 'accelerate') if m in sys.modules))\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.splitlines()[-2:] == ["(1, 384)", "[]"], out
