@@ -1,0 +1,129 @@
+"""Check that the run-time planner answers as the trained model does: every test plan, OC, SRC, CS, loss, similarity.
+
+    .venv/bin/python benchmarks/check_runtime_answers.py VEHICLE [--adapter DIR] [--report report.json]
+
+Evaluates the model's test split (as ``mmf evaluate`` does: plans, free plans, confidence, novelty) twice:
+with the planner as ``mmf`` loads it for a vehicle (``minilm_planner.load_minilm_planner``: its own BERT
+encoder, LoRA merged by hand, the ``tokenizers`` tokenizer) and with the reference, peft's model merged at
+load (``minilm_seq2seq.load_reference_planner``, the load path before issue 38), whose similarities come
+from transformers' encoder. Lists every example where any figure differs, and the AUROC of CS of both.
+``--report`` also compares the run-time answers with a saved ``report.json`` (``mmf evaluate --out``), e.g.
+one written before a change. Exits 1 when a plan or a CS differs, or the AUROC of CS moves by more than
+0.01. Run it on every newly trained default model: the equality is the arithmetic's, not these models'.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+from typing import Any
+
+ROOT = Path(__file__).resolve().parents[1]
+FIELDS = ("predicted", "constrained_plan", "unconstrained_plan", "oc", "src", "cs", "loss", "similarity")
+ANSWERS = ("predicted", "cs")  # what must not change
+AUROC_TOLERANCE = 0.01
+
+
+def reference_similarities(vectors: Any, commands: list[str]) -> list[float]:
+    """Each command's nearest-neighbour similarity embedded by transformers' BertModel (the pre-issue-38 path)."""
+    import numpy as np
+    import torch
+    from transformers import AutoTokenizer
+
+    from mmframework.confidence.paraphrase import normalise_command
+    from mmframework.planner.minilm_seq2seq import default_encoder_path, load_encoder
+
+    folder = default_encoder_path()
+    tokenizer = AutoTokenizer.from_pretrained(str(folder), local_files_only=True)
+    encoder = load_encoder(folder).eval()
+    out = []
+    with torch.inference_mode():
+        for start in range(0, len(commands), 64):
+            batch = [normalise_command(c) for c in commands[start : start + 64]]
+            enc = tokenizer(batch, padding=True, truncation=True, max_length=128, return_tensors="pt")
+            hidden = encoder(**enc).last_hidden_state
+            mask = enc["attention_mask"].unsqueeze(-1).to(hidden.dtype)
+            pooled = (hidden * mask).sum(1) / mask.sum(1).clamp(min=1.0)
+            out.append(torch.nn.functional.normalize(pooled, dim=-1).numpy().astype(np.float32))
+    nearest = (np.concatenate(out) @ vectors.T.astype(np.float32)).max(axis=1)
+    return [float(min(1.0, max(-1.0, s))) for s in nearest]
+
+
+def evaluate(spec: Any, host: Any, planner: Any, items: Any, novelty: Any) -> dict[str, Any]:
+    """``report_to_dict`` of ``mmf evaluate``'s report for ``planner``."""
+    from mmframework.evaluation import evaluate_planner
+    from mmframework.evaluation.report import report_to_dict
+
+    report = evaluate_planner(spec, planner, items, host=host, source="check", novelty=novelty)
+    return report_to_dict(report)
+
+
+def differences(label: str, ours: list[dict[str, Any]], theirs: list[dict[str, Any]]) -> tuple[int, int]:
+    """Print each example whose figures differ; returns (examples differing at all, in a plan or CS)."""
+    if len(ours) != len(theirs):
+        print(f"{label}: {len(ours)} results against {len(theirs)}")
+        return len(ours), len(ours)
+    any_field = answers = 0
+    for i, (a, b) in enumerate(zip(ours, theirs, strict=True)):
+        changed = [f for f in FIELDS if a.get(f) != b.get(f)]
+        if a.get("command") != b.get("command"):
+            changed.insert(0, "command")
+        if not changed:
+            continue
+        any_field += 1
+        answers += any(f in ANSWERS or f == "command" for f in changed)
+        shown = ", ".join(f"{f} {b.get(f)!r} -> {a.get(f)!r}" for f in changed)
+        print(f"{label} #{i} {a.get('command', '')[:60]!r}: {shown}")
+    return any_field, answers
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("vehicle", help="vehicle name or spec file")
+    parser.add_argument("--adapter", type=Path, help="model folder (default: the vehicle's cached model)")
+    parser.add_argument("--report", type=Path, help="a saved report.json to compare the run-time answers with")
+    args = parser.parse_args()
+
+    from mmframework.evaluation import test_items
+    from mmframework.planner.minilm_seq2seq import load_reference_planner
+    from mmframework.plugins import make_host
+    from mmframework.store import find_adapter, load_planner
+    from mmframework.training import apply_overrides, model_novelty, read_metadata, trained_overrides
+
+    host = make_host()
+    spec = host.load_vehicle(args.vehicle)
+    folder = args.adapter or find_adapter(spec)
+    if folder is None:
+        print(f"no trained model of {spec.vehicle.name}: run `mmf train {spec.vehicle.name}`", file=sys.stderr)
+        return 1
+    items, _ = test_items(apply_overrides(spec, trained_overrides(read_metadata(folder))), host)
+    novelty = model_novelty(spec, host, folder)
+    runtime = evaluate(spec, host, load_planner(spec, host, adapter=folder), items, novelty)
+    reference = evaluate(spec, host, load_reference_planner(folder), items, None)
+    commands = [r["command"] for r in reference["results"]]
+    for result, similarity in zip(reference["results"], reference_similarities(novelty.vectors, commands), strict=True):
+        result["similarity"] = similarity
+
+    print(f"{spec.vehicle.name}: {folder}, {len(items)} test examples")
+    failed = False
+    compared = [("reference", reference)]
+    if args.report is not None:
+        compared.append((str(args.report), json.loads(args.report.read_text())))
+    for label, other in compared:
+        any_field, answers = differences(label, runtime["results"], other["results"])
+        ours, theirs = runtime["calibration"]["auroc"]["cs"], other["calibration"]["auroc"]["cs"]
+        moved = abs((ours or 0.0) - (theirs or 0.0))
+        print(
+            f"against {label}: {any_field} examples differ in any figure, {answers} in a plan or CS; "
+            f"AUROC of CS {theirs} -> {ours} (moved {moved:.4f})"
+        )
+        failed |= answers > 0 or moved > AUROC_TOLERANCE
+    print("FAILED" if failed else "same answers")
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.path.insert(0, str(ROOT))
+    raise SystemExit(main())
