@@ -4,9 +4,9 @@ Training builds it around peft's LoRA encoder (``minilm_seq2seq``). At run time 
 it is built from the model folder without transformers, peft or accelerate: the base MiniLM weights
 memory-mapped from the package, LoRA folded into the layers it adapts (``bert_encoder.merge_lora``, the
 arithmetic of peft's ``merge_adapter``), the decoder loaded as saved, and the tokenizer read by
-``tokenizers`` itself. The same numbers come out as from the peft model merged at load
-(``tests/planner/test_minilm_runtime.py``; ``benchmarks/check_runtime_answers.py`` on a trained model),
-in about a third of the memory and without seconds of imports.
+``tokenizers`` itself. The same numbers come out as from the peft model merged at load, bit for bit
+(``tests/planner/test_minilm_seq2seq.py``; ``benchmarks/check_runtime_answers.py`` on a trained model),
+without the seconds and the hundreds of MB that importing those libraries costs.
 """
 
 from __future__ import annotations
