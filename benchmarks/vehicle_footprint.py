@@ -89,6 +89,7 @@ class Lines:
 
 def measure_run(vehicle: str, command: str, idle: float, workdir: Path) -> dict[str, float]:
     """``mmf run VEHICLE`` as a chat: launch to its first line, one command, idle CPU before and after it."""
+    workdir.mkdir(parents=True)
     started = time.perf_counter()
     proc = subprocess.Popen(
         [*MMF, "run", vehicle, "--session-dir", str(workdir / "session")],
@@ -121,6 +122,7 @@ def measure_run(vehicle: str, command: str, idle: float, workdir: Path) -> dict[
 
 def measure_serve(vehicle: str, idle: float, workdir: Path) -> dict[str, float]:
     """``mmf serve VEHICLE --port 0``: launch to its page served, then idle CPU with no browser."""
+    workdir.mkdir(parents=True)
     started = time.perf_counter()
     proc = subprocess.Popen(
         [*MMF, "serve", vehicle, "--port", "0", "--session-dir", str(workdir / "served")],
