@@ -32,6 +32,8 @@ if TYPE_CHECKING:
     from mmframework.dataset import Record
 
 NOVELTY_FILE = "novelty.npz"
+MAPPED_FILE = "novelty.f16.npy"
+"""The vectors of ``novelty.npz`` uncompressed beside it, which a manager memory-maps instead of inflating."""
 ENCODER_NAME = "all-MiniLM-L6-v2 (packaged), mean pooling"
 _EMBED_BATCH = 64
 
@@ -78,9 +80,12 @@ def training_commands(records: Iterable[Record]) -> list[str]:
 
 @dataclass(frozen=True)
 class NoveltyIndex:
-    """The training commands' embeddings, and the nearest-neighbour similarity of new commands to them."""
+    """The training commands' embeddings, and the nearest-neighbour similarity of new commands to them.
 
-    vectors: npt.NDArray[np.float32]
+    ``vectors`` are float32 when just embedded, the stored float16 values when loaded (memory-mapped).
+    """
+
+    vectors: npt.NDArray[np.float32] | npt.NDArray[np.float16]
 
     @classmethod
     def build(cls, commands: Sequence[str]) -> NoveltyIndex:
@@ -107,15 +112,40 @@ class NoveltyIndex:
 
     @classmethod
     def load(cls, directory: Path) -> NoveltyIndex | None:
-        """The stored index of a model folder, or None when absent or unreadable (then it is rebuilt)."""
+        """The stored index of a model folder, or None when absent or unreadable (then it is rebuilt).
+
+        The vectors are memory-mapped from ``novelty.f16.npy`` when it is as new as ``novelty.npz``; otherwise
+        they are read from the archive and that file is written for the next start (where the folder allows).
+        Either way they are the archive's float16 values, widened to float32 where a query needs them.
+        """
         path = directory / NOVELTY_FILE
         try:
             with np.load(path) as data:
                 if str(data["encoder"]) != ENCODER_NAME:
                     return None
-                return cls(data["vectors"].astype(np.float32))
+                mapped = _mapped_vectors(directory, path)
+                if mapped is not None:
+                    return cls(mapped)
+                vectors = data["vectors"]
         except (OSError, KeyError, ValueError):
             return None
+        with contextlib.suppress(OSError):  # a read-only model folder: read the archive again next time
+            buffer = io.BytesIO()
+            np.save(buffer, vectors.astype(np.float16))
+            write_bytes_atomic(directory / MAPPED_FILE, buffer.getvalue())
+        return cls(vectors)
+
+
+def _mapped_vectors(directory: Path, archive: Path) -> npt.NDArray[np.float16] | None:
+    """The memory-mapped ``novelty.f16.npy`` of a folder, or None when missing, older than ``archive`` or broken."""
+    mapped = directory / MAPPED_FILE
+    try:
+        if mapped.stat().st_mtime < archive.stat().st_mtime:
+            return None  # the index was rebuilt since
+        vectors: npt.NDArray[np.float16] = np.load(mapped, mmap_mode="r")
+    except (OSError, ValueError):
+        return None
+    return vectors if vectors.dtype == np.float16 and vectors.ndim == 2 else None
 
 
 def stored_novelty_index(directory: Path, vehicle: str) -> NoveltyIndex:
