@@ -76,14 +76,20 @@ class Lines:
             self.queue.put(line.rstrip("\n"))
         self.queue.put(None)
 
-    def wait_for(self, test: str, timeout: float) -> str:
-        """The first line containing ``test``; RuntimeError when the process ends or ``timeout`` passes."""
+    def wait_for(self, test: str, timeout: float, answer: IO[str] | None = None) -> str:
+        """The first line containing ``test``; RuntimeError when the process ends or ``timeout`` passes.
+
+        With ``answer``, each question of the manager (a line starting ``? ``) is answered "yes" there.
+        """
         deadline = time.monotonic() + timeout
         while True:
             line = self.queue.get(timeout=max(0.01, deadline - time.monotonic()))
             if line is None:
                 raise RuntimeError(f"process ended before printing {test!r}")
-            if test in line:
+            if answer is not None and line.startswith("? "):
+                answer.write("yes\n")
+                answer.flush()
+            elif line.startswith(test) if test == "= " else test in line:
                 return line
 
 
@@ -108,7 +114,7 @@ def measure_run(vehicle: str, command: str, idle: float, workdir: Path) -> dict[
         sent = time.perf_counter()
         proc.stdin.write(command + "\n")
         proc.stdin.flush()
-        lines.wait_for("= ", 300)
+        lines.wait_for("= ", 600, answer=proc.stdin)
         first = time.perf_counter() - sent
         idle_after = idle_share(proc.pid, idle)
         rss = peak_rss_mb(proc.pid)
