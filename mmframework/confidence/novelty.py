@@ -129,7 +129,8 @@ class NoveltyIndex:
                 vectors = data["vectors"]
         except (OSError, KeyError, ValueError):
             return None
-        with contextlib.suppress(OSError):  # a read-only model folder: read the archive again next time
+        # A read-only model folder (write_bytes_atomic reports it as MmfError): read the archive again next time.
+        with contextlib.suppress(OSError, MmfError):
             buffer = io.BytesIO()
             np.save(buffer, vectors.astype(np.float16))
             write_bytes_atomic(directory / MAPPED_FILE, buffer.getvalue())

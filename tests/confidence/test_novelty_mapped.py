@@ -47,3 +47,11 @@ def test_a_broken_mapped_file_falls_back_to_the_archive(tmp_path: Path) -> None:
     (tmp_path / MAPPED_FILE).write_bytes(b"not an array")
     loaded = NoveltyIndex.load(tmp_path)
     assert loaded is not None and np.array_equal(loaded.vectors, _index(0).vectors.astype(np.float16))
+
+
+def test_a_folder_where_the_mapped_file_cannot_be_written_still_loads(tmp_path: Path) -> None:
+    _index(0).save(tmp_path)
+    (tmp_path / MAPPED_FILE).mkdir()  # unwritable as a file, even for root
+    loaded = NoveltyIndex.load(tmp_path)
+    assert loaded is not None and np.array_equal(loaded.vectors, _index(0).vectors.astype(np.float16))
+    assert (tmp_path / MAPPED_FILE).is_dir()
