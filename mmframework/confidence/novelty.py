@@ -32,22 +32,23 @@ if TYPE_CHECKING:
     from mmframework.dataset import Record
 
 NOVELTY_FILE = "novelty.npz"
+MAPPED_FILE = "novelty.f16.npy"
+"""The vectors of ``novelty.npz`` uncompressed beside it, which a manager memory-maps instead of inflating."""
 ENCODER_NAME = "all-MiniLM-L6-v2 (packaged), mean pooling"
 _EMBED_BATCH = 64
 
 
 @lru_cache(maxsize=1)
 def _sentence_encoder() -> tuple[Any, Any]:
-    """The packaged MiniLM and its tokenizer, loaded once per process."""
-    from transformers import AutoTokenizer
+    """The packaged MiniLM and its tokenizer, loaded once per process (no transformers import).
 
-    from mmframework.planner.minilm_seq2seq import default_encoder_path, load_encoder
+    Its weights are memory-mapped and shared with the planner's encoder, whose lower layers they are.
+    """
+    from mmframework.planner.fast_tokenizer import FastTokenizer
+    from mmframework.planner.minilm_planner import base_encoder, default_encoder_path
 
     folder = default_encoder_path()
-    tokenizer = AutoTokenizer.from_pretrained(str(folder), local_files_only=True)
-    encoder = load_encoder(folder)
-    encoder.train(False)  # inference: no dropout
-    return tokenizer, encoder
+    return FastTokenizer(folder), base_encoder(folder)
 
 
 def embed_commands(commands: Sequence[str]) -> npt.NDArray[np.float32]:
@@ -60,7 +61,7 @@ def embed_commands(commands: Sequence[str]) -> npt.NDArray[np.float32]:
         for start in range(0, len(commands), _EMBED_BATCH):
             batch = [normalise_command(c) for c in commands[start : start + _EMBED_BATCH]]
             enc = tokenizer(batch, padding=True, truncation=True, max_length=128, return_tensors="pt")
-            hidden = model(**enc).last_hidden_state
+            hidden = model(enc["input_ids"], enc["attention_mask"])
             mask = enc["attention_mask"].unsqueeze(-1).to(hidden.dtype)
             pooled = (hidden * mask).sum(1) / mask.sum(1).clamp(min=1.0)
             out.append(torch.nn.functional.normalize(pooled, dim=-1).numpy().astype(np.float32))
@@ -79,9 +80,12 @@ def training_commands(records: Iterable[Record]) -> list[str]:
 
 @dataclass(frozen=True)
 class NoveltyIndex:
-    """The training commands' embeddings, and the nearest-neighbour similarity of new commands to them."""
+    """The training commands' embeddings, and the nearest-neighbour similarity of new commands to them.
 
-    vectors: npt.NDArray[np.float32]
+    ``vectors`` are float32 when just embedded, the stored float16 values when loaded (memory-mapped).
+    """
+
+    vectors: npt.NDArray[np.float32] | npt.NDArray[np.float16]
 
     @classmethod
     def build(cls, commands: Sequence[str]) -> NoveltyIndex:
@@ -108,15 +112,41 @@ class NoveltyIndex:
 
     @classmethod
     def load(cls, directory: Path) -> NoveltyIndex | None:
-        """The stored index of a model folder, or None when absent or unreadable (then it is rebuilt)."""
+        """The stored index of a model folder, or None when absent or unreadable (then it is rebuilt).
+
+        The vectors are memory-mapped from ``novelty.f16.npy`` when it is as new as ``novelty.npz``; otherwise
+        they are read from the archive and that file is written for the next start (where the folder allows).
+        Either way they are the archive's float16 values, widened to float32 where a query needs them.
+        """
         path = directory / NOVELTY_FILE
         try:
             with np.load(path) as data:
                 if str(data["encoder"]) != ENCODER_NAME:
                     return None
-                return cls(data["vectors"].astype(np.float32))
+                mapped = _mapped_vectors(directory, path)
+                if mapped is not None:
+                    return cls(mapped)
+                vectors = data["vectors"]
         except (OSError, KeyError, ValueError):
             return None
+        # A read-only model folder (write_bytes_atomic reports it as MmfError): read the archive again next time.
+        with contextlib.suppress(OSError, MmfError):
+            buffer = io.BytesIO()
+            np.save(buffer, vectors.astype(np.float16))
+            write_bytes_atomic(directory / MAPPED_FILE, buffer.getvalue())
+        return cls(vectors)
+
+
+def _mapped_vectors(directory: Path, archive: Path) -> npt.NDArray[np.float16] | None:
+    """The memory-mapped ``novelty.f16.npy`` of a folder, or None when missing, older than ``archive`` or broken."""
+    mapped = directory / MAPPED_FILE
+    try:
+        if mapped.stat().st_mtime < archive.stat().st_mtime:
+            return None  # the index was rebuilt since
+        vectors: npt.NDArray[np.float16] = np.load(mapped, mmap_mode="r")
+    except (OSError, ValueError):
+        return None
+    return vectors if vectors.dtype == np.float16 and vectors.ndim == 2 else None
 
 
 def stored_novelty_index(directory: Path, vehicle: str) -> NoveltyIndex:
