@@ -35,7 +35,8 @@ if TYPE_CHECKING:
     from mmframework.spec.models import Operation, VehicleSpec
     from mmframework.world import World
 
-TaskStatus = Literal["SUCCESS", "FAILURE", "ABORTED"]
+TaskStatus = Literal["SUCCESS", "FAILURE", "ABORTED", "UNKNOWN"]
+"""UNKNOWN only over a link: the link gave up on the task and the vehicle did not confirm it dropped it."""
 
 DEFAULT_MAX_TICKS = 10_000
 """Ticks after which a task that still runs is failed (a tree that never finishes is a bug)."""
@@ -49,7 +50,8 @@ class TaskResult:
 
     Attributes:
         tag: the operation tag, e.g. ``"pass through"``.
-        status: ``SUCCESS``, ``FAILURE`` or ``ABORTED`` (stopped by ``should_stop`` before a tick).
+        status: ``SUCCESS``, ``FAILURE`` or ``ABORTED`` (stopped by ``should_stop`` before a tick); over a link,
+            ``UNKNOWN`` when the task may still run on the vehicle (the manager asks before it re-plans).
         events: status changes, behaviour log lines and memory changes, in the order they happened, stamped
             with mission time (``MissionEvent.time_ns``); see ``mmframework.bt.task_events`` for the topics.
         ticks: how many times the tree was ticked.

@@ -20,7 +20,13 @@ LOG_TOPIC = "/rosout"
 STATUS_TOPIC = "/bt/status"
 MEMORY_TOPIC = "/bt/memory"
 
-_SAID = {"SUCCESS": "succeeded", "FAILURE": "failed", "ABORTED": "was aborted", "RUNNING": "started"}
+_SAID = {
+    "SUCCESS": "succeeded",
+    "FAILURE": "failed",
+    "ABORTED": "was aborted",
+    "RUNNING": "started",
+    "UNKNOWN": "may still be running on the vehicle",
+}
 """How a task or a mission's status is told in a sentence: the one table the failure context and the bag
 reports (`mmf ingest-bag`) share."""
 

@@ -30,13 +30,28 @@ def load_vehicle_link(h: PluginHost, vehicle: str, link: Path | None) -> tuple[V
 
 
 def open_link_executor(h: PluginHost, vehicle: str, link: Path | None) -> LinkExecutor:
-    """A ``LinkExecutor`` over an opened ROS 1 link to the live vehicle (``ROS_MASTER_URI``)."""
+    """A ``LinkExecutor`` over an opened ROS 1 link to the live vehicle (``ROS_MASTER_URI``).
+
+    The link file's transport picks the link: topics (``ros1``) or an actionlib server (``ros1_action``). What
+    opening did (a dead manager's node cleaned up) is printed to stderr as ``note:`` lines.
+    """
     from mmframework.link.executor import LinkExecutor
-    from mmframework.link.ros1.manager_link import Ros1MissionLink
+    from mmframework.link.protocol import MissionLink
+    from mmframework.link.spec import TopicLinkFile
 
     spec, link_spec = load_vehicle_link(h, vehicle, link)
-    ros_link = Ros1MissionLink(link_spec)
+    ros_link: MissionLink
+    if isinstance(link_spec.file, TopicLinkFile):
+        from mmframework.link.ros1.manager_link import Ros1MissionLink
+
+        ros_link = Ros1MissionLink(link_spec)
+    else:
+        from mmframework.link.ros1.action_link import Ros1ActionLink
+
+        ros_link = Ros1ActionLink(link_spec)
     ros_link.open()
+    for note in ros_link.notes():
+        typer.echo(f"note: {note}", err=True)
     return LinkExecutor(spec, link_spec, ros_link)
 
 
@@ -78,7 +93,7 @@ def vehicle_command(
     run_spec = spec.model_copy(update={"operations": effective_operations(h, spec)})
     executor = Executor(run_spec, h, world=world, memory=MissionMemory(run_spec))
     server = VehicleServer(link_spec, world, executor, speed=speed, node_name=f"{spec.vehicle.name}_vehicle")
-    topic = link_spec.file.start.topic
+    topic = server.file.start.topic
     server.serve(
         ready=lambda: echo(
             f"vehicle {spec.vehicle.name} serving on {uri}: missions on {topic}",
@@ -88,8 +103,11 @@ def vehicle_command(
 
 def send_over_link(
     h: PluginHost, vehicle: str, tags: list[str], *, link: Path | None, keep_going: bool
-) -> list[TaskResult]:
-    """`mmf send --ros`: each tag as a start message to the live vehicle, its events printed as they ended."""
+) -> tuple[list[TaskResult], int]:
+    """`mmf send --ros`: each tag as a start message to the live vehicle, its events printed as they ended.
+
+    Returns the results of the missions that ran and the length of the queue the tags expanded to.
+    """
     from mmframework.manager.mission_loop import MissionRuntime, memory_lines
 
     executor = open_link_executor(h, vehicle, link)
@@ -104,7 +122,7 @@ def send_over_link(
         executor.link.close()
     for line in memory_lines(runtime.memory):
         echo(line)
-    return results
+    return results, len(queue)
 
 
 def _link_transcript(executor: LinkExecutor) -> SendTranscript:

@@ -170,17 +170,14 @@ def send_command(
     if ros:
         from .live import send_over_link
 
-        sent = send_over_link(h, vehicle, tags, link=link, keep_going=keep_going)
-        if failed_live := [f"{r.tag}: {r.status}" for r in sent if not r.succeeded]:
-            raise MissionFailedError(
-                f"{len(failed_live)} of {len(sent)} missions did not succeed ({'; '.join(failed_live)})"
-            )
+        sent, queued = send_over_link(h, vehicle, tags, link=link, keep_going=keep_going)
+        _raise_unless_all_succeeded(sent, queued)
         return
     spec = h.load_vehicle(vehicle)
     world = h.make_world(spec, scenario, seed)
     if world is None:
-        raise MmfError(f"vehicle {spec.vehicle.name!r} has no world to run missions on (no make_world for it)")
-    results = dispatch_missions(
+        raise MmfError(no_world_message(spec.vehicle.name, h.spec_path(vehicle)))
+    results, queued = dispatch_missions(
         h,
         spec,
         world,
@@ -192,9 +189,30 @@ def send_command(
         keep_going=keep_going,
         verbose=verbose,
     )
+    _raise_unless_all_succeeded(results, queued)
+
+
+def no_world_message(name: str, spec_path: Path) -> str:
+    """A vehicle without a world runs nothing in-process: say how to reach it live instead."""
+    from mmframework.link.spec import LINK_FILE
+
+    beside = spec_path.parent / LINK_FILE
+    hint = (
+        f"add --ros to send to the live vehicle through {beside.name} beside its spec"
+        if beside.is_file()
+        else "add --ros --link FILE to reach a live vehicle, or give its plugin a make_world hook"
+    )
+    return f"vehicle {name!r} has no world to run missions on in-process (no make_world for it); {hint}"
+
+
+def _raise_unless_all_succeeded(results: list[TaskResult], queued: int) -> None:
+    """``N of M missions did not succeed``: M counts the queue, so missions dropped after a failure count too."""
     failed = [f"{r.tag}: {r.status}" for r in results if not r.succeeded]
-    if failed:
-        raise MissionFailedError(f"{len(failed)} of {len(results)} missions did not succeed ({'; '.join(failed)})")
+    if not failed:
+        return
+    ran = len(results)
+    dropped = f"; {queued - ran} not run" if queued > ran else ""
+    raise MissionFailedError(f"{len(failed)} of {queued} missions did not succeed ({'; '.join(failed)}){dropped}")
 
 
 class MissionFailedError(MmfError):
@@ -213,8 +231,11 @@ def dispatch_missions(
     realtime: bool,
     keep_going: bool,
     verbose: bool,
-) -> list[TaskResult]:
-    """Run ``tags`` on ``world`` with the rule-based runtime, printing what happens; the bag and map around it."""
+) -> tuple[list[TaskResult], int]:
+    """Run ``tags`` on ``world`` with the rule-based runtime, printing what happens; the bag and map around it.
+
+    Returns the results of the missions that ran and the length of the queue the tags expanded to.
+    """
     from mmframework.manager.mission_loop import SendTranscript, memory_lines, rule_based_runtime
     from mmframework.world import RecordsBags
 
@@ -237,7 +258,7 @@ def dispatch_missions(
             plot_world(h, spec, world, plot)
     for line in memory_lines(runtime.memory):
         echo(line)
-    return results
+    return results, len(queue)
 
 
 def plot_world(h: PluginHost, spec: VehicleSpec, world: World, path: Path) -> None:

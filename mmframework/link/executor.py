@@ -7,11 +7,12 @@ so planning, failure contexts and re-plans work as with the in-process executor.
 
 from __future__ import annotations
 
+import time
 from collections.abc import Callable, Mapping
 from typing import TYPE_CHECKING, Any
 
 from mmframework.bt.executor import TaskResult
-from mmframework.bt.task_events import LOG_TOPIC, seconds_to_ns
+from mmframework.bt.task_events import LOG_TOPIC
 from mmframework.logs.levels import Level
 from mmframework.logs.mission_events import MissionEvent
 from mmframework.memory import MissionMemory
@@ -104,19 +105,18 @@ class LinkExecutor:
             self.link.stop("interrupted by the operator")
             outcome = self.link.wait(start, lambda: False)
         events = list(outcome.events)
+        # The link's own lines are stamped beside the vehicle's: the start before its first, the rest after its last.
+        first_ns = events[0].time_ns if events else time.time_ns()
+        last_ns = events[-1].time_ns if events else first_ns
         if outcome.start_latency is not None:
             self.latencies.append(outcome.start_latency)
-            events.insert(
-                0,
-                _link_event(
-                    events, "DEBUG", f"Mission started {outcome.start_latency * 1000:.1f} ms after it was sent."
-                ),
-            )
+            text = f"Mission started {outcome.start_latency * 1000:.1f} ms after it was sent."
+            events.insert(0, _link_event(first_ns, "DEBUG", text))
         # Ignored statuses and the like go to the session log with the task, off the failure context's topic.
-        events += [_link_event(events, "WARN", note) for note in self.link.notes()]
-        if outcome.link_lost:
-            # On the log topic, so the failure context the manager re-plans with says the link was lost.
-            events.append(_link_event(events, "ERROR", outcome.reason, LOG_TOPIC))
+        events += [_link_event(last_ns, "WARN", note) for note in self.link.notes()]
+        if outcome.link_lost or outcome.state == "UNKNOWN":
+            # On the log topic, so the failure context (or the operator's question) says what happened.
+            events.append(_link_event(last_ns, "ERROR", outcome.reason, LOG_TOPIC))
         if outcome.objects:
             self.memory.update(dict(outcome.objects), source=f"mission objects of {tag!r}")
         after = self.memory.as_dict()
@@ -136,6 +136,5 @@ class LinkExecutor:
         )
 
 
-def _link_event(events: list[MissionEvent], level: Level, text: str, topic: str = LINK_TOPIC) -> MissionEvent:
-    stamp = events[-1].time_ns if events else seconds_to_ns(0.0)
-    return MissionEvent(stamp, level, "/mmf_link", text, topic)
+def _link_event(stamp_ns: int, level: Level, text: str, topic: str = LINK_TOPIC) -> MissionEvent:
+    return MissionEvent(stamp_ns, level, "/mmf_link", text, topic)

@@ -8,7 +8,8 @@ from typing import Any, Literal, Protocol
 
 from mmframework.logs.mission_events import MissionEvent
 
-FinalState = Literal["SUCCESS", "FAILURE", "ABORTED"]
+FinalState = Literal["SUCCESS", "FAILURE", "ABORTED", "UNKNOWN"]
+"""UNKNOWN: the link gave up on the mission and the vehicle did not confirm it dropped it, so it may still run."""
 
 
 @dataclass(frozen=True)
@@ -31,7 +32,8 @@ class MissionOutcome:
     """How a mission ended, as the vehicle reported it (or as the link concluded when the vehicle went silent).
 
     Attributes:
-        state: SUCCESS, FAILURE or ABORTED.
+        state: SUCCESS, FAILURE or ABORTED as the vehicle reported it; FAILURE also for a start the link gave up
+            on and the vehicle confirmed it dropped; UNKNOWN when it may still run (never FAILURE then).
         reason: the vehicle's reason (or the link's, e.g. the link was lost); empty on SUCCESS.
         events: the vehicle's log lines of this mission, in order.
         objects: the memory fields the vehicle's mission objects fill (e.g. ``buoys_found``), last report.
@@ -57,7 +59,11 @@ class MissionLink(Protocol):
         """Send the start message of ``tag`` filled with ``fields`` (the link adds the mission id)."""
 
     def wait(self, start: MissionStart, should_stop: Callable[[], bool]) -> MissionOutcome:
-        """Block until the mission's final status; ``should_stop()`` True sends the stop message first."""
+        """Block until the mission's outcome; ``should_stop()`` True sends the stop message first.
+
+        A start that does not begin in time, or a lost link, makes the link tell the vehicle to drop the
+        mission; the outcome is FAILURE only when the vehicle confirms it, else UNKNOWN.
+        """
 
     def stop(self, reason: str) -> None:
         """Send the stop message (it aborts whatever mission runs)."""

@@ -1,62 +1,168 @@
 """The link file (``ros_link.yaml`` beside a vehicle spec): a vehicle's live mission interface, declared in YAML.
 
-It says which topic and message start a mission and which fields each tag fills (a table such as zeno's
-``missions.yaml``), how to read the status topic (id, tag, state, reason), where the log lines and the mission
-objects arrive, which topic proves the vehicle is alive, and the timeouts. A vehicle that already has a ROS
-mission interface is ported with this file and a vehicle spec, no Python.
+Two transports. ``ros1`` links are topics: which topic and message start a mission and which fields each tag
+fills (a table such as zeno's ``missions.yaml``), how to read the status topic (fields, or a pattern over one
+string field, and a table of state words), where the log lines and mission objects arrive, which topic proves
+the vehicle is alive, and what the manager sends when it gives up on a start. ``ros1_action`` links are an
+actionlib action server: the action's name and type, how a tag fills the goal, and how feedback and result map
+to events, memory and states; stop and give-up are actionlib cancels. A vehicle that already has a ROS mission
+interface is ported with this file and a vehicle spec, no Python.
+
+Structure and the checks within one file live here (pydantic); ``check`` adds what needs the message
+definitions and the vehicle spec (``mmf validate``).
 """
 
 from __future__ import annotations
 
+import re
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Literal
+from typing import Annotated, Any, Literal
 
-import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+from pydantic import BaseModel, ConfigDict, Field, TypeAdapter, ValidationError, model_validator
+
+from mmframework.errors import SpecError
 
 from .errors import LinkSpecError
 
 LINK_FILE = "ros_link.yaml"
+
+LinkState = Literal["RUNNING", "SUCCESS", "FAILURE", "ABORTED"]
+DEFAULT_STATES: dict[str, LinkState] = {
+    "RUNNING": "RUNNING",
+    "SUCCESS": "SUCCESS",
+    "FAILURE": "FAILURE",
+    "ABORTED": "ABORTED",
+}
+PATTERN_GROUPS = frozenset({"tag", "state", "id", "reason"})
+_GRAPH_NAME = re.compile(r"^/?[A-Za-z][A-Za-z0-9_]*(/[A-Za-z][A-Za-z0-9_]*)*$")
+
+
+def topic_problem(name: str) -> str | None:
+    """Why ``name`` is no well-formed ROS graph name (topic, action or node), or None."""
+    if not _GRAPH_NAME.match(name):
+        return (
+            f"{name!r} is no ROS name: segments of letters, digits and _ that start with a letter, "
+            "separated by single '/', e.g. /auv/start"
+        )
+    return None
 
 
 class _Strict(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
 
 
+def _check_topic(value: str, where: str) -> None:
+    if problem := topic_problem(value):
+        raise SpecError(problem, field=where, hint="ROS topic and action names look like /vehicle/name")
+
+
 class StartSection(_Strict):
-    """The message that starts (and stops) a mission."""
+    """The message that starts (and stops) a mission, and what the manager sends when it gives up on one."""
 
     topic: str = Field(description="Topic the manager publishes start messages on, e.g. /zeno/simm.")
-    type: str = Field(description="Message type, package/Name, e.g. zeno_msgs/SetInfoMissionManager.")
+    type: str = Field(
+        description="Message type, package/Name, e.g. zeno_msgs/SetInfoMissionManager or std_msgs/String."
+    )
     table: str = Field(
         description="YAML file (relative to the link file) whose `missions:` maps each tag to the message fields "
         "it fills, and whose optional `aliases:` maps a tag to the tags it stands for."
     )
     tag_field: str | None = Field(None, description="A string field that carries the tag itself, if any.")
-    id_field: str = Field(description="Integer field the link fills with a fresh mission id per start.")
+    id_field: str | None = Field(
+        None,
+        description="Integer field the link fills with a fresh mission id per start. Without one, a start is matched "
+        "to the next status that names its tag (docs/ros.md says what that cannot guarantee).",
+    )
     ignore_fields: list[str] = Field(
         default_factory=list, description="Table keys that are not message fields (e.g. description)."
     )
     stop_fields: dict[str, Any] = Field(
         description="Fields of the stop message; a tag whose fields include all of them is a stop, not a mission."
     )
+    cancel_fields: dict[str, Any] | None = Field(
+        None,
+        description="Fields of the cancel message, which the link sends with the id of the start to drop "
+        "(`give_up: cancel`). The vehicle drops that start if it has not begun it, aborts it if it has, and "
+        "answers with a final status for the id.",
+    )
+    give_up: Literal["cancel", "stop"] = Field(
+        "stop",
+        description="What the manager sends when a start does not begin within timeouts.start_s or the link is "
+        "lost: `cancel` (the cancel message for that id; needs id_field and cancel_fields) or `stop` (the stop "
+        "message, which aborts whatever runs).",
+    )
+    deadline_s: float | None = Field(
+        None,
+        gt=0,
+        description="The vehicle side refuses a start whose header stamp is older than this when it would begin "
+        "it (a FAILURE status for its id). Below timeouts.start_s, so a start the manager gave up on never begins "
+        "even when the cancel is lost. Needs a `header` field in the start type.",
+    )
 
 
 class StatusSection(_Strict):
-    """The status topic and how to read it."""
+    """The status topic and how to read it: separate fields, or one string field parsed with a pattern."""
 
     topic: str = Field(description="Topic of the vehicle's mission status.")
-    type: str = Field(description="Message type, e.g. mmf_msgs/MissionStatus.")
-    id_field: str = Field(description="Field with the mission id the start message carried.")
-    tag_field: str | None = Field(None, description="Field with the mission tag, for the log.")
-    state_field: str = Field(description="Field with the state string.")
-    reason_field: str | None = Field(None, description="Field with the reason of a failure or abort.")
-    running: list[str] = Field(default_factory=lambda: ["RUNNING"], description="States that mean started.")
-    success: list[str] = Field(default_factory=lambda: ["SUCCESS"], description="States that mean succeeded.")
-    failure: list[str] = Field(default_factory=lambda: ["FAILURE"], description="States that mean failed.")
-    aborted: list[str] = Field(default_factory=lambda: ["ABORTED"], description="States that mean aborted.")
+    type: str = Field(description="Message type, e.g. mmf_msgs/MissionStatus or std_msgs/String.")
+    id_field: str | None = Field(None, description="Integer field with the mission id the start message carried.")
+    tag_field: str | None = Field(None, description="String field with the mission tag.")
+    state_field: str | None = Field(None, description="String field with the state word (or use text_field).")
+    reason_field: str | None = Field(None, description="String field with the reason of a failure or abort.")
+    text_field: str | None = Field(
+        None, description="A string field that holds the whole status, read with `pattern` (e.g. data)."
+    )
+    pattern: str | None = Field(
+        None,
+        description="Python regular expression the text_field must match whole, with named groups `state` "
+        "(required), `tag`, `id` and `reason`, e.g. '(?P<tag>.+):(?P<state>[A-Z]+)'.",
+    )
+    states: dict[str, LinkState] = Field(
+        default_factory=lambda: dict(DEFAULT_STATES),
+        description="Each state word the vehicle sends (matched whole) to what it means: RUNNING, SUCCESS, FAILURE "
+        "or ABORTED. A word not listed is ignored with a note.",
+    )
+
+    @model_validator(mode="after")
+    def _readable(self) -> StatusSection:
+        if self.pattern is None and self.text_field is None:
+            if self.state_field is None:
+                raise SpecError(
+                    "give state_field, or text_field and pattern",
+                    field="status",
+                    hint="a status is read from fields (state_field, ...) or from one string field by a pattern",
+                )
+            return self
+        if self.pattern is None or self.text_field is None:
+            missing = "pattern" if self.pattern is None else "text_field"
+            raise SpecError(f"{missing} is missing: text_field and pattern go together", field=f"status.{missing}")
+        if self.state_field is not None:
+            raise SpecError("state_field and pattern both say where the state is: keep one", field="status.state_field")
+        try:
+            groups = set(re.compile(self.pattern).groupindex)
+        except re.error as exc:
+            raise SpecError(
+                f"pattern does not compile: {exc}", field="status.pattern", hint="a Python regular expression"
+            ) from None
+        if "state" not in groups:
+            raise SpecError(
+                "pattern has no (?P<state>...) group", field="status.pattern", hint="name the state word's group state"
+            )
+        if unknown := sorted(groups - PATTERN_GROUPS):
+            raise SpecError(
+                f"pattern group(s) {', '.join(unknown)} mean nothing here",
+                field="status.pattern",
+                hint=f"named groups: {', '.join(sorted(PATTERN_GROUPS))}",
+            )
+        return self
+
+    def gives(self, what: Literal["id", "tag", "reason"]) -> bool:
+        """Whether a status carries the mission's ``what`` (a field or a pattern group)."""
+        if self.pattern is not None:
+            return what in re.compile(self.pattern).groupindex
+        return getattr(self, f"{what}_field") is not None
 
 
 class LogSection(_Strict):
@@ -84,28 +190,174 @@ class HeartbeatSection(_Strict):
 class TimeoutsSection(_Strict):
     """How long the manager waits before it concludes something went wrong."""
 
-    link_lost_s: float = Field(3.0, gt=0, description="Heartbeat silence after which a running mission fails.")
+    link_lost_s: float = Field(3.0, gt=0, description="Heartbeat silence after which the link counts as lost.")
     start_s: float = Field(5.0, gt=0, description="Wait for a vehicle to subscribe and report RUNNING.")
+    cancel_s: float = Field(
+        2.0,
+        gt=0,
+        description="After giving up on a start, how long to wait for the vehicle's final status of it. Without "
+        "one the outcome is UNKNOWN (the mission may still run) and the manager asks the operator.",
+    )
 
 
-class LinkFile(_Strict):
-    """The whole link file."""
-
-    transport: Literal["ros1"] = Field(description="The transport; ros1 today (ros2 can be added beside it).")
-    messages: str | None = Field(None, description="Folder of .msg files (package/Name.msg), relative to the file.")
-    start: StartSection
-    status: StatusSection
+class _LinkBase(_Strict):
+    messages: str | None = Field(
+        None, description="Folder of .msg and .action files (package/Name.msg), relative to the link file."
+    )
     log: LogSection = Field(default_factory=LogSection)
-    objects: ObjectsSection | None = None
-    heartbeat: HeartbeatSection
+    heartbeat: HeartbeatSection | None = Field(
+        None,
+        description="A topic the vehicle always publishes. Without one: a topic link counts as lost when nothing "
+        "subscribes to its start topic; an action link listens to the server's status topic (actionlib "
+        "servers publish it at 5 Hz).",
+    )
     timeouts: TimeoutsSection = Field(default_factory=TimeoutsSection)
 
+
+class TopicLinkFile(_LinkBase):
+    """A link over topics (``transport: ros1``): start messages out, statuses, log lines and objects in."""
+
+    transport: Literal["ros1"] = Field(description="`ros1`: topics; `ros1_action`: an actionlib action server.")
+    start: StartSection
+    status: StatusSection
+    objects: ObjectsSection | None = None
+
     @model_validator(mode="after")
-    def _stop_is_declared(self) -> LinkFile:
-        if not self.start.stop_fields:
-            msg = "start.stop_fields: give at least one field of the stop message"
-            raise ValueError(msg)
+    def _consistent(self) -> TopicLinkFile:
+        start, status = self.start, self.status
+        for where, topic in (
+            ("start.topic", start.topic),
+            ("status.topic", status.topic),
+            ("log.topic", self.log.topic),
+        ):
+            _check_topic(topic, where)
+        if self.objects is not None:
+            _check_topic(self.objects.topic, "objects.topic")
+        if self.heartbeat is not None:
+            _check_topic(self.heartbeat.topic, "heartbeat.topic")
+        if not start.stop_fields:
+            raise SpecError("give at least one field of the stop message", field="start.stop_fields")
+        if start.id_field is not None and not status.gives("id"):
+            raise SpecError(
+                "starts carry an id (start.id_field) but statuses do not",
+                field="status",
+                hint="give status.id_field (or an id group in the pattern), or drop start.id_field",
+            )
+        if start.id_field is None and status.gives("id"):
+            raise SpecError(
+                "statuses carry an id but starts do not", field="start.id_field", hint="name the start's id field"
+            )
+        if not status.gives("tag") and not status.gives("id"):
+            raise SpecError(
+                "a status names neither its mission's id nor its tag: nothing matches it to a start",
+                field="status",
+                hint="give status.tag_field, or a tag group in the pattern",
+            )
+        if start.give_up == "cancel":
+            if start.id_field is None:
+                raise SpecError(
+                    "give_up: cancel drops a start by its id, and starts carry none",
+                    field="start.give_up",
+                    hint="give start.id_field, or give_up: stop",
+                )
+            if not start.cancel_fields:
+                raise SpecError(
+                    "give_up: cancel needs the cancel message's fields",
+                    field="start.cancel_fields",
+                    hint="e.g. cancel_fields: {mission_tag: 0}",
+                )
+        if start.cancel_fields and start.cancel_fields == start.stop_fields:
+            raise SpecError("the cancel message is the stop message", field="start.cancel_fields")
+        if start.deadline_s is not None and start.deadline_s >= self.timeouts.start_s:
+            raise SpecError(
+                f"deadline_s {start.deadline_s} is not below timeouts.start_s {self.timeouts.start_s}",
+                field="start.deadline_s",
+                hint="the vehicle must refuse a start before the manager gives up on it",
+            )
         return self
+
+
+class ActionSection(_Strict):
+    """The actionlib action server that runs missions: one goal per tag."""
+
+    name: str = Field(description="Action namespace, e.g. /auv/mission (topics /auv/mission/goal, .../cancel, ...).")
+    type: str = Field(
+        description="Action type package/Name: Name.action shipped under `messages`, or installed (NameAction, "
+        "NameGoal, NameResult and NameFeedback derive from it)."
+    )
+    table: str = Field(
+        description="YAML file (relative to the link file) whose `missions:` maps each tag to the goal fields it "
+        "fills, and whose optional `aliases:` maps a tag to the tags it stands for."
+    )
+    tag_field: str | None = Field(None, description="A string goal field that carries the tag itself, if any.")
+    ignore_fields: list[str] = Field(default_factory=list, description="Table keys that are not goal fields.")
+    stop_tags: list[str] = Field(
+        default_factory=list,
+        description="Tags that stop the vehicle: they cancel the running goal instead of sending one.",
+    )
+    deadline_s: float | None = Field(
+        None,
+        gt=0,
+        description="The server refuses (aborts) a goal whose goal_id stamp is older than this when it would begin "
+        "it. Below timeouts.start_s.",
+    )
+
+
+class FeedbackSection(_Strict):
+    """What an action's feedback adds to the mission."""
+
+    text_field: str | None = Field(None, description="String feedback field: each feedback becomes a log event.")
+    level: Literal["DEBUG", "INFO", "WARN", "ERROR"] = Field("INFO", description="Level of those events.")
+    memory: dict[str, str] = Field(
+        default_factory=dict, description="Memory field to the feedback field (a list) that fills it."
+    )
+
+
+class ResultSection(_Strict):
+    """How an action's result maps to the task's state, reason and memory."""
+
+    reason_field: str | None = Field(
+        None, description="String result field with the reason; the goal status text is used without one."
+    )
+    state_field: str | None = Field(
+        None,
+        description="String result field with the vehicle's own verdict, read with `states`; without one the "
+        "goal status decides (SUCCEEDED: SUCCESS; ABORTED, REJECTED: FAILURE; PREEMPTED, RECALLED: ABORTED).",
+    )
+    states: dict[str, LinkState] = Field(
+        default_factory=lambda: dict(DEFAULT_STATES), description="State words of state_field to what they mean."
+    )
+    memory: dict[str, str] = Field(
+        default_factory=dict, description="Memory field to the result field (a list) that fills it."
+    )
+
+
+class ActionLinkFile(_LinkBase):
+    """A link to an actionlib action server (``transport: ros1_action``): goals, feedback, results, cancels."""
+
+    transport: Literal["ros1_action"] = Field(description="`ros1`: topics; `ros1_action`: an actionlib action server.")
+    action: ActionSection
+    feedback: FeedbackSection = Field(default_factory=FeedbackSection)
+    result: ResultSection = Field(default_factory=ResultSection)
+
+    @model_validator(mode="after")
+    def _consistent(self) -> ActionLinkFile:
+        _check_topic(self.action.name, "action.name")
+        _check_topic(self.log.topic, "log.topic")
+        if self.heartbeat is not None:
+            _check_topic(self.heartbeat.topic, "heartbeat.topic")
+        deadline = self.action.deadline_s
+        if deadline is not None and deadline >= self.timeouts.start_s:
+            raise SpecError(
+                f"deadline_s {deadline} is not below timeouts.start_s {self.timeouts.start_s}",
+                field="action.deadline_s",
+                hint="the server must refuse a goal before the manager gives up on it",
+            )
+        return self
+
+
+LinkFile = Annotated[TopicLinkFile | ActionLinkFile, Field(discriminator="transport")]
+_LINK_ADAPTER: TypeAdapter[TopicLinkFile | ActionLinkFile] = TypeAdapter(LinkFile)
 
 
 @dataclass(frozen=True)
@@ -115,22 +367,40 @@ class LinkSpec:
     Attributes:
         path: the link file.
         file: its validated content.
-        table: tag to the message fields it fills.
+        table: tag to the message (or goal) fields it fills.
         aliases: tag to the tags it stands for.
+        lines: line of each key path of the link file (for later checks' errors).
+        table_lines: the same for the table file.
     """
 
     path: Path
-    file: LinkFile
+    file: TopicLinkFile | ActionLinkFile
     table: Mapping[str, Mapping[str, Any]]
     aliases: Mapping[str, tuple[str, ...]]
+    lines: Mapping[tuple[str, ...], int] = field(default_factory=dict)
+    table_lines: Mapping[tuple[str, ...], int] = field(default_factory=dict)
 
     @property
     def messages_dir(self) -> Path | None:
-        """The folder of shipped .msg files, if the link declares one."""
+        """The folder of shipped .msg/.action files, if the link declares one."""
         return self.path.parent / self.file.messages if self.file.messages else None
 
+    @property
+    def message_dirs(self) -> tuple[Path, ...]:
+        """``messages_dir`` as the search path the message loaders take."""
+        return (self.messages_dir,) if self.messages_dir is not None else ()
+
+    @property
+    def table_path(self) -> Path:
+        """The table file."""
+        section = self.file.start if isinstance(self.file, TopicLinkFile) else self.file.action
+        return self.path.parent / section.table
+
+    def _section(self) -> StartSection | ActionSection:
+        return self.file.start if isinstance(self.file, TopicLinkFile) else self.file.action
+
     def fields_of(self, tag: str) -> dict[str, Any]:
-        """The start-message fields ``tag`` fills (the tag itself in ``tag_field``; the id is the link's).
+        """The start-message (or goal) fields ``tag`` fills (the tag itself in ``tag_field``; the id is the link's).
 
         Raises:
             LinkSpecError: the table has no such tag.
@@ -140,14 +410,16 @@ class LinkSpec:
         except KeyError:
             msg = f"{self.path}: the link's table has no mission {tag!r} (known: {', '.join(self.table)})"
             raise LinkSpecError(msg) from None
-        start = self.file.start
-        fields = {k: v for k, v in row.items() if k not in start.ignore_fields}
-        if start.tag_field is not None:
-            fields[start.tag_field] = tag
+        section = self._section()
+        fields = {k: v for k, v in row.items() if k not in section.ignore_fields}
+        if section.tag_field is not None:
+            fields[section.tag_field] = tag
         return fields
 
     def is_stop(self, tag: str) -> bool:
-        """Whether ``tag``'s fields are the stop message's."""
+        """Whether ``tag`` stops the vehicle (its fields are the stop message's, or it is an action stop tag)."""
+        if isinstance(self.file, ActionLinkFile):
+            return tag in self.file.action.stop_tags
         row = self.table.get(tag)
         return row is not None and all(row.get(k) == v for k, v in self.file.start.stop_fields.items())
 
@@ -155,42 +427,121 @@ class LinkSpec:
         """Aliases replaced by the tags they stand for."""
         return [t for tag in tags for t in self.aliases.get(tag, (tag,))]
 
+    def error(
+        self, loc: tuple[str, ...], message: str, hint: str | None = None, *, table: bool = False
+    ) -> LinkSpecError:
+        """A ``LinkSpecError`` naming this link file (or its table) and the line of ``loc``."""
+        from mmframework.spec.positions import line_of
 
-def _read_yaml(path: Path) -> Any:
+        path, lines = (self.table_path, self.table_lines) if table else (self.path, self.lines)
+        return LinkSpecError(message, file=str(path), line=line_of(dict(lines), loc), field=".".join(loc), hint=hint)
+
+
+def _read(path: Path, what: str) -> tuple[Any, dict[tuple[str, ...], int]]:
+    from mmframework.spec.loader import read_yaml
+
+    if not path.is_file():
+        raise LinkSpecError(f"cannot read the {what} (no such file)", file=str(path))
     try:
-        return yaml.safe_load(path.read_text(encoding="utf-8"))
-    except OSError as exc:
-        msg = f"{path}: cannot read the link file ({exc.strerror})"
-        raise LinkSpecError(msg) from None
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f"{path}:{mark.line + 1}" if mark is not None else str(path)
-        msg = f"{where}: not valid YAML ({getattr(exc, 'problem', exc)})"
-        raise LinkSpecError(msg) from None
+        return read_yaml(path)
+    except SpecError as exc:
+        raise LinkSpecError(exc.reason, file=exc.file, line=exc.line, field=exc.field, hint=exc.hint) from None
+
+
+def _first_error(exc: ValidationError) -> tuple[tuple[str, ...], str, str | None]:
+    error = exc.errors(include_url=False)[0]
+    loc = tuple(str(p) for p in error["loc"])
+    if loc and loc[0] in ("ros1", "ros1_action"):
+        loc = loc[1:]  # the union's tag
+    kind, msg, hint = error["type"], error["msg"], None
+    if kind == "extra_forbidden":
+        msg, hint = f"unknown key {loc[-1]!r}", "docs/link-reference.md lists the keys"
+    elif kind == "missing":
+        msg = f"missing required key {loc[-1]!r}"
+    elif kind in ("union_tag_not_found", "union_tag_invalid"):
+        loc, hint = ("transport",), "ros1: topics; ros1_action: an actionlib server"
+        got = error.get("input", {}).get("transport") if isinstance(error.get("input"), dict) else None
+        msg = "missing required key 'transport'" if got is None else f"must be ros1 or ros1_action (got {got!r})"
+    elif kind == "model_attributes_type" or kind == "dict_type":
+        msg = f"expected a mapping, got {type(error.get('input')).__name__}"
+    elif "input" in error and not isinstance(error["input"], (dict, list)):
+        msg = f"{msg} (got {error['input']!r})"
+    return loc, msg.replace("Value error, ", ""), hint
 
 
 def load_link(path: Path) -> LinkSpec:
     """Load and validate a link file and its table.
 
     Raises:
-        LinkSpecError: the file or its table does not load, or a field is wrong (named with its path).
+        LinkSpecError: the file or its table does not load, or a field is wrong: one line naming the file, the
+            line, the key path and a hint.
     """
-    raw = _read_yaml(path)
+    from mmframework.spec.positions import line_of
+
+    raw, lines = _read(path, "link file")
+    where = str(path)
+    if not isinstance(raw, dict):
+        raise LinkSpecError("the link file must be a mapping (transport: ..., ...)", file=where, line=1)
     try:
-        file = LinkFile.model_validate(raw)
+        file = _LINK_ADAPTER.validate_python(raw)
     except ValidationError as exc:
-        first = exc.errors()[0]
-        where = ".".join(str(p) for p in first["loc"]) or "(top)"
-        msg = f"{path}: {where}: {first['msg']}"
-        raise LinkSpecError(msg) from None
-    table_path = path.parent / file.start.table
-    table = _read_yaml(table_path)
-    if not isinstance(table, dict) or not isinstance(table.get("missions"), dict):
-        msg = f"{table_path}: the link's table needs a `missions:` mapping of tag to message fields"
-        raise LinkSpecError(msg)
-    missions = {str(tag): dict(row or {}) for tag, row in table["missions"].items()}
-    aliases = {str(tag): tuple(map(str, targets)) for tag, targets in (table.get("aliases") or {}).items()}
-    return LinkSpec(path, file, missions, aliases)
+        loc, msg, hint = _first_error(exc)
+        raise LinkSpecError(msg, file=where, line=line_of(lines, loc), field=".".join(loc) or None, hint=hint) from None
+    except SpecError as exc:
+        loc = tuple(exc.field.split(".")) if exc.field else ()
+        raise LinkSpecError(exc.reason, file=where, line=line_of(lines, loc), field=exc.field, hint=exc.hint) from None
+    section = file.start if isinstance(file, TopicLinkFile) else file.action
+    table_path = path.parent / section.table
+    table, table_lines = _read(table_path, "link's table")
+    missions = table.get("missions") if isinstance(table, dict) else None
+    if not isinstance(missions, dict) or not missions:
+        raise LinkSpecError(
+            "the link's table needs a `missions:` mapping of tag to message fields",
+            file=str(table_path),
+            line=1,
+            hint="missions: {go home: {kind: 1}}",
+        )
+    rows: dict[str, dict[str, Any]] = {}
+    for tag, row in missions.items():
+        if row is not None and not isinstance(row, dict):
+            raise LinkSpecError(
+                f"expected a mapping of message fields, got {type(row).__name__}",
+                file=str(table_path),
+                line=line_of(table_lines, ("missions", str(tag))),
+                field=f"missions.{tag}",
+                hint="{} when the tag fills no field",
+            )
+        rows[str(tag)] = dict(row or {})
+    raw_aliases = table.get("aliases") or {}
+    if not isinstance(raw_aliases, dict) or not all(isinstance(v, list) for v in raw_aliases.values()):
+        raise LinkSpecError(
+            "aliases must map a tag to a list of tags",
+            file=str(table_path),
+            line=line_of(table_lines, ("aliases",)),
+            field="aliases",
+        )
+    aliases = {str(tag): tuple(map(str, targets)) for tag, targets in raw_aliases.items()}
+    for alias, targets in aliases.items():
+        for k, target in enumerate(targets):
+            if target not in rows:
+                raise LinkSpecError(
+                    f"alias {alias!r} stands for {target!r}, which has no row under missions",
+                    file=str(table_path),
+                    line=line_of(table_lines, ("aliases", alias, str(k))),
+                    field=f"aliases.{alias}.{k}",
+                    hint=f"missions: {', '.join(list(rows)[:6])}{', ...' if len(rows) > 6 else ''}",
+                )
+    if isinstance(file, ActionLinkFile):
+        for k, tag in enumerate(file.action.stop_tags):
+            if tag not in rows:
+                raise LinkSpecError(
+                    f"stop tag {tag!r} has no row in the table",
+                    file=where,
+                    line=line_of(lines, ("action", "stop_tags", str(k))),
+                    field=f"action.stop_tags.{k}",
+                    hint=f"add `{tag}: {{}}` under missions in {section.table}",
+                )
+    return LinkSpec(path, file, rows, aliases, lines, table_lines)
 
 
 def link_path_for(spec_path: Path, given: Path | None = None) -> Path:

@@ -66,6 +66,8 @@ def describe(event: ManagerEvent) -> str | None:
         return f"re-planned after '{d['task']}' failed: {', '.join(d['plan'])}"
     if event.kind == "skip":
         return "skip: nothing to do for that request"
+    if event.kind == "unknown_outcome" and not d.get("replan"):
+        return f"'{d['tag']}' may still run on the vehicle: not re-planned, queue dropped"
     if event.kind == "give_up":
         return f"'{d['task']}' failed again; giving up after {d['replans']} re-plans"
     return None

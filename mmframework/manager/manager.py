@@ -47,7 +47,8 @@ class CommandOutcome:
     Attributes:
         command: the command as typed.
         status: ``done`` (every task succeeded or was skipped), ``failed`` (a task failed after the allowed
-            re-plans), ``stopped``, ``rephrase`` (dialogue rounds used up) or ``skipped`` (plan was ``skip``).
+            re-plans), ``stopped``, ``rephrase`` (dialogue rounds used up), ``skipped`` (plan was ``skip``) or
+            ``unknown`` (a task may still run on the vehicle and the operator chose not to re-plan).
         plan: the accepted plan (tags), empty when none was accepted.
         confidence: CS of the accepted plan, in percent.
         clarifications: dialogue rounds asked.
@@ -263,6 +264,10 @@ class MissionManager:
                 continue
             if result.status == "ABORTED":
                 return "stopped"
+            if result.status == "UNKNOWN" and not self._replan_unknown(task, result):
+                self.pending.clear()
+                self.save_state()
+                return "unknown"
             if outcome.replans >= self.spec.manager.max_replans:
                 self.pending.clear()
                 self.save_state()
@@ -273,6 +278,19 @@ class MissionManager:
         return "done"
 
     # ------------------------------------------------------------------ steps
+
+    def _replan_unknown(self, task: PendingTask, result: TaskResult) -> bool:
+        """Ask before re-planning a task that may still run on the vehicle: a re-plan could run two missions."""
+        question = Question(
+            "unknown_outcome",
+            f"'{task.tag}' may still run on the vehicle ({result.reason}). Re-plan anyway? "
+            "(yes re-plans as after a failure; anything else drops the queue)",
+            (task.tag,),
+        )
+        answer = self.operator.answer(question)
+        replan = is_affirmative(answer)
+        self.emit("unknown_outcome", question=question.text, answer=answer, tag=task.tag, replan=replan)
+        return replan
 
     def _plan(self, request: PlanRequest, outcome: CommandOutcome) -> PlanOutcome:
         planned = self.planner.plan(self.memory, request, score=self.score)

@@ -9,7 +9,7 @@ from typing import Literal, Protocol
 
 from mmframework.errors import MmfError
 
-QuestionKind = Literal["clarify", "repeat", "rephrase", "confirm"]
+QuestionKind = Literal["clarify", "repeat", "rephrase", "confirm", "unknown_outcome"]
 
 _YES = {
     "y",
@@ -37,7 +37,8 @@ class Question:
 
     Attributes:
         kind: ``clarify`` (the decision asks: low confidence, novel request, unknown tags), ``repeat`` (task
-            already completed), ``rephrase`` (rounds used up) or ``confirm`` (a confirm-always operation).
+            already completed), ``rephrase`` (rounds used up), ``confirm`` (a confirm-always operation) or
+            ``unknown_outcome`` (a task over a link may still run on the vehicle: re-plan anyway?).
         text: the question as shown to the operator.
         plan: the plan in question.
         confidence: its confidence score, when known.

@@ -16,6 +16,7 @@ from typing import TYPE_CHECKING, Any
 from mmframework.errors import MmfError
 from mmframework.link.errors import LinkError
 from mmframework.link.live import LiveObject, LiveWorld, Shape
+from mmframework.link.spec import TopicLinkFile
 
 from .env import require_master, require_rospy
 from .messages import message_class
@@ -41,8 +42,12 @@ class RosSink:
         from rosgraph_msgs.msg import Log
 
         spec = link_spec.file
-        dirs = (link_spec.messages_dir,) if link_spec.messages_dir is not None else ()
+        assert isinstance(spec, TopicLinkFile) and spec.heartbeat is not None
+        dirs = link_spec.message_dirs
         self.spec = spec
+        self._words: dict[str, str] = {}  # each state to the first word the link file gives it
+        for word, state in spec.status.states.items():
+            self._words.setdefault(state, word)
         self._status_cls = message_class(spec.status.type, dirs)
         self._heartbeat_cls = message_class(spec.heartbeat.type, dirs)
         self._objects_cls = message_class(spec.objects.type, dirs) if spec.objects is not None else None
@@ -89,8 +94,10 @@ class RosSink:
         """Publish a status on the link's status topic."""
         spec = self.spec.status
         msg = self._status_cls()
-        setattr(msg, spec.id_field, mission_id)
-        setattr(msg, spec.state_field, status)
+        if spec.id_field:
+            setattr(msg, spec.id_field, mission_id)
+        assert spec.state_field is not None  # VehicleServer serves field statuses only
+        setattr(msg, spec.state_field, self._words.get(status, status))
         if spec.tag_field:
             setattr(msg, spec.tag_field, tag)
         if spec.reason_field:
@@ -99,7 +106,7 @@ class RosSink:
             msg.buoys_found = list(buoys_found)
         if hasattr(msg, "header"):
             msg.header.stamp = self._now()
-        if status not in spec.running:
+        if status != "RUNNING":
             self.finals.add(mission_id)
         with self._lock:  # after the log lines published before it
             self.status_pub.publish(msg)
@@ -149,8 +156,14 @@ def marker_array(shapes: list[Shape]) -> Any:
 class VehicleServer:
     """A live world and its executor behind the link's topics.
 
+    Starts queue and run one at a time on the main thread. The vehicle side keeps the at-most-once promise the
+    link file makes: a cancel for an id drops that start if it waits (or was never seen: the id is refused
+    for good) and answers with an ABORTED status for it, or aborts it if it runs; a stop aborts the running
+    mission and drops every waiting start; a start older than ``start.deadline_s`` (by its header stamp) when
+    its turn comes is refused with a FAILURE status.
+
     Args:
-        link_spec: the vehicle's link file.
+        link_spec: the vehicle's link file (``transport: ros1``, statuses with fields, a heartbeat).
         world: the world (a ``LiveWorld``).
         executor: runs the missions' trees on ``world``.
         speed: simulated seconds per wall second (1: real time; 0: as fast as possible).
@@ -169,7 +182,17 @@ class VehicleServer:
         if not isinstance(world, LiveWorld):
             msg = f"this vehicle's world ({type(world).__name__}) cannot be served live (it is no LiveWorld)"
             raise LinkError(msg)
+        file = link_spec.file
+        if not isinstance(file, TopicLinkFile):
+            raise LinkError(f"{link_spec.path}: mmf vehicle serves topic links (transport: ros1), not {file.transport}")
+        if file.status.state_field is None or file.heartbeat is None:
+            msg = (
+                f"{link_spec.path}: mmf vehicle publishes statuses by field and a heartbeat: give status.state_field "
+                "and heartbeat (a link that reads statuses with a pattern is for a vehicle that has its own side)"
+            )
+            raise LinkError(msg)
         self.link_spec = link_spec
+        self.file: TopicLinkFile = file
         self.world: LiveWorld = world
         self.executor = executor
         self.speed = speed
@@ -178,6 +201,10 @@ class VehicleServer:
         self._stop = threading.Event()
         self._sink: RosSink | None = None
         self._aborted = False
+        self._lock = threading.Lock()
+        self._waiting: dict[int, str] = {}  # id -> tag of queued starts
+        self._dropped: set[int] = set()  # ids cancelled or stopped before they began: never run
+        self._running: int | None = None
 
     def serve(self, *, ready: Any = None) -> None:
         """Run until the node is shut down (SIGINT/SIGTERM)."""
@@ -185,9 +212,8 @@ class VehicleServer:
         require_master()
         import rospy
 
-        spec = self.link_spec.file
-        dirs = (self.link_spec.messages_dir,) if self.link_spec.messages_dir is not None else ()
-        start_cls = message_class(spec.start.type, dirs)
+        spec = self.file
+        start_cls = message_class(spec.start.type, self.link_spec.message_dirs)
         rospy.init_node(self.node_name)
         sink = self._sink = RosSink(self.link_spec)
         from visualization_msgs.msg import MarkerArray
@@ -208,16 +234,55 @@ class VehicleServer:
                 continue
             self._run(msg)
 
-    # ------------------------------------------------------------------ messages
+    # ------------------------------------------------------------------ messages (rospy's thread)
 
-    def _is_stop(self, msg: Any) -> bool:
-        return all(getattr(msg, k, None) == v for k, v in self.link_spec.file.start.stop_fields.items())
+    def _matches(self, msg: Any, fields: dict[str, Any] | None) -> bool:
+        return bool(fields) and all(getattr(msg, k, None) == v for k, v in (fields or {}).items())
+
+    def _id_of(self, msg: Any) -> int | None:
+        id_field = self.file.start.id_field
+        return int(getattr(msg, id_field)) if id_field else None
+
+    def _tag_of(self, msg: Any) -> str:
+        tag_field = self.file.start.tag_field
+        return str(getattr(msg, tag_field)) if tag_field else ""
+
+    def _answer(self, tag: str, mission_id: int, state: str, reason: str) -> None:
+        sink = self._sink
+        assert sink is not None
+        sink.log(0.0, "WARN" if state == "ABORTED" else "ERROR", f"/{self.node_name}", f"Mission '{tag}' {reason}.")
+        sink.mission_status(0.0, tag, mission_id, state, reason, [])
 
     def _on_start(self, msg: Any) -> None:
-        if self._is_stop(msg):
+        start = self.file.start
+        mission_id = self._id_of(msg)
+        if self._matches(msg, start.stop_fields):
             self._stop.set()  # the main thread stops the world: the simulator is not thread-safe
+            with self._lock:
+                waiting, self._waiting = self._waiting, {}
+                self._dropped.update(waiting)
+            for dropped_id, tag in waiting.items():
+                self._answer(tag, dropped_id, "ABORTED", "dropped: a stop arrived before it began")
+        elif mission_id is not None and self._matches(msg, start.cancel_fields):
+            self._cancel(mission_id, self._tag_of(msg))
         else:
+            with self._lock:
+                if mission_id is not None:
+                    if mission_id in self._dropped:
+                        return  # cancelled before it arrived: answered then
+                    self._waiting[mission_id] = self._tag_of(msg)
             self._queue.put(msg)
+
+    def _cancel(self, mission_id: int, tag: str) -> None:
+        with self._lock:
+            if mission_id == self._running:
+                self._stop.set()  # the running mission aborts and reports ABORTED itself
+                return
+            if mission_id in self._dropped:
+                return
+            tag = self._waiting.pop(mission_id, tag)
+            self._dropped.add(mission_id)
+        self._answer(tag, mission_id, "ABORTED", "cancelled before it began: it will not run")
 
     def _handle_stop(self) -> bool:
         """A stop received while idle: the world stops its guidance (the main thread owns the simulator)."""
@@ -238,24 +303,51 @@ class VehicleServer:
                 self.world.stop("stop message received")
         return self._aborted
 
+    # ------------------------------------------------------------------ running (the main thread)
+
+    def _too_old(self, msg: Any) -> str | None:
+        import rospy
+
+        deadline = self.file.start.deadline_s
+        header = getattr(msg, "header", None)
+        if deadline is None or header is None:
+            return None
+        age = (rospy.Time.now() - header.stamp).to_sec()
+        if age > deadline:
+            return f"refused: sent {age:.1f} s ago, older than the deadline of {deadline:.1f} s"
+        return None
+
     def _run(self, msg: Any) -> None:
         import rospy
 
-        start = self.link_spec.file.start
+        start = self.file.start
         fields = {name: getattr(msg, name) for name in msg.__slots__ if name not in ("header", start.tag_field)}
-        tag = str(getattr(msg, start.tag_field)) if start.tag_field else ""
-        mission_id = int(fields[start.id_field])
+        tag = self._tag_of(msg)
+        mission_id = self._id_of(msg)
+        key = mission_id if mission_id is not None else 0
         sink = self._sink
         assert sink is not None
-        self._stop.clear()
+        with self._lock:
+            if mission_id is not None:
+                self._waiting.pop(mission_id, None)
+                if mission_id in self._dropped:
+                    return  # cancelled or stopped while it waited: answered then
+            self._running = mission_id
+            self._stop.clear()
         self._aborted = False
         try:
+            if (too_old := self._too_old(msg)) is not None:
+                self._answer(tag, key, "FAILURE", too_old)
+                return
             self.world.accept_start(tag, fields)
             result = self.executor.run_task(tag, should_stop=self._mission_should_stop)
         except MmfError as exc:
             sink.log(0.0, "ERROR", f"/{self.node_name}", f"Mission '{tag}' refused: {exc}")
-            sink.mission_status(0.0, tag, mission_id, "FAILURE", str(exc), [])
+            sink.mission_status(0.0, tag, key, "FAILURE", str(exc), [])
             return
+        finally:
+            with self._lock:
+                self._running = None
         # A tree that ended without reporting its final status (or one that never began).
-        if mission_id not in sink.finals and not rospy.is_shutdown():
-            sink.mission_status(0.0, tag, mission_id, result.status, result.reason, [])
+        if key not in sink.finals and not rospy.is_shutdown():
+            sink.mission_status(0.0, tag, key, result.status, result.reason, [])

@@ -10,6 +10,9 @@ start:
   id_field: mission_id   # the manager writes a fresh id per start
   ignore_fields: [description]
   stop_fields: {mission_tag: 4}
+  cancel_fields: {mission_tag: 0}   # drop the start with this mission_id (0 is no mission kind)
+  give_up: cancel        # a start that does not begin within start_s is cancelled by its id
+  deadline_s: 4.0        # the vehicle side refuses a start stamped more than 4 s ago
 status:
   topic: /mission_status
   type: mmf_msgs/MissionStatus
@@ -30,3 +33,4 @@ heartbeat:
 timeouts:
   link_lost_s: 3.0
   start_s: 5.0
+  cancel_s: 2.0
