@@ -204,6 +204,7 @@ class VehicleServer:
         self._lock = threading.Lock()
         self._waiting: dict[int, str] = {}  # id -> tag of queued starts
         self._dropped: set[int] = set()  # ids cancelled or stopped before they began: never run
+        self._ended: set[int] = set()  # ids that ran or were refused: a late cancel changes nothing
         self._running: int | None = None
 
     def serve(self, *, ready: Any = None) -> None:
@@ -278,8 +279,8 @@ class VehicleServer:
             if mission_id == self._running:
                 self._stop.set()  # the running mission aborts and reports ABORTED itself
                 return
-            if mission_id in self._dropped:
-                return
+            if mission_id in self._dropped or mission_id in self._ended:
+                return  # answered already
             tag = self._waiting.pop(mission_id, tag)
             self._dropped.add(mission_id)
         self._answer(tag, mission_id, "ABORTED", "cancelled before it began: it will not run")
@@ -348,6 +349,8 @@ class VehicleServer:
         finally:
             with self._lock:
                 self._running = None
+                if mission_id is not None:
+                    self._ended.add(mission_id)
         # A tree that ended without reporting its final status (or one that never began).
         if key not in sink.finals and not rospy.is_shutdown():
             sink.mission_status(0.0, tag, key, result.status, result.reason, [])
