@@ -33,7 +33,7 @@ ZENO_LINK = Path(make_host().spec_path("zeno_ros")).parent / "ros_link.yaml"
 START_S, CANCEL_S, DEADLINE_S, LINK_LOST_S = 1.5, 1.0, 1.2, 1.5
 SPEED = "20"  # simulated seconds per wall second: the NE survey (204 s) keeps the vehicle busy about 10 s
 BUSY_TAG, TAG = "NE quadrant survey", "go to SE goal"
-SLOW_TOPIC = "/zeno/simm_slow"
+START_TOPIC, START_TYPE, SLOW_TOPIC = "/zeno/simm", "zeno_msgs/SetInfoMissionManager", "/zeno/simm_slow"
 
 Kind = Literal["busy", "slow", "restarted"]
 
@@ -167,7 +167,7 @@ class Bench:
         try:
             read_outcome(proc, trial, log=self.graph.home / log)
         finally:
-            stop_process(proc)
+            _end(proc)
 
     def settle(self, trial: Trial, since: float) -> None:
         """Wait until the vehicle is idle again (the survey ended) and a late start would have shown."""
@@ -193,7 +193,17 @@ def slow_trial(bench: Bench, delay: float) -> Trial:
     variant = "answer within cancel_s" if delay < START_S + CANCEL_S else "answer after cancel_s"
     trial = Trial("slow", f"{variant} (delay {delay:.1f} s)")
     relay = bench.graph.spawn(
-        [sys.executable, str(HERE / "slow_relay.py"), str(bench.link), SLOW_TOPIC, str(delay)], "relay.log"
+        [
+            sys.executable,
+            str(HERE / "slow_relay.py"),
+            str(bench.link),
+            "--pair",
+            START_TOPIC,
+            SLOW_TOPIC,
+            START_TYPE,
+            str(delay),
+        ],
+        "relay.log",
     )
     try:
         bench._wait_log("relay.log", "relaying")
@@ -230,10 +240,16 @@ def restarted_trial(
         vehicle = bench.vehicle(link, f"vehicle-restarted-{bench._busy_id}")
         read_outcome(proc, trial, log=log, lines=lines)
     finally:
-        stop_process(proc)
+        _end(proc)
     time.sleep(2.0)  # the restarted side would have run a start it got
     trial.statuses = [s for s in bench.read_statuses() if s["t"] >= since]
     return trial, vehicle
+
+
+def _end(proc: subprocess.Popen[str]) -> None:
+    stop_process(proc)
+    if proc.stdout is not None and not proc.stdout.closed:
+        proc.stdout.close()
 
 
 def read_outcome(

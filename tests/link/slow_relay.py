@@ -1,16 +1,17 @@
-"""A slow way to the vehicle: holds every start-topic message for DELAY seconds, then passes it on.
+"""A slow way to the vehicle: holds the messages of some topics for a while, then passes them on unchanged.
 
-``python slow_relay.py LINK_FILE TO_TOPIC DELAY``: subscribes to the link's start topic and republishes each
-message, unchanged (its header stamp is still the manager's send time), on TO_TOPIC, where a vehicle side
-listens. The vehicle's statuses and heartbeat go back directly. It stands for a vehicle side whose start
-messages arrive late: a congested radio link, an overloaded vehicle computer.
+``python slow_relay.py LINK_FILE --pair FROM TO TYPE DELAY [--pair ...]`` subscribes to each FROM topic and
+republishes every message, unchanged (its stamps are still the sender's), on TO after DELAY seconds; the
+link file's ``messages`` folder resolves the types. It stands for a vehicle side whose start messages arrive
+late (a congested acoustic or radio link, an overloaded vehicle computer): the starts (or an action's goal and
+cancel topics) go through it slowly, the vehicle's answers come back at once (a pair with DELAY 0).
 """
 
 from __future__ import annotations
 
+import argparse
 import heapq
 import itertools
-import sys
 import threading
 import time
 from pathlib import Path
@@ -19,30 +20,36 @@ from typing import Any
 import rospy
 
 from mmframework.link.ros1.messages import message_class
-from mmframework.link.spec import TopicLinkFile, load_link
+from mmframework.link.spec import load_link
 
 if __name__ == "__main__":
-    link = load_link(Path(sys.argv[1]))
-    assert isinstance(link.file, TopicLinkFile)
-    to_topic, delay = sys.argv[2], float(sys.argv[3])
-    cls = message_class(link.file.start.type, link.message_dirs)
-    held: list[tuple[float, int, Any]] = []
+    parser = argparse.ArgumentParser()
+    parser.add_argument("link", type=Path)
+    parser.add_argument("--pair", nargs=4, action="append", metavar=("FROM", "TO", "TYPE", "DELAY"), required=True)
+    args = parser.parse_args()
+    dirs = load_link(args.link).message_dirs
+    held: list[tuple[float, int, Any, Any]] = []
     order = itertools.count()
     lock = threading.Lock()
-
-    def hold(msg: Any) -> None:
-        with lock:
-            heapq.heappush(held, (time.monotonic() + delay, next(order), msg))
-
     rospy.init_node("slow_relay", anonymous=True)
-    out = rospy.Publisher(to_topic, cls, queue_size=100)
-    rospy.Subscriber(link.file.start.topic, cls, hold, queue_size=100)
+
+    def holder(out: Any, delay: float) -> Any:
+        def hold(msg: Any) -> None:
+            with lock:
+                heapq.heappush(held, (time.monotonic() + delay, next(order), out, msg))
+
+        return hold
+
+    for source, target, type_name, delay in args.pair:
+        cls = message_class(type_name, dirs)
+        out = rospy.Publisher(target, cls, queue_size=100)
+        rospy.Subscriber(source, cls, holder(out, float(delay)), queue_size=100)
     print("relaying", flush=True)
     while not rospy.is_shutdown():
         due = []
         with lock:
             while held and held[0][0] <= time.monotonic():
-                due.append(heapq.heappop(held)[2])
-        for msg in due:
+                due.append(heapq.heappop(held)[2:])
+        for out, msg in due:
             out.publish(msg)
         time.sleep(0.005)

@@ -69,6 +69,7 @@ class Ros1ActionLink:
         self._client: Any = None
         self._goal_cls: Any = None
         self._handle: Any = None
+        self._goal_id = ""  # actionlib's id of the goal in flight
         self._last_heartbeat: float | None = None
         self._count = 0
         self._opened = False
@@ -97,6 +98,11 @@ class Ros1ActionLink:
             else (f"{spec.action.name}/status", STATUS_TYPE)
         )
         rospy.Subscriber(beat_topic, self._cls(beat_type), self._on_heartbeat, queue_size=10)
+        # Results of our goals also directly: actionlib's client marks a goal LOST (and drops its result) when
+        # the server's status lists it late, e.g. a goal that reaches the server after it was cancelled.
+        rospy.Subscriber(
+            f"{spec.action.name}/result", self._cls(f"{spec.action.type}ActionResult"), self._on_result, queue_size=10
+        )
         rospy.Subscriber(spec.log.topic, Log, self._on_log, queue_size=1000)
         self._opened = True
 
@@ -129,14 +135,13 @@ class Ros1ActionLink:
             if self.tracker.current is not None:
                 self.tracker.current.events.append(event)
 
-    def _final(self, status: int, handle: Any) -> tuple[FinalState, str] | None:
+    def _final(self, status: int, text: str, result: Any) -> tuple[FinalState, str] | None:
         """The task state and reason of a goal that reached ``status`` (None: not terminal, or lost)."""
         state = GOAL_STATES.get(status)
         if state is None:
             return None
-        result = handle.get_result()
         spec = self.file.result
-        reason = str(handle.get_goal_status_text() or "")
+        reason = text
         if result is not None and spec.reason_field:
             reason = str(getattr(result, spec.reason_field)) or reason
         if result is not None and spec.state_field and status in (SUCCEEDED, ABORTED):
@@ -160,13 +165,25 @@ class Ros1ActionLink:
             if status in (ACTIVE, PREEMPTING):
                 tracker.mark(record, None)
             if comm == actionlib.CommState.LOST:
-                tracker.note(f"goal of {record.start.tag!r} lost: the action server no longer lists it")
-            elif comm == actionlib.CommState.DONE and (final := self._final(status, handle)) is not None:
-                result = handle.get_result()
-                if result is not None:
-                    for memory, attr in self.file.result.memory.items():
-                        record.objects[memory] = list(getattr(result, attr))
-                tracker.mark(record, *final)
+                tracker.note(f"actionlib lost track of the goal of {record.start.tag!r} (the server did not list it)")
+            elif comm == actionlib.CommState.DONE:
+                self._ended(record, status, str(handle.get_goal_status_text() or ""), handle.get_result())
+
+    def _ended(self, record: MissionRecord, status: int, text: str, result: Any) -> None:
+        """A terminal status of the goal in flight (under the tracker's lock)."""
+        final = self._final(status, text, result)
+        if final is None or record.final is not None:
+            return
+        if result is not None:
+            for memory, attr in self.file.result.memory.items():
+                record.objects[memory] = list(getattr(result, attr))
+        self.tracker.mark(record, *final)
+
+    def _on_result(self, msg: Any) -> None:
+        with self.tracker.lock:
+            record = self.tracker.current
+            if record is not None and self._goal_id and msg.status.goal_id.id == self._goal_id:
+                self._ended(record, int(msg.status.status), str(msg.status.text), msg.result)
 
     def _on_feedback(self, record: MissionRecord, _handle: Any, feedback: Any) -> None:
         spec = self.file.feedback
@@ -207,11 +224,13 @@ class Ros1ActionLink:
                     record, "FAILURE", f"no action server at {self.file.action.name} within {timeout:.1f} s"
                 )
             return start
+        # Not under the tracker's lock: actionlib calls transition_cb holding its own lock (lock order).
         self._handle = self._client.send_goal(
             goal,
             transition_cb=lambda handle: self._on_transition(record, handle),
             feedback_cb=lambda handle, feedback: self._on_feedback(record, handle, feedback),
         )
+        self._goal_id = str(self._handle.comm_state_machine.action_goal.goal_id.id)
         return start
 
     def stop(self, reason: str) -> None:
