@@ -124,6 +124,11 @@ class StatusSection(_Strict):
         description="Each state word the vehicle sends (matched whole) to what it means: RUNNING, SUCCESS, FAILURE "
         "or ABORTED. A word not listed is ignored with a note.",
     )
+    echoes_field: str | None = Field(
+        None,
+        description="The start field whose value a status names as its tag, when the vehicle calls missions its "
+        "own way (e.g. `data`: the mission name the start sent); default: the tag itself.",
+    )
 
     @model_validator(mode="after")
     def _readable(self) -> StatusSection:
@@ -246,6 +251,12 @@ class TopicLinkFile(_LinkBase):
         if start.id_field is None and status.gives("id"):
             raise SpecError(
                 "statuses carry an id but starts do not", field="start.id_field", hint="name the start's id field"
+            )
+        if status.echoes_field is not None and not status.gives("tag"):
+            raise SpecError(
+                "echoes_field says which start field a status's tag names, and statuses carry no tag",
+                field="status.echoes_field",
+                hint="give status.tag_field or a tag group in the pattern",
             )
         if not status.gives("tag") and not status.gives("id"):
             raise SpecError(

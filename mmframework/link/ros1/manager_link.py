@@ -60,6 +60,9 @@ class Ros1MissionLink:
         self.node_name = node_name
         self.tracker = MissionTracker(self.file.timeouts)
         self._known_ids: set[int] = set()
+        self._sent_name = ""  # what a status names the mission in flight by (its tag, or the echoed field)
+        echoed = self.file.status.echoes_field
+        self._names = {str(fields.get(echoed, tag)) if echoed else tag for tag, fields in link_spec.table.items()}
         self._last_heartbeat: float | None = None
         self._no_subscriber_since: float | None = None
         self._next_id = int(time.time() * 1000) % 2_000_000_000
@@ -117,7 +120,7 @@ class Ros1MissionLink:
             return None
         if mission_id is not None:
             return current if current.start.mission_id == mission_id else None
-        return current if tag == current.start.tag else None
+        return current if tag == self._sent_name else None
 
     def _on_status(self, msg: Any) -> None:
         reading = read_status(self.file.status, msg)
@@ -133,8 +136,8 @@ class Ros1MissionLink:
                     tracker.note(
                         f"ignored a status for unknown mission id {reading.mission_id} ({tag!r}, {reading.word})"
                     )
-                elif reading.mission_id is None and reading.tag not in self.link_spec.table:
-                    tracker.note(f"ignored a status for {reading.tag!r} ({reading.word}): no such mission was sent")
+                elif reading.mission_id is None and reading.tag not in self._names:
+                    tracker.note(f"ignored a status for {reading.tag!r} ({reading.word}): no mission of the link's")
                 return
             if reading.state is None:
                 tracker.note(f"mission {record.start.tag!r}: status {reading.word!r} is none the link file declares")
@@ -197,6 +200,8 @@ class Ros1MissionLink:
         subscribed = self._wait_for_vehicle()
         msg = self._message(fields, mission_id)
         start = MissionStart(mission_id, tag, time.monotonic())
+        echoed = self.file.status.echoes_field
+        self._sent_name = str(fields.get(echoed, tag)) if echoed else tag
         record = self.tracker.begin(start)
         if not subscribed:
             with self.tracker.lock:  # never sent: known not to run

@@ -1,0 +1,80 @@
+"""The glider of issue 40, ported exactly as it is with YAML only: string topics, no ids, a status pattern.
+
+``examples/ros_links/string_glider`` declares it (a vehicle spec, a link file, a tags table; no Python, no
+message types of its own); ``glider_vehicle.py`` is the glider. Starts are matched to the next status that
+names their mission; without a heartbeat topic, the link is lost when the start topic loses its subscriber.
+"""
+
+from __future__ import annotations
+
+import os
+import signal
+import sys
+import time
+from pathlib import Path
+
+from ros_graph import MMF, RosGraph, stop_process
+
+ROOT = Path(__file__).resolve().parents[2]
+EXAMPLE = ROOT / "examples" / "ros_links" / "string_glider"
+GLIDER = Path(__file__).resolve().parent / "glider_vehicle.py"
+
+
+def _glider(graph: RosGraph, name: str) -> object:
+    proc = graph.spawn([sys.executable, str(GLIDER)], f"{name}.log")
+    deadline = time.monotonic() + 60
+    while "glider ready" not in (graph.home / f"{name}.log").read_text():
+        assert proc.poll() is None and time.monotonic() < deadline, (graph.home / f"{name}.log").read_text()
+        time.sleep(0.05)
+    time.sleep(0.3)
+    return proc
+
+
+def _outcomes(out: str) -> list[str]:
+    return [line.strip()[3:].split(",")[0].split(" ")[0] for line in out.splitlines() if line.strip().startswith("-> ")]
+
+
+def test_the_glider_is_ported_with_yaml_only() -> None:
+    files = sorted(p.relative_to(EXAMPLE).as_posix() for p in EXAMPLE.rglob("*") if p.is_file())
+    assert files == ["ros_link.yaml", "tags.yaml", "vehicle.yaml"]
+    assert sum(len((EXAMPLE / f).read_text().splitlines()) for f in ("ros_link.yaml", "tags.yaml")) <= 80
+
+
+def test_glider_missions_over_string_topics(ros_graph: RosGraph) -> None:
+    glider = _glider(ros_graph, "glider")
+    spec = str(EXAMPLE / "vehicle.yaml")
+    try:
+        ran = ros_graph.mmf("send", spec, "--ros", "survey the box", "come home", "go to the waypoint", timeout=120)
+        interrupted = ros_graph.spawn([*MMF, "send", spec, "--ros", "survey the box"], "glider-ctrl-c.log")
+        log = ros_graph.home / "glider-ctrl-c.log"
+        deadline = time.monotonic() + 60
+        while "== survey the box" not in log.read_text() and time.monotonic() < deadline:
+            time.sleep(0.05)
+        time.sleep(0.5)
+        os.killpg(interrupted.pid, signal.SIGINT)
+        assert interrupted.wait(30) == 1
+    finally:
+        stop_process(glider)  # type: ignore[arg-type]
+    assert ran.returncode == 1, ran.stdout + ran.stderr
+    assert _outcomes(ran.stdout) == ["SUCCESS", "SUCCESS", "FAILURE"]
+    assert ran.stdout.count("ms after sending") == 3  # each matched to its RUNNING status by name
+    assert "memory completed_missions: survey the box, come home" in ran.stdout
+    assert "error: 1 of 3 missions did not succeed (go to the waypoint: FAILURE)" in ran.stderr
+    stopped = log.read_text()
+    assert "-> FAILURE" in stopped and "Traceback" not in stopped  # the glider's abort ends in FAILURE
+
+
+def test_a_glider_that_dies_is_a_lost_link_and_its_mission_unknown(ros_graph: RosGraph) -> None:
+    glider = _glider(ros_graph, "glider-killed")
+    manager = ros_graph.spawn([*MMF, "send", str(EXAMPLE / "vehicle.yaml"), "--ros", "survey the box"], "killed.log")
+    log = ros_graph.home / "killed.log"
+    deadline = time.monotonic() + 60
+    while "== survey the box" not in log.read_text() and time.monotonic() < deadline:
+        time.sleep(0.05)
+    time.sleep(0.3)
+    stop_process(glider, signal.SIGKILL)  # type: ignore[arg-type]
+    assert manager.wait(30) == 1
+    out = log.read_text()
+    assert "-> UNKNOWN" in out, out
+    assert "Link to the vehicle lost: nothing subscribes to /glider/start_mission for 3.0 s" in out
+    assert "may still run on the vehicle" in out
