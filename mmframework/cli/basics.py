@@ -3,13 +3,17 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 
 from mmframework.errors import MmfError
 
 from .app import app, echo, host
+
+if TYPE_CHECKING:
+    from mmframework.plugins import PluginHost
+    from mmframework.spec.models import VehicleSpec
 
 
 @app.command("plugins")
@@ -28,8 +32,15 @@ def plugins_command() -> None:
 @app.command("validate")
 def validate_command(
     target: Annotated[str, typer.Argument(help="A spec YAML file, or a registered vehicle or plugin name.")],
+    link: Annotated[
+        Path | None, typer.Option(help="Also check this link file [default: ros_link.yaml beside the spec, if any].")
+    ] = None,
 ) -> None:
-    """Validate a vehicle spec: types, unknown keys, cross-references and templates."""
+    """Validate a vehicle spec: types, unknown keys, cross-references and templates; and its link file, if any.
+
+    A link file (ros_link.yaml) is checked against its message or action definitions (fields and their types)
+    and against the spec (every operation has a row in its table, every memory field it fills exists).
+    """
     h = host()
     names = [target]
     if Path(target).is_symlink() and not Path(target).exists():
@@ -49,6 +60,24 @@ def validate_command(
             f"{len(spec.behavior_trees)} subtrees, {len(spec.memory)} memory fields, "
             f"{len(spec.dataset.plans)} dataset plans)"
         )
+        _validate_link(h, name, spec, link)
+
+
+def _validate_link(h: PluginHost, name: str, spec: VehicleSpec, given: Path | None) -> None:
+    """The link beside the spec (or ``given``), checked against its messages and the spec."""
+    from mmframework.link.check import check_link
+    from mmframework.link.spec import LINK_FILE, link_path_for, load_link
+    from mmframework.manager.mission_loop import effective_operations
+
+    if given is None and not (h.spec_path(name).parent / LINK_FILE).is_file():
+        return
+    path = link_path_for(h.spec_path(name), given)
+    link = load_link(path)
+    operations = [op.tag for op in effective_operations(h, spec)]
+    report = check_link(link, operations, [m.name for m in spec.memory], spec.manager.skip_tag)
+    echo(f"{path}: ok ({report.summary})")
+    for note in report.notes:
+        typer.echo(f"note: {note}", err=True)
 
 
 @app.command("schema")

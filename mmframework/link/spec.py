@@ -142,7 +142,11 @@ class StatusSection(_Strict):
             return self
         if self.pattern is None or self.text_field is None:
             missing = "pattern" if self.pattern is None else "text_field"
-            raise SpecError(f"{missing} is missing: text_field and pattern go together", field=f"status.{missing}")
+            raise SpecError(
+                f"{missing} is missing: text_field and pattern go together",
+                field=f"status.{missing}",
+                hint="the pattern reads the string field text_field names, e.g. text_field: data",
+            )
         if self.state_field is not None:
             raise SpecError("state_field and pattern both say where the state is: keep one", field="status.state_field")
         try:
@@ -157,7 +161,7 @@ class StatusSection(_Strict):
             )
         if unknown := sorted(groups - PATTERN_GROUPS):
             raise SpecError(
-                f"pattern group(s) {', '.join(unknown)} mean nothing here",
+                f"pattern group {', '.join(map(repr, unknown))} is none the link reads",
                 field="status.pattern",
                 hint=f"named groups: {', '.join(sorted(PATTERN_GROUPS))}",
             )
@@ -241,7 +245,11 @@ class TopicLinkFile(_LinkBase):
         if self.heartbeat is not None:
             _check_topic(self.heartbeat.topic, "heartbeat.topic")
         if not start.stop_fields:
-            raise SpecError("give at least one field of the stop message", field="start.stop_fields")
+            raise SpecError(
+                "give at least one field of the stop message",
+                field="start.stop_fields",
+                hint="e.g. stop_fields: {mission_tag: 4}, or {data: abort} for a string topic",
+            )
         if start.id_field is not None and not status.gives("id"):
             raise SpecError(
                 "starts carry an id (start.id_field) but statuses do not",
@@ -278,7 +286,11 @@ class TopicLinkFile(_LinkBase):
                     hint="e.g. cancel_fields: {mission_tag: 0}",
                 )
         if start.cancel_fields and start.cancel_fields == start.stop_fields:
-            raise SpecError("the cancel message is the stop message", field="start.cancel_fields")
+            raise SpecError(
+                "the cancel message is the stop message",
+                field="start.cancel_fields",
+                hint="a cancel drops one start by id; give it fields of its own",
+            )
         if start.deadline_s is not None and start.deadline_s >= self.timeouts.start_s:
             raise SpecError(
                 f"deadline_s {start.deadline_s} is not below timeouts.start_s {self.timeouts.start_s}",
@@ -448,15 +460,19 @@ class LinkSpec:
         return LinkSpecError(message, file=str(path), line=line_of(dict(lines), loc), field=".".join(loc), hint=hint)
 
 
-def _read(path: Path, what: str) -> tuple[Any, dict[tuple[str, ...], int]]:
+REFERENCE = "docs/link-reference.md lists every key, its type and its default"
+
+
+def _read(path: Path, what: str, hint: str) -> tuple[Any, dict[tuple[str, ...], int]]:
     from mmframework.spec.loader import read_yaml
 
     if not path.is_file():
-        raise LinkSpecError(f"cannot read the {what} (no such file)", file=str(path))
+        raise LinkSpecError(f"cannot read the {what} (no such file)", file=str(path), hint=hint)
     try:
         return read_yaml(path)
     except SpecError as exc:
-        raise LinkSpecError(exc.reason, file=exc.file, line=exc.line, field=exc.field, hint=exc.hint) from None
+        hint = exc.hint or "check the YAML syntax at that line (quotes, brackets, indentation)"
+        raise LinkSpecError(exc.reason, file=exc.file, line=exc.line, field=exc.field, hint=hint) from None
 
 
 def _first_error(exc: ValidationError) -> tuple[tuple[str, ...], str, str | None]:
@@ -464,9 +480,9 @@ def _first_error(exc: ValidationError) -> tuple[tuple[str, ...], str, str | None
     loc = tuple(str(p) for p in error["loc"])
     if loc and loc[0] in ("ros1", "ros1_action"):
         loc = loc[1:]  # the union's tag
-    kind, msg, hint = error["type"], error["msg"], None
+    kind, msg, hint = error["type"], error["msg"], REFERENCE
     if kind == "extra_forbidden":
-        msg, hint = f"unknown key {loc[-1]!r}", "docs/link-reference.md lists the keys"
+        msg, hint = f"unknown key {loc[-1]!r}", "check its spelling; docs/link-reference.md lists the keys"
     elif kind == "missing":
         msg = f"missing required key {loc[-1]!r}"
     elif kind in ("union_tag_not_found", "union_tag_invalid"):
@@ -489,10 +505,12 @@ def load_link(path: Path) -> LinkSpec:
     """
     from mmframework.spec.positions import line_of
 
-    raw, lines = _read(path, "link file")
+    raw, lines = _read(path, "link file", "pass --link FILE, or put ros_link.yaml beside the vehicle spec")
     where = str(path)
     if not isinstance(raw, dict):
-        raise LinkSpecError("the link file must be a mapping (transport: ..., ...)", file=where, line=1)
+        raise LinkSpecError(
+            "the link file must be a mapping", file=where, line=1, hint="it starts `transport: ros1` or `ros1_action`"
+        )
     try:
         file = _LINK_ADAPTER.validate_python(raw)
     except ValidationError as exc:
@@ -500,10 +518,11 @@ def load_link(path: Path) -> LinkSpec:
         raise LinkSpecError(msg, file=where, line=line_of(lines, loc), field=".".join(loc) or None, hint=hint) from None
     except SpecError as exc:
         loc = tuple(exc.field.split(".")) if exc.field else ()
-        raise LinkSpecError(exc.reason, file=where, line=line_of(lines, loc), field=exc.field, hint=exc.hint) from None
+        hint = exc.hint or REFERENCE
+        raise LinkSpecError(exc.reason, file=where, line=line_of(lines, loc), field=exc.field, hint=hint) from None
     section = file.start if isinstance(file, TopicLinkFile) else file.action
     table_path = path.parent / section.table
-    table, table_lines = _read(table_path, "link's table")
+    table, table_lines = _read(table_path, "link's table", f"{section.table} is relative to {path.name}'s folder")
     missions = table.get("missions") if isinstance(table, dict) else None
     if not isinstance(missions, dict) or not missions:
         raise LinkSpecError(
@@ -527,6 +546,7 @@ def load_link(path: Path) -> LinkSpec:
     if not isinstance(raw_aliases, dict) or not all(isinstance(v, list) for v in raw_aliases.values()):
         raise LinkSpecError(
             "aliases must map a tag to a list of tags",
+            hint="aliases: {survey and return: [survey area, return home]}",
             file=str(table_path),
             line=line_of(table_lines, ("aliases",)),
             field="aliases",

@@ -1,18 +1,26 @@
-"""Link files (ros_link.yaml): zeno's own loads; bad ones are one line naming the file and the field."""
+"""Link files (ros_link.yaml): zeno's loads; statuses read by fields or a pattern; definitions through genmsg.
+
+The malformed link files are the corpus of tests/reliability/test_malformed_links.py; here the parts that hold
+without a ROS graph: the table, the state words, the pattern, and the message definitions genmsg reads.
+"""
 
 from __future__ import annotations
 
 import subprocess
 import sys
 from pathlib import Path
+from types import SimpleNamespace
 
 import pytest
+from ros_graph import require_ros
 
 from mmframework.link.errors import LinkSpecError
-from mmframework.link.spec import link_path_for, load_link
+from mmframework.link.spec import StatusSection, link_path_for, load_link
+from mmframework.link.status import StatusReading, read_status
 from mmframework.plugins import make_host
 
 ZENO_LINK = Path(make_host().spec_path("zeno_ros")).parent / "ros_link.yaml"
+GLIDER_LINK = Path(__file__).resolve().parents[2] / "examples" / "ros_links" / "string_glider" / "ros_link.yaml"
 
 
 def test_zeno_link_fills_simm_fields_from_missions_yaml() -> None:
@@ -21,48 +29,59 @@ def test_zeno_link_fills_simm_fields_from_missions_yaml() -> None:
     assert fields["name"] == "go to NW goal" and fields["mission_tag"] == 1 and "description" not in fields
     assert link.is_stop("stop_mission") and not link.is_stop("go to NW goal")
     assert link.expand(["make move A"]) == ["make move black A", "make move red A", "make move white A"]
-
-
-def _write(tmp_path: Path, text: str) -> Path:
-    (tmp_path / "missions.yaml").write_text("missions:\n  go: {kind: 1}\n  halt: {kind: 4}\n")
-    path = tmp_path / "ros_link.yaml"
-    path.write_text(text)
-    return path
-
-
-GOOD = """transport: ros1
-start: {topic: /start, type: my_msgs/Start, table: missions.yaml, id_field: id, stop_fields: {kind: 4}}
-status: {topic: /status, type: my_msgs/Status, id_field: id, state_field: state}
-heartbeat: {topic: /odom, type: nav_msgs/Odometry}
-"""
-
-
-def test_a_yaml_only_port_loads(tmp_path: Path) -> None:
-    link = load_link(_write(tmp_path, GOOD))
-    assert link.fields_of("go") == {"kind": 1} and link.is_stop("halt")
-    assert link.file.timeouts.link_lost_s == 3.0
-
-
-@pytest.mark.parametrize(
-    ("text", "match"),
-    [
-        (GOOD.replace("ros1", "ros3"), r"ros_link.yaml: transport: Input should be 'ros1'"),
-        (GOOD.replace("id_field: id, stop", "stop"), r"ros_link.yaml: start.id_field: Field required"),
-        (GOOD + "extra: 1\n", r"ros_link.yaml: extra: Extra inputs are not permitted"),
-        (GOOD.replace("table: missions.yaml", "table: none.yaml"), r"none.yaml: cannot read the link file"),
-        ("transport: [", r"ros_link.yaml:1: not valid YAML"),
-    ],
-)
-def test_bad_link_files_name_file_and_field(tmp_path: Path, text: str, match: str) -> None:
-    with pytest.raises(LinkSpecError, match=match):
-        load_link(_write(tmp_path, text))
+    assert link.file.transport == "ros1" and link.file.start.give_up == "cancel"
 
 
 def test_unknown_tag_and_missing_link_file(tmp_path: Path) -> None:
-    with pytest.raises(LinkSpecError, match=r"no mission 'nope' \(known: go, halt\)"):
-        load_link(_write(tmp_path, GOOD)).fields_of("nope")
+    with pytest.raises(LinkSpecError, match=r"no mission 'nope' \(known: go to NW goal, "):
+        load_link(ZENO_LINK).fields_of("nope")
     with pytest.raises(LinkSpecError, match=r"no link file"):
         link_path_for(tmp_path / "vehicle.yaml", tmp_path / "absent.yaml")
+
+
+def test_the_glider_status_is_read_with_its_pattern() -> None:
+    status = load_link(GLIDER_LINK).file.status  # type: ignore[union-attr]
+    assert read_status(status, SimpleNamespace(data="survey_box:RUNNING")) == StatusReading(
+        None, "survey_box", "RUNNING", "RUNNING", ""
+    )
+    assert read_status(status, SimpleNamespace(data="goto_wp1:FAILURE")).state == "FAILURE"  # type: ignore[union-attr]
+    assert read_status(status, SimpleNamespace(data="survey_box:PAUSED")).state is None  # type: ignore[union-attr]
+    assert (
+        read_status(status, SimpleNamespace(data="no colon")) == "status 'no colon' does not match the link's pattern"
+    )
+
+
+def test_state_words_map_through_the_table_and_ids_must_be_integers() -> None:
+    section = StatusSection(
+        topic="/s",
+        type="x/S",
+        text_field="data",
+        pattern=r"(?P<id>\w+) (?P<tag>\w+) (?P<state>\w+)( (?P<reason>.*))?",
+        states={"ACTIVE": "RUNNING", "DONE": "SUCCESS", "CANCELLED": "ABORTED"},
+    )
+    reading = read_status(section, SimpleNamespace(data="7 dive CANCELLED operator said so"))
+    assert reading == StatusReading(7, "dive", "CANCELLED", "ABORTED", "operator said so")
+    assert read_status(section, SimpleNamespace(data="seven dive DONE")) == "status id 'seven' is no integer"
+
+
+def test_genmsg_definitions_match_installed_and_catkin_md5() -> None:
+    require_ros()
+    import actionlib.msg
+
+    from mmframework.link.ros1.definitions import load_definition
+    from mmframework.link.ros1.messages import message_class
+
+    # The .action derivation (as catkin's genaction writes it) gives actionlib's own TestAction md5.
+    folder = Path(__file__).resolve().parent / "msg_fixture"
+    for part in ("Action", "ActionGoal", "ActionResult", "ActionFeedback", "Goal", "Result", "Feedback"):
+        derived = message_class(f"actionlib/Test{part}", (folder,))
+        assert derived._md5sum == getattr(actionlib.msg, f"Test{part}")._md5sum, part
+    # A shipped .msg with an installed dependency: genmsg's full text carries std_msgs/Header after it.
+    zeno = load_definition("zeno_msgs/SetInfoMissionManager", (ZENO_LINK.parent / "msg",))
+    assert zeno.fields["mission_id"] == "uint32" and zeno.fields["header"] == "std_msgs/Header"
+    assert "\nMSG: std_msgs/Header\n" in zeno.full_text
+    with pytest.raises(LinkSpecError, match=r"message type 'nope/Nothing': no installed package has it"):
+        load_definition("nope/Nothing")
 
 
 def test_help_does_not_load_rospy() -> None:

@@ -1,0 +1,6 @@
+# expect: bad_action_state_field_not_string\.yaml:6: result\.state_field: link_msgs/MissionResult\.code is uint8, not a string
+transport: ros1_action
+messages: msg
+action: {name: /corpus/mission, type: link_msgs/Mission, table: tables/goals.yaml, stop_tags: [stop], deadline_s: 4.0}
+feedback: {text_field: message}
+result: {reason_field: detail, state_field: code, states: {DONE: SUCCESS, FAILED: FAILURE}, memory: {contacts_found: contacts}}

@@ -1,0 +1,2 @@
+string[] names
+uint32 count

@@ -1,0 +1,4 @@
+uint32 id
+string name
+string state
+string reason

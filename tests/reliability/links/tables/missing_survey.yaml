@@ -1,0 +1,3 @@
+missions:
+  go: {kind: 1}
+  stop: {kind: 4}

@@ -1,0 +1,2 @@
+tasks:
+  go: {kind: 1}
