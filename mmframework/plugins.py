@@ -1,8 +1,9 @@
 """The plugin host: discovery in a fixed order, and a typed facade with one method per hook.
 
-Discovery order: built-ins, entry points in group ``mmframework``, then a local plugins dir
-(``--plugins-dir`` / ``MMF_PLUGINS_DIR``), then ``check_pending()``. A plugin that fails to import is
-recorded by name in ``failures`` and does not stop the others. There is no global host: ``make_host``
+Discovery order: built-ins, entry points in group ``mmframework``, then entry points in group
+``mmframework.vehicles`` (YAML-only vehicles: each names the package that holds its ``vehicle.yaml`` as data),
+then a local plugins dir (``--plugins-dir`` / ``MMF_PLUGINS_DIR``), then ``check_pending()``. A plugin that
+fails to import is recorded by name in ``failures`` and does not stop the others. There is no global host: ``make_host``
 builds a fresh one, so tests never share state.
 """
 
@@ -20,7 +21,7 @@ from typing import TYPE_CHECKING, Any, TypeVar
 
 import pluggy
 
-from mmframework import hookspecs
+from mmframework import hookimpl, hookspecs
 from mmframework.errors import MmfError, PluginError
 
 if TYPE_CHECKING:
@@ -31,6 +32,9 @@ if TYPE_CHECKING:
     from mmframework.world import World
 
 ENTRY_POINT_GROUP = "mmframework"
+VEHICLES_ENTRY_POINT_GROUP = "mmframework.vehicles"
+"""Entry points of YAML-only vehicles: ``name = "package"``, the package holding ``vehicle.yaml`` as data."""
+SPEC_FILE = "vehicle.yaml"
 BUILTIN_MODULES = ("mmframework.builtins",)
 T = TypeVar("T")
 
@@ -66,6 +70,33 @@ class Registry:
             raise MmfError(f"unknown {self.kind} {name!r} (known: {known})") from None
 
 
+class DataVehicle:
+    """A vehicle that is package data only (``mmf new-vehicle NAME --ros-link``): it registers its spec, no code.
+
+    Args:
+        name: the vehicle name (the entry point's or the folder's).
+        spec: its ``vehicle.yaml``.
+    """
+
+    def __init__(self, name: str, spec: Path) -> None:
+        self.name = name
+        self.spec = spec
+
+    @hookimpl
+    def register_vehicles(self, register: hookspecs.RegisterVehicle) -> None:
+        register(self.name, self.spec)
+
+
+def _data_package_spec(package: str) -> Path:
+    """The ``vehicle.yaml`` of an installed data-only package (a namespace package: nothing is imported)."""
+    found = importlib.util.find_spec(package)
+    folders = list(found.submodule_search_locations or []) if found is not None else []
+    for folder in folders:
+        if (Path(folder) / SPEC_FILE).is_file():
+            return Path(folder) / SPEC_FILE
+    raise PluginError(f"package {package!r} holds no {SPEC_FILE} (looked in: {', '.join(folders) or 'nowhere'})")
+
+
 class PluginHost:
     """A typed facade over a pluggy manager."""
 
@@ -85,6 +116,7 @@ class PluginHost:
             self.pm.register(importlib.import_module(module), name=module.rsplit(".", 1)[-1])
         if entry_points:
             self._load_entry_points()
+            self._load_data_vehicles()
         folder = plugins_dir or (Path(os.environ["MMF_PLUGINS_DIR"]) if os.environ.get("MMF_PLUGINS_DIR") else None)
         if folder is not None:
             self._load_dir(folder)
@@ -110,6 +142,21 @@ class PluginHost:
             if ep.dist is not None:
                 self._versions[ep.name] = ep.dist.version
 
+    def _load_data_vehicles(self) -> None:
+        seen: set[str] = set()
+        for ep in importlib.metadata.entry_points(group=VEHICLES_ENTRY_POINT_GROUP):
+            if ep.name in seen:
+                continue
+            seen.add(ep.name)
+            try:
+                spec = _data_package_spec(ep.module)
+            except (PluginError, ImportError, ValueError) as exc:
+                self.failures.append(PluginFailure(ep.name, f"{type(exc).__name__}: {exc}"))
+                continue
+            self._register(DataVehicle(ep.name, spec), ep.name)
+            if ep.dist is not None:
+                self._versions[ep.name] = ep.dist.version
+
     def _load_dir(self, folder: Path) -> None:
         if not folder.is_dir():
             raise PluginError(f"plugins dir not found: {folder}")
@@ -121,10 +168,12 @@ class PluginHost:
             elif (path / "__init__.py").is_file():
                 self._load_file(path.name, path / "__init__.py", package_dir=path)
             elif (path / "src").is_dir():
-                # A scaffolded plugin project: load its package from src/.
+                # A scaffolded plugin project: load its package from src/ (a YAML-only one registers its spec).
                 for pkg in sorted((path / "src").iterdir()):
                     if (pkg / "__init__.py").is_file():
                         self._load_file(pkg.name, pkg / "__init__.py", package_dir=pkg)
+                    elif (pkg / SPEC_FILE).is_file():
+                        self._register(DataVehicle(pkg.name, pkg / SPEC_FILE), pkg.name)
 
     def _load_file(self, name: str, file: Path, package_dir: Path | None = None) -> None:
         if self.pm.get_plugin(name) is not None or (name in sys.modules and _same_file(sys.modules[name], file)):

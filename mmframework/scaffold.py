@@ -55,8 +55,14 @@ def _importable(name: str) -> bool:
     return found is not None and found.origin is not None
 
 
-def scaffold_vehicle(name: str, parent: Path, *, force: bool = False, taken: Collection[str] = ()) -> Path:
+def scaffold_vehicle(
+    name: str, parent: Path, *, force: bool = False, taken: Collection[str] = (), ros_link: bool = False
+) -> Path:
     """Create ``parent/name/`` from the scaffold templates and return it.
+
+    ``ros_link``: a YAML-only vehicle reached over ROS (``templates/new_vehicle_ros_link``): the spec, a link
+    file, a tags table, ``msg/`` and a ``pyproject.toml`` whose ``mmframework.vehicles`` entry point names the
+    package that holds them as data; no Python module. Otherwise a Python plugin with a behaviour leaf.
 
     The package is rendered in a temporary folder and moved into place at the end, so a failure leaves
     nothing behind. ``force`` replaces only a folder that new-vehicle wrote and that holds no other file
@@ -72,7 +78,7 @@ def scaffold_vehicle(name: str, parent: Path, *, force: bool = False, taken: Col
     target = parent / name
     if target.exists() and not force:
         raise MmfError(f"{target} already exists (use --force to overwrite a folder new-vehicle wrote)")
-    source = templates_dir() / "new_vehicle"
+    source = templates_dir() / ("new_vehicle_ros_link" if ros_link else "new_vehicle")
     from mmframework.spec.schema import schema_text
 
     values = {"name": name, "parent": str(parent), "schema_url": SCHEMA_REF, "schema_file": SCHEMA_FILE}

@@ -117,12 +117,25 @@ def new_vehicle_command(
     force: Annotated[
         bool, typer.Option(help="Replace a folder an earlier new-vehicle wrote (one holding other files is refused).")
     ] = False,
+    ros_link: Annotated[
+        bool,
+        typer.Option(
+            "--ros-link",
+            help="A vehicle with its own ROS mission interface, YAML only: spec, link file, tags table, msg/ and a "
+            "pyproject that ships them, no Python.",
+        ),
+    ] = False,
 ) -> None:
-    """Scaffold a ready vehicle plugin package: spec, behaviour leaf, pyproject and a passing test."""
+    """Scaffold a ready vehicle package: spec, behaviour leaf, pyproject and a passing test (or, with --ros-link,
+    a YAML-only vehicle reached over ROS)."""
     from mmframework.scaffold import scaffold_vehicle
 
     h = host()
     taken = {*h.vehicles().items, *h.plugin_names()}
-    target = scaffold_vehicle(name, directory, force=force, taken=taken)
+    target = scaffold_vehicle(name, directory, force=force, taken=taken, ros_link=ros_link)
     echo(f"created {target}")
-    echo(f"next: mmf --plugins-dir {directory} validate {name}")
+    if ros_link:
+        folder = target / "src" / name
+        echo(f"next: edit {folder / 'ros_link.yaml'} and tags.yaml, then mmf validate {folder / 'vehicle.yaml'}")
+    else:
+        echo(f"next: mmf --plugins-dir {directory} validate {name}")

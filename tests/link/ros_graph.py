@@ -82,7 +82,8 @@ class RosGraph:
 
     def start_master(self) -> None:
         self.spawn(["roscore", "-p", str(self.port)], "roscore.log")
-        deadline = time.monotonic() + 30
+        # Generous: on a loaded machine (training beside the tests) roscore takes a while.
+        deadline = time.monotonic() + 90
         while time.monotonic() < deadline:
             try:
                 with xmlrpc.client.ServerProxy(self.env["ROS_MASTER_URI"]) as proxy:
