@@ -10,6 +10,7 @@ confirm the cancel in time.
 from __future__ import annotations
 
 import os
+import re
 import signal
 import time
 from collections.abc import Iterator
@@ -53,10 +54,11 @@ def test_an_actionlib_vehicle_runs_missions_over_yaml_only(bench: ActionBench) -
         "FAILURE",
     ]
     assert "INFO  /auv/mission: survey: step 6 of 6" in out  # feedback, as events
+    assert not re.search(r"\[\s*-\d", out)  # no negative stamps
     assert "ERROR /auv_executive: Mission inspect failed: hull camera fogged." in out  # /rosout of the listed node
     assert "-> FAILURE, started" in out and "(hull camera fogged)" in out  # the result's verdict and detail
     assert "memory contacts_found: wreck, buoy" in out and "memory completed_missions: survey area, return home" in out
-    assert "error: 1 of 3 missions did not succeed (inspect hull: FAILURE)" in sent.stderr
+    assert "error: 1 of 3 queued missions did not succeed (inspect hull: FAILURE)" in sent.stderr
     ctrl_c = (bench.graph.home / "manager-ctrl-c.log").read_text()
     assert "-> ABORTED" in ctrl_c and "Traceback" not in ctrl_c
     assert [j["event"] for j in bench.read_journal() if j["t"] >= since] == ["began", "preempted"]

@@ -59,7 +59,7 @@ def test_glider_missions_over_string_topics(ros_graph: RosGraph) -> None:
     assert _outcomes(ran.stdout) == ["SUCCESS", "SUCCESS", "FAILURE"]
     assert ran.stdout.count("ms after sending") == 3  # each matched to its RUNNING status by name
     assert "memory completed_missions: survey the box, come home" in ran.stdout
-    assert "error: 1 of 3 missions did not succeed (go to the waypoint: FAILURE)" in ran.stderr
+    assert "error: 1 of 3 queued missions did not succeed (go to the waypoint: FAILURE)" in ran.stderr
     stopped = log.read_text()
     assert "-> FAILURE" in stopped and "Traceback" not in stopped  # the glider's abort ends in FAILURE
 

@@ -41,6 +41,7 @@ def test_send_over_ros_serves_what_the_in_process_run_serves(ros_graph: RosGraph
         assert memory == [line for line in _lines(local.stdout) if line.startswith("memory ")]
         assert "memory buoys_found: none" not in memory
         assert live.stdout.count("ms after sending") == 6
+        assert not re.search(r"\[\s*-\d", live.stdout)  # stamps count from each mission's first event (issue 40)
         # The vehicle's own lines came over /rosout under its node names, as the in-process run prints them.
         assert _texts(live.stdout) == _texts(local.stdout)
     finally:

@@ -89,7 +89,10 @@ def test_send_expands_aliases_and_stops_the_queue_on_failure(
     assert code == 1
     assert "== make move black A" in captured.out
     assert "Remaining missions were: make move red A, make move white A, stop_mission, go to NE goal." in captured.out
-    assert captured.err.strip() == "error: 1 of 1 missions did not succeed (make move black A: FAILURE)"
+    # The queue held five (the alias's three moves, the stop, the NE goal); four never ran (issue 40).
+    assert captured.err.strip() == (
+        "error: 1 of 5 queued missions did not succeed (make move black A: FAILURE); 4 not run"
+    )
     code = main(["send", "zeno_ros", "map buoy area A", "stop_mission", "map buoy area B", "--keep-going"])
     out = capsys.readouterr().out
     assert code == 1 and "guidance stopped" in out and "All 3 buoys of the area were found." in out
