@@ -15,7 +15,6 @@ from __future__ import annotations
 import argparse
 import collections
 import json
-import random
 import sys
 import tempfile
 import time
@@ -34,6 +33,7 @@ from action_trials import (  # noqa: E402  # noqa: E402
     restarted_trial,
     slow_trial,
 )
+from at_most_once import slow_delays  # noqa: E402
 from ros_graph import RosGraph, stop_process  # noqa: E402
 
 
@@ -44,13 +44,6 @@ def _show(trial: ActionTrial) -> None:
         f"server {'/'.join(row['server']) or '-'}, late runs {row['late_runs']}",
         flush=True,
     )
-
-
-def _delays(count: int, seed: int = 0) -> list[float]:
-    rng = random.Random(seed)
-    early = [round(rng.uniform(START_S + 0.2, START_S + CANCEL_S - 0.3), 2) for _ in range((count + 1) // 2)]
-    late = [round(rng.uniform(START_S + CANCEL_S + 0.3, START_S + CANCEL_S + 1.5), 2) for _ in range(count // 2)]
-    return [d for pair in zip(early, [*late, None], strict=False) for d in pair if d is not None]
 
 
 def main() -> int:
@@ -72,7 +65,7 @@ def main() -> int:
             _show(trials[-1])
         stop_process(server)
         server = bench.server("server-slow", ns=SLOW_ACTION)
-        for delay in _delays(args.slow):
+        for delay in slow_delays(args.slow, start_s=START_S, cancel_s=CANCEL_S):
             trials.append(slow_trial(bench, delay))
             _show(trials[-1])
         stop_process(server)

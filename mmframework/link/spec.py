@@ -210,26 +210,29 @@ class TimeoutsSection(_Strict):
 
 
 class _LinkBase(_Strict):
+    transport: str = Field(description="`ros1`: topics; `ros1_action`: an actionlib action server.")
     messages: str | None = Field(
         None, description="Folder of .msg and .action files (package/Name.msg), relative to the link file."
     )
-    log: LogSection = Field(default_factory=LogSection)
+    log: LogSection = Field(
+        default_factory=LogSection, description="The vehicle's log lines: they become the mission's events."
+    )
     heartbeat: HeartbeatSection | None = Field(
         None,
         description="A topic the vehicle always publishes. Without one: a topic link counts as lost when nothing "
         "subscribes to its start topic; an action link listens to the server's status topic (actionlib "
         "servers publish it at 5 Hz).",
     )
-    timeouts: TimeoutsSection = Field(default_factory=TimeoutsSection)
+    timeouts: TimeoutsSection = Field(default_factory=TimeoutsSection, description="How long the manager waits.")
 
 
 class TopicLinkFile(_LinkBase):
     """A link over topics (``transport: ros1``): start messages out, statuses, log lines and objects in."""
 
     transport: Literal["ros1"] = Field(description="`ros1`: topics; `ros1_action`: an actionlib action server.")
-    start: StartSection
-    status: StatusSection
-    objects: ObjectsSection | None = None
+    start: StartSection = Field(description="The start message, its table, and the stop and cancel messages.")
+    status: StatusSection = Field(description="The vehicle's mission statuses.")
+    objects: ObjectsSection | None = Field(None, description="The mission objects that fill memory fields.")
 
     @model_validator(mode="after")
     def _consistent(self) -> TopicLinkFile:
@@ -359,9 +362,9 @@ class ActionLinkFile(_LinkBase):
     """A link to an actionlib action server (``transport: ros1_action``): goals, feedback, results, cancels."""
 
     transport: Literal["ros1_action"] = Field(description="`ros1`: topics; `ros1_action`: an actionlib action server.")
-    action: ActionSection
-    feedback: FeedbackSection = Field(default_factory=FeedbackSection)
-    result: ResultSection = Field(default_factory=ResultSection)
+    action: ActionSection = Field(description="The action server, its type and the table of goals.")
+    feedback: FeedbackSection = Field(default_factory=FeedbackSection, description="What feedback adds to a mission.")
+    result: ResultSection = Field(default_factory=ResultSection, description="How a result ends a mission.")
 
     @model_validator(mode="after")
     def _consistent(self) -> ActionLinkFile:

@@ -6,15 +6,31 @@ from pathlib import Path
 
 import pytest
 
-from mmframework.docgen import main, spec_reference
+from mmframework.docgen import link_reference, main, spec_reference
+from mmframework.link.spec import ActionLinkFile, TopicLinkFile
 from mmframework.spec.models import VehicleSpec
 
 ROOT = Path(__file__).resolve().parents[2]
 REFERENCE = ROOT / "docs" / "spec-reference.md"
+LINK_REFERENCE = ROOT / "docs" / "link-reference.md"
 
 
 def test_committed_reference_is_up_to_date() -> None:
     assert REFERENCE.read_text(encoding="utf-8") == spec_reference(), "docs/spec-reference.md is stale: run `make docs`"
+
+
+def test_committed_link_reference_is_up_to_date() -> None:
+    assert LINK_REFERENCE.read_text(encoding="utf-8") == link_reference(), "docs/link-reference.md is stale"
+
+
+def test_every_link_key_and_description_is_in_the_link_reference() -> None:
+    text = link_reference()
+    for root in (TopicLinkFile, ActionLinkFile):
+        for name, info in root.model_fields.items():
+            assert f"| `{name}` |" in text and (info.description or "") in text
+    for path in ("`start`", "`status`", "`timeouts`", "`action`", "`feedback`", "`result`"):
+        assert f"### {path}" in text
+    assert "| `give_up` | one of `cancel`, `stop` |" in text and "| `deadline_s` |" in text
 
 
 def test_every_top_level_key_and_description_is_in_it() -> None:

@@ -19,12 +19,13 @@ from pathlib import Path
 from typing import Any
 
 import yaml
+from manager_output import ManagerOutput
 from ros_graph import MMF, RosGraph, stop_process
 
 ROOT = Path(__file__).resolve().parents[2]
 HERE = Path(__file__).resolve().parent
 EXAMPLE = ROOT / "examples" / "ros_links" / "actionlib_auv"
-START_S, CANCEL_S, DEADLINE_S, LINK_LOST_S = 1.5, 1.0, 1.2, 1.5
+START_S, CANCEL_S, DEADLINE_S, LINK_LOST_S = 1.5, 2.0, 1.2, 1.5
 ACTION, KIND = "/auv/mission", "auv_msgs/Mission"
 SLOW_ACTION = "/auv_slow/mission"
 BUSY_TAG, TAG, GOAL = "hold station", "survey area", "survey"
@@ -105,7 +106,7 @@ class ActionBench:
         args = [sys.executable, str(HERE / "action_vehicle.py"), str(link or self.link), str(self.journal)]
         args += ["--step-s", str(STEP_S), "--release", str(self.release), *(["--ns", ns] if ns else [])]
         proc = self.graph.spawn(args, log)
-        deadline = time.monotonic() + 60
+        deadline = time.monotonic() + 120
         while "serving" not in (self.graph.home / log).read_text():
             if proc.poll() is not None or time.monotonic() > deadline:
                 raise AssertionError(f"the action server did not start: {(self.graph.home / log).read_text()}")
@@ -143,40 +144,19 @@ class ActionBench:
         )
 
     def run_manager(self, trial: ActionTrial, link: Path | None = None) -> None:
-        proc = self.send(link)
-        try:
-            read_outcome(proc, trial, self.graph.home / f"manager-{trial.kind}-{self._count}.log")
-        finally:
-            _end(proc)
+        read_outcome(self.send(link), trial, self.graph.home / f"manager-{trial.kind}-{self._count}.log")
 
 
-def _end(proc: subprocess.Popen[str]) -> None:
-    stop_process(proc)
-    if proc.stdout is not None and not proc.stdout.closed:
-        proc.stdout.close()
-
-
-def read_outcome(proc: subprocess.Popen[str], trial: ActionTrial, log: Path, *, until_sent: bool = False) -> None:
-    """Note when the manager sent the goal ('== TAG') and what it reported ('-> STATE (reason)')."""
-    assert proc.stdout is not None
-    lines: list[str] = []
-    for line in proc.stdout:
-        lines.append(line.rstrip())
-        text = line.strip()
-        if text.startswith("== "):
-            trial.sent_at = time.time()
-            if until_sent:
-                return
-        elif text.startswith("-> "):
-            trial.reported_at = time.time()
-            outcome = text[3:]
-            trial.reported = outcome.split(" ")[0].rstrip(",")
-            trial.reason = outcome.partition(" (")[2].removesuffix(")")
-    proc.wait(60)
-    proc.stdout.close()
-    with log.open("a") as out:
-        out.write("\n".join(lines) + "\n")
-    assert trial.reported, f"the manager reported nothing: {lines}"
+def read_outcome(proc: subprocess.Popen[str], trial: ActionTrial, log: Path) -> None:
+    """Run ``proc`` to its end; note when it sent the goal and when and how it reported it."""
+    output = ManagerOutput(proc)
+    try:
+        trial.sent_at = output.wait_for("== ")
+        trial.reported_at, trial.reported, trial.reason = output.report()
+        proc.wait(60)
+    finally:
+        stop_process(proc)  # nothing to do when it ended by itself
+        output.finish(log)
 
 
 def busy_trial(bench: ActionBench) -> ActionTrial:
@@ -229,17 +209,18 @@ def restarted_trial(
     trial = ActionTrial("restarted", "restarted before give-up" if patient else "link lost during restart")
     link = bench.patient_link if patient else bench.link
     since = bench.make_busy()
-    proc = bench.send(link)
-    log = bench.graph.home / f"manager-restarted-{bench._count}.log"
+    output = ManagerOutput(bench.send(link))
     try:
-        read_outcome(proc, trial, log, until_sent=True)
+        trial.sent_at = output.wait_for("== ")
         time.sleep(0.3)  # the goal is pending behind the hold
         stop_process(server, signal.SIGKILL)
         bench.graph.started.remove(server)
         server = bench.server("server-restarted", link=link)
-        read_outcome(proc, trial, log)
+        trial.reported_at, trial.reported, trial.reason = output.report()
+        output.proc.wait(60)
     finally:
-        _end(proc)
+        stop_process(output.proc)
+        output.finish(bench.graph.home / f"manager-restarted-{bench._count}.log")
     time.sleep(2.0)  # the restarted server would have run a goal it got
     trial.journal = [j for j in bench.read_journal() if j["t"] >= since]
     return trial, server

@@ -24,13 +24,14 @@ from pathlib import Path
 from typing import Any, Literal
 
 import yaml
+from manager_output import ManagerOutput
 from ros_graph import MMF, RosGraph, stop_process
 
 from mmframework.plugins import make_host
 
 HERE = Path(__file__).resolve().parent
 ZENO_LINK = Path(make_host().spec_path("zeno_ros")).parent / "ros_link.yaml"
-START_S, CANCEL_S, DEADLINE_S, LINK_LOST_S = 1.5, 1.0, 1.2, 1.5
+START_S, CANCEL_S, DEADLINE_S, LINK_LOST_S = 1.5, 2.0, 1.2, 1.5
 SPEED = "20"  # simulated seconds per wall second: the NE survey (204 s) keeps the vehicle busy about 10 s
 BUSY_TAG, TAG = "NE quadrant survey", "go to SE goal"
 START_TOPIC, START_TYPE, SLOW_TOPIC = "/zeno/simm", "zeno_msgs/SetInfoMissionManager", "/zeno/simm_slow"
@@ -163,11 +164,7 @@ class Bench:
 
     def run_manager(self, trial: Trial, log: str, link: Path | None = None) -> None:
         """Run the manager to its end and note when it sent the mission and what it reported."""
-        proc = self.send(link or self.link)
-        try:
-            read_outcome(proc, trial, log=self.graph.home / log)
-        finally:
-            _end(proc)
+        read_outcome(self.send(link or self.link), trial, self.graph.home / log)
 
     def settle(self, trial: Trial, since: float) -> None:
         """Wait until the vehicle is idle again (the survey ended) and a late start would have shown."""
@@ -230,66 +227,38 @@ def restarted_trial(
     trial = Trial("restarted", "restarted before give-up" if patient else "link lost during restart")
     link = bench.patient_link if patient else bench.link
     since = bench.make_busy()
-    proc = bench.send(link)
-    log = bench.graph.home / f"manager-restarted-{bench._busy_id}.log"
+    output = ManagerOutput(bench.send(link))
     try:
-        lines = read_outcome(proc, trial, until_sent=True)
+        trial.sent_at = output.wait_for("== ")
         time.sleep(0.3)  # the start waits behind the survey
         stop_process(vehicle, signal.SIGKILL)
         bench.graph.started.remove(vehicle)
         vehicle = bench.vehicle(link, f"vehicle-restarted-{bench._busy_id}")
-        read_outcome(proc, trial, log=log, lines=lines)
+        trial.reported_at, trial.reported, trial.reason = output.report()
+        output.proc.wait(60)
     finally:
-        _end(proc)
+        stop_process(output.proc)
+        output.finish(bench.graph.home / f"manager-restarted-{bench._busy_id}.log")
     time.sleep(2.0)  # the restarted side would have run a start it got
     trial.statuses = [s for s in bench.read_statuses() if s["t"] >= since]
     return trial, vehicle
 
 
-def _end(proc: subprocess.Popen[str]) -> None:
-    stop_process(proc)
-    if proc.stdout is not None and not proc.stdout.closed:
-        proc.stdout.close()
+def read_outcome(proc: subprocess.Popen[str], trial: Trial, log: Path) -> None:
+    """Run ``proc`` to its end; note when it sent the mission and when and how it reported it."""
+    output = ManagerOutput(proc)
+    try:
+        trial.sent_at = output.wait_for("== ")
+        trial.reported_at, trial.reported, trial.reason = output.report()
+        proc.wait(60)
+    finally:
+        stop_process(proc)  # nothing to do when it ended by itself
+        output.finish(log)
 
 
-def read_outcome(
-    proc: subprocess.Popen[str],
-    trial: Trial,
-    *,
-    until_sent: bool = False,
-    log: Path | None = None,
-    lines: list[str] | None = None,
-) -> list[str]:
-    """Read the manager's lines: the time of '== TAG' (sent) and of '-> STATE (reason)' (reported).
-
-    ``until_sent`` returns right after the mission was sent; otherwise it reads to the end, writes ``log``
-    and checks that something was reported.
-    """
-    lines = lines if lines is not None else []
-    assert proc.stdout is not None
-    for line in proc.stdout:
-        lines.append(line.rstrip())
-        text = line.strip()
-        if text.startswith("== "):
-            trial.sent_at = time.time()
-            if until_sent:
-                return lines
-        elif text.startswith("-> "):
-            trial.reported_at = time.time()
-            outcome = text[3:]
-            trial.reported = outcome.split(" ")[0].rstrip(",")
-            trial.reason = outcome.partition(" (")[2].removesuffix(")")
-    proc.wait(60)
-    proc.stdout.close()
-    if log is not None:
-        log.write_text("\n".join(lines) + "\n")
-    assert trial.reported, f"the manager reported nothing: {lines}"
-    return lines
-
-
-def slow_delays(count: int, seed: int = 0) -> list[float]:
+def slow_delays(count: int, seed: int = 0, *, start_s: float = START_S, cancel_s: float = CANCEL_S) -> list[float]:
     """Delays past the manager's give-up: half answered within cancel_s (FAILURE), half after (UNKNOWN)."""
     rng = random.Random(seed)
-    early = [round(rng.uniform(START_S + 0.2, START_S + CANCEL_S - 0.3), 2) for _ in range((count + 1) // 2)]
-    late = [round(rng.uniform(START_S + CANCEL_S + 0.3, START_S + CANCEL_S + 1.5), 2) for _ in range(count // 2)]
+    early = [round(rng.uniform(start_s + 0.2, start_s + cancel_s - 0.3), 2) for _ in range((count + 1) // 2)]
+    late = [round(rng.uniform(start_s + cancel_s + 0.3, start_s + cancel_s + 1.5), 2) for _ in range(count // 2)]
     return [d for pair in zip(early, [*late, None], strict=False) for d in pair if d is not None]

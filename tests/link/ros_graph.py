@@ -24,9 +24,11 @@ def ros_missing() -> str | None:
     if shutil.which("roscore") is None:
         return "roscore not installed (make setup-ros)"
     try:
+        import actionlib  # noqa: F401
+        import genmsg  # noqa: F401
         import rospy  # noqa: F401
     except ImportError as exc:
-        return f"rospy not importable ({exc}); make setup-ros"
+        return f"ROS 1 not importable ({exc}); make setup-ros"
     return None
 
 

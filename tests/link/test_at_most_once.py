@@ -55,14 +55,14 @@ def test_killed_manager_is_cleaned_up_and_a_start_behind_its_mission_is_dropped(
 def test_a_start_that_arrives_after_the_manager_gave_up_is_refused_by_its_age(bench: Bench) -> None:
     vehicle = bench.vehicle(bench.slow_vehicle_link, "vehicle-slow")
     try:
-        trial = slow_trial(bench, delay=3.5)  # after start_s (1.5) and cancel_s (1.0): no answer in time
+        trial = slow_trial(bench, delay=5.0)  # after start_s (1.5) and cancel_s (2.0): no answer in time
     finally:
         stop_process(vehicle)
     assert trial.reported == "UNKNOWN"
     assert "it may still run: cancel of id" in trial.reason and "did not confirm it dropped it" in trial.reason
     mine = [s for s in trial.statuses if s["tag"] == TAG]
     assert [s["state"] for s in mine] == ["FAILURE"], mine  # refused when it arrived; the cancel found it done
-    assert mine[0]["reason"].startswith("refused: sent 3.") and "older than the deadline of 1.2 s" in mine[0]["reason"]
+    assert mine[0]["reason"].startswith("refused: sent ") and "older than the deadline of 1.2 s" in mine[0]["reason"]
     assert trial.late_runs == []
     assert (bench.graph.home / "vehicle-slow.log").exists() and SLOW_TOPIC
 

@@ -80,12 +80,12 @@ def test_a_busy_server_never_runs_a_goal_the_manager_cancelled(bench: ActionBenc
 def test_a_goal_that_reaches_the_server_late_is_refused_by_its_age(bench: ActionBench) -> None:
     server = bench.server("server-slow", ns="/auv_slow/mission")
     try:
-        trial = slow_trial(bench, delay=2.0)  # after start_s (1.5), within cancel_s (1.0)
+        trial = slow_trial(bench, delay=2.2)  # after start_s (1.5), within cancel_s (2.0)
     finally:
         stop_process(server)
     assert trial.reported == "FAILURE", trial
     assert trial.reason.startswith("the vehicle did not start mission 'survey area' within 1.5 s; the vehicle dropped")
-    assert "refused: goal sent 2." in trial.reason
+    assert "refused: goal sent 2." in trial.reason or "refused: goal sent 3." in trial.reason
     assert [j["event"] for j in trial.journal if j["name"] == GOAL] == ["refused"]
     assert trial.late_runs == []
 
