@@ -27,6 +27,8 @@ from .spec import TimeoutsSection
 POLL_S = 0.005
 LOG_GRACE_S = 0.15
 """After the final status, how long log lines of the mission may still arrive (they travel on another topic)."""
+RUNNING_SKEW_S = 0.5
+"""How much earlier than its RUNNING status a mission's first log line may arrive (another topic, another queue)."""
 
 
 @dataclass
@@ -37,7 +39,7 @@ class MissionRecord:
     running_at: float | None = None
     final: tuple[FinalState, str] | None = None
     final_at: float | None = None
-    events: list[MissionEvent] = field(default_factory=list)
+    events: list[tuple[float, MissionEvent]] = field(default_factory=list)  # (monotonic arrival, event)
     objects: dict[str, Any] = field(default_factory=dict)
 
 
@@ -72,6 +74,10 @@ class MissionTracker:
         return notes
 
     # ------------------------------------------------------------------ written by callbacks, under ``lock``
+
+    def add_event(self, record: MissionRecord, event: MissionEvent) -> None:
+        """A log line or feedback that arrived while ``record`` was in flight."""
+        record.events.append((time.monotonic(), event))
 
     @staticmethod
     def mark(record: MissionRecord, state: FinalState | None, reason: str = "") -> None:
@@ -118,27 +124,34 @@ class MissionTracker:
                     if gave_up_at is not None and state != "SUCCESS":
                         # The vehicle answered for the start given up on: it will not run it.
                         state, reason = "FAILURE", f"{why}; the vehicle dropped it ({reason or final[0]})"
-                    return self._outcome(record, state, reason)
+                    return self._outcome(record, state, reason, since=gave_up_at)
             elif gave_up_at is not None:
                 if now - gave_up_at > timeouts.cancel_s or lost(start.sent) is not None:
                     reason = f"{why}; it may still run: {sent}, and the vehicle did not confirm it dropped it"
-                    return self._outcome(record, "UNKNOWN", reason)
+                    return self._outcome(record, "UNKNOWN", reason, since=gave_up_at)
             elif should_stop() and not stop_sent:
                 stop("stop requested by the operator")
                 stop_sent = True
             elif (lost_reason := lost(start.sent)) is not None:
                 sent = give_up()  # the vehicle may still hear it: only the heartbeat may be lost
                 reason = f"{lost_reason}; mission '{start.tag}' may still run on the vehicle ({sent}, not confirmed)"
-                return self._outcome(record, "UNKNOWN", reason, lost=True)
+                return self._outcome(record, "UNKNOWN", reason, lost=True, since=now)
             elif running_at is None and now - start.sent > timeouts.start_s:
                 why = f"the vehicle did not start mission '{start.tag}' within {timeouts.start_s:.1f} s"
                 sent = give_up()
                 gave_up_at = now
             time.sleep(POLL_S)
 
-    def _outcome(self, record: MissionRecord, state: FinalState, reason: str, *, lost: bool = False) -> MissionOutcome:
+    def _outcome(
+        self, record: MissionRecord, state: FinalState, reason: str, *, lost: bool = False, since: float | None = None
+    ) -> MissionOutcome:
         with self.lock:
             self.current = None
-            events = sorted(record.events, key=lambda e: e.time_ns)
+            # Log lines carry no mission id: while a start waits (a busy vehicle), the lines that arrive are
+            # another mission's. Kept: the lines from just before RUNNING on, or, for a start that never began,
+            # those after the give-up (the vehicle's answer).
+            begun = record.running_at - RUNNING_SKEW_S if record.running_at is not None else since
+            kept = [e for arrived, e in record.events if begun is None or arrived >= begun]
+            events = sorted(kept, key=lambda e: e.time_ns)
             latency = record.running_at - record.start.sent if record.running_at is not None else None
             return MissionOutcome(state, reason, tuple(events), dict(record.objects), latency, lost)

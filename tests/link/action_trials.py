@@ -123,7 +123,7 @@ class ActionBench:
             env=self.graph.env,
             check=True,
             capture_output=True,
-            timeout=60,
+            timeout=180,
         )
         self.wait_journal("hold", {"began"}, asked)
         return asked

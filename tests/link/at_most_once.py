@@ -32,7 +32,7 @@ from mmframework.plugins import make_host
 HERE = Path(__file__).resolve().parent
 ZENO_LINK = Path(make_host().spec_path("zeno_ros")).parent / "ros_link.yaml"
 START_S, CANCEL_S, DEADLINE_S, LINK_LOST_S = 1.5, 2.0, 1.2, 1.5
-SPEED = "20"  # simulated seconds per wall second: the NE survey (204 s) keeps the vehicle busy about 10 s
+SPEED = "10"  # simulated seconds per wall second: the NE survey (204 s) keeps the vehicle busy about 20 s
 BUSY_TAG, TAG = "NE quadrant survey", "go to SE goal"
 START_TOPIC, START_TYPE, SLOW_TOPIC = "/zeno/simm", "zeno_msgs/SetInfoMissionManager", "/zeno/simm_slow"
 
@@ -146,7 +146,7 @@ class Bench:
             env=self.graph.env,
             check=True,
             capture_output=True,
-            timeout=60,
+            timeout=180,
         )
         self.wait_status(BUSY_TAG, {"RUNNING"}, asked)
         return asked

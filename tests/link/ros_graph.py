@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import os
 import shutil
 import signal
@@ -49,12 +50,14 @@ def free_port() -> int:
 def stop_process(proc: subprocess.Popen[str], sig: int = signal.SIGINT, timeout: float = 10.0) -> None:
     """Stop ``proc`` and the children it started (its own process group, created at start)."""
     if proc.poll() is None:
-        os.killpg(proc.pid, sig)
+        with contextlib.suppress(ProcessLookupError):
+            os.killpg(proc.pid, sig)
         try:
             proc.wait(timeout)
         except subprocess.TimeoutExpired:
-            os.killpg(proc.pid, signal.SIGKILL)
-            proc.wait(timeout)
+            with contextlib.suppress(ProcessLookupError):
+                os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait(120)  # a loaded machine reaps slowly; SIGKILL cannot be ignored
 
 
 class RosGraph:
@@ -114,6 +117,13 @@ class RosGraph:
         return subprocess.run([*MMF, *args], env=self.env, capture_output=True, text=True, timeout=timeout)
 
     def stop_all(self) -> None:
+        """Stop every process started here, the master last; one that will not stop does not spare the rest."""
+        failed: list[str] = []
         for proc in reversed(self.started):
-            stop_process(proc)
+            try:
+                stop_process(proc)
+            except subprocess.TimeoutExpired as exc:
+                failed.append(str(exc))
         self.started.clear()
+        if failed:
+            raise AssertionError(f"processes that did not stop: {failed}")

@@ -133,7 +133,7 @@ class Ros1ActionLink:
             return
         with self.tracker.lock:
             if self.tracker.current is not None:
-                self.tracker.current.events.append(event)
+                self.tracker.add_event(self.tracker.current, event)
 
     def _final(self, status: int, text: str, result: Any) -> tuple[FinalState, str] | None:
         """The task state and reason of a goal that reached ``status`` (None: not terminal, or lost)."""
@@ -191,7 +191,8 @@ class Ros1ActionLink:
             if self.tracker.current is not record:
                 return
             if spec.text_field and (text := str(getattr(feedback, spec.text_field))):
-                record.events.append(MissionEvent(time.time_ns(), spec.level, self.file.action.name, text, "/rosout"))
+                event = MissionEvent(time.time_ns(), spec.level, self.file.action.name, text, "/rosout")
+                self.tracker.add_event(record, event)
             for memory, attr in spec.memory.items():
                 record.objects[memory] = list(getattr(feedback, attr))
 

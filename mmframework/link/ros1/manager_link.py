@@ -152,7 +152,7 @@ class Ros1MissionLink:
             return
         with self.tracker.lock:
             if self.tracker.current is not None:
-                self.tracker.current.events.append(event)
+                self.tracker.add_event(self.tracker.current, event)
 
     def _on_objects(self, msg: Any) -> None:
         spec = self.file.objects
