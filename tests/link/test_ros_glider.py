@@ -64,6 +64,45 @@ def test_glider_missions_over_string_topics(ros_graph: RosGraph) -> None:
     assert "-> FAILURE" in stopped and "Traceback" not in stopped  # the glider's abort ends in FAILURE
 
 
+def _link_copy(folder: Path, name: str, replace: dict[str, str], rows: str | None = None) -> Path:
+    text = (EXAMPLE / "ros_link.yaml").read_text()
+    for old, new in replace.items():
+        text = text.replace(old, new)
+    table = "tags.yaml"
+    if rows is not None:
+        (folder / f"{name}-tags.yaml").write_text(rows)
+        table = f"{name}-tags.yaml"
+    text = text.replace("table: tags.yaml", f"table: {table}")
+    (folder / f"{name}.yaml").write_text(text)
+    if rows is None:
+        (folder / "tags.yaml").write_text((EXAMPLE / "tags.yaml").read_text())
+    return folder / f"{name}.yaml"
+
+
+def test_a_type_the_glider_does_not_take_and_a_value_that_does_not_fit_are_one_line(
+    ros_graph: RosGraph, tmp_path: Path
+) -> None:
+    glider = _glider(ros_graph, "glider-types")
+    spec = str(EXAMPLE / "vehicle.yaml")
+    wrong_type = _link_copy(tmp_path, "int32", {"type: std_msgs/String\n  table": "type: std_msgs/Int32\n  table"})
+    rows = "missions:\n  survey the box: {data: 5}\n  go to the waypoint: {}\n  come home: {}\n  abort: {data: abort}\n"
+    wrong_value = _link_copy(tmp_path, "value", {}, rows)
+    try:
+        typed = ros_graph.mmf("send", spec, "--ros", "--link", str(wrong_type), "come home", timeout=120)
+        valued = ros_graph.mmf("send", spec, "--ros", "--link", str(wrong_value), "survey the box", timeout=120)
+    finally:
+        stop_process(glider)  # type: ignore[arg-type]
+    # The glider subscribes with std_msgs/String: it refuses the Int32 connection, and the link says why.
+    assert typed.returncode == 1 and "Traceback" not in typed.stderr
+    assert "/glider subscribe(s) to /glider/start_mission but took no connection from this manager" in typed.stdout
+    assert "another message type than std_msgs/Int32" in typed.stdout
+    # A table value that does not fit its field: one line, not a ROSSerializationException traceback.
+    lines = valued.stderr.strip().splitlines()
+    assert valued.returncode == 1 and len(lines) == 1 and "Traceback" not in valued.stderr, valued.stderr
+    assert "the message for 'survey the box' does not fit std_msgs/String" in lines[0]
+    assert "`mmf validate` checks the table's values against the message" in lines[0]
+
+
 def test_a_glider_that_dies_is_a_lost_link_and_its_mission_unknown(ros_graph: RosGraph) -> None:
     glider = _glider(ros_graph, "glider-killed")
     manager = ros_graph.spawn([*MMF, "send", str(EXAMPLE / "vehicle.yaml"), "--ros", "survey the box"], "killed.log")
