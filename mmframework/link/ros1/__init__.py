@@ -1,4 +1,6 @@
-"""The ROS 1 link: the manager side (``manager_link``), the vehicle side (``vehicle_side``), message classes.
+"""The ROS 1 link: topics (``manager_link``), actionlib (``action_link``), the vehicle side (``vehicle_side``).
 
-rospy and genpy are imported inside these modules only; ``mmf --help`` never loads them.
+``definitions`` reads message and action definitions with genmsg, ``messages`` generates their classes with
+genpy, ``graph`` finds (and cleans up) other managers on the master, ``env`` checks that ROS and a master are
+there. rospy, genpy and actionlib are imported inside these modules only; ``mmf --help`` never loads them.
 """
