@@ -34,6 +34,8 @@ ZENO_LINK = Path(make_host().spec_path("zeno_ros")).parent / "ros_link.yaml"
 START_S, CANCEL_S, DEADLINE_S, LINK_LOST_S = 1.5, 2.0, 1.2, 1.5
 SPEED = "10"  # simulated seconds per wall second: the NE survey (204 s) keeps the vehicle busy about 20 s
 BUSY_TAG, TAG = "NE quadrant survey", "go to SE goal"
+BUSY_TAGS = ("NE quadrant survey", "NW quadrant survey")
+"""The busy missions in turn, so that each begins with a transit (a survey where the vehicle already is is short)."""
 START_TOPIC, START_TYPE, SLOW_TOPIC = "/zeno/simm", "zeno_msgs/SetInfoMissionManager", "/zeno/simm_slow"
 
 Kind = Literal["busy", "slow", "restarted"]
@@ -112,7 +114,7 @@ class Bench:
         )
         self._wait_log("recorder.log", "recording")
         self._busy_id = 900_000_000
-        self._seen = 0
+        self.busy_tag = BUSY_TAG
 
     def _wait_log(self, log: str, text: str, timeout: float = 60) -> None:
         deadline = time.monotonic() + timeout
@@ -138,17 +140,18 @@ class Bench:
         return self.graph.start_vehicle("--speed", SPEED, "--link", str(link), name=name)
 
     def make_busy(self) -> float:
-        """Start the long survey from another (short-lived) publisher; returns once the vehicle runs it."""
+        """Start a long survey from another (short-lived) publisher; returns once the vehicle runs it."""
         self._busy_id += 1
+        self.busy_tag = BUSY_TAGS[self._busy_id % len(BUSY_TAGS)]
         asked = time.time()
         subprocess.run(
-            [sys.executable, str(HERE / "publish_start.py"), str(self.link), BUSY_TAG, str(self._busy_id)],
+            [sys.executable, str(HERE / "publish_start.py"), str(self.link), self.busy_tag, str(self._busy_id)],
             env=self.graph.env,
             check=True,
             capture_output=True,
             timeout=180,
         )
-        self.wait_status(BUSY_TAG, {"RUNNING"}, asked)
+        self.wait_status(self.busy_tag, {"RUNNING"}, asked)
         return asked
 
     def send(self, link: Path) -> subprocess.Popen[str]:
@@ -168,7 +171,7 @@ class Bench:
 
     def settle(self, trial: Trial, since: float) -> None:
         """Wait until the vehicle is idle again (the survey ended) and a late start would have shown."""
-        self.wait_status(BUSY_TAG, {"SUCCESS", "FAILURE", "ABORTED"}, since, timeout=120)
+        self.wait_status(self.busy_tag, {"SUCCESS", "FAILURE", "ABORTED"}, since, timeout=180)
         time.sleep(1.0)
         trial.statuses = [s for s in self.read_statuses() if s["t"] >= since]
 
