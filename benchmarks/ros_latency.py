@@ -37,7 +37,11 @@ def _spawn(args: list[str], log: Path) -> subprocess.Popen[bytes]:
 def _stop(proc: subprocess.Popen[bytes], sig: int = signal.SIGINT) -> None:
     if proc.poll() is None:
         os.killpg(proc.pid, sig)
-        proc.wait(15)
+        try:
+            proc.wait(15)
+        except subprocess.TimeoutExpired:  # a loaded machine: the group goes with SIGKILL
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait(60)
 
 
 def _wait_for(predicate: object, what: str, timeout: float = 60) -> None:

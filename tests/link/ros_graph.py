@@ -85,17 +85,23 @@ class RosGraph:
         self.started.append(proc)
         return proc
 
-    def start_master(self) -> None:
-        self.spawn(["roscore", "-p", str(self.port)], "roscore.log")
-        # Generous: on a loaded machine (training beside the tests) roscore takes a while.
-        deadline = time.monotonic() + 90
-        while time.monotonic() < deadline:
-            try:
-                with xmlrpc.client.ServerProxy(self.env["ROS_MASTER_URI"]) as proxy:
-                    proxy.getPid("/probe")
-                return
-            except OSError:
-                time.sleep(0.2)
+    def start_master(self, attempts: int = 3) -> None:
+        """Start roscore and wait until the master answers.
+
+        On a loaded machine (training beside the tests) roscore's own launcher may give up on its master
+        after about 10 s ("could not contact master") and exit: it is started again, up to ``attempts`` times.
+        """
+        for _ in range(attempts):
+            core = self.spawn(["roscore", "-p", str(self.port)], "roscore.log")
+            deadline = time.monotonic() + 90
+            while time.monotonic() < deadline and core.poll() is None:
+                try:
+                    with xmlrpc.client.ServerProxy(self.env["ROS_MASTER_URI"]) as proxy:
+                        proxy.getPid("/probe")
+                    return
+                except OSError:
+                    time.sleep(0.2)
+            stop_process(core)
         pytest.fail(f"roscore did not start: {(self.home / 'roscore.log').read_text()}")
 
     def start_vehicle(self, *extra: str, name: str = "vehicle") -> subprocess.Popen[str]:

@@ -65,7 +65,7 @@ def test_glider_missions_over_string_topics(ros_graph: RosGraph) -> None:
 
 
 def _link_copy(folder: Path, name: str, replace: dict[str, str], rows: str | None = None) -> Path:
-    text = (EXAMPLE / "ros_link.yaml").read_text()
+    text = (EXAMPLE / "ros_link.yaml").read_text().replace("start_s: 5.0", "start_s: 1.5")  # fails sooner
     for old, new in replace.items():
         text = text.replace(old, new)
     table = "tags.yaml"
