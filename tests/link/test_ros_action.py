@@ -28,8 +28,8 @@ def bench(ros_graph: RosGraph) -> Iterator[ActionBench]:
 def test_the_example_is_yaml_only_and_short() -> None:
     files = sorted(p.relative_to(EXAMPLE).as_posix() for p in EXAMPLE.rglob("*") if p.is_file())
     assert files == ["msg/auv_msgs/Mission.action", "ros_link.yaml", "tags.yaml", "vehicle.yaml"]
-    link_lines = sum(len((EXAMPLE / f).read_text().splitlines()) for f in ("ros_link.yaml", "tags.yaml"))
-    assert link_lines <= 80
+    # The whole port: the spec, the link file and the table (the .action is the vehicle's own definition).
+    assert sum(len((EXAMPLE / f).read_text().splitlines()) for f in files if f.endswith(".yaml")) <= 80
 
 
 def test_an_actionlib_vehicle_runs_missions_over_yaml_only(bench: ActionBench) -> None:

@@ -37,7 +37,7 @@ def _outcomes(out: str) -> list[str]:
 def test_the_glider_is_ported_with_yaml_only() -> None:
     files = sorted(p.relative_to(EXAMPLE).as_posix() for p in EXAMPLE.rglob("*") if p.is_file())
     assert files == ["ros_link.yaml", "tags.yaml", "vehicle.yaml"]
-    assert sum(len((EXAMPLE / f).read_text().splitlines()) for f in ("ros_link.yaml", "tags.yaml")) <= 80
+    assert sum(len((EXAMPLE / f).read_text().splitlines()) for f in files) <= 80  # spec, link file and table
 
 
 def test_glider_missions_over_string_topics(ros_graph: RosGraph) -> None:

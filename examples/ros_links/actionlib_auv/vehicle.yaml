@@ -1,7 +1,5 @@
 # yaml-language-server: $schema=../../../schemas/vehicle.schema.json
-# An AUV reached over actionlib (ros_link.yaml beside this file): its executive runs the missions, so the
-# operations name no subtree. `mmf send vehicle.yaml --ros "survey area"` needs no model; `mmf train` first
-# for `mmf run vehicle.yaml --ros`.
+# An AUV reached over actionlib (ros_link.yaml beside it): its executive runs the missions (no subtrees).
 vehicle:
   name: actionlib_auv
   description: An AUV whose mission executive is an actionlib action server.
@@ -27,11 +25,6 @@ memory:
 
 manager:
   completed_field: completed_missions
-
-keyword_filters:
-  fields:
-    contacts_found: [contact, contacts, found]
-    completed_missions: [again, done, before]
 
 dataset:
   examples_per_batch: 10

@@ -21,10 +21,6 @@ memory:
 manager:
   completed_field: completed_missions
 
-keyword_filters:
-  fields:
-    completed_missions: [again, done, before]
-
 dataset:
   examples_per_batch: 10
   requests:
