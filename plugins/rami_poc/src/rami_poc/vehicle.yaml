@@ -166,11 +166,11 @@ dataset:
 # `benchmarks/build_dev_sets.py`: they choose models and thresholds; the test split judges them.
 data:
   dataset: [data/requests.yaml, data/plans.yaml, data/phrasings.yaml]
-  # Training phrasings of nine blind writers, one style each (data/phrasings/briefs/), filtered against every
+  # Training phrasings of eight blind writers, one style each (data/phrasings/briefs/), filtered against every
   # held-out command into data/phrasings.yaml by `benchmarks/build_phrasings.py`.
   phrasings:
     file: data/phrasings.yaml
-    sources: [data/phrasings/terse, data/phrasings/chatty, data/phrasings/indirect, data/phrasings/questions, data/phrasings/nonnative, data/phrasings/typos, data/phrasings/jargon, data/phrasings/polite, data/phrasings/formal]
+    sources: [data/phrasings/terse, data/phrasings/chatty, data/phrasings/indirect, data/phrasings/questions, data/phrasings/nonnative, data/phrasings/typos, data/phrasings/jargon, data/phrasings/polite]
   dev_sets:
     in_domain:
       file: data/dev/in_domain.jsonl
@@ -213,7 +213,7 @@ data:
 model:
   training:
     epochs: 7
-    frozen_encoder_epochs: 4
+    frozen_encoder_epochs: 5
     group_by_length: true
   # RAMI's requests differ in meaning, which the pooled sentence embedding catches; the decoder reads
   # the command only through the summary and request slots (docs/training.md).
