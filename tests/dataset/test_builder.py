@@ -23,10 +23,12 @@ def _plan_records(dataset: Dataset) -> list[Record]:
 def test_shape_matches_the_thesis(rami_dataset: Dataset, rami_spec: VehicleSpec) -> None:
     stats = rami_dataset.stats
     assert stats.unique_patterns == 22  # the 21 patterns of thesis 7.1, plus skip
-    assert stats.plan_examples == 21 * 100 + 15
-    assert set(stats.patterns.values()) == {100, 15}
+    # 100 per pattern, 15 for the confirm-only clear memory, 300 for skip (room for the writers' refusals)
+    assert stats.plan_examples == 20 * 100 + 15 + 300
+    assert set(stats.patterns.values()) == {100, 15, 300}
     assert stats.patterns["clear memory"] == 15
-    assert stats.max_per_pattern == 100
+    assert stats.patterns["skip"] == 300
+    assert stats.max_per_pattern == 300
     assert stats.test == 21 * 10 + 2  # one tenth of each batch
     assert stats.test_patterns["clear memory"] == 2
     assert rami_spec.dataset.self_reflection_per_batch == 60
@@ -39,7 +41,7 @@ def test_every_batch_has_the_prompt_type_ratio(rami_dataset: Dataset) -> None:
         by_batch.setdefault(record.batch_id, Counter())[record.prompt_type] += 1
     failure_batches = {"gate_find_two", "find_check_pipes", "skip"}
     for batch_id, counts in by_batch.items():
-        main, clarification = (10, 5) if batch_id == "clear_memory" else (70, 30)
+        main, clarification = {"clear_memory": (10, 5), "skip": (210, 90)}.get(batch_id, (70, 30))
         # A batch may mix classic and failure prompts (one plan reached both ways); together they are the 70.
         assert counts["clarification"] == clarification, batch_id
         assert counts["classic"] + counts["failure"] == main, batch_id
@@ -65,7 +67,7 @@ def test_clarifications_both_confirm_and_correct(rami_dataset: Dataset) -> None:
 
 def test_split_is_a_shuffled_eighty_twenty(rami_dataset: Dataset) -> None:
     total = len(rami_dataset.train) + len(rami_dataset.val)
-    assert total == 2115 + 22 * 60
+    assert total == 2315 + 22 * 60
     assert len(rami_dataset.val) == round(total * 0.2)
     first = [r.batch_id for r in rami_dataset.train[:50]]
     assert len(set(first)) > 10, "train is not shuffled"
@@ -88,7 +90,12 @@ def test_test_set_uses_only_test_variations(rami_dataset: Dataset, rami_spec: Ve
     train_commands = {c for v in requests.values() for c in v.train}
     test_commands = {c for v in requests.values() for c in v.test}
     assert {r.command for r in rami_dataset.test} <= test_commands
-    assert {r.command for r in (*rami_dataset.train, *rami_dataset.val)} <= train_commands
+    # Training commands are the train variations and the writers' phrasings, 30% of them with noise
+    # (dataset.augmentation): never a test command, and mostly a known one verbatim.
+    known = train_commands | {t for texts in rami_spec.dataset.phrasings.values() for t in texts}
+    commands = [r.command for r in (*rami_dataset.train, *rami_dataset.val)]
+    assert not set(commands) & test_commands
+    assert sum(c in known for c in commands) >= 0.6 * len(commands)
     for record in rami_dataset.test:
         assert f"Command: {record.command}\n" in record.prompt
 
@@ -166,7 +173,7 @@ def test_written_files_hold_the_records(rami_dataset: Dataset, tmp_path: Path) -
     assert first == rami_dataset.train[0].to_dict()
     assert set(first) >= {"prompt", "target", "prompt_type", "batch_id", "command", "memory", "context_dependent"}
     stats = json.loads((out / "stats.json").read_text(encoding="utf-8"))
-    assert stats["plan_examples"] == 2115 and stats["unique_patterns"] == 22
+    assert stats["plan_examples"] == 2315 and stats["unique_patterns"] == 22
     assert stats["sha256"] == dataset_hash(rami_dataset)
 
 

@@ -19,10 +19,10 @@ def test_rami_poc_prints_the_thesis_summary(tmp_path: Path, capsys: pytest.Captu
     printed = capsys.readouterr().out
     assert "DATASETS GENERATED (rami_poc, seed 13, keyword filter on)" in printed
     for line in (
-        "- Total examples: 2115",
+        "- Total examples: 2315",
         "- Unique output patterns: 22",
-        "- Average examples per pattern: 96.1",
-        "- Max examples per pattern: 100",
+        "- Average examples per pattern: 105.2",
+        "- Max examples per pattern: 300",
         "- Plan: 1. find yellow buoy 2. pass through: 100",
         "- Plan: 1. clear memory: 15",
         "- Total examples: 212",

@@ -1,4 +1,9 @@
-"""Zeno's training phrasings: the writers' text, filtered, and enough of it for every request group."""
+"""Zeno's training phrasings: the writers' text, filtered, enough of it for every request group, and none joined.
+
+Zeno's spec keeps its writers' text out of the dataset (``data.phrasings.requests: []``): with it, the trained
+model confused the compass words its goals and surveys differ by (docs/training.md). The text stays checked, so
+that a later trial can join it.
+"""
 
 from __future__ import annotations
 
@@ -6,9 +11,9 @@ import numpy as np
 import numpy.typing as npt
 
 from mmframework.dataset.devsets import command_key, held_out_commands
-from mmframework.dataset.phrasings import build_phrasings
+from mmframework.dataset.phrasings import Phrasings, build_phrasings
 from mmframework.plugins import make_host
-from mmframework.spec.mirrors import training_variations
+from mmframework.spec.models import VehicleSpec
 
 
 def _no_embedding(texts: list[str]) -> npt.NDArray[np.float32]:
@@ -16,24 +21,30 @@ def _no_embedding(texts: list[str]) -> npt.NDArray[np.float32]:
     return np.zeros((len(texts), 4), dtype=np.float32)
 
 
-def test_the_phrasings_file_is_the_writers_text_through_the_filters() -> None:
+def _every_group(spec: VehicleSpec) -> Phrasings:
+    """The writers' text of every request group through the mechanical filters (the spec's group filter off)."""
+    assert spec.data.phrasings is not None
+    recipe = spec.data.phrasings.model_copy(update={"requests": None})
+    whole = spec.model_copy(update={"data": spec.data.model_copy(update={"phrasings": recipe})})
+    return build_phrasings(whole, embed=_no_embedding)  # type: ignore[arg-type]
+
+
+def test_no_writers_phrasing_joins_the_dataset_and_the_file_is_the_build() -> None:
     spec = make_host().load_vehicle("zeno_ros")
-    mechanical = build_phrasings(spec, embed=_no_embedding)  # type: ignore[arg-type]
-    for group, texts in spec.dataset.phrasings.items():
-        kept = mechanical.kept[group]
-        assert set(texts) <= set(kept)
-        assert list(texts) == [t for t in kept if t in set(texts)]  # in the writers' order
-    dropped_near = sum(len(mechanical.kept[g]) - len(t) for g, t in spec.dataset.phrasings.items())
-    assert dropped_near < 0.05 * sum(len(t) for t in mechanical.kept.values())
+    assert spec.data.phrasings is not None and spec.data.phrasings.requests == []
+    assert dict(spec.dataset.phrasings) == {}
+    assert build_phrasings(spec, embed=_no_embedding).kept == {}  # type: ignore[arg-type]
 
 
 def test_every_group_has_150_writers_phrasings_and_800_refusals_none_held_out() -> None:
     spec = make_host().load_vehicle("zeno_ros")
-    phrasings = spec.dataset.phrasings
-    assert set(phrasings) == set(spec.dataset.requests)
-    assert min(len(v) for g, v in phrasings.items() if g != "out_of_domain") >= 145
-    assert min(len(v) for v in training_variations(spec).values()) >= 150
-    assert len(training_variations(spec)["out_of_domain"]) >= 800
+    kept = _every_group(spec).kept
+    # Every request group has writers' text but the repeat requests ("..._again"), which reuse their mission's.
+    assert {g for g in spec.dataset.requests if g not in kept} == {
+        g for g in spec.dataset.requests if "_again" in g
+    }
+    assert min(len(v) for g, v in kept.items() if g != "out_of_domain") >= 145
+    assert len(kept["out_of_domain"]) >= 800
     held_out = {command_key(c) for c in held_out_commands(spec)}
     held_out |= {command_key(t) for g in spec.dataset.requests.values() for t in g.test}
-    assert not held_out & {command_key(t) for texts in phrasings.values() for t in texts}
+    assert not held_out & {command_key(t) for texts in kept.values() for t in texts}

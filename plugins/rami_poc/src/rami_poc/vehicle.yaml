@@ -209,7 +209,7 @@ data:
 
 # The thesis's schedule (batch 8 x 2, warm-up 50, linear decay, patience 3, threshold 0.05) on the
 # embedded default: 5 cheap epochs train the decoder on cached encoder outputs, then 2 LoRA epochs
-# (docs/training.md). About 15 minutes on 2 cores.
+# (docs/training.md). About 8 minutes on 2 cores.
 model:
   training:
     epochs: 7

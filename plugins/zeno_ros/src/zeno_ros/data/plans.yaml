@@ -253,10 +253,6 @@ plans:
     request: out_of_domain
     plan: [skip]
     memory: *session_states
-    # The writers' refusals (near misses first) need room: 300 examples over the three skip entries (seen twice an
-    # epoch: the repeat entries share their commands with other plans); the test set keeps its 10.
-    examples: 300
-    test_examples: 10
     corrections:
       - previous: [NE quadrant survey]
         clarifications: [there is no pipeline mission, "no, this cannot be done: skip it"]
