@@ -40,9 +40,7 @@ def test_every_group_has_150_writers_phrasings_and_800_refusals_none_held_out() 
     spec = make_host().load_vehicle("zeno_ros")
     kept = _every_group(spec).kept
     # Every request group has writers' text but the repeat requests ("..._again"), which reuse their mission's.
-    assert {g for g in spec.dataset.requests if g not in kept} == {
-        g for g in spec.dataset.requests if "_again" in g
-    }
+    assert {g for g in spec.dataset.requests if g not in kept} == {g for g in spec.dataset.requests if "_again" in g}
     assert min(len(v) for g, v in kept.items() if g != "out_of_domain") >= 145
     assert len(kept["out_of_domain"]) >= 800
     held_out = {command_key(c) for c in held_out_commands(spec)}
