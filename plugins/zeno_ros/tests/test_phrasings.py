@@ -1,7 +1,7 @@
 """Zeno's training phrasings: the writers' text, filtered, enough of it for every request group, and none joined.
 
 Zeno's spec keeps its writers' text out of the dataset (``data.phrasings.requests: []``): with it, the trained
-model confused the compass words its goals and surveys differ by (docs/training.md). The text stays checked, so
+model confused the compass words its goals and surveys differ by (docs/porting-guide.md). The text stays checked, so
 that a later trial can join it.
 """
 

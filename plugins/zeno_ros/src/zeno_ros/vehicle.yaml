@@ -171,7 +171,7 @@ data:
   # Training phrasings of eight blind writers, one style each (data/phrasings/briefs/), filtered against every
   # held-out command by `benchmarks/build_phrasings.py`. None joins Zeno's dataset: with them (all groups, or the
   # refusals alone) the model planned fewer out-of-domain requests as missions but lost test or in-domain
-  # development accuracy (Zeno's four goals and surveys differ by a compass word; docs/training.md).
+  # development accuracy (Zeno's four goals and surveys differ by a compass word; docs/porting-guide.md).
   phrasings:
     file: data/phrasings.yaml
     sources: [data/phrasings/terse, data/phrasings/chatty, data/phrasings/indirect, data/phrasings/questions, data/phrasings/nonnative, data/phrasings/typos, data/phrasings/jargon, data/phrasings/polite]
