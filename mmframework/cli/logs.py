@@ -212,7 +212,9 @@ def _raise_unless_all_succeeded(results: list[TaskResult], queued: int) -> None:
         return
     ran = len(results)
     dropped = f"; {queued - ran} not run" if queued > ran else ""
-    raise MissionFailedError(f"{len(failed)} of {queued} queued missions did not succeed ({'; '.join(failed)}){dropped}")
+    raise MissionFailedError(
+        f"{len(failed)} of {queued} queued missions did not succeed ({'; '.join(failed)}){dropped}"
+    )
 
 
 class MissionFailedError(MmfError):
