@@ -4,7 +4,30 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Literal, get_args
+
+EventKind = Literal[
+    "command",
+    "plan",
+    "clarify",
+    "repeat",
+    "rephrase",
+    "confirm",
+    "confirmed_plan_kept",
+    "skip",
+    "stop",
+    "task_start",
+    "task_result",
+    "failure",
+    "replan",
+    "give_up",
+    "resume",
+    "link_lost",
+    "link_back",
+]
+"""Every kind of step the manager records; ``MissionManager.emit`` takes no other (mypy checks the callers)."""
+
+EVENT_KINDS: tuple[EventKind, ...] = get_args(EventKind)
 
 
 @dataclass(frozen=True)
@@ -12,7 +35,7 @@ class ManagerEvent:
     """One manager step.
 
     Attributes:
-        kind: e.g. "command", "prompt", "plan", "confidence", "clarify", "task_start", "task_result".
+        kind: one of ``EVENT_KINDS`` (a session log written by an older version may hold others).
         data: JSON-serialisable details.
         time: wall-clock seconds since the epoch.
     """

@@ -15,10 +15,13 @@ from .app import app, echo, host
 if TYPE_CHECKING:
     from mmframework.bt.executor import TaskResult
     from mmframework.link.executor import LinkExecutor
+    from mmframework.link.ros1.watch import VehicleWatch
     from mmframework.link.spec import LinkSpec
+    from mmframework.manager.manager import MissionManager
     from mmframework.manager.mission_loop import SendTranscript
     from mmframework.plugins import PluginHost
     from mmframework.spec.models import VehicleSpec
+    from mmframework.web.live import LiveFeed
 
 
 def load_vehicle_link(h: PluginHost, vehicle: str, link: Path | None) -> tuple[VehicleSpec, LinkSpec]:
@@ -134,3 +137,24 @@ def _link_transcript(executor: LinkExecutor) -> SendTranscript:
             self.say(f"  -> {result.status}{latency}{reason}")
 
     return LinkTranscript(echo)
+
+
+def open_live_feed(manager: MissionManager, executor: LinkExecutor) -> tuple[LiveFeed, VehicleWatch]:
+    """`mmf serve --ros`: the console's live feed, filled by a watch on the link's node (closed by the caller).
+
+    The map comes from what the vehicle side publishes (odometry, mission objects, markers); silence on the
+    heartbeat topic for the link's ``timeouts.link_lost_s`` is the manager's ``link_lost`` event.
+    """
+    import time
+
+    from mmframework.link.ros1.env import master_uri
+    from mmframework.link.ros1.watch import VehicleWatch
+    from mmframework.web.live import LinkLiveness, LiveFeed, LiveScene
+
+    spec = executor.link_spec.file
+    name = manager.spec.vehicle.name
+    liveness = LinkLiveness(spec.heartbeat.topic, spec.timeouts.link_lost_s, manager.emit, time.monotonic())
+    feed = LiveFeed(LiveScene(f"{name} live at {master_uri()}", name), liveness)
+    watch = VehicleWatch(executor.link_spec, feed)
+    watch.open()
+    return feed, watch

@@ -1,20 +1,22 @@
-"""Progress bars on stderr for `mmf train` and `mmf evaluate`, drawn by tqdm.
+"""Progress bars on stderr for `mmf train` and `mmf evaluate`, drawn by tqdm on a terminal.
 
-tqdm keeps one line on a terminal and shows the rate and the elapsed time. When stderr is not a terminal
-(a log file, CI), a bar writes at most one line a minute instead of one per step. tqdm is imported when a
-bar first draws, so `mmf --help` never loads it.
+tqdm keeps one line on a terminal and shows the elapsed time. When stderr is not a terminal (a log file, CI),
+training writes one whole line every ``LOG_INTERVAL_S`` seconds instead of one per step, and an evaluation's
+bar at most one update a minute. tqdm is imported when a bar first draws, so `mmf --help` never loads it.
 """
 
 from __future__ import annotations
 
 import sys
 import time
-from typing import Any
+from collections.abc import Callable
+from typing import Any, TextIO
 
 LOG_INTERVAL_S = 60.0
-"""Seconds between two updates of a bar when stderr is not a terminal."""
+"""Seconds between two lines of progress when stderr is not a terminal."""
 
-_TRAIN_FORMAT = "{percentage:3.0f}%|{bar:30}| step {n_fmt}/{total_fmt} [{elapsed}, {rate_fmt}{postfix}]"
+# No rate: tqdm's would average the cheap and the full steps together; the ETA is priced per phase (EtaEstimator).
+_TRAIN_FORMAT = "{percentage:3.0f}%|{bar:30}| step {n_fmt}/{total_fmt} [{elapsed}{postfix}]"
 
 
 def duration(seconds: float) -> str:
@@ -41,27 +43,79 @@ def _bar(total: int, **options: Any) -> Any:
 
 
 class TrainingProgress:
-    """The training bar (a ``ProgressCallback``): steps, loss and the backend's ETA, which knows that
-    frozen-encoder epochs are faster than LoRA ones."""
+    """The training bar (a ``ProgressCallback``): steps of the whole run, loss and the backend's ETA.
 
-    def __init__(self) -> None:
+    The total is every step of the run (both phases, every epoch); the ETA is the backend's, which prices
+    each phase at its own rate (``planner.schedule.EtaEstimator``). On a terminal, a tqdm bar; anywhere else,
+    a line every ``interval`` seconds of ``clock``.
+
+    Args:
+        stream: where to write; default stderr (read when the bar starts).
+        clock: monotonic seconds, for the lines of a non-terminal (tests give a fake clock).
+        interval: seconds between two lines on a non-terminal.
+    """
+
+    def __init__(
+        self,
+        *,
+        stream: TextIO | None = None,
+        clock: Callable[[], float] = time.monotonic,
+        interval: float = LOG_INTERVAL_S,
+    ) -> None:
+        self.stream = stream
+        self.clock = clock
+        self.interval = interval
         self._bar: Any = None
-        self.started = time.perf_counter()
+        self._lines = False
+        self._last_line: float | None = None
+        self._shown: tuple[int, int, float, float] | None = None
+        self._latest: tuple[int, int, float, float] | None = None
+        self.started = clock()
+
+    def _out(self) -> TextIO:
+        return self.stream if self.stream is not None else sys.stderr
 
     def __call__(self, step: int, total: int, loss: float, eta: float) -> None:
-        if self._bar is None:
-            self._bar = _bar(total, unit="step", bar_format=_TRAIN_FORMAT)
-        self._bar.set_postfix_str(f"loss {loss:.4f}, ETA {duration(eta)}", refresh=False)
-        self._bar.update(step - self._bar.n)
+        self._latest = (step, total, loss, eta)
+        if self._bar is None and not self._lines:
+            if self._out().isatty():
+                self._bar = _bar(total, unit="step", bar_format=_TRAIN_FORMAT)
+            else:
+                self._lines = True
+        if self._bar is not None:
+            self._bar.set_postfix_str(f"loss {loss:.4f}, ETA {duration(eta)}", refresh=False)
+            self._bar.update(step - self._bar.n)
+            return
+        now = self.clock()
+        if self._last_line is None or now - self._last_line >= self.interval or step >= total:
+            self._line(now)
+
+    def _line(self, now: float) -> None:
+        if self._latest is None or self._latest == self._shown:
+            return
+        step, total, loss, eta = self._latest
+        share = 100 * step / total if total else 100.0
+        out = self._out()
+        out.write(
+            f"  step {step}/{total} ({share:.0f}%), loss {loss:.4f}, elapsed {duration(now - self.started)}, "
+            f"ETA {duration(eta)}\n"
+        )
+        out.flush()
+        self._last_line, self._shown = now, self._latest
 
     def close(self) -> None:
-        """End the bar; the next run's bar (a refit's second run) is timed from here."""
-        if self._bar is not None:
-            self._bar.close()
-            self._bar = None
-            sys.stderr.write(f"  done in {duration(time.perf_counter() - self.started)}\n")
-            sys.stderr.flush()
-        self.started = time.perf_counter()
+        """End the bar; a later run's bar is timed from here."""
+        now = self.clock()
+        if self._bar is not None or self._lines:
+            if self._bar is not None:
+                self._bar.close()
+            else:
+                self._line(now)  # the last step, if the interval held it back
+            out = self._out()
+            out.write(f"  done in {duration(now - self.started)}\n")
+            out.flush()
+        self._bar, self._lines, self._last_line, self._shown, self._latest = None, False, None, None, None
+        self.started = now
 
 
 class StageProgress:

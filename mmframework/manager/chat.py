@@ -7,7 +7,6 @@ answers from the same queue.
 
 from __future__ import annotations
 
-import json
 import queue
 import sys
 import threading
@@ -16,6 +15,7 @@ from typing import TextIO
 
 from mmframework.manager_events import ManagerEvent
 
+from .event_words import CHAT_QUIET, event_words, plain
 from .manager import STOP_WORDS, MissionManager
 from .operator import Question
 
@@ -43,32 +43,10 @@ class TerminalOperator:
 
 
 def describe(event: ManagerEvent) -> str | None:
-    """One chat line for a manager event, or None for events the chat does not show."""
-    d = event.data
-    if event.kind == "plan":
-        cs = f"  (OC {d['oc']:.0f}  SRC {d['src']:.0f}  CS {d['cs']:.0f})" if d.get("cs") is not None else ""
-        decision = d.get("decision") or {}
-        action = f"  -> {decision['action']}" if decision.get("action") else ""
-        return f"plan [{d['prompt_kind']}]: {d['text']}{cs}{action}"
-    if event.kind == "confirm" and not d.get("run"):
-        return f"'{d['tag']}' dropped: not confirmed"
-    if event.kind == "task_start":
-        return f"> {d['tag']} ..."
-    if event.kind == "task_result":
-        lines = [f"< {d['tag']}: {d['status']}" + (f" ({d['reason']})" if d.get("reason") else "")]
-        lines += [
-            f"    {e['text']}"
-            for e in d.get("events", [])
-            if e.get("topic") == "/rosout" or e.get("level") in {"WARN", "ERROR"}
-        ][:30]
-        return "\n".join(lines)
-    if event.kind == "replan":
-        return f"re-planned after '{d['task']}' failed: {', '.join(d['plan'])}"
-    if event.kind == "skip":
-        return "skip: nothing to do for that request"
-    if event.kind == "give_up":
-        return f"'{d['task']}' failed again; giving up after {d['replans']} re-plans"
-    return None
+    """The chat's lines for a manager event (``event_words``), or None for what the dialogue showed already."""
+    if event.kind in CHAT_QUIET:
+        return None
+    return "\n".join(event_words(event.to_dict()).lines())
 
 
 def run_chat(manager: MissionManager, stdin: TextIO = sys.stdin, write: Callable[[str], None] = print) -> None:
@@ -106,7 +84,8 @@ def run_chat(manager: MissionManager, stdin: TextIO = sys.stdin, write: Callable
         if text == "/help":
             write(HELP)
         elif text == "/memory":
-            write(json.dumps(manager.memory.as_dict(), indent=2, sort_keys=True))
+            for name, value in manager.memory.as_dict().items():
+                write(f"  {name}: {plain(value)}")
         elif text == "/tasks":
             write(f"completed: {', '.join(manager.completed) or '-'}")
             write(f"queued: {', '.join(p.tag for p in manager.pending) or '-'}")

@@ -20,7 +20,7 @@ from typing import TYPE_CHECKING, Any
 
 from mmframework.confidence.decision import Decision, DecisionPolicy, decide, thesis_policy
 from mmframework.errors import MmfError
-from mmframework.manager_events import ManagerEvent
+from mmframework.manager_events import EventKind, ManagerEvent
 from mmframework.prompts.inputs import Clarification, FailureContext, RepeatAnswer
 from mmframework.world import Snapshots, snapshot
 
@@ -135,6 +135,8 @@ class MissionManager:
         self.completed: list[str] = []
         self.pending: deque[PendingTask] = deque()
         self._stop = threading.Event()
+        # One event at a time: the session log's lines and the observers' order stay whole.
+        self._emitting = threading.RLock()
         self.stop_after_ticks: int | None = None
         # Run by close() after the log: open_manager releases the session's lock file here.
         self.on_close: list[Callable[[], None]] = []
@@ -143,15 +145,16 @@ class MissionManager:
 
     # ------------------------------------------------------------------ events and state
 
-    def emit(self, event_kind: str, /, **data: Any) -> None:
-        """Record one manager step."""
-        event = ManagerEvent(event_kind, data)
-        if self.log is not None:
-            self.log.write(event)
-        if self.host is not None:
-            self.host.observe_manager_event(event)
-        if self.on_event is not None:
-            self.on_event(event)
+    def emit(self, event_kind: EventKind, /, **data: Any) -> None:
+        """Record one manager step; safe from another thread (a live link's watch reports a lost link)."""
+        with self._emitting:
+            event = ManagerEvent(event_kind, data)
+            if self.log is not None:
+                self.log.write(event)
+            if self.host is not None:
+                self.host.observe_manager_event(event)
+            if self.on_event is not None:
+                self.on_event(event)
 
     def save_state(self) -> None:
         """Persist memory, completed tasks and the queue (atomic)."""

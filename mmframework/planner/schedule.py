@@ -6,7 +6,8 @@ Kept free of torch so they can be unit-tested on scripted histories.
 from __future__ import annotations
 
 import itertools
-from collections.abc import Sequence
+import time
+from collections.abc import Callable, Sequence
 
 
 def linear_warmup_decay(step: int, warmup_steps: int, total_steps: int) -> float:
@@ -78,37 +79,114 @@ def best_epoch_index(sequence_accuracies: Sequence[float], val_losses: Sequence[
 
 # A LoRA step on this project's 2-core machines took 4 to 5 times a frozen-encoder step (RAMI, Zeno).
 FULL_STEP_PRIOR = 5.0
+WARMUP_STEPS = 2
+"""Steps at the start of each kind that do not count towards its rate: the first full step pays for the switch."""
+PRIOR_STEPS = 20
+"""How many steps' worth the prior weighs against a kind's first measured steps."""
 
 
 class EtaEstimator:
-    """Seconds left in a run whose first steps are cheap (frozen encoder, cached states) and the rest full.
+    """Seconds left in a training run whose first epochs are cheap (frozen encoder, cached states) and the rest full.
 
-    Each kind of step is timed on its own; until a full step has run, a full step is assumed to cost
-    ``full_to_cheap`` cheap ones, so the estimate during the cheap epochs is not a fraction of the truth.
+    The run is priced whole: every step and every epoch end (validation, checkpoint) still to come, of both
+    kinds. Each kind's step rate is measured on its own steps, after the first ``WARMUP_STEPS`` of it; until
+    then a full step costs ``full_to_cheap`` cheap ones (and a cheap one a fifth of a full one, on a resumed
+    run), and the measured rate takes over from that prior step by step (``step_rate``). Epoch ends are
+    timed apart from the steps, so a validation never counts as a slow step; until one of a kind has been
+    timed, it is priced as ``validation_share`` of that kind's epoch of steps (validation examples per
+    training example: a forward pass and decoding per example instead of a forward and a backward pass).
+    Times come from ``clock``, read at each ``step_done`` and ``epoch_done`` (``record`` and
+    ``record_epoch_end`` take measured seconds instead).
 
     Args:
         cheap_steps: Cheap steps left in the run.
         full_steps: Full steps left in the run.
         full_to_cheap: Prior ratio of a full step's time to a cheap one's.
+        steps_per_epoch: Steps in one epoch (0: the run has no epoch ends to price).
+        validation_share: Validation examples per training example.
+        clock: Seconds of a monotonic clock.
     """
 
-    def __init__(self, cheap_steps: int, full_steps: int, full_to_cheap: float = FULL_STEP_PRIOR) -> None:
+    def __init__(
+        self,
+        cheap_steps: int,
+        full_steps: int,
+        full_to_cheap: float = FULL_STEP_PRIOR,
+        *,
+        steps_per_epoch: int = 0,
+        validation_share: float = 0.0,
+        clock: Callable[[], float] = time.perf_counter,
+    ) -> None:
         self.left = {True: cheap_steps, False: full_steps}
         self.seconds = {True: 0.0, False: 0.0}
         self.done = {True: 0, False: 0}
+        self.seen = {True: 0, False: 0}
+        self._prior_first = {True: False, False: False}  # whether the other kind's rate priced this one first
+        self.end_seconds = {True: 0.0, False: 0.0}
+        self.ends_done = {True: 0, False: 0}
+        per_epoch = max(1, steps_per_epoch)
+        self.epochs = {kind: -(-steps // per_epoch) if steps_per_epoch else 0 for kind, steps in self.left.items()}
         self.full_to_cheap = full_to_cheap
+        self.steps_per_epoch = steps_per_epoch
+        self.validation_share = validation_share
+        self.clock = clock
+        self._mark = clock()
+
+    def step_done(self, *, cheap: bool) -> None:
+        """An optimiser step of the given kind ended now."""
+        now = self.clock()
+        self.record(now - self._mark, cheap=cheap)
+        self._mark = now
+
+    def epoch_done(self, *, cheap: bool) -> None:
+        """An epoch's end (validation, checkpoint) after its last step ended now."""
+        now = self.clock()
+        self.record_epoch_end(now - self._mark, cheap=cheap)
+        self._mark = now
 
     def record(self, seconds: float, *, cheap: bool) -> None:
-        """One finished step of the given kind took ``seconds`` (validation time included)."""
-        self.seconds[cheap] += seconds
-        self.done[cheap] += 1
+        """One finished step of the given kind took ``seconds``."""
+        if not self.seen[cheap]:
+            self._prior_first[cheap] = self.done[not cheap] > 0
+        self.seen[cheap] += 1
         self.left[cheap] = max(0, self.left[cheap] - 1)
+        if self.seen[cheap] > WARMUP_STEPS or self.left[cheap] == 0:
+            self.seconds[cheap] += seconds
+            self.done[cheap] += 1
+
+    def record_epoch_end(self, seconds: float, *, cheap: bool) -> None:
+        """One epoch end of the given kind took ``seconds``."""
+        self.end_seconds[cheap] += seconds
+        self.ends_done[cheap] += 1
+
+    def step_rate(self, *, cheap: bool) -> float | None:
+        """Seconds per step of a kind (None before any step has been timed).
+
+        A kind measured alone is its mean step. A kind whose rate the prior gave first moves from the prior to
+        its own mean as its steps come in (the prior counts as ``PRIOR_STEPS`` steps), so the estimate does not
+        jump when the phase changes.
+        """
+        other = not cheap
+        if not self.done[other]:
+            return self.seconds[cheap] / self.done[cheap] if self.done[cheap] else None
+        other_rate = self.seconds[other] / self.done[other]
+        prior = other_rate * (self.full_to_cheap if other else 1 / self.full_to_cheap)
+        if not self.done[cheap] or not self._prior_first[cheap]:
+            return self.seconds[cheap] / self.done[cheap] if self.done[cheap] else prior
+        return (prior * PRIOR_STEPS + self.seconds[cheap]) / (PRIOR_STEPS + self.done[cheap])
+
+    def _epoch_end(self, cheap: bool, step: float) -> float:
+        if self.ends_done[cheap]:
+            return self.end_seconds[cheap] / self.ends_done[cheap]
+        return self.validation_share * self.steps_per_epoch * step
 
     def remaining(self) -> float:
-        """Estimated seconds to the end of the run (0 before any step)."""
-        rates = {kind: self.seconds[kind] / self.done[kind] for kind in (True, False) if self.done[kind]}
-        if not rates:
-            return 0.0
-        cheap = rates.get(True, rates.get(False, 0.0) / self.full_to_cheap)
-        full = rates.get(False, cheap * self.full_to_cheap)
-        return self.left[True] * cheap + self.left[False] * full
+        """Estimated seconds to the end of the run (0 before any step has been timed)."""
+        total = 0.0
+        for kind in (True, False):
+            step = self.step_rate(cheap=kind)
+            if step is None:
+                return 0.0
+            ends = self.epochs[kind] - self.ends_done[kind]  # the one under way included
+            total += self.left[kind] * step + max(0, ends) * self._epoch_end(kind, step)
+        return total

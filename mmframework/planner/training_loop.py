@@ -309,8 +309,12 @@ def run_training(
         cached_ok = job.cache_encoder([*train, *val])
     cheap_epochs = max(0, min(settings.frozen_encoder_epochs, last_epoch) - first_epoch + 1) if cached_ok else 0
     epochs_left = last_epoch - first_epoch + 1
-    eta = EtaEstimator(steps_per_epoch * cheap_epochs, steps_per_epoch * (epochs_left - cheap_epochs))
-    last_step_at = time.perf_counter()
+    eta = EtaEstimator(
+        steps_per_epoch * cheap_epochs,
+        steps_per_epoch * (epochs_left - cheap_epochs),
+        steps_per_epoch=steps_per_epoch,
+        validation_share=len(val) / len(train),
+    )
     for epoch in range(first_epoch, last_epoch + 1):
         if stopped:
             break
@@ -342,9 +346,7 @@ def run_training(
                 scheduler.step()
                 opt.zero_grad()
                 step += 1
-                now = time.perf_counter()
-                eta.record(now - last_step_at, cheap=cached)
-                last_step_at = now
+                eta.step_done(cheap=cached)
                 if progress is not None:
                     progress(step, planned_steps, float(loss.detach()), eta.remaining())
         scores = evaluate(job, accelerator, val, settings, cached=cached)
@@ -367,6 +369,7 @@ def run_training(
             settings.early_stopping_threshold,
         )
         _write_checkpoint(last_dir, module, raw_opt, history, step, stopped)
+        eta.epoch_done(cheap=cached)
 
     best = _kept_index(history, settings)
     if not (work / "best").exists():

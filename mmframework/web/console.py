@@ -12,10 +12,12 @@ import contextlib
 import queue
 import threading
 import time
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
 from mmframework.errors import MmfError
+from mmframework.manager.event_words import event_words, plain
 from mmframework.manager.manager import STOP_WORDS
 from mmframework.manager.operator import Question
 
@@ -25,6 +27,9 @@ if TYPE_CHECKING:
     from mmframework.manager.manager import MissionManager
     from mmframework.manager_events import ManagerEvent
     from mmframework.plugins import PluginHost
+    from mmframework.scene import Scene
+
+    from .live import LiveFeed
 
 MAX_TEXT = 500
 """Longest command or answer, in characters."""
@@ -121,12 +126,16 @@ class ConsoleSession:
         manager: an open manager (``open_manager``); the session sets its operator and event callbacks.
         host: the plugin host, for the vehicle's scene.
         hub: where browsers get the session from; its history should hold the session log so far.
+        live: a live vehicle's feed (`mmf serve --ros`): its map replaces the plugin's scene of the world.
     """
 
-    def __init__(self, manager: MissionManager, host: PluginHost, hub: ConsoleHub) -> None:
+    def __init__(
+        self, manager: MissionManager, host: PluginHost, hub: ConsoleHub, live: LiveFeed | None = None
+    ) -> None:
         self.manager = manager
         self.host = host
         self.hub = hub
+        self.live = live
         self.closing = threading.Event()
         self.operator = WebOperator(hub, self.closing)
         self._commands: queue.Queue[str | None] = queue.Queue(maxsize=MAX_WAITING)
@@ -143,9 +152,11 @@ class ConsoleSession:
     # ------------------------------------------------------------------ browser side (any thread)
 
     def start(self) -> None:
-        """Publish the first state and start the manager thread."""
+        """Publish the first state and start the manager thread (and the live feed's)."""
         self._publish_state()
         self._thread.start()
+        if self.live is not None:
+            self.live.start(self.hub)
 
     def submit(self, text: object) -> None:
         """Queue an operator command; ``stop`` and ``abort`` also interrupt the running task at once."""
@@ -169,6 +180,8 @@ class ConsoleSession:
     def close(self, timeout: float = 5.0) -> None:
         """Stop the manager thread (the running task is interrupted) and wait for it."""
         self.closing.set()
+        if self.live is not None:
+            self.live.close()
         self.manager.request_stop()
         with contextlib.suppress(queue.Full):
             self._commands.put_nowait(None)
@@ -208,9 +221,9 @@ class ConsoleSession:
             self._publish_state()
 
     def _on_event(self, event: ManagerEvent) -> None:
-        # The prompt stays in the session log: the page never shows it, and it is most of a plan event's size.
-        shown = {k: v for k, v in event.to_dict().items() if k != "prompt"}
-        self.hub.publish({"type": "event", "event": shown})
+        self.hub.publish({"type": "event", "event": shown_event(event.to_dict())})
+        if threading.current_thread() is not self._thread:
+            return  # a live link's watch: the manager's thread alone reads its queue and memory for the state
         if event.kind == "task_start":
             self._progress = _Progress(tag=str(event.data.get("tag")))
         self._publish_state()
@@ -237,12 +250,17 @@ class ConsoleSession:
     def snapshot(self) -> dict[str, Any]:
         """Memory, tasks and the map now (called on the manager's thread, or before it starts)."""
         manager = self.manager
-        scene = self.host.describe_scene(manager.spec, manager.executor.world)
+        if self.live is not None:
+            scene: Scene | None = self.live.scene()
+        else:
+            scene = self.host.describe_scene(manager.spec, manager.executor.world)
         with self._waiting_lock:
             waiting = list(self._waiting)
+        memory = manager.memory.as_dict()
         return {
             "vehicle": manager.spec.vehicle.name,
-            "memory": manager.memory.as_dict(),
+            "memory": memory,
+            "memory_words": {name: plain(value) for name, value in memory.items()},
             "completed": list(manager.completed),
             "pending": [p.tag for p in manager.pending],
             "running": self._progress.tag,
@@ -250,7 +268,18 @@ class ConsoleSession:
             "waiting": waiting,
             "threshold": manager.spec.confidence.threshold,
             "scene": scene.to_json_dict() if scene is not None else None,
+            "link": self.live.link_state() if self.live is not None else None,
         }
+
+
+def shown_event(event: Mapping[str, Any]) -> dict[str, Any]:
+    """An event as the page gets it: its fields and its words (``event_words``), without the prompt.
+
+    The prompt stays in the session log: the page never shows it, and it is most of a plan event's size.
+    """
+    shown = {k: v for k, v in event.items() if k != "prompt"}
+    shown["words"] = event_words(shown).as_dict()
+    return shown
 
 
 def _checked(raw: object, what: str, *, allow_empty: bool = False) -> str:

@@ -87,6 +87,8 @@ class ConsoleHub:
                 self.state = message["state"]
             elif kind == "question":
                 self.question = message["question"]
+            elif kind == "scene":  # a live vehicle's map (web/live.py): a reload draws the latest
+                self.state = {**self.state, "scene": message["scene"], "link": message["link"]}
             # ``sent``: when the hub had it, after the session log did (benchmarks/console_latency.py).
             text = json.dumps({**message, "seq": seq, "sent": time.time()}, default=str)
             loop = self._loop

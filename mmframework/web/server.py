@@ -11,7 +11,7 @@ from typing import TYPE_CHECKING
 from mmframework.errors import MmfError
 
 from .app import make_app, new_token
-from .console import ConsoleSession
+from .console import ConsoleSession, shown_event
 from .hub import ConsoleHub
 
 if TYPE_CHECKING:
@@ -19,6 +19,8 @@ if TYPE_CHECKING:
 
     from mmframework.manager.manager import MissionManager
     from mmframework.plugins import PluginHost
+
+    from .live import LiveFeed
 
 LOOPBACK = "127.0.0.1"
 WS_MAX_SIZE = 16 * 1024
@@ -71,6 +73,7 @@ def open_console(
     bind: str = LOOPBACK,
     port: int = 0,
     log: Callable[[str], None] | None = None,
+    live: LiveFeed | None = None,
 ) -> Console:
     """A console over ``manager``, bound to ``bind:port`` (0 picks a free port).
 
@@ -81,6 +84,8 @@ def open_console(
         bind: the address to listen on; loopback unless the operator asks for another.
         port: the TCP port; 0 for any free one.
         log: where uvicorn's access and error lines go; None keeps only warnings.
+        live: a live vehicle's feed (`mmf serve --ros`): its map replaces the plugin's scene, and it starts
+            and stops with the manager's thread.
     """
     import uvicorn
 
@@ -92,9 +97,8 @@ def open_console(
         raise MmfError(f"cannot listen on {bind}:{port}: {exc.strerror or exc}") from None
     actual = sock.getsockname()[1]
     token = new_token()
-    # Plan events' prompts stay in the session log (see ConsoleSession._on_event).
-    hub = ConsoleHub([{k: v for k, v in event.items() if k != "prompt"} for event in history])
-    session = ConsoleSession(manager, host, hub)
+    hub = ConsoleHub([shown_event(event) for event in history])
+    session = ConsoleSession(manager, host, hub, live)
     app = make_app(session, hub, token=token, port=actual)
     config = uvicorn.Config(
         app,

@@ -131,16 +131,36 @@ def test_command_span_covers_the_words_after_command() -> None:
 def test_eta_prices_the_full_steps_ahead_before_any_has_run() -> None:
     eta = EtaEstimator(cheap_steps=10, full_steps=10, full_to_cheap=5.0)
     assert eta.remaining() == 0.0
-    for _ in range(5):
-        eta.record(1.0, cheap=True)
+    for seconds in (9.0, 9.0, 1.0, 1.0, 1.0):  # the first WARMUP_STEPS of a kind do not set its rate
+        eta.record(seconds, cheap=True)
     assert eta.remaining() == pytest.approx(5 * 1.0 + 10 * 5.0)  # 5 cheap left, 10 full at the prior
     for _ in range(5):
         eta.record(1.0, cheap=True)
-    eta.record(3.0, cheap=False)  # measured: the prior gives way
-    assert eta.remaining() == pytest.approx(9 * 3.0)
+    for seconds in (30.0, 30.0, 3.0):  # the switch's slow first full steps, then one measured
+        eta.record(seconds, cheap=False)
+    assert eta.remaining() == pytest.approx(7 * (20 * 5.0 + 3.0) / 21)  # the prior weighs PRIOR_STEPS (20) steps
+    slow = EtaEstimator(cheap_steps=3, full_steps=203, full_to_cheap=5.0)
+    for _ in range(3):
+        slow.record(1.0, cheap=True)
+    for _ in range(202):
+        slow.record(3.0, cheap=False)
+    assert slow.remaining() == pytest.approx((20 * 5.0 + 200 * 3.0) / 220)  # nearly its own 3 s by now
     full_only = EtaEstimator(cheap_steps=0, full_steps=4)
-    full_only.record(2.0, cheap=False)
-    assert full_only.remaining() == pytest.approx(3 * 2.0)
+    for _ in range(3):
+        full_only.record(2.0, cheap=False)
+    assert full_only.remaining() == pytest.approx(1 * 2.0)  # measured alone: no prior to move from
+
+
+def test_eta_prices_the_epoch_ends_apart_from_the_steps() -> None:
+    eta = EtaEstimator(cheap_steps=20, full_steps=20, full_to_cheap=4.0, steps_per_epoch=10, validation_share=0.5)
+    for _ in range(3):
+        eta.record(1.0, cheap=True)
+    # 17 cheap steps and 2 cheap epoch ends (half an epoch of steps each), 20 full steps and 2 full ends, at 4x
+    assert eta.remaining() == pytest.approx(17 * 1.0 + 2 * 5.0 + 20 * 4.0 + 2 * 20.0)
+    for _ in range(7):
+        eta.record(1.0, cheap=True)
+    eta.record_epoch_end(2.0, cheap=True)  # measured: the share gives way, for the cheap ends only
+    assert eta.remaining() == pytest.approx(10 * 1.0 + 1 * 2.0 + 20 * 4.0 + 2 * 20.0)
 
 
 def test_a_tag_repeats_no_more_than_max_repeat_times_in_a_row() -> None:

@@ -4,14 +4,13 @@
 
 (function () {
   const $ = (id) => document.getElementById(id);
-  const SIGNAL_NAMES = { oc: "OC", src: "SRC", cs: "CS" };
-  // Plan-event fields that are not confidence signals (shown elsewhere, or not at all).
-  const NOT_SIGNALS = new Set(["kind", "time", "prompt", "text", "tags", "unknown_tags", "prompt_kind", "command", "seconds", "decision"]);
-  const state = { me: null, controller: null, threshold: null, socket: null, lastTask: null, seq: 0, pendingState: null };
+  const SIGNALS = [["oc", "OC"], ["src", "SRC"], ["cs", "CS"]];
+  const state = { me: null, controller: null, threshold: null, socket: null, lastTask: null, seq: 0, pendingState: null, pendingScene: null, scene: null };
   // Read by the browser tests and benchmarks/console_latency.py: wall-clock ms from a manager event to the page.
   // latencies: from the event's creation (ManagerEvent.time, before the session log's fsync); recorded: from the
-  // hub's receiving it, after the session log has it.
-  window.mmfConsole = { latencies: [], recorded: [], ready: false };
+  // hub's receiving it, after the session log has it; odometry: from a live vehicle's odometry stamp to the map
+  // drawn with it (`mmf serve --ros`).
+  window.mmfConsole = { latencies: [], recorded: [], odometry: [], ready: false };
 
   function node(tag, cls, text) {
     const n = document.createElement(tag);
@@ -22,7 +21,10 @@
 
   function scrollChat() { const chat = $("chat"); chat.scrollTop = chat.scrollHeight; }
 
-  function fmt(value) { return typeof value === "number" ? (Math.abs(value) >= 10 ? value.toFixed(0) : value.toFixed(2)) : String(value); }
+  // Every text of an event comes from the manager's words for it (mmframework/manager/event_words.py, sent
+  // with the event): the page and the terminal chat say the same. An event without words (a log written
+  // before they existed) shows its kind only, never a dump of its fields.
+  function wordsOf(e) { return e.words || { title: String(e.kind || "event").replace(/_/g, " "), line: String(e.kind || "event").replace(/_/g, " "), details: [] }; }
 
   function tagChips(tags, unknown) {
     const box = node("div", "tags");
@@ -31,74 +33,68 @@
     return box;
   }
 
-  function decisionText(d) {
-    if (d === undefined || d === null) return null;
-    if (typeof d !== "object") return String(d);
-    return Object.entries(d).map(([k, v]) => `${k}: ${typeof v === "object" ? JSON.stringify(v) : v}`).join("; ");
+  function details(lines, cls) {
+    const list = node("ul", cls || "details");
+    for (const line of lines || []) list.appendChild(node("li", null, line));
+    return list;
   }
 
-  function planCard(e) {
+  function planCard(e, w) {
     const card = node("div", "msg plan");
-    card.dataset.kind = "plan";
-    card.appendChild(node("div", null, `plan [${e.prompt_kind || "command"}]`));
+    card.appendChild(node("div", "title", w.title));
     card.appendChild(tagChips(e.tags, e.unknown_tags));
     const signals = node("div", "signals");
-    for (const [key, value] of Object.entries(e)) {
-      if (NOT_SIGNALS.has(key) || typeof value !== "number") continue;
+    for (const [key, name] of SIGNALS) {
+      if (typeof e[key] !== "number") continue;
       const s = node("span", "signal");
       s.dataset.signal = key;
-      s.appendChild(node("b", null, `${SIGNAL_NAMES[key] || key} `));
-      s.appendChild(document.createTextNode(key in SIGNAL_NAMES ? value.toFixed(0) : fmt(value)));
-      if (key === "cs" && state.threshold !== null && value < state.threshold) s.classList.add("low");
+      s.appendChild(node("b", null, `${name} `));
+      s.appendChild(document.createTextNode(e[key].toFixed(0)));
+      if (key === "cs" && state.threshold !== null && e[key] < state.threshold) s.classList.add("low");
       signals.appendChild(s);
     }
     if (e.cs === null || e.cs === undefined) signals.appendChild(node("span", "signal", "not scored"));
     card.appendChild(signals);
-    const said = decisionText(e.decision);
-    let decision = said;
+    let decision = w.decision ? `decision: ${w.decision}` : null;
     if (decision === null) {
       // No decision in the event (an older manager): say what the event shows.
       if ((e.unknown_tags || []).length) decision = `undeclared tags: ${e.unknown_tags.join(", ")}`;
       else if (typeof e.cs === "number" && state.threshold !== null) decision = `CS ${e.cs >= state.threshold ? "≥" : "<"} threshold ${state.threshold}`;
     }
     if (decision !== null) {
-      const d = node("div", "decision", said !== null ? `decision: ${decision}` : decision);
-      d.dataset.decision = said !== null ? "event" : "derived";
+      const d = node("div", "decision", decision);
+      d.dataset.decision = w.decision ? "event" : "derived";
       card.appendChild(d);
     }
-    if (typeof e.seconds === "number") card.appendChild(node("div", "system", `planned in ${e.seconds.toFixed(2)} s`));
+    for (const line of w.details || []) card.appendChild(node("div", "system", line));
     return card;
   }
 
+  function question(w, extra) {
+    const m = node("div", "msg question");
+    m.appendChild(node("div", null, w.question));
+    if (w.answer !== undefined) m.appendChild(node("div", "answer", `answer: ${w.answer}`));
+    if (extra) m.appendChild(node("div", "outcome", extra));
+    return m;
+  }
+
+  function said(cls, w) {
+    const m = node("div", cls, w.line);
+    if ((w.details || []).length) m.appendChild(details(w.details));
+    return m;
+  }
+
   function chatLine(e) {
-    const d = e;
+    const w = wordsOf(e);
     switch (e.kind) {
-      case "command": return node("div", "msg command", d.text);
-      case "plan": return planCard(e);
-      case "clarify": case "repeat": {
-        const m = node("div", "msg question");
-        m.appendChild(node("div", null, d.question));
-        m.appendChild(node("div", "answer", `answer: ${d.answer === "" ? "(none)" : d.answer}`));
-        return m;
-      }
-      case "rephrase": return node("div", "msg question", d.question);
-      case "confirmed_plan_kept": return node("div", "msg system", `kept the plan you confirmed: ${(d.plan || []).join(", ")}`);
-      case "skip": return node("div", "msg system", "skip: nothing to do for that request");
-      case "stop": return node("div", "msg system", `stop: ${d.text}`);
-      case "task_start": return node("div", "msg task", `> ${d.tag} ...`);
-      case "task_result": {
-        const bad = d.status !== "SUCCESS";
-        return node("div", bad ? "msg task bad" : "msg task", `< ${d.tag}: ${d.status}${d.reason ? ` (${d.reason})` : ""}`);
-      }
-      case "failure": return node("div", "msg system", `'${d.task}' failed; re-planning with what happened`);
-      case "replan": return node("div", "msg system", `re-planned after '${d.task}' failed: ${(d.plan || []).join(", ")}`);
-      case "give_up": return node("div", "msg error", `'${d.task}' failed again; giving up after ${d.replans} re-plans`);
-      case "resume": return node("div", "msg system", `resumed: ${(d.pending || []).length} queued task(s)`);
-      default: {
-        // A kind this page does not know yet: show its fields as text.
-        const rest = Object.entries(d).filter(([k]) => k !== "kind" && k !== "time").map(([k, v]) => `${k}: ${typeof v === "object" ? JSON.stringify(v) : v}`);
-        return node("div", "msg system", `${e.kind}${rest.length ? ` (${rest.join("; ")})` : ""}`);
-      }
+      case "command": return node("div", "msg command", e.text);
+      case "plan": return planCard(e, w);
+      case "clarify": case "repeat": case "rephrase": return question(w);
+      case "confirm": return question(w, w.line);
+      case "task_start": return said("msg task", w);
+      case "task_result": return said(e.status !== "SUCCESS" ? "msg task bad" : "msg task", w);
+      case "give_up": case "link_lost": return said("msg error", w);
+      default: return said("msg system", w);
     }
   }
 
@@ -153,15 +149,60 @@
     $("completed").textContent = list(s.completed);
     const body = $("memory").tBodies[0];
     body.replaceChildren();
-    for (const [key, value] of Object.entries(s.memory || {})) {
+    // The values in words, as the manager says them (event_words.plain): lists joined, no raw structures.
+    const words = s.memory_words || {};
+    for (const key of Object.keys(s.memory || {})) {
       const row = node("tr");
       row.appendChild(node("td", null, key));
-      row.appendChild(node("td", null, Array.isArray(value) ? (value.join(", ") || "(none)") : (typeof value === "object" && value !== null ? JSON.stringify(value) : String(value))));
+      row.appendChild(node("td", null, key in words ? words[key] : "-"));
       row.dataset.field = key;
       body.appendChild(row);
     }
-    $("map-title").textContent = s.scene ? s.scene.title : "";
-    window.mmfScene.render($("map"), $("legend"), s.scene);
+    showLink(s.link);
+    drawScene(s.scene);
+  }
+
+  function drawScene(scene) {
+    state.scene = scene || null;
+    $("map-title").textContent = scene ? scene.title : "";
+    window.mmfScene.render($("map"), $("legend"), scene);
+  }
+
+  // A live vehicle's link (`mmf serve --ros`): up, lost or not heard yet; absent in-process.
+  function showLink(link) {
+    const badge = $("link");
+    if (!link) { badge.hidden = true; return; }
+    badge.hidden = false;
+    badge.textContent = link.text;
+    badge.className = `badge ${link.status === "up" ? "ok" : "bad"}`;
+    badge.dataset.link = link.status;
+  }
+
+  // A live vehicle (`mmf serve --ros`, web/live.py) sends its whole map when it changed ("scene") and its pose
+  // as it moves ("pose": the vehicle's marker, always the map's last shape). Drawn once per frame, newest only.
+  function scheduleScene(scene, link, stamp) {
+    const first = state.pendingScene === null;
+    state.pendingScene = { scene, link: link || (state.pendingScene && state.pendingScene.link), stamp };
+    if (first) {
+      requestAnimationFrame(() => {
+        const newest = state.pendingScene;
+        state.pendingScene = null;
+        if (!newest) return; // a reconnect's hello drew everything since
+        drawScene(newest.scene);
+        if (newest.link) showLink(newest.link);
+        if (typeof newest.stamp === "number") window.mmfConsole.odometry.push(Date.now() - newest.stamp * 1000);
+      });
+    }
+  }
+
+  function movedVehicle(msg) {
+    const base = state.pendingScene ? state.pendingScene.scene : state.scene;
+    if (!base) return;
+    const shapes = base.shapes.slice();
+    const last = shapes[shapes.length - 1];
+    if (last && last.kind === "marker" && last.legend === msg.vehicle.legend) shapes[shapes.length - 1] = msg.vehicle;
+    else shapes.push(msg.vehicle);
+    scheduleScene({ ...base, shapes }, null, msg.stamp);
   }
 
   // State comes several times a second while a task runs: draw only the newest, once per frame, so the
@@ -226,6 +267,7 @@
         $("task-log").replaceChildren();
         state.lastTask = null;
         state.pendingState = null;
+        state.pendingScene = null;
         showState(msg.state);
         for (const e of msg.history) addEvent(e, false);
         showQuestion(msg.question);
@@ -236,6 +278,8 @@
         break;
       case "event": addEvent(msg.event, true, msg.sent); scrollChat(); break;
       case "state": scheduleState(msg.state); break;
+      case "scene": scheduleScene(msg.scene, msg.link, msg.stamp); break;
+      case "pose": movedVehicle(msg); break;
       case "progress": showProgress(msg); break;
       case "question": showQuestion(msg.question); break;
       case "control": state.controller = msg.controller; controls(); break;
