@@ -1,6 +1,7 @@
 """The web console's figures: page interactive after load, mission event to page, plan latency under watchers.
 
     .venv/bin/python benchmarks/console_latency.py [--loads 10] [--missions 3] [--commands 6] [--watchers 10]
+    .venv/bin/python benchmarks/console_latency.py --ros [--loads 10] [--missions 3] [--speed 2]
 
 Serves real consoles on loopback and drives them with Debian's headless chromium (Playwright), as the browser
 tests do. Three figures:
@@ -16,6 +17,17 @@ tests do. Three figures:
 
 Zeno's consoles plan with the real planner over the lookup model (as in tests/web/conftest.py), so the
 mission is known; the question it asks is answered by an operator that always says yes.
+
+``--ros`` measures the console of `mmf serve zeno_ros --ros` instead (``served_console``, as the command
+assembles it) against a private roscore and `mmf vehicle zeno_ros --ros --speed SPEED`, both started here on a
+free loopback port: interactive after load and event to page as above, with the missions run on the live
+vehicle, and two more figures:
+
+- **odometry to page**: wall-clock ms from a vehicle's odometry stamp (``header.stamp``, set when the vehicle
+  side published it) to the page having drawn the map with it, over every pose drawn while the missions ran
+  (the page draws at most 20 poses a second: ``web.live.POSE_PERIOD_S``);
+- **link lost to page**: seconds from killing the vehicle side (SIGKILL) to the page's "link lost", against the
+  link file's ``link_lost_s`` (the silence that declares it).
 """
 
 from __future__ import annotations
@@ -148,6 +160,134 @@ def measure_watchers(browser: Any, commands: int, watchers: int, rounds: int, fo
     return seconds
 
 
+def free_port() -> int:
+    import socket
+
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return int(s.getsockname()[1])
+
+
+class RosGraph:
+    """A private roscore and the vehicle side, each in its own process group, stopped by PID."""
+
+    def __init__(self, home: Path, speed: float) -> None:
+        import os
+
+        self.home = home
+        self.speed = speed
+        port = free_port()
+        os.environ.update(
+            {
+                "ROS_MASTER_URI": f"http://127.0.0.1:{port}",
+                "ROS_HOME": str(home),
+                "ROS_IP": "127.0.0.1",
+                "ROS_LOG_DIR": str(home / "log"),
+            }
+        )
+        self.port = port
+        self.processes: list[Any] = []
+
+    def spawn(self, args: list[str], log: str, ready: str) -> Any:
+        import subprocess
+
+        out = (self.home / log).open("w")
+        process = subprocess.Popen(args, stdout=out, stderr=subprocess.STDOUT, start_new_session=True)
+        out.close()
+        self.processes.append(process)
+        deadline = time.monotonic() + 120
+        while ready not in (self.home / log).read_text():
+            if process.poll() is not None or time.monotonic() > deadline:
+                raise RuntimeError(f"{args[0]} did not start: {(self.home / log).read_text()}")
+            time.sleep(0.2)
+        return process
+
+    def start(self) -> None:
+        import sys
+
+        self.spawn(["roscore", "-p", str(self.port)], "roscore.log", "started core service")
+        vehicle = [sys.executable, "-m", "mmframework", "vehicle", "zeno_ros", "--ros", "--speed", str(self.speed)]
+        self.vehicle = self.spawn(vehicle, "vehicle.log", "serving on")
+        time.sleep(0.5)  # its subscribers register with the master
+
+    def stop(self) -> None:
+        import os
+        import signal
+
+        for process in reversed(self.processes):
+            if process.poll() is None:
+                os.killpg(process.pid, signal.SIGINT)
+                try:
+                    process.wait(15)
+                except Exception:  # noqa: BLE001 - whatever hangs is killed
+                    os.killpg(process.pid, signal.SIGKILL)
+
+
+def measure_live(browser: Any, loads: int, missions: int, speed: float, folder: Path) -> dict[str, Any]:
+    """The console over the live link: loads, event and odometry latencies, and a killed vehicle side."""
+    from mmframework.cli.serve import served_console
+    from mmframework.link.spec import link_path_for, load_link
+
+    graph = RosGraph(folder / "ros", speed)
+    (folder / "ros").mkdir()
+    graph.start()
+    host = make_host()
+    declared = load_link(link_path_for(host.spec_path("zeno_ros"))).file.timeouts.link_lost_s
+    try:
+        with served_console(
+            host, "zeno_ros", session_dir=folder / "live", ros=True, planner=zeno_planner(host)
+        ) as console:
+            console.start_in_thread()
+            console.session.manager.operator = AlwaysYes()
+            page = browser.new_page(viewport={"width": 1400, "height": 900})
+            page.goto(console.url)
+            page.wait_for_selector("body[data-ready='1']")
+            for _ in range(missions):
+                console.session.submit(GOAL_AND_GATE)
+                wait_idle(console)
+            time.sleep(0.5)
+            figures: dict[str, Any] = {
+                "latencies": [float(v) for v in page.evaluate("window.mmfConsole.latencies")],
+                "recorded": [float(v) for v in page.evaluate("window.mmfConsole.recorded")],
+                "odometry": [float(v) for v in page.evaluate("window.mmfConsole.odometry")],
+                "link_lost_s": declared,
+            }
+            load_times = []
+            for _ in range(loads):
+                started = time.perf_counter()
+                page.goto(console.url)
+                page.wait_for_selector("body[data-ready='1']")
+                load_times.append(time.perf_counter() - started)
+            figures["loads"] = load_times
+            page.wait_for_selector("#link[data-link='up']")
+            import os
+            import signal
+
+            os.killpg(graph.vehicle.pid, signal.SIGKILL)
+            killed = time.perf_counter()
+            page.wait_for_selector("#link[data-link='lost']", timeout=60_000)
+            figures["lost_to_page"] = time.perf_counter() - killed
+            page.close()
+            console.stop()
+            time.sleep(0.5)
+    finally:
+        graph.stop()
+    return figures
+
+
+def print_loads_and_events(loads: list[float], latencies: list[float], recorded: list[float]) -> None:
+    print(f"interactive after load: median {statistics.median(loads) * 1000:.0f} ms, max {max(loads) * 1000:.0f} ms")
+    print(
+        f"event to page ({len(latencies)} events), from the event's creation: median "
+        f"{statistics.median(latencies):.1f} ms, p95 {percentile(latencies, 0.95):.1f} ms, "
+        f"max {max(latencies):.1f} ms"
+    )
+    print(
+        f"event to page, from the session log having it: median {statistics.median(recorded):.1f} ms, "
+        f"p95 {percentile(recorded, 0.95):.1f} ms, max {max(recorded):.1f} ms"
+    )
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--loads", type=int, default=10)
@@ -156,25 +296,29 @@ def main() -> None:
     parser.add_argument("--watchers", type=int, default=10)
     parser.add_argument("--rounds", type=int, default=2, help="rounds of each condition, alternating")
     parser.add_argument("--chromium", default="/usr/bin/chromium")
+    parser.add_argument("--ros", action="store_true", help="the console of `mmf serve --ros` on a live vehicle side")
+    parser.add_argument("--speed", type=float, default=2.0, help="with --ros: the vehicle side's --speed")
     args = parser.parse_args()
     from playwright.sync_api import sync_playwright
 
     with tempfile.TemporaryDirectory() as tmp, sync_playwright() as playwright:
         browser = playwright.chromium.launch(executable_path=args.chromium, args=CHROMIUM_ARGS)
         folder = Path(tmp)
+        if args.ros:
+            live = measure_live(browser, args.loads, args.missions, args.speed, folder)
+            print(f"--ros: mmf serve zeno_ros --ros against mmf vehicle zeno_ros --ros --speed {args.speed:g}")
+            print_loads_and_events(live["loads"], live["latencies"], live["recorded"])
+            odometry = live["odometry"]
+            print(
+                f"odometry to page ({len(odometry)} poses drawn): median {statistics.median(odometry):.1f} ms, "
+                f"p95 {percentile(odometry, 0.95):.1f} ms, max {max(odometry):.1f} ms"
+            )
+            lost, declared = live["lost_to_page"], live["link_lost_s"]
+            print(f"link lost to page: {lost:.2f} s after SIGKILL (link_lost_s {declared:g})")
+            browser.close()
+            return
         loads, latencies, recorded = measure_zeno(browser, args.loads, args.missions, folder)
-        print(
-            f"interactive after load: median {statistics.median(loads) * 1000:.0f} ms, max {max(loads) * 1000:.0f} ms"
-        )
-        print(
-            f"event to page ({len(latencies)} events), from the event's creation: median "
-            f"{statistics.median(latencies):.1f} ms, p95 {percentile(latencies, 0.95):.1f} ms, "
-            f"max {max(latencies):.1f} ms"
-        )
-        print(
-            f"event to page, from the session log having it: median {statistics.median(recorded):.1f} ms, "
-            f"p95 {percentile(recorded, 0.95):.1f} ms, max {max(recorded):.1f} ms"
-        )
+        print_loads_and_events(loads, latencies, recorded)
         seconds = measure_watchers(browser, args.commands, args.watchers, args.rounds, folder)
         none, watched = statistics.median(seconds["none"]), statistics.median(seconds["watched"])
         print(

@@ -4,11 +4,11 @@
 # It never fails the setup: without ROS the ROS tests skip with the reason (CI=true makes them fail instead).
 set -uo pipefail
 VENV=${1:-.venv}
-PACKAGES="ros-core python3-rospy python3-rosbag python3-genpy python3-std-msgs python3-geometry-msgs python3-nav-msgs python3-visualization-msgs python3-rosgraph-msgs"
+PACKAGES="ros-core python3-rospy python3-rosbag python3-genpy python3-std-msgs python3-geometry-msgs python3-nav-msgs python3-visualization-msgs python3-rosgraph-msgs python3-tf2-msgs"
 DIST=/usr/lib/python3/dist-packages
 PTH_NAME=zz-debian-ros.pth  # zz: read after the venv's own .pth files; the line is appended to sys.path, so venv packages win
 
-have_ros() { command -v roscore >/dev/null 2>&1 && [ -d "$DIST/rospy" ] && [ -d "$DIST/rosbag" ] && [ -d "$DIST/visualization_msgs" ]; }
+have_ros() { command -v roscore >/dev/null 2>&1 && [ -d "$DIST/rospy" ] && [ -d "$DIST/rosbag" ] && [ -d "$DIST/visualization_msgs" ] && [ -d "$DIST/tf2_msgs" ]; }
 
 if have_ros; then
     echo "setup-ros: ROS 1 already installed (roscore $(command -v roscore))"
@@ -28,7 +28,7 @@ fi
 SITE=$("$VENV/bin/python" -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])')
 if have_ros; then
     echo "$DIST" > "$SITE/$PTH_NAME"
-    if "$VENV/bin/python" -c 'import rospy, rosbag, genpy, nav_msgs.msg, visualization_msgs.msg' 2>/dev/null; then
+    if "$VENV/bin/python" -c 'import rospy, rosbag, genpy, nav_msgs.msg, visualization_msgs.msg, tf2_msgs.msg' 2>/dev/null; then
         echo "setup-ros: $SITE/$PTH_NAME puts $DIST after the venv's packages; rospy imports in $VENV"
     else
         echo "setup-ros: $DIST is on the venv's path but rospy does not import there; ROS tests will skip"

@@ -1,8 +1,9 @@
 """Progress bars on stderr for `mmf train` and `mmf evaluate`, drawn by tqdm on a terminal.
 
 tqdm keeps one line on a terminal and shows the elapsed time. When stderr is not a terminal (a log file, CI),
-training writes one whole line every ``LOG_INTERVAL_S`` seconds instead of one per step, and an evaluation's
-bar at most one update a minute. tqdm is imported when a bar first draws, so `mmf --help` never loads it.
+training writes one whole line every ``LOG_INTERVAL_S`` seconds and at each tenth of the run, not one per
+step, and an evaluation's bar at most one update a minute. tqdm is imported when a bar first draws, so
+`mmf --help` never loads it.
 """
 
 from __future__ import annotations
@@ -47,7 +48,7 @@ class TrainingProgress:
 
     The total is every step of the run (both phases, every epoch); the ETA is the backend's, which prices
     each phase at its own rate (``planner.schedule.EtaEstimator``). On a terminal, a tqdm bar; anywhere else,
-    a line every ``interval`` seconds of ``clock``.
+    a line every ``interval`` seconds of ``clock`` and one at each tenth of the run (10%, 20%, ... 100%).
 
     Args:
         stream: where to write; default stderr (read when the bar starts).
@@ -70,6 +71,7 @@ class TrainingProgress:
         self._last_line: float | None = None
         self._shown: tuple[int, int, float, float] | None = None
         self._latest: tuple[int, int, float, float] | None = None
+        self._tenth = 0
         self.started = clock()
 
     def _out(self) -> TextIO:
@@ -87,8 +89,10 @@ class TrainingProgress:
             self._bar.update(step - self._bar.n)
             return
         now = self.clock()
-        if self._last_line is None or now - self._last_line >= self.interval or step >= total:
+        tenth = 10 * step // total if total else 10
+        if self._last_line is None or now - self._last_line >= self.interval or tenth > self._tenth:
             self._line(now)
+        self._tenth = tenth
 
     def _line(self, now: float) -> None:
         if self._latest is None or self._latest == self._shown:
@@ -115,6 +119,7 @@ class TrainingProgress:
             out.write(f"  done in {duration(now - self.started)}\n")
             out.flush()
         self._bar, self._lines, self._last_line, self._shown, self._latest = None, False, None, None, None
+        self._tenth = 0
         self.started = now
 
 

@@ -13,8 +13,8 @@ def test_a_training_bar_in_a_log_writes_far_fewer_updates_than_steps(capsys: pyt
         bar(step, 2000, 1.0 / step, 2000.0 - step)
     bar.close()
     err = capsys.readouterr().err  # captured: not a terminal
-    updates = err.replace("\r", "\n").splitlines()
-    assert len(updates) < 10, updates
+    updates = err.splitlines()
+    assert "\r" not in err and len(updates) <= 12, updates  # the first step, each tenth, "done in"
     assert "step 2000/2000" in err and "loss 0.0005" in err and "done in" in err
 
 

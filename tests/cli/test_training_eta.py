@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import io
 import random
+import re
 from dataclasses import dataclass
 
 import pytest
@@ -101,7 +102,9 @@ def test_a_log_gets_a_whole_line_every_interval_not_one_per_step() -> None:
     _, times, _, log = replay(RAMI)
     lines = log.getvalue().splitlines(keepends=True)
     minutes = (times[-1] - times[0]) / 60
-    assert len(lines) <= minutes + 3 and "\r" not in log.getvalue()
+    assert len(lines) <= minutes + 10 + 3 and "\r" not in log.getvalue()  # a minute apart, and each tenth
+    tenths = [line for line in lines if re.search(r"\((10|20|30|40|50|60|70|80|90|100)%\)", line)]
+    assert len(tenths) >= 10
     assert all(line.endswith("\n") for line in lines)
     assert lines[0].startswith("  step 1/1771 (0%), loss 1.0000, elapsed ")
     assert lines[-2].startswith("  step 1771/1771 (100%), loss 0.0006")

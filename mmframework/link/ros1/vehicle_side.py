@@ -26,6 +26,13 @@ if TYPE_CHECKING:
     from mmframework.world import World
 
 FRAME = "world_ned"
+"""The vehicle's local frame: x north, y east, z down (the markers' and the odometry's)."""
+MAP_FRAME = "map"
+"""ROS's usual east-north-up world frame (REP 105); a static transform places ``FRAME`` in it."""
+BASE_FRAME = "base_link"
+"""The vehicle's body, moved in ``FRAME`` by the odometry (a transform on /tf with each sample)."""
+NED_IN_ENU = (0.7071067811865476, 0.7071067811865476, 0.0, 0.0)
+"""x, y, z, w: half a turn about the north-east diagonal takes east-north-up axes to north-east-down ones."""
 MARKERS_TOPIC = "/mmf/markers"
 HEARTBEAT_PERIOD_S = 0.1
 MARKERS_PERIOD_S = 1.0
@@ -55,6 +62,7 @@ class RosSink:
         )
         self.finals: set[int] = set()
         self._lock = threading.Lock()
+        self.frames = Frames.advertise()
 
     @staticmethod
     def _now() -> Any:
@@ -70,17 +78,19 @@ class RosSink:
             self.log_pub.publish(msg)
 
     def odometry(self, time: float, north: float, east: float, yaw: float, speed: float, yaw_rate: float) -> None:
-        """Publish the heartbeat: ``nav_msgs/Odometry`` in the NED frame (x north, y east)."""
+        """Publish the heartbeat: ``nav_msgs/Odometry`` in the NED frame (x north, y east), and its transform."""
         import math
 
         msg = self._heartbeat_cls()
         if hasattr(msg, "pose"):
             msg.header.stamp = self._now()
             msg.header.frame_id = FRAME
-            msg.child_frame_id = "base_link"
+            msg.child_frame_id = BASE_FRAME
             msg.pose.pose.position.x, msg.pose.pose.position.y = north, east
             msg.pose.pose.orientation.z, msg.pose.pose.orientation.w = math.sin(yaw / 2), math.cos(yaw / 2)
             msg.twist.twist.linear.x, msg.twist.twist.angular.z = speed, yaw_rate
+            if self.frames is not None:
+                self.frames.moved(msg.header.stamp, msg.pose.pose)
         self.heartbeat_pub.publish(msg)
 
     def mission_status(
@@ -117,6 +127,53 @@ class RosSink:
         msg.east = [o.east for o in objects]
         msg.colors = list(dict.fromkeys(o.kind for o in objects))
         self.objects_pub.publish(msg)
+
+
+class Frames:
+    """The vehicle's frames on tf: ``FRAME`` in ``MAP_FRAME`` (static, latched) and ``BASE_FRAME`` in ``FRAME``.
+
+    Without them RViz has no transform for the markers' frame and its Global Status warns.
+    """
+
+    def __init__(self, static: Any, moving: Any, tf_message: Any, transform: Any) -> None:
+        self._moving = moving
+        self._tf_message = tf_message
+        self._transform = transform
+        placed = self._stamped(MAP_FRAME, FRAME)
+        placed.transform.rotation.x, placed.transform.rotation.y, placed.transform.rotation.z = NED_IN_ENU[:3]
+        placed.transform.rotation.w = NED_IN_ENU[3]
+        static.publish(tf_message([placed]))
+
+    @classmethod
+    def advertise(cls) -> Frames | None:
+        """Publish the static transform; None where tf2_msgs is not installed (`make setup-ros` installs it)."""
+        import rospy
+
+        try:
+            from geometry_msgs.msg import TransformStamped
+            from tf2_msgs.msg import TFMessage
+        except ImportError:
+            rospy.logwarn("tf2_msgs is not installed: no transforms, so RViz warns about the fixed frame")
+            return None
+        static = rospy.Publisher("/tf_static", TFMessage, queue_size=1, latch=True)
+        moving = rospy.Publisher("/tf", TFMessage, queue_size=10)
+        return cls(static, moving, TFMessage, TransformStamped)
+
+    def _stamped(self, parent: str, child: str) -> Any:
+        import rospy
+
+        transform = self._transform()
+        transform.header.stamp = rospy.Time.now()
+        transform.header.frame_id, transform.child_frame_id = parent, child
+        return transform
+
+    def moved(self, stamp: Any, pose: Any) -> None:
+        """The body at ``pose`` in ``FRAME``."""
+        transform = self._stamped(FRAME, BASE_FRAME)
+        transform.header.stamp = stamp
+        transform.transform.translation.x, transform.transform.translation.y = pose.position.x, pose.position.y
+        transform.transform.rotation = pose.orientation
+        self._moving.publish(self._tf_message([transform]))
 
 
 def marker_array(shapes: list[Shape]) -> Any:
