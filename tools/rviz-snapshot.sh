@@ -3,9 +3,9 @@
 # Starts, on a free loopback port and a virtual display, roscore, `mmf vehicle zeno_ros --ros`, a few missions
 # with `mmf send zeno_ros --ros`, then `rviz -d tools/zeno.rviz`; captures the screen and stops what it started.
 # The Displays panel (Global Status expanded) is also cut out to OUT-status.png, and the script fails when any
-# status in it is a warning or an error: RViz draws those in its warning orange and error red.
+# status in it is a warning or an error (tools/rviz_status.py).
 # Needs `make setup-ros` and, as root: apt-get install rviz xvfb imagemagick.
-#     bash tools/rviz-snapshot.sh [OUT.png]
+#     bash tools/rviz-snapshot.sh [OUT.png]       (RVIZ_CONFIG=FILE.rviz: another view)
 set -euo pipefail
 OUT=$(realpath -m "${1:-$(dirname "$0")/../docs/rviz.png}")  # before the cd: a relative OUT is the caller's
 cd "$(dirname "$0")/.."
@@ -38,30 +38,21 @@ grep -q "memory completed_missions: .*NE quadrant survey" "$WORK/send.log" \
 start xvfb.log bash -c "exec Xvfb -displayfd 3 -screen 0 1280x800x24 3>'$WORK/display'"
 wait_for display "[0-9]"
 export DISPLAY=":$(head -1 "$WORK/display")"
-start rviz.log env LIBGL_ALWAYS_SOFTWARE=1 rviz -d tools/zeno.rviz
+start rviz.log env LIBGL_ALWAYS_SOFTWARE=1 rviz -d "${RVIZ_CONFIG:-tools/zeno.rviz}"
 wait_for rviz.log "OpenGl version"
-sleep 10  # the latched markers arrive, and RViz draws a few frames
-import -display "$DISPLAY" -window root "$OUT"
 STATUS="${OUT%.png}-status.png"
-# The Displays panel of a 1280x800 RViz 1.14 window: below the tool bar, left of the view's splitter.
-convert "$OUT" -crop 342x260+0+63 +repage "$STATUS"
+capture() { import -display "$DISPLAY" -window root "$OUT"
+            # The Displays panel of a 1280x800 RViz 1.14 window: below the tool bar, left of the view's splitter.
+            convert "$OUT" -crop 342x260+0+63 +repage "$STATUS"; }
+# RViz paints its window a while after it starts (longer on a loaded machine): capture until the panel is there,
+# then again once the latched markers and the transforms have had time to arrive.
+for try in $(seq 90); do
+    capture
+    .venv/bin/python tools/rviz_status.py --drawn "$STATUS" >/dev/null && break
+    [ "$try" = 90 ] && { echo "rviz-snapshot: RViz never drew its window (see $WORK/rviz.log)" >&2; exit 1; }
+    sleep 2
+done
+sleep 10
+capture
 echo "wrote $OUT and $STATUS (logs in $WORK)"
-# StatusProperty's colours (rviz/properties/status_property.cpp): warn (192, 128, 0), error (192, 0, 0); the
-# warning and error icons are orange and red too. An OK panel has none of them.
-.venv/bin/python - "$STATUS" <<'CHECK'
-import sys
-from PIL import Image
-
-panel = Image.open(sys.argv[1]).convert("RGB")
-def near(pixel, colour, within=40):
-    return all(abs(a - b) <= within for a, b in zip(pixel, colour))
-marks = {"warning": [(192, 128, 0), (245, 121, 0)], "error": [(192, 0, 0), (220, 30, 30)]}
-found = {name: sum(near(p, c) for p in panel.getdata() for c in colours) for name, colours in marks.items()}
-drawn = sum(p != (255, 255, 255) for p in panel.getdata())
-if drawn < 500:
-    sys.exit(f"rviz-snapshot: the Displays panel looks empty in {sys.argv[1]}")
-bad = {name: n for name, n in found.items() if n > 20}
-if bad:
-    sys.exit(f"rviz-snapshot: RViz's status is not OK in {sys.argv[1]} ({', '.join(f'{n} {k} pixels' for k, n in bad.items())})")
-print("rviz-snapshot: Global Status OK")
-CHECK
+.venv/bin/python tools/rviz_status.py "$STATUS"
