@@ -62,3 +62,12 @@ def test_hook_is_documented_with_arguments_and_example(hook: str) -> None:
 def test_hook_examples_compile(hook: str) -> None:
     for block in re.findall(r"```python\n(.*?)```", sections()[hook], flags=re.DOTALL):
         compile(block, f"docs/hooks.md ({hook})", "exec")
+
+
+def test_observe_manager_event_lists_every_event_kind() -> None:
+    from mmframework.manager_events import EVENT_KINDS
+
+    text = sections()["observe_manager_event"]
+    listed = text.split("Kinds (`EVENT_KINDS`):", 1)[1].split("`event.to_dict()`", 1)[0]
+    named = set(re.findall(r"`([a-z_]+)`", listed))
+    assert named == set(EVENT_KINDS)
