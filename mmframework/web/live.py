@@ -304,12 +304,9 @@ class LiveFeed:
         self._pose_due = False
         self._sent_version, self._link_status = version, link["status"]
         self._sent_scene_at = self._sent_pose_at = now
-        scene = self.live_scene.scene()
-        pose = self.live_scene.pose
-        message: dict[str, Any] = {"type": "scene", "scene": scene.to_json_dict(), "link": link}
-        if pose is not None:
-            message["stamp"] = pose.stamp
-        self._publish(message)
+        # No odometry stamp: the pose in a scene sent for a new map or link status may be old (seconds, once
+        # the link is lost), so only pose messages are timed (the page's odometry-to-page latency).
+        self._publish({"type": "scene", "scene": self.live_scene.scene().to_json_dict(), "link": link})
 
     def _publish(self, message: dict[str, Any]) -> None:
         if self.hub is not None:

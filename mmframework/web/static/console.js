@@ -278,7 +278,7 @@
         break;
       case "event": addEvent(msg.event, true, msg.sent); scrollChat(); break;
       case "state": scheduleState(msg.state); break;
-      case "scene": scheduleScene(msg.scene, msg.link, msg.stamp); break;
+      case "scene": scheduleScene(msg.scene, msg.link, null); break; // not timed: its pose may be old
       case "pose": movedVehicle(msg); break;
       case "progress": showProgress(msg); break;
       case "question": showQuestion(msg.question); break;
