@@ -34,7 +34,7 @@ from .test_browser import WAIT, command, open_page, screenshot, vehicle_at, wait
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "link"))
 
-from ros_graph import RosGraph, require_ros, stop_process
+from ros_graph import RosGraph, free_port, require_ros, stop_process
 
 pytestmark = pytest.mark.slow
 DRIVER = Path(__file__).parent / "live_console_driver.py"
@@ -185,3 +185,14 @@ def test_a_killed_vehicle_side_shows_link_lost_then_link_back(live: LiveConsole,
     page.close()
     stop_process(live.console)
     assert live.console.returncode in (0, 130)
+
+
+def test_serve_ros_without_a_master_or_with_world_options_is_one_line(tmp_path: Path) -> None:
+    require_ros()
+    graph = RosGraph(tmp_path)
+    graph.env["ROS_MASTER_URI"] = uri = f"http://127.0.0.1:{free_port()}"
+    for extra, said in (([], uri), (["--scenario", "x.yaml"], "mmf vehicle VEHICLE --ros")):
+        result = graph.mmf("serve", "zeno_ros", "--ros", "--port", "0", "--session-dir", str(tmp_path), *extra)
+        lines = [line for line in result.stderr.splitlines() if line.strip()]
+        assert result.returncode == 1 and len(lines) == 1 and said in lines[0], result.stderr
+        assert "?token=" not in result.stdout  # no console was opened
