@@ -33,7 +33,12 @@ vehicle, and two more figures:
 from __future__ import annotations
 
 import argparse
+import os
+import signal
+import socket
 import statistics
+import subprocess
+import sys
 import tempfile
 import time
 from pathlib import Path
@@ -161,8 +166,6 @@ def measure_watchers(browser: Any, commands: int, watchers: int, rounds: int, fo
 
 
 def free_port() -> int:
-    import socket
-
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
         return int(s.getsockname()[1])
@@ -172,8 +175,6 @@ class RosGraph:
     """A private roscore and the vehicle side, each in its own process group, stopped by PID."""
 
     def __init__(self, home: Path, speed: float) -> None:
-        import os
-
         self.home = home
         self.speed = speed
         port = free_port()
@@ -189,8 +190,6 @@ class RosGraph:
         self.processes: list[Any] = []
 
     def spawn(self, args: list[str], log: str, ready: str) -> Any:
-        import subprocess
-
         out = (self.home / log).open("w")
         process = subprocess.Popen(args, stdout=out, stderr=subprocess.STDOUT, start_new_session=True)
         out.close()
@@ -203,23 +202,18 @@ class RosGraph:
         return process
 
     def start(self) -> None:
-        import sys
-
         self.spawn(["roscore", "-p", str(self.port)], "roscore.log", "started core service")
         vehicle = [sys.executable, "-m", "mmframework", "vehicle", "zeno_ros", "--ros", "--speed", str(self.speed)]
         self.vehicle = self.spawn(vehicle, "vehicle.log", "serving on")
         time.sleep(0.5)  # its subscribers register with the master
 
     def stop(self) -> None:
-        import os
-        import signal
-
         for process in reversed(self.processes):
             if process.poll() is None:
                 os.killpg(process.pid, signal.SIGINT)
                 try:
                     process.wait(15)
-                except Exception:  # noqa: BLE001 - whatever hangs is killed
+                except subprocess.TimeoutExpired:  # whatever hangs is killed
                     os.killpg(process.pid, signal.SIGKILL)
 
 
@@ -260,9 +254,6 @@ def measure_live(browser: Any, loads: int, missions: int, speed: float, folder: 
                 load_times.append(time.perf_counter() - started)
             figures["loads"] = load_times
             page.wait_for_selector("#link[data-link='up']")
-            import os
-            import signal
-
             os.killpg(graph.vehicle.pid, signal.SIGKILL)
             killed = time.perf_counter()
             page.wait_for_selector("#link[data-link='lost']", timeout=60_000)
