@@ -72,6 +72,8 @@ def served_console(
         if runner is not None:
             feed, watch = open_live_feed(manager, runner)
             stack.callback(watch.close)
+            # First on exit: a link event after manager.close would write to a closed session log.
+            stack.callback(feed.close)
         paths = SessionPaths(session_dir)
         history = read_session_log(paths.log) if paths.log.exists() else []
         yield open_console(manager, h, history, bind=bind, port=port, log=log, live=feed)

@@ -231,6 +231,8 @@ class LiveFeed:
         self.liveness = liveness
         self.clock = clock
         self._closing = threading.Event()
+        # Held while the link's events may be emitted: once close() has had it, none reach a closed session log.
+        self._emitting = threading.Lock()
         self._wake = threading.Event()
         self._pose_due = False
         self._sent_version = -1
@@ -243,7 +245,9 @@ class LiveFeed:
 
     def heartbeat(self) -> None:
         """The heartbeat topic spoke."""
-        self.liveness.heard(self.clock())
+        with self._emitting:
+            if not self._closing.is_set():
+                self.liveness.heard(self.clock())
 
     def odometry(self, stamp: float, north: float, east: float, yaw: float) -> None:
         """The vehicle's odometry (``stamp``: when the vehicle sent it, wall-clock seconds)."""
@@ -277,17 +281,22 @@ class LiveFeed:
         self._thread.start()
 
     def close(self) -> None:
-        """Stop sending (the watch is closed by its owner)."""
-        self._closing.set()
+        """Stop sending and emitting, before the manager closes (the watch is closed by its owner); idempotent."""
+        with self._emitting:
+            self._closing.set()
         self._wake.set()
-        self._thread.join(5)
+        if self._thread.is_alive():
+            self._thread.join(5)
 
     def _run(self) -> None:
         while not self._closing.is_set():
             self._wake.wait(CHECK_PERIOD_S)
             self._wake.clear()
             now = self.clock()
-            self.liveness.check(now)
+            with self._emitting:
+                if self._closing.is_set():
+                    return
+                self.liveness.check(now)
             link = self.liveness.state()
             version = self.live_scene.version
             moving = self._pose_due
