@@ -93,6 +93,9 @@ def open_console(
         sock = socket.socket(socket.AF_INET6 if ":" in bind else socket.AF_INET, socket.SOCK_STREAM)
         sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
         sock.bind((bind, port))
+        # Listening now, not when uvicorn starts: the URL is printed before, and a browser (or a test) that
+        # opens it at once waits in the backlog instead of being refused.
+        sock.listen(128)
     except OSError as exc:
         raise MmfError(f"cannot listen on {bind}:{port}: {exc.strerror or exc}") from None
     actual = sock.getsockname()[1]
