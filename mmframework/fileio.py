@@ -9,16 +9,19 @@ from __future__ import annotations
 import contextlib
 import errno
 import fcntl
+import hashlib
 import json
 import os
 import shutil
 import stat
 import tempfile
 from collections.abc import Callable, Iterator
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from mmframework.errors import MmfError
+from mmframework.errors import MmfError, shorten
+from mmframework.text import strings_problem
 
 
 def write_text_atomic(path: Path, text: str) -> None:
@@ -92,13 +95,21 @@ def write_folder_atomic(directory: Path, write: Callable[[Path], None]) -> None:
 # ---------------------------------------------------------------- folders a command owns
 
 OWNER_MANIFEST = ".mmf-manifest.json"
-"""The file a command writes into each folder it creates: who wrote it and which files are its own."""
+"""The file a command writes into each folder it creates: who wrote it, which files are its own and the SHA-256
+of each, so that a file changed since is told from the command's own."""
+
+EDITS_HINT = "copy your edits elsewhere first, or choose another folder"
+"""What a command without an option to overwrite edited files tells the user to do about them."""
 
 
-def owned_folder_problem(directory: Path, owner: str) -> str | None:
+def owned_folder_problem(
+    directory: Path, owner: str, *, overwrite_edits: bool = False, edits_hint: str = EDITS_HINT
+) -> str | None:
     """Why ``owner`` may not replace ``directory``, or None when it may (missing, empty, or its own output).
 
-    A folder is its own when it holds ``OWNER_MANIFEST`` naming ``owner`` and nothing but the files listed there.
+    A folder is its own when it holds ``OWNER_MANIFEST`` naming ``owner``, nothing but the files listed there,
+    and each of them as it was written (its SHA-256). A file changed since counts as the user's: refused,
+    with ``edits_hint``, unless ``overwrite_edits``.
     """
     if not str(directory) or directory.name in ("", ".", ".."):
         return "is the current folder, one above it or the root: name a new folder"
@@ -121,37 +132,53 @@ def owned_folder_problem(directory: Path, owner: str) -> str | None:
     try:
         if not any(directory.iterdir()):
             return None
-        listed = _manifest_files(directory, owner)
-        if listed is None:  # refused before walking it: the folder may be a whole home folder
-            return (
-                f"is not empty and was not written by `mmf {owner}` (no {OWNER_MANIFEST}): choose a new or empty folder"
-            )
+        # Refused before walking it when not the owner's: the folder may be a whole home folder.
+        manifest = _read_manifest(directory, owner)
+        if isinstance(manifest, str):
+            return manifest
         present = _tree(directory)
     except OSError as exc:
         return f"cannot be listed ({_reason(exc)})"
+    listed = list(manifest.hashes)
     allowed = set(listed) | {OWNER_MANIFEST}
     for name in listed:
         allowed.update(str(p) for p in Path(name).parents if str(p) != ".")
     foreign = sorted(present - allowed)
     if foreign:
-        shown = ", ".join(foreign[:5]) + (f" and {len(foreign) - 5} more" if len(foreign) > 5 else "")
-        return f"holds files `mmf {owner}` did not write ({shown}): move them or choose another folder"
-    return None
+        return f"holds files `mmf {owner}` did not write ({_some(foreign)}): move them or choose another folder"
+    if overwrite_edits:
+        return None
+    edited = [name for name, sha in manifest.hashes.items() if name in present and _digest(directory / name) != sha]
+    if not edited:
+        return None
+    if not manifest.hashed:
+        return (
+            f"has a {OWNER_MANIFEST} from an older mmf, without the hashes that tell an edited file from "
+            f"`mmf {owner}`'s own ({_some(edited)}): {edits_hint}"
+        )
+    return f"holds files changed since `mmf {owner}` wrote them ({_some(edited)}): {edits_hint}"
 
 
 def write_owned_folder(
-    directory: Path, owner: str, write: Callable[[Path], None], *, error: type[MmfError] | None = None
+    directory: Path,
+    owner: str,
+    write: Callable[[Path], None],
+    *,
+    error: type[MmfError] | None = None,
+    overwrite_edits: bool = False,
+    edits_hint: str = EDITS_HINT,
 ) -> None:
     """Run ``write`` into a fresh sibling folder, then put it in place of ``directory`` in one rename.
 
-    Only a missing or empty folder, or one this owner wrote before (see ``owned_folder_problem``), is replaced;
-    anything else is refused before a file is written. A failing ``write`` leaves ``directory`` as it was.
+    Only a missing or empty folder, or one this owner wrote before and nobody changed since (see
+    ``owned_folder_problem``), is replaced; anything else is refused before a file is written. A failing
+    ``write`` leaves ``directory`` as it was. The manifest records every file written and its SHA-256.
 
     Raises:
         MmfError: (or ``error``) the folder is not this owner's, or cannot be written.
     """
     fail = error or MmfError
-    problem = owned_folder_problem(directory, owner)
+    problem = owned_folder_problem(directory, owner, overwrite_edits=overwrite_edits, edits_hint=edits_hint)
     if problem is not None:
         raise fail(f"{directory}: {problem}")
     try:
@@ -163,7 +190,8 @@ def write_owned_folder(
     try:
         write(staging)
         files = sorted(str(p.relative_to(staging)) for p in staging.rglob("*") if not p.is_dir())
-        manifest = {"written_by": f"mmf {owner}", "owner": owner, "files": files}
+        hashes = {name: _digest(staging / name) for name in files}
+        manifest = {"written_by": f"mmf {owner}", "owner": owner, "files": files, "sha256": hashes}
         (staging / OWNER_MANIFEST).write_text(json.dumps(manifest, indent=2) + "\n", encoding="utf-8")
         _swap_in(staging, directory)
     except OSError as exc:
@@ -200,14 +228,57 @@ def _tree(directory: Path) -> set[str]:
     return {str(p.relative_to(directory)) for p in directory.rglob("*")}
 
 
-def _manifest_files(directory: Path, owner: str) -> list[str] | None:
+@dataclass(frozen=True)
+class _Manifest:
+    hashes: dict[str, str | None]  # listed file -> its SHA-256 when written (None: an older manifest without)
+    hashed: bool
+
+
+def _read_manifest(directory: Path, owner: str) -> _Manifest | str:
+    """The owner's manifest in ``directory``, or why the folder is not the owner's (missing, unreadable, another's)."""
+    path = directory / OWNER_MANIFEST
+    refuse = f"is not empty and was not written by `mmf {owner}`"
+    if not path.exists() and not path.is_symlink():
+        return f"{refuse} (no {OWNER_MANIFEST}): choose a new or empty folder"
+    problem = input_problem(path, OWNER_MANIFEST, limit=16 * 1024 * 1024)
+    if problem is not None:
+        return f"{refuse}: {problem}"
     try:
-        data = json.loads((directory / OWNER_MANIFEST).read_text(encoding="utf-8"))
-    except (OSError, ValueError):
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError, RecursionError) as exc:
+        what = exc.msg if isinstance(exc, json.JSONDecodeError) else type(exc).__name__
+        return f"has a {OWNER_MANIFEST} that cannot be read ({what}): restore it, or choose a new or empty folder"
+    files = data.get("files") if isinstance(data, dict) else None
+    if not isinstance(files, list) or not all(isinstance(f, str) for f in files):
+        return f"has a {OWNER_MANIFEST} without its list of files: restore it, or choose a new or empty folder"
+    if data.get("owner") != owner:
+        other = data.get("owner")
+        by = f"`mmf {other}`" if isinstance(other, str) else "another command"
+        return f"was written by {by}, not `mmf {owner}` ({OWNER_MANIFEST}): choose a new or empty folder"
+    hashes = data.get("sha256")
+    if not isinstance(hashes, dict):
+        return _Manifest(dict.fromkeys(files), hashed=False)
+    return _Manifest({f: h if isinstance(h := hashes.get(f), str) else None for f in files}, hashed=True)
+
+
+def _digest(path: Path) -> str | None:
+    """The SHA-256 of the regular file ``path`` (a symlink is not followed: None, as for anything else)."""
+    try:
+        fd = os.open(path, os.O_RDONLY | os.O_NOFOLLOW | os.O_NONBLOCK | os.O_CLOEXEC)
+    except OSError:
         return None
-    if not isinstance(data, dict) or data.get("owner") != owner or not isinstance(data.get("files"), list):
+    if not stat.S_ISREG(os.fstat(fd).st_mode):  # a folder opens too; fdopen would refuse it
+        os.close(fd)
         return None
-    return [str(f) for f in data["files"]]
+    try:
+        with os.fdopen(fd, "rb") as handle:
+            return hashlib.file_digest(handle, "sha256").hexdigest()
+    except OSError:
+        return None
+
+
+def _some(names: list[str]) -> str:
+    return ", ".join(names[:5]) + (f" and {len(names) - 5} more" if len(names) > 5 else "")
 
 
 def _reason(exc: BaseException, *, path: bool = True) -> str:
@@ -288,22 +359,58 @@ def read_input_text(path: Path, what: str, *, limit: int = MAX_INPUT_BYTES, erro
         raise fail(f"{path}:{line}: {what} is not UTF-8 text (byte 0x{byte:02x} at column {column})") from None
 
 
+def count_lines(path: Path, what: str, *, limit: int = MAX_INPUT_BYTES, error: type[MmfError] | None = None) -> int:
+    """The number of lines of the regular file ``path`` (a last line without a newline counts), read in chunks.
+
+    Cheap next to parsing them (a 46 MB file takes a few tens of milliseconds), so a command can refuse a file
+    with too many lines before it reads, plans or loads anything.
+
+    Raises:
+        MmfError: (or ``error``) not a readable regular file, or over ``limit`` bytes.
+    """
+    fail = error or MmfError
+    problem = input_problem(path, what, limit=limit)
+    if problem is not None:
+        raise fail(f"{path}: {problem}")
+    lines, last = 0, b"\n"
+    try:
+        fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK | os.O_CLOEXEC)
+        with os.fdopen(fd, "rb") as handle:
+            if not stat.S_ISREG(os.fstat(handle.fileno()).st_mode):
+                raise fail(f"{path}: {what} is not a regular file")
+            while chunk := handle.read(1 << 20):
+                lines += chunk.count(b"\n")
+                last = chunk[-1:]
+    except OSError as exc:
+        raise fail(f"{path}: cannot read the {what} ({_reason(exc, path=False)})") from None
+    return lines + (last != b"\n")
+
+
 def parse_json(
     text: str, where: str, what: str, *, line: int | None = None, error: type[MmfError] | None = None
 ) -> Any:
     """``json.loads(text)`` with errors as one line naming ``where`` (a file) and the line (``line`` for JSON lines).
 
+    Every string of the value, keys included, is checked as text enters (``mmframework.text``): a ``"\\ud800"``
+    escape or a control character is refused here, not by a tokenizer or a file write much later.
+
     Raises:
-        MmfError: (or ``error``) not JSON, or nested too deeply to read.
+        MmfError: (or ``error``) not JSON, nested too deeply to read, or a string that is not acceptable text.
     """
     fail = error or MmfError
+    at = f"{where}:{line}" if line else where
     try:
-        return json.loads(text)
+        data = json.loads(text)
     except json.JSONDecodeError as exc:
         raise fail(f"{where}:{line or exc.lineno}: invalid JSON: {exc.msg} (column {exc.colno})") from None
     except RecursionError:
-        at = f"{where}:{line}" if line else where
         raise fail(f"{at}: the {what} is nested too deeply to read") from None
+    except ValueError as exc:  # e.g. an integer of more digits than Python converts
+        raise fail(f"{at}: invalid JSON: {shorten(str(exc))}") from None
+    problem = strings_problem(data)
+    if problem is not None:
+        raise fail(f"{at}: {problem}")
+    return data
 
 
 _KINDS = {

@@ -55,12 +55,23 @@ def _importable(name: str) -> bool:
     return found is not None and found.origin is not None
 
 
-def scaffold_vehicle(name: str, parent: Path, *, force: bool = False, taken: Collection[str] = ()) -> Path:
+EDITS_HINT = "keep your edits elsewhere, or pass --force-overwrite-edits to replace them"
+
+
+def scaffold_vehicle(
+    name: str,
+    parent: Path,
+    *,
+    force: bool = False,
+    taken: Collection[str] = (),
+    overwrite_edits: bool = False,
+) -> Path:
     """Create ``parent/name/`` from the scaffold templates and return it.
 
     The package is rendered in a temporary folder and moved into place at the end, so a failure leaves
-    nothing behind. ``force`` replaces only a folder that new-vehicle wrote and that holds no other file
-    (its ``.mmf-manifest.json`` lists its files); anything else is refused, never deleted.
+    nothing behind. ``force`` replaces only a folder that new-vehicle wrote, that holds no other file and
+    whose files are as it wrote them (its ``.mmf-manifest.json`` lists them with their SHA-256);
+    ``overwrite_edits`` also replaces the files the user changed since. Anything else is refused, never deleted.
 
     Raises:
         MmfError: a bad name (see ``name_problem``), or an existing folder without ``force`` or not
@@ -70,7 +81,7 @@ def scaffold_vehicle(name: str, parent: Path, *, force: bool = False, taken: Col
     if problem is not None:
         raise MmfError(problem)
     target = parent / name
-    if target.exists() and not force:
+    if target.exists() and not (force or overwrite_edits):
         raise MmfError(f"{target} already exists (use --force to overwrite a folder new-vehicle wrote)")
     source = templates_dir() / "new_vehicle"
     from mmframework.spec.schema import schema_text
@@ -87,5 +98,5 @@ def scaffold_vehicle(name: str, parent: Path, *, force: bool = False, taken: Col
 
     if parent.exists() and not parent.is_dir():
         raise MmfError(f"--dir {parent}: exists and is not a folder")
-    write_owned_folder(target, OWNER, write)
+    write_owned_folder(target, OWNER, write, overwrite_edits=overwrite_edits, edits_hint=EDITS_HINT)
     return target

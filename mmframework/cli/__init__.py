@@ -9,7 +9,8 @@ import sys
 from typer import Abort, Exit
 from typer._click import ClickException
 
-from mmframework.errors import MmfError, shorten
+from mmframework.errors import MmfError, quote, shorten
+from mmframework.text import argument_problem
 
 # Each module registers its commands on import; they import nothing heavy at module level.
 from . import (  # noqa: F401
@@ -25,6 +26,7 @@ from . import (  # noqa: F401
     tree,
 )
 from .app import OPTIONS, app
+from .progress import close_bars
 
 MESSAGE_LIMIT = 4000
 
@@ -32,6 +34,12 @@ MESSAGE_LIMIT = 4000
 def main(argv: list[str] | None = None) -> int:
     """Run `mmf`; any error becomes one line on stderr and exit code 1 (``--traceback`` shows the trace)."""
     args = sys.argv[1:] if argv is None else argv
+    for number, argument in enumerate(args, start=1):
+        # Text enters here: an undecodable byte would fail much later, in a tokenizer or a file write.
+        problem = argument_problem(argument)
+        if problem is not None:
+            print(f"error: argument {number} ({quote(argument, 60)}) {problem}", file=sys.stderr)
+            return 1
     try:
         # Outside standalone mode click returns the code of ctx.exit(code) / typer.Exit instead of raising.
         code = app(args=args, prog_name="mmf", standalone_mode=False)
@@ -40,6 +48,7 @@ def main(argv: list[str] | None = None) -> int:
     except MmfError as exc:
         if OPTIONS.traceback or "--traceback" in args:
             raise
+        close_bars()
         # A net under the 200-character quotes (errors.quote): no message floods the terminal.
         print(f"error: {shorten(str(exc), MESSAGE_LIMIT)}", file=sys.stderr)
         return 1
@@ -52,11 +61,13 @@ def main(argv: list[str] | None = None) -> int:
         exc.show()
         return exc.exit_code
     except KeyboardInterrupt:
+        close_bars()
         print("interrupted", file=sys.stderr)
         return 130
     except Exception as exc:  # any other failure is still one line, not a traceback (a bug to report)
         if OPTIONS.traceback or "--traceback" in args:
             raise
+        close_bars()
         print(f"error: {unexpected_message(exc)}", file=sys.stderr)
         return 1
     return 0

@@ -86,7 +86,17 @@ def new_vehicle_command(
     name: Annotated[str, typer.Argument(help="Vehicle name (lowercase letters, digits, _).")],
     directory: Annotated[Path, typer.Option("--dir", help="Parent folder of the new plugin.")] = Path("."),
     force: Annotated[
-        bool, typer.Option(help="Replace a folder an earlier new-vehicle wrote (one holding other files is refused).")
+        bool,
+        typer.Option(
+            help="Replace a folder an earlier new-vehicle wrote (one holding other files, or files you edited, is "
+            "refused)."
+        ),
+    ] = False,
+    force_overwrite_edits: Annotated[
+        bool,
+        typer.Option(
+            "--force-overwrite-edits", help="As --force, and also replace the files you edited since new-vehicle."
+        ),
     ] = False,
 ) -> None:
     """Scaffold a ready vehicle plugin package: spec, behaviour leaf, pyproject and a passing test."""
@@ -94,6 +104,6 @@ def new_vehicle_command(
 
     h = host()
     taken = {*h.vehicles().items, *h.plugin_names()}
-    target = scaffold_vehicle(name, directory, force=force, taken=taken)
+    target = scaffold_vehicle(name, directory, force=force, taken=taken, overwrite_edits=force_overwrite_edits)
     echo(f"created {target}")
     echo(f"next: mmf --plugins-dir {directory} validate {name}")

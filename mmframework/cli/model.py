@@ -220,8 +220,10 @@ def plan_command(
     from mmframework.memory import MissionMemory
     from mmframework.prompts import output_tags
     from mmframework.store import load_planner
+    from mmframework.text import check_text
     from mmframework.training import model_novelty
 
+    command = check_text(command, "command")  # checked where it enters: before the spec, the memory, the model
     h = host()
     spec = _with_scheme(h.load_vehicle(vehicle), decision_scheme)
     # The memory file is read before the model loads: a bad file fails in a moment, not after seconds.
@@ -315,32 +317,39 @@ def evaluate_command(
     """Evaluate the trained model: the thesis's detailed metrics report, confidence calibration and decisions."""
     from mmframework.confidence.decision import policy_for
     from mmframework.evaluation import evaluate_planner, render_markdown, test_items, write_report
+    from mmframework.evaluation.cases import check_case_count, read_cases
+    from mmframework.evaluation.runner import items_from_cases
+    from mmframework.store import load_planner
     from mmframework.training import apply_overrides, model_novelty, read_metadata, trained_overrides
 
     if sum(x is not None for x in (test_file, dev_set, exam_set)) > 1:
         raise MmfError("give one of --test-file, --dev-set and --exam-set")
+    if test_file is not None:
+        check_case_count(test_file)  # a file too large is refused at once, before the spec and the model load
     if dev_set is not None:
         test_file = _named_dev_set(vehicle, dev_set)
     if exam_set is not None:
         test_file = _named_exam_set(vehicle, exam_set)
-    if test_file is not None:
-        from mmframework.errors import DatasetError
-        from mmframework.fileio import check_input
-
-        check_input(test_file, "test file", error=DatasetError)  # before the model loads
-    h, spec, planner = _load(vehicle, adapter)
-    spec = _with_scheme(spec, decision_scheme)
+    progress = StageProgress()
+    h = host()
+    spec = _with_scheme(h.load_vehicle(vehicle), decision_scheme)
+    # The cases are read (with their bar) before the model loads: a bad line fails in a moment, not after it.
+    cases = read_cases(test_file, spec, h, progress=progress) if test_file is not None else None
+    planner = load_planner(spec, h, adapter=adapter)
     folder = _model_folder(spec, adapter)
     policy = policy_for(spec, folder)
-    novelty = model_novelty(spec, h, folder)
+    # Without confidence the novelty of a request matters only to a decision with a novelty limit.
+    needs_novelty = not no_confidence or policy.novelty_limit is not None
+    novelty = model_novelty(spec, h, folder) if needs_novelty else None
     meta = read_metadata(folder)
     overrides = trained_overrides(meta)
     data_spec = apply_overrides(spec, overrides)  # the test split of the dataset the model was trained on
-    items, source = test_items(data_spec, h, test_file=test_file)
+    if cases is not None and test_file is not None:
+        items, source = items_from_cases(data_spec, cases, h), str(test_file)
+    else:
+        items, source = test_items(data_spec, h)
     if not items:
         raise MmfError("no test examples to evaluate")
-
-    progress = StageProgress()
 
     report = evaluate_planner(
         spec,
@@ -397,6 +406,10 @@ def calibrate_command(
         raise MmfError("give --dev or --dev-set, not both")
     if dev_set is not None:
         dev = _named_dev_set(vehicle, dev_set)
+    if dev is not None:
+        from mmframework.evaluation.cases import check_case_count
+
+        check_case_count(dev, "development file")  # before the model loads
     h, spec, planner = _load(vehicle, adapter)
     folder = _model_folder(spec, adapter)
     dev = dev or _spec_dev_set(h, vehicle, spec)
@@ -440,16 +453,11 @@ def _fit_and_report(
     from mmframework.training import apply_overrides, model_novelty, read_metadata, trained_overrides
 
     data_spec = apply_overrides(spec, trained_overrides(read_metadata(folder)))
-    items, source = fitting_items(data_spec, h, dev_file=dev)
+    progress = StageProgress()
+    items, source = fitting_items(data_spec, h, dev_file=dev, progress=progress)
     if not items:
         raise MmfError(f"no examples to fit the decision on in {source}")
     novelty = model_novelty(spec, h, folder)
-
-    def progress(stage: str, done: int, total: int) -> None:
-        sys.stderr.write(f"\r{stage}: {done}/{total}   ")
-        if done >= total:
-            sys.stderr.write("\n")
-        sys.stderr.flush()
 
     fitted = calibrate_planner(
         spec,

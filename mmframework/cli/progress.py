@@ -85,3 +85,12 @@ class StageProgress:
         if self._bar is not None:
             self._bar.close()
             self._bar = None
+
+
+def close_bars() -> None:
+    """End every open bar, so that an error printed next starts on a line of its own (main's error path)."""
+    tqdm_module = sys.modules.get("tqdm")
+    if tqdm_module is None:  # no bar was ever drawn: tqdm is not even imported
+        return
+    for bar in list(getattr(tqdm_module.tqdm, "_instances", ())):
+        bar.close()

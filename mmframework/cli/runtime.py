@@ -58,7 +58,7 @@ def run_command(
         if output is not None:
             check_output(output, what)
     h = host()
-    loaded = load_script(script) if script is not None else None
+    loaded = load_script(script, vehicle=h.load_vehicle(vehicle).vehicle.name) if script is not None else None
     if loaded is not None and scenario is None and loaded.scenario is not None:
         scenario = (script.parent / loaded.scenario) if script is not None else None
         if scenario is not None:

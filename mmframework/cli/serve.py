@@ -28,7 +28,8 @@ def serve_command(
     seed: Annotated[int, typer.Option(help="World and paraphrase seed.")] = 0,
     realtime: Annotated[bool, typer.Option(help="Pace the simulation in wall-clock time (watch it move).")] = False,
     bind_host: Annotated[
-        str, typer.Option("--host", help="Address to listen on. Anything but 127.0.0.1 exposes the console.")
+        str,
+        typer.Option("--host", help="Address to listen on. Any but loopback (127.0.0.1, ::1, localhost) exposes it."),
     ] = "127.0.0.1",
     port: Annotated[int, typer.Option(help="TCP port; 0 picks a free one.")] = 8765,
     access_log: Annotated[bool, typer.Option(help="Log every HTTP request.")] = False,
@@ -44,10 +45,11 @@ def serve_command(
     from mmframework.manager.script import load_script, run_script
     from mmframework.manager.session import SessionPaths, open_manager
     from mmframework.manager.session_log import read_session_log
-    from mmframework.web.server import LOOPBACK, open_console
+    from mmframework.web.server import check_port, is_loopback, open_console
 
+    check_port(port)  # before the spec and the model load
     h = host()
-    loaded = load_script(script) if script is not None else None
+    loaded = load_script(script, vehicle=h.load_vehicle(vehicle).vehicle.name) if script is not None else None
     if loaded is not None and scenario is None and loaded.scenario is not None and script is not None:
         scenario = script.parent / loaded.scenario
     folder = session_dir or _default_session_dir(Path(vehicle).stem if vehicle.endswith(".yaml") else vehicle)
@@ -72,7 +74,7 @@ def serve_command(
             port=port,
             log=echo if access_log else None,
         )
-        if bind_host != LOOPBACK:
+        if not is_loopback(bind_host):
             echo(
                 f"WARNING: the console listens on {bind_host}, not only on this machine. Anyone who can reach "
                 "the port and has the URL's token controls the vehicle; the connection is not encrypted."

@@ -31,6 +31,9 @@ from mmframework.fileio import write_bytes_atomic
 if TYPE_CHECKING:
     from mmframework.dataset import Record
 
+Progress = Callable[[str, int, int], None]
+"""``(stage, done, total)`` after each batch of embeddings (``evaluation.runner.Progress``)."""
+
 NOVELTY_FILE = "novelty.npz"
 ENCODER_NAME = "all-MiniLM-L6-v2 (packaged), mean pooling"
 _EMBED_BATCH = 64
@@ -50,20 +53,29 @@ def _sentence_encoder() -> tuple[Any, Any]:
     return tokenizer, encoder
 
 
-def embed_commands(commands: Sequence[str]) -> npt.NDArray[np.float32]:
-    """Mean-pooled, L2-normalised sentence embeddings of ``commands``, shape ``(n, 384)``."""
+def embed_commands(commands: Sequence[str], *, progress: Progress | None = None) -> npt.NDArray[np.float32]:
+    """Mean-pooled, L2-normalised sentence embeddings of ``commands``, shape ``(n, 384)``.
+
+    Args:
+        commands: The commands, embedded as given (``NoveltyIndex.similarity`` removes repeats first).
+        progress: Called as ``progress("embedding", done, total)`` after each batch.
+    """
     import torch
 
     tokenizer, model = _sentence_encoder()
     out: list[npt.NDArray[np.float32]] = []
     with torch.inference_mode():
         for start in range(0, len(commands), _EMBED_BATCH):
+            if progress is not None and start == 0:
+                progress("embedding", 0, len(commands))  # the bar shows before the first batch is done
             batch = [normalise_command(c) for c in commands[start : start + _EMBED_BATCH]]
             enc = tokenizer(batch, padding=True, truncation=True, max_length=128, return_tensors="pt")
             hidden = model(**enc).last_hidden_state
             mask = enc["attention_mask"].unsqueeze(-1).to(hidden.dtype)
             pooled = (hidden * mask).sum(1) / mask.sum(1).clamp(min=1.0)
             out.append(torch.nn.functional.normalize(pooled, dim=-1).numpy().astype(np.float32))
+            if progress is not None:
+                progress("embedding", min(len(commands), start + _EMBED_BATCH), len(commands))
     if not out:
         return np.zeros((0, 384), dtype=np.float32)
     return np.concatenate(out)
@@ -88,15 +100,25 @@ class NoveltyIndex:
         """Embed ``commands`` (the training commands)."""
         return cls(embed_commands(commands))
 
-    def similarity(self, commands: Sequence[str]) -> list[float]:
-        """Cosine similarity of each command to its nearest training command (0.0 with no training command)."""
+    def similarity(self, commands: Sequence[str], *, progress: Progress | None = None) -> list[float]:
+        """Cosine similarity of each command to its nearest training command (0.0 with no training command).
+
+        Commands that normalise alike are embedded once: a test file that repeats a command costs one embedding.
+
+        Args:
+            commands: The commands.
+            progress: Called as ``progress("embedding", done, total)`` over the distinct commands.
+        """
         if not commands:
             return []
         if len(self.vectors) == 0:
             return [0.0] * len(commands)
-        queries = embed_commands(commands)
+        keys = [normalise_command(c) for c in commands]
+        distinct = list(dict.fromkeys(keys))
+        queries = embed_commands(distinct, progress=progress)
         nearest = (queries @ self.vectors.T.astype(np.float32)).max(axis=1)
-        return [float(min(1.0, max(-1.0, s))) for s in nearest]
+        by_key = {key: float(min(1.0, max(-1.0, s))) for key, s in zip(distinct, nearest, strict=True)}
+        return [by_key[key] for key in keys]
 
     def save(self, directory: Path) -> Path:
         """Write ``novelty.npz`` (float16: a few hundred kB for thousands of commands) atomically."""

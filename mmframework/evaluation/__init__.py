@@ -29,20 +29,28 @@ CALIBRATION_PNG = "calibration.png"
 
 
 def test_items(
-    spec: VehicleSpec, host: PluginHost, *, test_file: Path | None = None, dataset_seed: int | None = None
+    spec: VehicleSpec,
+    host: PluginHost,
+    *,
+    test_file: Path | None = None,
+    dataset_seed: int | None = None,
+    progress: Progress | None = None,
 ) -> tuple[list[EvalItem], str]:
     """The examples to evaluate and a description of where they came from.
 
     Args:
         spec: Vehicle spec (with any training overrides applied).
         host: Plugin host.
-        test_file: An external JSONL test file; None uses the built dataset's test split.
+        test_file: An external JSONL test file (``evaluation.cases.read_cases``); None uses the built dataset's
+            test split.
         dataset_seed: Dataset seed; None uses ``spec.dataset.seed``.
+        progress: Reading the test file: ``progress("reading", lines_done, lines)``.
     """
     if test_file is not None:
-        from mmframework.dataset import read_test_file
+        from mmframework.evaluation.cases import read_cases
 
-        return items_from_cases(spec, read_test_file(test_file, spec, host=host), host), str(test_file)
+        cases = read_cases(test_file, spec, host, progress=progress)
+        return items_from_cases(spec, cases, host), str(test_file)
     from mmframework.dataset import build_dataset
 
     data = build_dataset(spec, seed=dataset_seed, host=host)

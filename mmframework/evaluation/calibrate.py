@@ -24,20 +24,24 @@ if TYPE_CHECKING:
     from mmframework.spec.models import VehicleSpec
 
 
-def fitting_items(spec: VehicleSpec, host: PluginHost, *, dev_file: Path | None = None) -> tuple[list[EvalItem], str]:
+def fitting_items(
+    spec: VehicleSpec, host: PluginHost, *, dev_file: Path | None = None, progress: Progress | None = None
+) -> tuple[list[EvalItem], str]:
     """The development cases of ``dev_file``, else the validation split of the built dataset, and where from.
 
     Args:
         spec: The spec the model was trained from, with its training overrides applied.
         host: Plugin host.
         dev_file: A JSONL file of cases (``docs/test-file-format.md``); out-of-domain cases expect ``skip``.
+        progress: Reading the development file: ``progress("reading", lines_done, lines)``.
     """
     from mmframework.evaluation.runner import items_from_cases, items_from_records
 
     if dev_file is not None:
-        from mmframework.dataset import read_test_file
+        from mmframework.evaluation.cases import read_cases
 
-        return items_from_cases(spec, read_test_file(dev_file, spec, host=host), host), str(dev_file)
+        cases = read_cases(dev_file, spec, host, what="development file", progress=progress)
+        return items_from_cases(spec, cases, host), str(dev_file)
     from mmframework.dataset import build_dataset
 
     data = build_dataset(spec, host=host)

@@ -166,7 +166,8 @@ def evaluate_items(
         batch_size: Prompts per plan ``generate`` call.
         confidence_batch: Requests per confidence scoring batch.
         progress: Called after each batch.
-        novelty: The model's novelty index: each command's similarity to the training commands.
+        novelty: The model's novelty index: each command's similarity to the training commands (each distinct
+            command embedded once); None measures none.
     """
     constraint = plan_constraint(spec, host, constrained)
     main_constrained = constraint is not None
@@ -203,7 +204,7 @@ def evaluate_items(
                 progress("confidence", chunk.stop, n)
     similarities: list[float | None] = [None] * n
     if novelty is not None and n:
-        similarities = list(novelty.similarity([item.command for item in items]))
+        similarities = list(novelty.similarity([item.command for item in items], progress=progress))
     out = []
     for i, item in enumerate(items):
         s = scores[i]

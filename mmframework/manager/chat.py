@@ -11,10 +11,13 @@ import json
 import queue
 import sys
 import threading
-from collections.abc import Callable
+from collections.abc import Callable, Iterable, Iterator
+from dataclasses import dataclass
+from functools import partial
 from typing import TextIO
 
 from mmframework.manager_events import ManagerEvent
+from mmframework.text import MAX_COMMAND, bytes_problem, text_problem
 
 from .manager import STOP_WORDS, MissionManager
 from .operator import Question
@@ -84,18 +87,24 @@ def run_chat(manager: MissionManager, stdin: TextIO = sys.stdin, write: Callable
     manager.on_event = show
 
     def read() -> None:
-        for raw in stdin:
-            line = raw.strip()
-            if line.lower() in STOP_WORDS:
-                manager.request_stop()
-            lines.put(line)
-        lines.put(_EOF)
+        try:
+            for number, line in _checked_lines(stdin):
+                if isinstance(line, _Refused):
+                    # Text is checked where it enters: the line is dropped with one error, and the chat goes on
+                    # (a question still waits for a good answer).
+                    write(f"error: input line {number} {line.problem}; it was ignored")
+                    continue
+                if line.lower() in STOP_WORDS:
+                    manager.request_stop()
+                lines.put(line)
+        finally:
+            lines.put(_EOF)  # whatever ends the input, the chat ends instead of waiting for ever
 
     threading.Thread(target=read, daemon=True).start()
     write(f"mmf chat: {manager.spec.vehicle.name}. /help for help.")
     if manager.pending:
         write(f"resuming {len(manager.pending)} queued task(s)")
-        manager.run_pending()
+        _serve(manager, "(resumed queue)", manager.run_pending, write, show_status=False)
     while True:
         line = lines.get()
         if line is _EOF or line == "/quit":
@@ -111,5 +120,50 @@ def run_chat(manager: MissionManager, stdin: TextIO = sys.stdin, write: Callable
             write(f"completed: {', '.join(manager.completed) or '-'}")
             write(f"queued: {', '.join(p.tag for p in manager.pending) or '-'}")
         else:
-            outcome = manager.handle(text)
-            write(f"= {outcome.status}")
+            _serve(manager, text, partial(_status, manager, text), write)
+
+
+def _status(manager: MissionManager, command: str) -> str:
+    return manager.handle(command).status
+
+
+def _serve(
+    manager: MissionManager,
+    command: str,
+    work: Callable[[], str],
+    write: Callable[[str], None],
+    *,
+    show_status: bool = True,
+) -> None:
+    """Run one command; an error ends the command with one line, never the chat."""
+    try:
+        status = work()
+    except Exception as exc:  # noqa: BLE001 - a failing command (or plugin) must not end the operator's session
+        write(f"error: {manager.record_failure(command, exc)}")
+        return
+    if show_status:
+        write(f"= {status}")
+
+
+@dataclass(frozen=True)
+class _Refused:
+    problem: str
+
+
+def _checked_lines(stdin: TextIO) -> Iterator[tuple[int, str | _Refused]]:
+    """Numbered input lines, stripped, or why a line was refused (not UTF-8, a control character, too long).
+
+    The bytes under a text stream are read when there are any, so a byte that is not UTF-8 refuses its own
+    line instead of ending the whole input with a UnicodeDecodeError.
+    """
+    source: Iterable[bytes | str] = getattr(stdin, "buffer", None) or stdin
+    for number, raw in enumerate(source, start=1):
+        if isinstance(raw, bytes):
+            problem = bytes_problem(raw)
+            if problem is not None:
+                yield number, _Refused(problem)
+                continue
+            raw = raw.decode("utf-8")
+        line = raw.strip()
+        problem = text_problem(line, limit=MAX_COMMAND)
+        yield number, (line if problem is None else _Refused(problem))

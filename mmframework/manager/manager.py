@@ -10,6 +10,7 @@ re-plans automatically with the failure context. Every step goes to the session 
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import threading
 from collections import deque
@@ -19,7 +20,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from mmframework.confidence.decision import Decision, DecisionPolicy, decide, thesis_policy
-from mmframework.errors import MmfError
+from mmframework.errors import MmfError, shorten
 from mmframework.manager_events import ManagerEvent
 from mmframework.prompts.inputs import Clarification, FailureContext, RepeatAnswer
 from mmframework.world import Snapshots, snapshot
@@ -192,6 +193,36 @@ class MissionManager:
     def request_stop(self) -> None:
         """Interrupt the running subtree at its next tick and drop the queue."""
         self._stop.set()
+
+    def record_failure(self, command: str, exc: Exception) -> str:
+        """A command that ended in an error instead of an outcome: the session goes on after it.
+
+        What it still had queued is dropped (never run by the next command), the state is saved and the
+        error goes to the session log and the observers as an ``error`` event, with the traceback when the
+        failure is not an ``MmfError`` (a bug, in the framework or a plugin). Front ends call it and go on.
+
+        Returns:
+            The one line to show the operator.
+        """
+        import traceback
+
+        if isinstance(exc, MmfError):
+            text = shorten(str(exc), 1000)
+            data: dict[str, Any] = {"command": command, "text": text}
+        else:
+            words = shorten(" ".join(str(exc).split()) or "no message")
+            text = f"{type(exc).__name__}: {words} (an unexpected failure; its traceback is in the session log)"
+            data = {"command": command, "text": text, "traceback": "".join(traceback.format_exception(exc))}
+        self.pending.clear()
+        event = ManagerEvent("error", data)
+        try:
+            self.save_state()
+            self.emit("error", **data)
+        except Exception:  # noqa: BLE001 - an observer or a disk that fails again must not hide the first failure
+            if self.log is not None:
+                with contextlib.suppress(Exception):
+                    self.log.write(event)
+        return text
 
     # ------------------------------------------------------------------ the loop
 

@@ -7,9 +7,10 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
 
 from mmframework.errors import SpecError
+from mmframework.text import MAX_COMMAND, text_problem
 
 from .operator import Question, ScriptedOperator
 
@@ -29,6 +30,33 @@ class ScriptStep(BaseModel):
     )
     expect: list[str] | None = Field(None, description="The plan the operator means (for success accounting).")
 
+    @field_validator("command")
+    @classmethod
+    def _command_is_text(cls, value: str) -> str:
+        return _operator_text(value, "command", allow_empty=False)
+
+    @field_validator("answers")
+    @classmethod
+    def _answers_are_text(cls, value: list[str]) -> list[str]:
+        for answer in value:
+            _operator_text(answer, "answer", allow_empty=True)
+        return value
+
+    @field_validator("expect")
+    @classmethod
+    def _tags_are_text(cls, value: list[str] | None) -> list[str] | None:
+        for tag in value or []:
+            _operator_text(tag, "tag", allow_empty=False)
+        return value
+
+
+def _operator_text(value: str, what: str, *, allow_empty: bool, limit: int | None = MAX_COMMAND) -> str:
+    """What the operator says, checked as the console checks it (``mmframework.text``)."""
+    problem = text_problem(value, limit=limit, allow_empty=allow_empty)
+    if problem is not None:
+        raise ValueError(f"the {what} {problem}")
+    return value
+
 
 class SessionScript(BaseModel):
     """A scripted session (`mmf run VEHICLE --script session.yaml`)."""
@@ -44,9 +72,19 @@ class SessionScript(BaseModel):
     )
     steps: list[ScriptStep] = Field(min_length=1, description="The operator's turns, in order.")
 
+    @field_validator("name", "description", "vehicle", "scenario", "default_answer")
+    @classmethod
+    def _fields_are_text(cls, value: str | None) -> str | None:
+        return None if value is None else _operator_text(value, "text", allow_empty=True, limit=None)
 
-def load_script(path: Path) -> SessionScript:
-    """Read a session script; problems are one-line errors naming file and line."""
+
+def load_script(path: Path, *, vehicle: str | None = None) -> SessionScript:
+    """Read a session script; problems are one-line errors naming file and line.
+
+    Args:
+        path: The script.
+        vehicle: The vehicle it is to run on; a script whose ``vehicle:`` names another is refused.
+    """
     from mmframework.fileio import check_input
     from mmframework.spec.loader import _clean_loc, read_yaml
     from mmframework.spec.positions import line_of
@@ -54,11 +92,21 @@ def load_script(path: Path) -> SessionScript:
     check_input(path, "session script")  # read_yaml would block on a FIFO and read /dev/zero forever
     data, lines = read_yaml(path)
     try:
-        return SessionScript.model_validate(data)
+        script = SessionScript.model_validate(data)
     except ValidationError as exc:
         error = exc.errors(include_url=False)[0]
         loc = _clean_loc(error["loc"])
-        raise SpecError(error["msg"], file=str(path), line=line_of(lines, loc), field=".".join(loc) or None) from None
+        msg = error["msg"].removeprefix("Value error, ")
+        raise SpecError(msg, file=str(path), line=line_of(lines, loc), field=".".join(loc) or None) from None
+    if vehicle is not None and script.vehicle is not None and script.vehicle != vehicle:
+        raise SpecError(
+            f"the script is written for {script.vehicle!r}, not {vehicle!r}",
+            file=str(path),
+            line=line_of(lines, ("vehicle",)),
+            field="vehicle",
+            hint=f"run it on {script.vehicle}, or change its vehicle: field",
+        )
+    return script
 
 
 class _FallbackOperator(ScriptedOperator):

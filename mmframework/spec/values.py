@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, Any
 
+from mmframework.text import MAX_COMMAND, text_problem
+
 if TYPE_CHECKING:
     from .models import MemoryField
 
@@ -24,6 +26,12 @@ def check_memory_value(field: MemoryField, value: Any, *, where: str = "value") 
     if not isinstance(value, expected) or (field.type == "int" and isinstance(value, bool)):
         msg = f"{where} of {field.name!r} must be {field.type}, got {type(value).__name__} {value!r}"
         raise ValueError(msg)
+    # Text reaches the prompt: it is held to what an operator may type (no lone surrogate, no control character).
+    for item in value_any if field.type == "list" else [value_any]:
+        problem = text_problem(item, limit=MAX_COMMAND) if isinstance(item, str) else None
+        if problem is not None:
+            msg = f"{where} of {field.name!r} {problem}"
+            raise ValueError(msg)
     if field.type == "int":
         if field.minimum is not None and value_any < field.minimum:
             msg = f"{where} of {field.name!r} is {value}, below minimum {field.minimum}"

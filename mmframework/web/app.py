@@ -11,6 +11,7 @@ from __future__ import annotations
 import asyncio
 import contextlib
 import json
+import logging
 import secrets
 from collections.abc import AsyncIterator, Awaitable, Callable, MutableMapping
 from importlib.resources import files
@@ -18,9 +19,11 @@ from typing import Any
 
 from starlette.applications import Starlette
 from starlette.requests import HTTPConnection, Request
-from starlette.responses import JSONResponse, PlainTextResponse, Response
+from starlette.responses import PlainTextResponse, Response
 from starlette.routing import Route, WebSocketRoute
 from starlette.websockets import WebSocket, WebSocketDisconnect
+
+from mmframework.errors import quote, shorten
 
 from .console import ConsoleError, ConsoleSession
 from .hub import Client, ConsoleHub, RateLimit
@@ -30,8 +33,11 @@ Receive = Callable[[], Awaitable[MutableMapping[str, Any]]]
 Send = Callable[[MutableMapping[str, Any]], Awaitable[None]]
 ASGIApp = Callable[[Scope, Receive, Send], Awaitable[None]]
 
+_LOG = logging.getLogger("mmframework.web")
+
 MAX_MESSAGE = 4096
-"""Longest WebSocket message from a browser, in characters (uvicorn cuts off anything over 16 KiB)."""
+"""Longest WebSocket message from a browser, in characters; a longer one (up to uvicorn's frame limit,
+``server.WS_MAX_SIZE``) is refused with a reply and the socket stays open."""
 MESSAGES_PER_SECOND = 2.0
 MESSAGE_BURST = 10
 STATIC = {
@@ -111,12 +117,12 @@ def make_app(session: ConsoleSession, hub: ConsoleHub, *, token: str, port: int)
         return Response((static / name).read_bytes(), media_type=STATIC[name], headers=_SECURITY_HEADERS)
 
     async def state(request: Request) -> Response:
-        return JSONResponse(
+        return _json(
             {"history": hub.history, "state": hub.state, "question": hub.question, "controller": hub.controller}
         )
 
     async def scene(request: Request) -> Response:
-        return JSONResponse(hub.state.get("scene"))
+        return _json(hub.state.get("scene"))
 
     async def socket(websocket: WebSocket) -> None:
         await websocket.accept()
@@ -159,6 +165,12 @@ def make_app(session: ConsoleSession, hub: ConsoleHub, *, token: str, port: int)
     return TokenGate(app, token, port)
 
 
+def _json(data: Any) -> Response:
+    # ASCII JSON, as the socket sends: a session log resumed from before text was checked can hold a lone
+    # surrogate, which JSONResponse's UTF-8 would turn into a 500 on every later request.
+    return Response(json.dumps(data, default=str), media_type="application/json")
+
+
 async def _send_loop(websocket: WebSocket, client: Client) -> None:
     while True:
         text = await client.queue.get()
@@ -169,33 +181,53 @@ async def _send_loop(websocket: WebSocket, client: Client) -> None:
 
 
 async def _receive_loop(websocket: WebSocket, client: Client, session: ConsoleSession, hub: ConsoleHub) -> None:
+    """Answer every frame: whatever a browser sends gets a reply or an effect, and the socket stays open.
+
+    Only a disconnect ends the loop; a frame over ``server.WS_MAX_SIZE`` is closed by uvicorn with code 1009.
+    """
     limit = RateLimit(MESSAGES_PER_SECOND, MESSAGE_BURST)
     while True:
-        raw = await websocket.receive_text()
-        reply = _handle(raw, client, session, hub, limit)
+        frame = await websocket.receive()
+        if frame["type"] == "websocket.disconnect":
+            raise WebSocketDisconnect(frame.get("code", 1000), frame.get("reason"))
+        try:
+            reply = _handle(frame, client, session, hub, limit)
+        except Exception as exc:  # noqa: BLE001 - a frame the handler did not foresee: refused, the socket stays
+            _LOG.error("a console message failed: %s: %s", type(exc).__name__, exc)
+            reply = "message refused: it could not be handled (logged)"
         if reply is not None:
             with contextlib.suppress(asyncio.QueueFull):
                 client.queue.put_nowait(json.dumps({"type": "error", "text": reply}))
 
 
-def _handle(raw: str, client: Client, session: ConsoleSession, hub: ConsoleHub, limit: RateLimit) -> str | None:
-    """Carry out one browser message; the error text to send back, or None."""
+def _handle(
+    frame: MutableMapping[str, Any], client: Client, session: ConsoleSession, hub: ConsoleHub, limit: RateLimit
+) -> str | None:
+    """Carry out one browser frame; the error text to send back, or None."""
+    raw = frame.get("text")
+    if raw is None:
+        size = len(frame.get("bytes") or b"")
+        return f"message refused: a binary frame ({size:,} bytes); send a JSON object as text"
     if len(raw) > MAX_MESSAGE:
         return f"message refused: {len(raw)} characters, at most {MAX_MESSAGE}"
     if not limit.allow():
         return "message refused: too many messages; slow down"
     try:
         message = json.loads(raw)
-    except json.JSONDecodeError:
-        return "message refused: not JSON"
+    except json.JSONDecodeError as exc:
+        return f"message refused: not JSON ({exc.msg} at column {exc.colno})"
+    except RecursionError:
+        return "message refused: nested too deeply (send a flat JSON object)"
+    except ValueError as exc:  # an integer of more digits than Python converts
+        return f"message refused: not JSON we can read ({shorten(str(exc), 100)})"
     if not isinstance(message, dict):
-        return "message refused: not a JSON object"
+        return f"message refused: not a JSON object (got {_json_kind(message)})"
     kind = message.get("type")
     if kind == "take_control":
         hub.take_control(client)
         return None
     if kind not in ("command", "answer"):
-        return f"message refused: unknown type {kind!r}"
+        return f"message refused: unknown type {quote(kind, 60)}"
     if not hub.has_control(client):
         return "you are watching: take control to send commands or answers"
     try:
@@ -206,3 +238,8 @@ def _handle(raw: str, client: Client, session: ConsoleSession, hub: ConsoleHub, 
     except ConsoleError as exc:
         return str(exc)
     return None
+
+
+def _json_kind(value: object) -> str:
+    names = {list: "an array", str: "a string", bool: "a boolean", int: "a number", float: "a number"}
+    return "null" if value is None else names.get(type(value), type(value).__name__)

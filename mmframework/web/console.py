@@ -9,15 +9,19 @@ chat does on stdin.
 from __future__ import annotations
 
 import contextlib
+import logging
 import queue
 import threading
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
+from functools import partial
 from typing import TYPE_CHECKING, Any
 
-from mmframework.errors import MmfError
+from mmframework.errors import MmfError, quote
 from mmframework.manager.manager import STOP_WORDS
 from mmframework.manager.operator import Question
+from mmframework.text import MAX_COMMAND, check_text
 
 from .hub import ConsoleHub
 
@@ -26,12 +30,14 @@ if TYPE_CHECKING:
     from mmframework.manager_events import ManagerEvent
     from mmframework.plugins import PluginHost
 
-MAX_TEXT = 500
-"""Longest command or answer, in characters."""
+MAX_TEXT = MAX_COMMAND
+"""Longest command or answer, in characters (the limit of every surface)."""
 MAX_WAITING = 16
 """Commands that may wait while the manager is busy."""
 PROGRESS_PERIOD = 0.25
 """Seconds between live updates while a task runs."""
+
+_LOG = logging.getLogger("mmframework.web")
 
 # The buttons offered for each kind of question; any other kind (e.g. a confirmation) gets yes / no.
 CHOICES: dict[str, list[str]] = {
@@ -179,7 +185,7 @@ class ConsoleSession:
     def _run(self) -> None:
         try:
             if self.manager.pending:
-                self._serve(self.manager.run_pending)
+                self._serve("(resumed queue)", self.manager.run_pending)
             while not self.closing.is_set():
                 text = self._commands.get()
                 if text is None:
@@ -188,24 +194,33 @@ class ConsoleSession:
                     if self._waiting:
                         self._waiting.pop(0)
                 self.operator.stopping = None
-                self._serve(lambda t=text: self.manager.handle(t))
+                self._serve(text, partial(self._handle, text))
         except _Shutdown:
             return
 
-    def _serve(self, work: Any) -> None:
+    def _handle(self, command: str) -> str:
+        return self.manager.handle(command).status
+
+    def _serve(self, command: str, work: Callable[[], str]) -> None:
+        """Run one command on the manager thread; whatever it raises ends the command, never the thread."""
         self._busy = True
         try:
-            outcome = work()
-            status = outcome if isinstance(outcome, str) else outcome.status
+            status = work()
             self.hub.publish({"type": "outcome", "status": status})
         except _Shutdown:
             raise
-        except MmfError as exc:  # a task or plan error ends this command, not the console
-            self.hub.publish({"type": "error", "text": str(exc)})
+        except Exception as exc:  # noqa: BLE001 - a plan error, a task error or a bug: the console goes on
+            text = self.manager.record_failure(command, exc)  # the session log, with the traceback of a bug
+            if not isinstance(exc, MmfError):
+                _LOG.error("the manager failed on %s: %s", quote(command, 80), text)
+            self.hub.publish({"type": "error", "text": text})
         finally:
             self._busy = False
             self._progress = _Progress()
-            self._publish_state()
+            try:
+                self._publish_state()
+            except Exception as exc:  # noqa: BLE001 - e.g. a plugin's describe_scene failing: the state waits
+                _LOG.error("the console's state could not be published: %s: %s", type(exc).__name__, exc)
 
     def _on_event(self, event: ManagerEvent) -> None:
         # The prompt stays in the session log: the page never shows it, and it is most of a plan event's size.
@@ -254,11 +269,7 @@ class ConsoleSession:
 
 
 def _checked(raw: object, what: str, *, allow_empty: bool = False) -> str:
-    if not isinstance(raw, str):
-        raise ConsoleError(f"the {what} must be text")
-    text = raw.strip()
-    if len(text) > MAX_TEXT:
-        raise ConsoleError(f"the {what} is {len(text)} characters long; at most {MAX_TEXT} are allowed")
-    if not text and not allow_empty:
-        raise ConsoleError(f"the {what} is empty")
-    return text
+    """A browser's command or answer, checked where it enters (``mmframework.text``): valid Unicode, no control
+    character but tab and newline, at most ``MAX_TEXT`` characters."""
+    text = raw.strip() if isinstance(raw, str) else raw
+    return check_text(text, what, limit=MAX_TEXT, allow_empty=allow_empty, error=ConsoleError)

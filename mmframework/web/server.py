@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import ipaddress
 import socket
 import threading
 from collections.abc import Callable
@@ -21,8 +22,33 @@ if TYPE_CHECKING:
     from mmframework.plugins import PluginHost
 
 LOOPBACK = "127.0.0.1"
-WS_MAX_SIZE = 16 * 1024
-"""uvicorn closes a WebSocket whose message is larger (the app's own limit is lower)."""
+WS_MAX_SIZE = 1024 * 1024
+"""uvicorn closes a WebSocket whose message is larger, with code 1009; the app refuses a message over
+``app.MAX_MESSAGE`` with a reply, so anything a browser's field can hold gets an answer, not a closed socket."""
+
+
+def is_loopback(bind: str) -> bool:
+    """Whether ``bind`` (an address or a host name) reaches this machine only: 127.0.0.0/8, ::1, localhost."""
+    try:
+        return ipaddress.ip_address(bind.strip("[]")).is_loopback
+    except ValueError:
+        pass
+    try:
+        found = socket.getaddrinfo(bind, None, proto=socket.IPPROTO_TCP)
+    except (OSError, UnicodeError):
+        return False
+    return bool(found) and all(ipaddress.ip_address(str(info[4][0]).split("%")[0]).is_loopback for info in found)
+
+
+def check_port(port: int) -> int:
+    """``port`` when it is a TCP port (0 picks a free one).
+
+    Raises:
+        MmfError: outside 0 to 65535.
+    """
+    if not 0 <= port <= 65535:
+        raise MmfError(f"--port {port}: a TCP port is 0 to 65535 (0 picks a free one)")
+    return port
 
 
 @dataclass
@@ -84,6 +110,7 @@ def open_console(
     """
     import uvicorn
 
+    check_port(port)
     try:
         sock = socket.socket(socket.AF_INET6 if ":" in bind else socket.AF_INET, socket.SOCK_STREAM)
         sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)

@@ -21,7 +21,7 @@ ARCHITECTURE_MD = ROOT / "docs" / "architecture.md"
 
 # The layers of docs/architecture.md ("Dependency direction"), lowest first.
 LAYERS: list[set[str]] = [
-    {"errors", "resources", "fileio", "manager_events", "hookspecs", "__init__", "world"},
+    {"errors", "text", "resources", "fileio", "manager_events", "hookspecs", "__init__", "world"},
     {"templating", "spec", "logs", "scene"},
     {"memory"},
     {"plugins"},
@@ -40,6 +40,8 @@ EXCEPTIONS = {
     ("spec", "prompts"): "spec renders prompt-template overrides once at load time, lazily",
     ("spec", "templating"): "spec compiles the constraints and correction texts at load time, lazily",
     ("fileio", "errors"): "fileio's input, output and lock checks raise MmfError (both in layer 0)",
+    ("text", "errors"): "text's checks raise MmfError (both in layer 0)",
+    ("fileio", "text"): "fileio checks the strings of every JSON input it parses (both in layer 0)",
 }
 PLUGINS = ("rami_poc", "zeno_ros", "hull_inspector")
 # The two pipelines of docs/architecture.md ("One core, two pipelines"): neither imports the other, even for

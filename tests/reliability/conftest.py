@@ -7,6 +7,7 @@ import signal
 import subprocess
 import sys
 import time
+from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -15,6 +16,24 @@ import pytest
 from mmframework.cli import main
 
 FIXTURE_BAGS = Path(__file__).resolve().parents[2].parent / "shared" / "fixtures" / "bags"
+TOY_SPEC = Path(__file__).resolve().parents[1] / "confidence" / "toy_vehicle.yaml"
+
+TOY_PLUGIN = f"""
+from pathlib import Path
+
+import mmframework
+from mmframework.testing.lookup import LookupBackend
+
+
+@mmframework.hookimpl
+def register_vehicles(register):
+    register("toy_gate", Path({str(TOY_SPEC)!r}))
+
+
+@mmframework.hookimpl
+def register_model_backends(register):
+    register("lookup", LookupBackend)
+"""
 
 
 @dataclass(frozen=True)
@@ -79,6 +98,21 @@ def kill_child(child: subprocess.Popen[bytes]) -> None:
     child.wait(timeout=30)
     assert child.stderr is not None
     child.stderr.close()
+
+
+@pytest.fixture(scope="module")
+def toy_model(tmp_path_factory: pytest.TempPathFactory) -> Iterator[dict[str, str]]:
+    """A plugins dir with the toy vehicle and a trained (torch-free) lookup model in a private cache: the
+    environment variables that make `mmf` see them."""
+    root = tmp_path_factory.mktemp("toy")
+    (root / "plugins").mkdir()
+    (root / "plugins" / "toy_plugin.py").write_text(TOY_PLUGIN, encoding="utf-8")
+    env = {"MMF_CACHE_DIR": str(root / "cache"), "MMF_PLUGINS_DIR": str(root / "plugins")}
+    with pytest.MonkeyPatch.context() as patch:
+        for key, value in env.items():
+            patch.setenv(key, value)
+        assert main(["train", "toy_gate", "--epochs", "1"]) == 0
+    yield env
 
 
 @pytest.fixture

@@ -22,26 +22,8 @@ from mmframework.testing.components import missing_component
 
 from .conftest import FIXTURE_BAGS, assert_one_error_line, run_cli, snapshot
 
-TOY_SPEC = Path(__file__).resolve().parents[1] / "confidence" / "toy_vehicle.yaml"
 TIME_BOUND_S = 60  # generous: the slowest case takes about a second; a hang never ends
 HUGE = 65 * 1024 * 1024  # over the 64 MiB input limit (written sparse: no disk used)
-
-PLUGIN = f"""
-from pathlib import Path
-
-import mmframework
-from mmframework.testing.lookup import LookupBackend
-
-
-@mmframework.hookimpl
-def register_vehicles(register):
-    register("toy_gate", Path({str(TOY_SPEC)!r}))
-
-
-@mmframework.hookimpl
-def register_model_backends(register):
-    register("lookup", LookupBackend)
-"""
 
 GOOD_CASE = {
     "command": "cross the gate",
@@ -158,6 +140,13 @@ CONTENT_CASES: list[tuple[str, str, Maker]] = [
     ("test", "bad_prompt_type", _text(json.dumps({**GOOD_CASE, "prompt_type": "telepathy"}) + "\n")),
     ("test", "huge", _huge),
     ("test", "folder", _folder),
+    # text checked where it enters (issue 36): JSON escapes that decode to a lone surrogate or a control character
+    ("test", "lone_surrogate_command", _text('{"command": "\\ud800 go", "expected": ["pass through"]}\n')),
+    ("test", "lone_surrogate_key", _text('{"command": "go", "expected": ["pass through"], "\\udcff": 1}\n')),
+    ("test", "escape_sequence_command", _text('{"command": "go \\u001b[31m", "expected": ["pass through"]}\n')),
+    ("test", "nul_in_tag", _text('{"command": "go", "expected": ["pass\\u0000through"]}\n')),
+    ("test", "command_300_kb", _text(json.dumps({**GOOD_CASE, "command": "cross " * 50_000}) + "\n")),
+    ("test", "huge_integer", _text('{"command": "go", "expected": ["pass through"], "n": ' + "9" * 5000 + "}\n")),
     # memory files
     ("memory", "not_utf8", _bytes(b'{"buoys_found": "\xff"}')),
     ("memory", "deep_nesting", _deep_json),
@@ -169,6 +158,8 @@ CONTENT_CASES: list[tuple[str, str, Maker]] = [
     ("memory", "wrong_type", _text(json.dumps({"buoys_found": "many"}))),
     ("memory", "huge", _huge),
     ("memory", "folder", _folder),
+    ("memory", "lone_surrogate_field", _text('{"\\ud800": 1}')),
+    ("memory", "control_character_field", _text('{"buoys\\u0007found": 1}')),
     # session scripts
     ("script", "not_utf8", _bytes(b"steps:\n  - say: caf\xe9\n")),
     ("script", "not_a_mapping", _text("- just\n- a list\n")),
@@ -176,6 +167,12 @@ CONTENT_CASES: list[tuple[str, str, Maker]] = [
     ("script", "bad_yaml", _text("steps: [unclosed\n")),
     ("script", "huge", _huge),
     ("script", "folder", _folder),
+    ("script", "lone_surrogate_command", _text('name: s\nsteps:\n  - command: "\\ud800 go"\n')),
+    ("script", "bell_in_command", _text('name: s\nsteps:\n  - command: "go \\a to the gate"\n')),
+    ("script", "escape_in_answer", _text('name: s\nsteps:\n  - command: go\n    answers: ["\\e[2J yes"]\n')),
+    ("script", "command_300_kb", _text("name: s\nsteps:\n  - command: " + "go " * 100_000 + "\n")),
+    ("script", "empty_command", _text('name: s\nsteps:\n  - command: "  "\n')),
+    ("script", "another_vehicle", _text("name: s\nvehicle: zeno_ros\nsteps:\n  - command: go to the goal\n")),
     # state files
     ("state", "not_json", _text("{memory")),
     ("state", "top_level_list", _text("[]")),
@@ -184,6 +181,25 @@ CONTENT_CASES: list[tuple[str, str, Maker]] = [
     ("state", "not_utf8", _bytes(b'{"memory": "\xfe"}')),
     ("state", "deep_nesting", _deep_json),
     ("state", "huge", _huge),
+    ("state", "pending_strings", _text(json.dumps({"memory": {}, "completed": [], "pending": ["cross the gate"]}))),
+    ("state", "pending_tag_number", _text(json.dumps({"memory": {}, "completed": [], "pending": [{"tag": 3}]}))),
+    ("state", "completed_numbers", _text(json.dumps({"memory": {}, "completed": [1, 2], "pending": []}))),
+    ("state", "memory_list", _text(json.dumps({"memory": [], "completed": [], "pending": []}))),
+    (
+        "state",
+        "pending_lone_surrogate",
+        _text('{"memory": {}, "completed": [], "pending": [{"tag": "pass through", "command": "\\ud800"}]}'),
+    ),
+    (
+        "state",
+        "pending_command_300_kb",
+        _text(json.dumps({"memory": {}, "completed": [], "pending": [{"tag": "t", "command": "x" * 300_000}]})),
+    ),
+    (
+        "state",
+        "memory_surrogate_value",
+        _text('{"memory": {"buoys_found": "\\udfff"}, "completed": [], "pending": []}'),
+    ),
     # bags
     ("bag", "empty", _bytes(b"")),
     ("bag", "text", _text("not a bag at all\n")),
@@ -196,6 +212,7 @@ CONTENT_CASES: list[tuple[str, str, Maker]] = [
     ("report", "not_utf8", _bytes(b'{"results": ["\xff"]}')),
     ("report", "deep_nesting", _deep_json),
     ("report", "huge", _huge),
+    ("report", "lone_surrogate", _text('{"results": [{"command": "\\ud800"}]}')),
     ("session_log", "not_utf8", _bytes(b'{"kind": "plan", "command": "\xff"}\n')),
     ("session_log", "huge", _huge),
 ]
@@ -222,22 +239,6 @@ CASES = list(_all_cases())
 
 class Hang(BaseException):
     """Raised by the alarm: not an Exception, so main() cannot swallow it."""
-
-
-@pytest.fixture(scope="module")
-def toy_model(tmp_path_factory: pytest.TempPathFactory) -> Iterator[dict[str, str]]:
-    """A plugins dir with the toy vehicle and a trained (torch-free) lookup model in a private cache."""
-    root = tmp_path_factory.mktemp("toy")
-    (root / "plugins").mkdir()
-    (root / "plugins" / "toy_plugin.py").write_text(PLUGIN, encoding="utf-8")
-    env = {"MMF_CACHE_DIR": str(root / "cache"), "MMF_PLUGINS_DIR": str(root / "plugins")}
-    with pytest.MonkeyPatch.context() as patch:
-        for key, value in env.items():
-            patch.setenv(key, value)
-        from mmframework.cli import main
-
-        assert main(["train", "toy_gate", "--epochs", "1"]) == 0
-    yield env
 
 
 def test_the_corpus_is_large_enough() -> None:

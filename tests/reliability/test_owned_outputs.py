@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import hashlib
 import json
 from pathlib import Path
 
@@ -49,14 +50,31 @@ def test_build_dataset_refuses_folders_it_does_not_own(
     assert snapshot(workspace) == before  # no stray .old or .tmp folder either
 
 
-def test_build_dataset_refuses_a_folder_whose_manifest_names_another_command(
-    workspace: Path, capsys: pytest.CaptureFixture[str]
+@pytest.mark.parametrize(
+    ("manifest", "message"),
+    [
+        (
+            json.dumps({"owner": "new-vehicle", "files": []}),
+            "was written by `mmf new-vehicle`, not `mmf build-dataset`",
+        ),
+        ('{"owner": "build-dataset", "files": [', "has a .mmf-manifest.json that cannot be read (Expecting value)"),
+        ("[1, 2]", "has a .mmf-manifest.json without its list of files"),
+        (json.dumps({"owner": "build-dataset", "files": "all"}), "has a .mmf-manifest.json without its list of files"),
+        ("\x00\xff", "has a .mmf-manifest.json that cannot be read (UnicodeDecodeError)"),
+    ],
+    ids=["another_command", "cut_short", "not_an_object", "files_not_a_list", "not_text"],
+)
+def test_build_dataset_says_what_is_wrong_with_a_manifest_and_refuses(
+    workspace: Path, capsys: pytest.CaptureFixture[str], manifest: str, message: str
 ) -> None:
     folder = workspace / "pkg"
     folder.mkdir()
-    (folder / OWNER_MANIFEST).write_text(json.dumps({"owner": "new-vehicle", "files": []}))
+    (folder / OWNER_MANIFEST).write_bytes(manifest.encode("latin-1"))
+    (folder / "train.jsonl").write_text("{}\n")
     before = snapshot(workspace)
-    assert_one_error_line(run_cli(capsys, "build-dataset", str(SPEC), "--out", "pkg"), contains="no .mmf-manifest")
+    result = run_cli(capsys, "build-dataset", str(SPEC), "--out", "pkg")
+    assert_one_error_line(result, contains=message)
+    assert "no .mmf-manifest" not in result.err  # a manifest that is there is never reported missing
     assert snapshot(workspace) == before
 
 
@@ -67,6 +85,8 @@ def test_build_dataset_fills_an_empty_folder_and_replaces_its_own_output(
     assert run_cli(capsys, "build-dataset", str(SPEC), "--out", "ds", "--seed", "1").code == 0
     manifest = json.loads((workspace / "ds" / OWNER_MANIFEST).read_text())
     assert manifest["files"] == ["stats.json", "test.jsonl", "train.jsonl", "val.jsonl"]
+    for name in manifest["files"]:  # the manifest records each file as it was written
+        assert manifest["sha256"][name] == hashlib.sha256((workspace / "ds" / name).read_bytes()).hexdigest()
     assert run_cli(capsys, "build-dataset", str(SPEC), "--out", "ds", "--seed", "2").code == 0
     assert json.loads((workspace / "ds" / "stats.json").read_text())["seed"] == 2
     assert sorted(p.name for p in workspace.iterdir()) == ["ds", "home"]
@@ -76,9 +96,7 @@ def test_new_vehicle_force_replaces_only_its_own_folder(workspace: Path, capsys:
     assert run_cli(capsys, "new-vehicle", "reef_scout").code == 0
     spec = workspace / "reef_scout" / "src" / "reef_scout" / "vehicle.yaml"
     assert spec.is_file()
-    spec.write_text("edited")
-    assert run_cli(capsys, "new-vehicle", "reef_scout", "--force").code == 0
-    assert spec.read_text() != "edited"  # its own file is rewritten
+    assert run_cli(capsys, "new-vehicle", "reef_scout", "--force").code == 0  # its own, unchanged: replaced
 
     (workspace / "reef_scout" / "notes.md").write_text("mine")
     before = snapshot(workspace)
@@ -132,4 +150,67 @@ def test_new_vehicle_refuses_unusable_parent_folders(
 ) -> None:
     before = snapshot(workspace)
     assert_one_error_line(run_cli(capsys, "new-vehicle", "reef_scout", "--dir", directory), contains=message)
+    assert snapshot(workspace) == before
+
+
+def test_new_vehicle_force_refuses_a_file_edited_since_and_the_flag_overwrites_it(
+    workspace: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert run_cli(capsys, "new-vehicle", "reef_scout").code == 0
+    spec = workspace / "reef_scout" / "src" / "reef_scout" / "vehicle.yaml"
+    written = spec.read_text()
+    spec.write_text(written.replace("reef_scout", "reef_scout  # my edit", 1))  # the case: a user's edit
+    before = snapshot(workspace)
+    result = run_cli(capsys, "new-vehicle", "reef_scout", "--force")
+    assert_one_error_line(result, contains="holds files changed since `mmf new-vehicle` wrote them")
+    assert "src/reef_scout/vehicle.yaml" in result.err and "--force-overwrite-edits" in result.err
+    assert snapshot(workspace) == before and "my edit" in spec.read_text()
+
+    assert run_cli(capsys, "new-vehicle", "reef_scout", "--force-overwrite-edits").code == 0
+    assert spec.read_text() == written
+    assert run_cli(capsys, "new-vehicle", "reef_scout", "--force").code == 0  # its own again
+
+
+@pytest.mark.parametrize("change", ["symlink", "folder", "same_size"])
+def test_a_listed_file_replaced_by_anything_else_counts_as_edited(
+    workspace: Path, capsys: pytest.CaptureFixture[str], change: str
+) -> None:
+    assert run_cli(capsys, "new-vehicle", "reef_scout").code == 0
+    readme = workspace / "reef_scout" / "README.md"
+    text = readme.read_text()
+    readme.unlink()
+    if change == "symlink":  # a hash must not follow it: the file it points to is the user's
+        (workspace / "home" / "notes.md").write_text(text)
+        readme.symlink_to(workspace / "home" / "notes.md")
+    elif change == "folder":
+        readme.mkdir()
+    else:
+        readme.write_text(text[:-1] + ("x" if text[-1] != "x" else "y"))
+    before = snapshot(workspace)
+    result = run_cli(capsys, "new-vehicle", "reef_scout", "--force")
+    assert_one_error_line(result, contains="holds files changed since `mmf new-vehicle` wrote them (README.md)")
+    assert snapshot(workspace) == before
+
+
+def test_a_manifest_without_hashes_cannot_vouch_for_its_files(
+    workspace: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert run_cli(capsys, "new-vehicle", "reef_scout").code == 0
+    manifest_path = workspace / "reef_scout" / OWNER_MANIFEST
+    manifest = json.loads(manifest_path.read_text())
+    del manifest["sha256"]  # as an earlier mmf wrote it
+    manifest_path.write_text(json.dumps(manifest))
+    result = run_cli(capsys, "new-vehicle", "reef_scout", "--force")
+    assert_one_error_line(result, contains="from an older mmf, without the hashes that tell an edited file")
+    assert run_cli(capsys, "new-vehicle", "reef_scout", "--force-overwrite-edits").code == 0
+    assert "sha256" in json.loads(manifest_path.read_text())
+
+
+def test_build_dataset_refuses_a_dataset_file_edited_since(workspace: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    assert run_cli(capsys, "build-dataset", str(SPEC), "--out", "ds").code == 0
+    with (workspace / "ds" / "test.jsonl").open("a") as handle:
+        handle.write('{"command": "my own hard case"}\n')
+    before = snapshot(workspace)
+    result = run_cli(capsys, "build-dataset", str(SPEC), "--out", "ds")
+    assert_one_error_line(result, contains="holds files changed since `mmf build-dataset` wrote them (test.jsonl)")
     assert snapshot(workspace) == before

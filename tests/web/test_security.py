@@ -16,6 +16,7 @@ from websockets.sync.client import ClientConnection, connect
 
 from mmframework.web.app import MAX_MESSAGE, MESSAGE_BURST, cookie_name
 from mmframework.web.console import MAX_TEXT
+from mmframework.web.server import WS_MAX_SIZE
 
 from .conftest import Running, ServeFactory
 
@@ -104,7 +105,7 @@ def test_oversized_commands_and_messages_are_refused(serve: ServeFactory) -> Non
         assert "not JSON" in receive(socket, "error")["text"]
     with open_socket(running, running.console.token) as socket:
         receive(socket, "hello")
-        socket.send("z" * 20_000)  # past uvicorn's frame limit: the server closes the socket (1009)
+        socket.send("z" * (WS_MAX_SIZE + 1))  # past uvicorn's frame limit: the server closes the socket (1009)
         with pytest.raises(ConnectionClosed) as closed:
             while True:
                 socket.recv(timeout=10)

@@ -1,0 +1,107 @@
+"""Test and development files as `mmf evaluate` and `mmf calibrate` read them: counted first, then read with
+progress, every case's text checked where it enters.
+
+A file over ``MAX_TEST_CASES`` lines is refused before anything loads (a count of its newlines takes a few
+tens of milliseconds on a 46 MB file); a smaller one is read line by line behind a progress bar. Each line
+is decoded (``fileio.parse_json``: its strings checked for lone surrogates and control characters), checked
+as a case (``dataset.parse_case``), and its command and operator answers are held to the console's limit.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+from mmframework.errors import DatasetError
+from mmframework.fileio import count_lines, parse_json, read_input_text
+from mmframework.text import MAX_COMMAND, text_problem
+
+if TYPE_CHECKING:
+    from mmframework.dataset import Case
+    from mmframework.plugins import PluginHost
+    from mmframework.spec.models import VehicleSpec
+
+MAX_TEST_CASES = 100_000
+"""Most lines a test or development file may have: evaluating that many keeps `mmf evaluate` under 2 GB
+(docs/benchmarks.md) and takes hours on a CPU already; a larger set is split into several files."""
+
+READ_PROGRESS_EVERY = 1000
+"""Lines between two updates of the reading bar."""
+
+Progress = Callable[[str, int, int], None]
+
+
+def check_case_count(path: Path, what: str = "test file", *, limit: int = MAX_TEST_CASES) -> int:
+    """The line count of ``path``; refused when over ``limit``, before the file is parsed or a model loads.
+
+    Raises:
+        DatasetError: not a readable regular file, or more than ``limit`` lines.
+    """
+    lines = count_lines(path, what, error=DatasetError)
+    if lines > limit:
+        raise DatasetError(
+            f"{path}: {what} has {lines:,} lines, more than the {limit:,} cases one run takes: split it into files "
+            f"of at most {limit:,} lines"
+        )
+    return lines
+
+
+def read_cases(
+    path: Path,
+    spec: VehicleSpec,
+    host: PluginHost | None = None,
+    *,
+    what: str = "test file",
+    progress: Progress | None = None,
+    limit: int = MAX_TEST_CASES,
+) -> list[Case]:
+    """The cases of a test or development file (JSONL, ``docs/test-file-format.md``); blank lines are skipped.
+
+    Args:
+        path: The file.
+        spec: The spec the cases are checked against (memory fields, tags).
+        host: The plugin host, whose ``extra_operations`` tags are accepted too.
+        what: What the file is, in messages.
+        progress: Called as ``progress("reading", lines_done, lines)`` for a file of ``READ_PROGRESS_EVERY`` lines
+            or more.
+        limit: Most lines accepted (``check_case_count``).
+
+    Raises:
+        DatasetError: one line naming the file, the line and the field.
+    """
+    from mmframework.dataset.testfile import known_tags, parse_case
+
+    total = check_case_count(path, what, limit=limit)
+    text = read_input_text(path, what, error=DatasetError)
+    tags = known_tags(spec, host)
+    cases: list[Case] = []
+    # A file read in a blink shows no bar: a bad line's error then stays the one line on stderr.
+    shown = progress if total >= READ_PROGRESS_EVERY else None
+    if shown is not None:
+        shown("reading", 0, total)
+    # JSON lines end at a newline only: a U+2028 inside a string is no line break (str.splitlines would split it).
+    for number, line in enumerate(text.split("\n"), start=1):
+        if line.strip():
+            where = f"{path}:{number}"
+            data = parse_json(line, str(path), what, line=number, error=DatasetError)
+            case = parse_case(data, spec, where=where, tags=tags)
+            _check_operator_text(case, where)
+            cases.append(case)
+        if shown is not None and (number % READ_PROGRESS_EVERY == 0 or number == total):
+            shown("reading", number, total)
+    return cases
+
+
+def _check_operator_text(case: Case, where: str) -> None:
+    # What the operator says is held to the console's limit, so a 300 kB command is named as such, not as a
+    # prompt template that grew too long.
+    for name, value in (("command", case.command), ("clarification", case.clarification), ("repeat", case.repeat)):
+        if value is None:
+            continue
+        problem = text_problem(value, limit=MAX_COMMAND)
+        if problem is not None:
+            raise DatasetError(f"{where}: {name}: {problem}")
+
+
+__all__ = ["MAX_TEST_CASES", "check_case_count", "read_cases"]
