@@ -1,7 +1,7 @@
 """Large test files through `mmf evaluate`: a 10^6-line file is refused up front, one at the limit runs with progress.
 
-Builds the files from the vehicle's development set (its lines repeated: identical commands, as a generated
-set would have), runs `mmf evaluate` on each in a child process and prints, for each:
+Builds the files from the vehicle's development set (its short cases repeated: identical commands, as a
+generated set would have), runs `mmf evaluate` on each in a child process and prints, for each:
 
 - how long until its first output on stderr (a progress bar or the refusal), and until it ended;
 - its exit code and the refusal or the last progress line;
@@ -16,6 +16,7 @@ every line (``--no-confidence``); at the limit of 100,000 lines that takes long 
 from __future__ import annotations
 
 import argparse
+import json
 import os
 import selectors
 import subprocess
@@ -26,17 +27,23 @@ from itertools import cycle, islice
 from pathlib import Path
 
 from mmframework.dataset.devsets import dev_set_file
-from mmframework.evaluation.cases import MAX_TEST_CASES
+from mmframework.fileio import MAX_TEST_LINES
 from mmframework.plugins import make_host
+
+SHORT_LINE = 60
+"""Bytes of the longest case a big file repeats: 10^6 of them stay under the 64 MiB input cap, as the issue's
+46 MB file did, so that the line count is what refuses it."""
 
 
 def build_file(vehicle: str, lines: int, path: Path) -> Path:
-    """``lines`` lines of the vehicle's first development set, repeated."""
+    """``lines`` short cases (command and expected plan) of the vehicle's first development set, repeated."""
     spec = make_host().load_vehicle(vehicle)
     name = next(iter(spec.data.dev_sets))
-    source = [line for line in dev_set_file(spec, name).read_text(encoding="utf-8").splitlines() if line.strip()]
+    cases = [json.loads(line) for line in dev_set_file(spec, name).read_text(encoding="utf-8").splitlines() if line]
+    compact = [json.dumps({"command": c["command"], "expected": c["expected"]}, separators=(",", ":")) for c in cases]
+    short = [line for line in compact if len(line) <= SHORT_LINE] or compact
     with path.open("w", encoding="utf-8") as out:
-        for line in islice(cycle(source), lines):
+        for line in islice(cycle(short), lines):
             out.write(line + "\n")
     return path
 
@@ -83,7 +90,7 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("vehicle")
     parser.add_argument("--huge", type=int, default=1_000_000, help="lines of the file to be refused")
-    parser.add_argument("--accepted", type=int, default=MAX_TEST_CASES, help="lines of the evaluated file (0: none)")
+    parser.add_argument("--accepted", type=int, default=MAX_TEST_LINES, help="lines of the evaluated file (0: none)")
     args = parser.parse_args()
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)

@@ -359,6 +359,27 @@ def read_input_text(path: Path, what: str, *, limit: int = MAX_INPUT_BYTES, erro
         raise fail(f"{path}:{line}: {what} is not UTF-8 text (byte 0x{byte:02x} at column {column})") from None
 
 
+MAX_TEST_LINES = 100_000
+"""The most lines of a test or development file `mmf evaluate` and `mmf calibrate` take: evaluating that many
+stays under 2 GB (docs/benchmarks.md) and already takes hours on a CPU; a larger set is split into files."""
+
+
+def check_line_count(path: Path, what: str, *, limit: int = MAX_TEST_LINES, error: type[MmfError] | None = None) -> int:
+    """The line count of ``path`` (``count_lines``); a file of more than ``limit`` lines is refused, before it is
+    parsed or anything else loads.
+
+    Raises:
+        MmfError: (or ``error``) not a readable regular file, or more than ``limit`` lines.
+    """
+    lines = count_lines(path, what, error=error)
+    if lines > limit:
+        raise (error or MmfError)(
+            f"{path}: {what} has {lines:,} lines, more than the {limit:,} cases one run takes: split it into files "
+            f"of at most {limit:,} lines"
+        )
+    return lines
+
+
 def count_lines(path: Path, what: str, *, limit: int = MAX_INPUT_BYTES, error: type[MmfError] | None = None) -> int:
     """The number of lines of the regular file ``path`` (a last line without a newline counts), read in chunks.
 

@@ -315,17 +315,20 @@ def evaluate_command(
     decision_scheme: DecisionOption = None,
 ) -> None:
     """Evaluate the trained model: the thesis's detailed metrics report, confidence calibration and decisions."""
+    from mmframework.errors import DatasetError
+    from mmframework.fileio import check_line_count
+
+    if sum(x is not None for x in (test_file, dev_set, exam_set)) > 1:
+        raise MmfError("give one of --test-file, --dev-set and --exam-set")
+    if test_file is not None:  # a file too large is refused at once, before the spec, the model or numpy load
+        check_line_count(test_file, "test file", error=DatasetError)
     from mmframework.confidence.decision import policy_for
     from mmframework.evaluation import evaluate_planner, render_markdown, test_items, write_report
-    from mmframework.evaluation.cases import check_case_count, read_cases
+    from mmframework.evaluation.cases import read_cases
     from mmframework.evaluation.runner import items_from_cases
     from mmframework.store import load_planner
     from mmframework.training import apply_overrides, model_novelty, read_metadata, trained_overrides
 
-    if sum(x is not None for x in (test_file, dev_set, exam_set)) > 1:
-        raise MmfError("give one of --test-file, --dev-set and --exam-set")
-    if test_file is not None:
-        check_case_count(test_file)  # a file too large is refused at once, before the spec and the model load
     if dev_set is not None:
         test_file = _named_dev_set(vehicle, dev_set)
     if exam_set is not None:
@@ -345,7 +348,7 @@ def evaluate_command(
     overrides = trained_overrides(meta)
     data_spec = apply_overrides(spec, overrides)  # the test split of the dataset the model was trained on
     if cases is not None and test_file is not None:
-        items, source = items_from_cases(data_spec, cases, h), str(test_file)
+        items, source = items_from_cases(data_spec, cases, h, progress=progress), str(test_file)
     else:
         items, source = test_items(data_spec, h)
     if not items:
@@ -407,9 +410,10 @@ def calibrate_command(
     if dev_set is not None:
         dev = _named_dev_set(vehicle, dev_set)
     if dev is not None:
-        from mmframework.evaluation.cases import check_case_count
+        from mmframework.errors import DatasetError
+        from mmframework.fileio import check_line_count
 
-        check_case_count(dev, "development file")  # before the model loads
+        check_line_count(dev, "development file", error=DatasetError)  # before the model loads
     h, spec, planner = _load(vehicle, adapter)
     folder = _model_folder(spec, adapter)
     dev = dev or _spec_dev_set(h, vehicle, spec)

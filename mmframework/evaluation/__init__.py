@@ -44,13 +44,13 @@ def test_items(
         test_file: An external JSONL test file (``evaluation.cases.read_cases``); None uses the built dataset's
             test split.
         dataset_seed: Dataset seed; None uses ``spec.dataset.seed``.
-        progress: Reading the test file: ``progress("reading", lines_done, lines)``.
+        progress: Reading the test file and building its prompts: ``progress(stage, done, total)``.
     """
     if test_file is not None:
         from mmframework.evaluation.cases import read_cases
 
         cases = read_cases(test_file, spec, host, progress=progress)
-        return items_from_cases(spec, cases, host), str(test_file)
+        return items_from_cases(spec, cases, host, progress=progress), str(test_file)
     from mmframework.dataset import build_dataset
 
     data = build_dataset(spec, seed=dataset_seed, host=host)

@@ -33,7 +33,7 @@ def fitting_items(
         spec: The spec the model was trained from, with its training overrides applied.
         host: Plugin host.
         dev_file: A JSONL file of cases (``docs/test-file-format.md``); out-of-domain cases expect ``skip``.
-        progress: Reading the development file: ``progress("reading", lines_done, lines)``.
+        progress: Reading the development file and building its prompts: ``progress(stage, done, total)``.
     """
     from mmframework.evaluation.runner import items_from_cases, items_from_records
 
@@ -41,7 +41,7 @@ def fitting_items(
         from mmframework.evaluation.cases import read_cases
 
         cases = read_cases(dev_file, spec, host, what="development file", progress=progress)
-        return items_from_cases(spec, cases, host), str(dev_file)
+        return items_from_cases(spec, cases, host, progress=progress), str(dev_file)
     from mmframework.dataset import build_dataset
 
     data = build_dataset(spec, host=host)

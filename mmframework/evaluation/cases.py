@@ -1,7 +1,7 @@
 """Test and development files as `mmf evaluate` and `mmf calibrate` read them: counted first, then read with
 progress, every case's text checked where it enters.
 
-A file over ``MAX_TEST_CASES`` lines is refused before anything loads (a count of its newlines takes a few
+A file over ``fileio.MAX_TEST_LINES`` lines is refused before anything loads (a count of its newlines takes a few
 tens of milliseconds on a 46 MB file); a smaller one is read line by line behind a progress bar. Each line
 is decoded (``fileio.parse_json``: its strings checked for lone surrogates and control characters), checked
 as a case (``dataset.parse_case``), and its command and operator answers are held to the console's limit.
@@ -14,7 +14,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from mmframework.errors import DatasetError
-from mmframework.fileio import count_lines, parse_json, read_input_text
+from mmframework.fileio import MAX_TEST_LINES, check_line_count, parse_json, read_input_text
 from mmframework.text import MAX_COMMAND, text_problem
 
 if TYPE_CHECKING:
@@ -22,29 +22,10 @@ if TYPE_CHECKING:
     from mmframework.plugins import PluginHost
     from mmframework.spec.models import VehicleSpec
 
-MAX_TEST_CASES = 100_000
-"""Most lines a test or development file may have: evaluating that many keeps `mmf evaluate` under 2 GB
-(docs/benchmarks.md) and takes hours on a CPU already; a larger set is split into several files."""
-
 READ_PROGRESS_EVERY = 1000
 """Lines between two updates of the reading bar."""
 
 Progress = Callable[[str, int, int], None]
-
-
-def check_case_count(path: Path, what: str = "test file", *, limit: int = MAX_TEST_CASES) -> int:
-    """The line count of ``path``; refused when over ``limit``, before the file is parsed or a model loads.
-
-    Raises:
-        DatasetError: not a readable regular file, or more than ``limit`` lines.
-    """
-    lines = count_lines(path, what, error=DatasetError)
-    if lines > limit:
-        raise DatasetError(
-            f"{path}: {what} has {lines:,} lines, more than the {limit:,} cases one run takes: split it into files "
-            f"of at most {limit:,} lines"
-        )
-    return lines
 
 
 def read_cases(
@@ -54,7 +35,7 @@ def read_cases(
     *,
     what: str = "test file",
     progress: Progress | None = None,
-    limit: int = MAX_TEST_CASES,
+    limit: int = MAX_TEST_LINES,
 ) -> list[Case]:
     """The cases of a test or development file (JSONL, ``docs/test-file-format.md``); blank lines are skipped.
 
@@ -65,14 +46,14 @@ def read_cases(
         what: What the file is, in messages.
         progress: Called as ``progress("reading", lines_done, lines)`` for a file of ``READ_PROGRESS_EVERY`` lines
             or more.
-        limit: Most lines accepted (``check_case_count``).
+        limit: Most lines accepted (``fileio.check_line_count``).
 
     Raises:
         DatasetError: one line naming the file, the line and the field.
     """
     from mmframework.dataset.testfile import known_tags, parse_case
 
-    total = check_case_count(path, what, limit=limit)
+    total = check_line_count(path, what, limit=limit, error=DatasetError)
     text = read_input_text(path, what, error=DatasetError)
     tags = known_tags(spec, host)
     cases: list[Case] = []
@@ -104,4 +85,4 @@ def _check_operator_text(case: Case, where: str) -> None:
             raise DatasetError(f"{where}: {name}: {problem}")
 
 
-__all__ = ["MAX_TEST_CASES", "check_case_count", "read_cases"]
+__all__ = ["read_cases"]

@@ -7,6 +7,7 @@ Generation is batched: plans ``batch_size`` prompts per ``generate`` call, and c
 from __future__ import annotations
 
 import dataclasses
+import json
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
@@ -24,6 +25,9 @@ if TYPE_CHECKING:
 
 Progress = Callable[[str, int, int], None]
 """``(stage, done, total)`` after each batch of work."""
+
+PROMPT_PROGRESS_EVERY = 1000
+"""Cases between two updates of the prompts bar (a smaller set builds its prompts in a blink, with no bar)."""
 
 
 @dataclass(frozen=True)
@@ -82,18 +86,38 @@ def items_from_records(spec: VehicleSpec, records: Sequence[Record], host: Plugi
     return items
 
 
-def items_from_cases(spec: VehicleSpec, cases: Sequence[Case], host: PluginHost) -> list[EvalItem]:
-    """External test cases as items; batch and context dependence come from the spec's batch of the plan."""
+def items_from_cases(
+    spec: VehicleSpec, cases: Sequence[Case], host: PluginHost, *, progress: Progress | None = None
+) -> list[EvalItem]:
+    """External test cases as items; batch and context dependence come from the spec's batch of the plan.
+
+    A case that repeats an earlier one (same command, memory, kind and answers) reuses its prompt: a generated
+    file of repeated lines builds each prompt once.
+
+    Args:
+        spec: Vehicle spec.
+        cases: The cases.
+        host: Plugin host.
+        progress: Called as ``progress("prompts", done, total)`` every ``PROMPT_PROGRESS_EVERY`` cases, for
+            ``PROMPT_PROGRESS_EVERY`` cases or more.
+    """
     from mmframework.dataset import case_to_prompt
     from mmframework.dataset.batches import plan_batches
 
     batches = {b.plan: b for b in plan_batches(spec)}
+    built: dict[str, str] = {}
+    shown = progress if len(cases) >= PROMPT_PROGRESS_EVERY else None
+    if shown is not None:
+        shown("prompts", 0, len(cases))
     items = []
-    for case in cases:
+    for done, case in enumerate(cases, start=1):
         batch = batches.get(tuple(case.expected))
+        key = _case_key(case)
+        if key not in built:
+            built[key] = case_to_prompt(spec, case, host)
         items.append(
             EvalItem(
-                case_to_prompt(spec, case, host),
+                built[key],
                 ", ".join(case.expected),
                 batch.id if batch else "extra",
                 case.prompt_type,
@@ -102,7 +126,16 @@ def items_from_cases(spec: VehicleSpec, cases: Sequence[Case], host: PluginHost)
                 _prompt_for(spec, case, host),
             )
         )
+        if shown is not None and (done % PROMPT_PROGRESS_EVERY == 0 or done == len(cases)):
+            shown("prompts", done, len(cases))
     return items
+
+
+def _case_key(case: Case) -> str:
+    """What a case's prompt is built from, as one string (its memory may hold lists: not hashable)."""
+    failure = dataclasses.asdict(case.failure) if case.failure is not None else None
+    fields = [case.command, dict(case.memory), case.prompt_type, case.previous_response, case.clarification]
+    return json.dumps([*fields, failure, case.repeat], sort_keys=True, default=list)
 
 
 def _prompt_for(spec: VehicleSpec, case: Case, host: PluginHost) -> Callable[[str], str]:

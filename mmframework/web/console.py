@@ -223,9 +223,7 @@ class ConsoleSession:
                 _LOG.error("the console's state could not be published: %s: %s", type(exc).__name__, exc)
 
     def _on_event(self, event: ManagerEvent) -> None:
-        # The prompt stays in the session log: the page never shows it, and it is most of a plan event's size.
-        shown = {k: v for k, v in event.to_dict().items() if k != "prompt"}
-        self.hub.publish({"type": "event", "event": shown})
+        self.hub.publish({"type": "event", "event": page_event(event.to_dict())})
         if event.kind == "task_start":
             self._progress = _Progress(tag=str(event.data.get("tag")))
         self._publish_state()
@@ -266,6 +264,16 @@ class ConsoleSession:
             "threshold": manager.spec.confidence.threshold,
             "scene": scene.to_json_dict() if scene is not None else None,
         }
+
+
+LOG_ONLY = frozenset({"prompt", "traceback"})
+"""Event fields that stay in the session log: the page never shows a plan's prompt (most of its size) or a
+failure's traceback (for developers)."""
+
+
+def page_event(event: dict[str, Any]) -> dict[str, Any]:
+    """A session-log event as the page gets it (without ``LOG_ONLY`` fields)."""
+    return {k: v for k, v in event.items() if k not in LOG_ONLY}
 
 
 def _checked(raw: object, what: str, *, allow_empty: bool = False) -> str:

@@ -12,7 +12,7 @@ from typing import TYPE_CHECKING
 from mmframework.errors import MmfError
 
 from .app import make_app, new_token
-from .console import ConsoleSession
+from .console import ConsoleSession, page_event
 from .hub import ConsoleHub
 
 if TYPE_CHECKING:
@@ -119,8 +119,8 @@ def open_console(
         raise MmfError(f"cannot listen on {bind}:{port}: {exc.strerror or exc}") from None
     actual = sock.getsockname()[1]
     token = new_token()
-    # Plan events' prompts stay in the session log (see ConsoleSession._on_event).
-    hub = ConsoleHub([{k: v for k, v in event.items() if k != "prompt"} for event in history])
+    # Plan events' prompts and failures' tracebacks stay in the session log (console.LOG_ONLY).
+    hub = ConsoleHub([page_event(event) for event in history])
     session = ConsoleSession(manager, host, hub)
     app = make_app(session, hub, token=token, port=actual)
     config = uvicorn.Config(

@@ -213,7 +213,10 @@ def test_a_failure_inside_the_manager_thread_is_reported_and_the_next_command_ru
         assert error.startswith("ZeroDivisionError: a plugin's bug (an unexpected failure")
         socket.send(json.dumps({"type": "command", "text": ZENO_COMMAND}))
         assert receive(socket, "outcome")["status"] == "done"
-    assert live.get_state().status_code == 200
+    state = live.get_state()
+    assert state.status_code == 200
+    [shown] = [e for e in state.json()["history"] if e["kind"] == "error"]  # the page gets the error, not the trace
+    assert shown["command"] == "trip the observer" and "traceback" not in shown
     logged = read_session_log(live.session_dir / "session.jsonl")
     [failure] = [e for e in logged if e["kind"] == "error"]
     assert failure["command"] == "trip the observer" and "ZeroDivisionError" in failure["traceback"]
