@@ -35,11 +35,13 @@ SHORT_LINE = 60
 46 MB file did, so that the line count is what refuses it."""
 
 
-def build_file(vehicle: str, lines: int, path: Path) -> Path:
-    """``lines`` short cases (command and expected plan) of the vehicle's first development set, repeated."""
-    spec = make_host().load_vehicle(vehicle)
-    name = next(iter(spec.data.dev_sets))
-    cases = [json.loads(line) for line in dev_set_file(spec, name).read_text(encoding="utf-8").splitlines() if line]
+def build_file(vehicle: str, lines: int, path: Path, source: Path | None = None) -> Path:
+    """``lines`` short cases (command and expected plan) of ``source`` (default the vehicle's first development
+    set), repeated."""
+    if source is None:
+        spec = make_host().load_vehicle(vehicle)
+        source = dev_set_file(spec, next(iter(spec.data.dev_sets)))
+    cases = [json.loads(line) for line in source.read_text(encoding="utf-8").splitlines() if line]
     compact = [json.dumps({"command": c["command"], "expected": c["expected"]}, separators=(",", ":")) for c in cases]
     short = [line for line in compact if len(line) <= SHORT_LINE] or compact
     with path.open("w", encoding="utf-8") as out:
@@ -91,12 +93,13 @@ def main() -> int:
     parser.add_argument("vehicle")
     parser.add_argument("--huge", type=int, default=1_000_000, help="lines of the file to be refused")
     parser.add_argument("--accepted", type=int, default=MAX_TEST_LINES, help="lines of the evaluated file (0: none)")
+    parser.add_argument("--cases", type=Path, help="JSONL cases to repeat (default: the first development set)")
     args = parser.parse_args()
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
         runs = [("refused", args.huge)] + ([("evaluated", args.accepted)] if args.accepted else [])
         for label, lines in runs:
-            path = build_file(args.vehicle, lines, folder / f"{label}.jsonl")
+            path = build_file(args.vehicle, lines, folder / f"{label}.jsonl", args.cases)
             result = run_evaluate(args.vehicle, path, folder / f"{label}-report")
             print(f"{label}: {result}", flush=True)
             path.unlink()

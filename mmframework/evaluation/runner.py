@@ -160,6 +160,8 @@ def _plans(
     progress: Progress | None,
 ) -> list[str]:
     out: list[str] = []
+    if progress and items:
+        progress(stage, 0, len(items))  # the bar shows from the start, not after the first batch
     for chunk in _chunks(len(items), batch_size):
         out += planner.generate([items[i].prompt for i in chunk], constraint=constraint, temperature=0.0)
         if progress:
@@ -224,6 +226,8 @@ def evaluate_items(
         from mmframework.confidence.paraphrase import make_paraphraser
 
         chosen = paraphraser or make_paraphraser(spec, host, planner)
+        if progress:
+            progress("confidence", 0, n)
         for chunk in _chunks(n, confidence_batch):
             requests = [
                 ConfidenceRequest(items[i].command, predicted[i], items[i].prompt_for, items[i].prompt) for i in chunk

@@ -214,14 +214,20 @@ class MissionManager:
             text = f"{type(exc).__name__}: {words} (an unexpected failure; its traceback is in the session log)"
             data = {"command": command, "text": text, "traceback": "".join(traceback.format_exception(exc))}
         self.pending.clear()
-        event = ManagerEvent("error", data)
-        try:
+        # A disk or an observer that fails again must not hide the first failure, which the caller shows: each
+        # recipient of the error gets it, in emit's order, whatever the one before it did.
+        with contextlib.suppress(Exception):
             self.save_state()
-            self.emit("error", **data)
-        except Exception:  # noqa: BLE001 - an observer or a disk that fails again must not hide the first failure
-            if self.log is not None:
+        event = ManagerEvent("error", data)
+        recipients = [
+            self.log.write if self.log is not None else None,
+            self.host.observe_manager_event if self.host is not None else None,
+            self.on_event,
+        ]
+        for deliver in recipients:
+            if deliver is not None:
                 with contextlib.suppress(Exception):
-                    self.log.write(event)
+                    deliver(event)
         return text
 
     # ------------------------------------------------------------------ the loop

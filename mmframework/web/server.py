@@ -111,6 +111,8 @@ def open_console(
     import uvicorn
 
     check_port(port)
+    if bind.startswith("[") and bind.endswith("]"):
+        bind = bind[1:-1]  # an IPv6 address as a URL writes it: [::1]
     try:
         sock = socket.socket(socket.AF_INET6 if ":" in bind else socket.AF_INET, socket.SOCK_STREAM)
         sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)

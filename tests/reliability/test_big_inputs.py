@@ -13,9 +13,14 @@ from pathlib import Path
 import pytest
 
 from mmframework.confidence.novelty import NoveltyIndex, embed_commands
+from mmframework.dataset.testfile import Case
+from mmframework.evaluation.runner import evaluate_items, items_from_cases
 from mmframework.fileio import MAX_TEST_LINES
+from mmframework.plugins import PluginHost
+from mmframework.spec import load_spec
+from mmframework.testing.lookup import LookupPlanner
 
-from .conftest import assert_one_error_line, run_cli
+from .conftest import TOY_SPEC, assert_one_error_line, run_cli
 
 CASES = [
     {"command": "cross the gate", "memory": {"buoys_found": 2}, "expected": ["pass through"]},
@@ -58,7 +63,9 @@ def test_a_large_file_is_evaluated_behind_a_bar_per_stage(
     for key, value in toy_model.items():
         monkeypatch.setenv(key, value)
     cases = _write(tmp_path / "cases.jsonl", 3000)
-    result = run_cli(capsys, "evaluate", "toy_gate", "--test-file", str(cases), "--no-confidence", "--out", "r")
+    result = run_cli(
+        capsys, "evaluate", "toy_gate", "--test-file", str(cases), "--no-confidence", "--out", str(tmp_path / "r")
+    )
     assert result.code == 0, result.err
     stages = [stage for stage in ("reading", "prompts", "plans", "comparison plans") if f"{stage}: " in result.err]
     assert stages == ["reading", "prompts", "plans", "comparison plans"], result.err[-2000:]
@@ -74,7 +81,7 @@ def test_with_confidence_the_commands_are_embedded_once_each_behind_a_bar(
     for key, value in toy_model.items():
         monkeypatch.setenv(key, value)
     cases = _write(tmp_path / "cases.jsonl", 30)
-    result = run_cli(capsys, "evaluate", "toy_gate", "--test-file", str(cases), "--out", "r")
+    result = run_cli(capsys, "evaluate", "toy_gate", "--test-file", str(cases), "--out", str(tmp_path / "r"))
     assert result.code == 0, result.err
     assert "embedding: 100%" in result.err and "3/3" in result.err  # 30 commands, 3 distinct
     report = json.loads((tmp_path / "r" / "report.json").read_text(encoding="utf-8"))
@@ -94,3 +101,28 @@ def test_the_novelty_index_embeds_each_distinct_command_once() -> None:
     assert similarities[2] == similarities[4] < 0.9
     alone = index.similarity(["surface"])
     assert alone[0] == pytest.approx(similarities[2], abs=1e-6)  # the same figure as when embedded in a batch
+
+
+def test_each_stage_shows_its_bar_before_its_first_batch_runs() -> None:
+    # A batch of a real model takes seconds on a CPU: the bar must be on screen while the first one runs.
+    spec = load_spec(TOY_SPEC)
+    host = PluginHost().load(entry_points=False)
+    known = [Case("cross the gate", ("pass through",), {"buoys_found": 2}), Case("go up to the surface", ("surface",))]
+    planner = LookupPlanner(plans={c.command: ", ".join(c.expected) for c in known})
+    cases = known * 50  # 100 items: four plan batches of 32 and 13 confidence batches of 8 per stage
+    items = items_from_cases(spec, cases, host)
+    seen: list[tuple[str, int, int]] = []  # (stage, done, generate calls so far)
+
+    def progress(stage: str, done: int, total: int) -> None:
+        assert total == len(items)
+        seen.append((stage, done, len(planner.calls)))
+
+    evaluate_items(spec, planner, items, host=host, batch_size=32, confidence_batch=8, progress=progress)
+    stages = list(dict.fromkeys(stage for stage, _, _ in seen))
+    assert stages == ["plans", "comparison plans", "confidence"]
+    for stage in stages:
+        first = next(s for s in seen if s[0] == stage)
+        earlier = [s for s in seen if s[0] != stage and seen.index(s) < seen.index(first)]
+        calls_before = earlier[-1][2] if earlier else 0
+        assert first[1] == 0 and first[2] == calls_before, (stage, seen)  # drawn at 0, no batch run in between
+        assert [s for s in seen if s[0] == stage][-1][1] == len(items)

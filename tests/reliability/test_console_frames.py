@@ -234,3 +234,33 @@ def test_a_resumed_session_log_with_a_lone_surrogate_does_not_break_the_state_ap
     live.console.hub.history.append({"kind": "command", "text": "\ud800 go"})
     response = live.get_state()
     assert response.status_code == 200 and response.json()["history"][-1]["text"] == "\ud800 go"
+
+
+ERROR_OBSERVER_PLUGIN = """
+import mmframework
+
+
+@mmframework.hookimpl
+def observe_manager_event(event):
+    if event.kind == "error":
+        raise RuntimeError("the observer fails on the error too")
+"""
+
+
+def test_a_failure_that_recurs_while_it_is_recorded_still_reaches_the_log_and_the_page_once(tmp_path: Path) -> None:
+    # The disk refuses the state and a plugin's observer fails on the error event itself: neither may hide the
+    # first failure, and the session log holds it once.
+    plugins = tmp_path / "plugins"
+    plugins.mkdir()
+    (plugins / "failing_observer.py").write_text(ERROR_OBSERVER_PLUGIN, encoding="utf-8")
+    host = make_host(plugins)
+    shown: list[dict[str, Any]] = []
+    with open_manager(host, "zeno_ros", session_dir=tmp_path / "session", planner=zeno_planner(host)) as manager:
+        manager.on_event = lambda event: shown.append(event.to_dict())
+        (tmp_path / "not_a_folder").write_text("a file where the state's folder should be", encoding="utf-8")
+        manager.state_path = tmp_path / "not_a_folder" / "state.json"
+        text = manager.record_failure("cross the gate", KeyError("no such buoy"))
+    assert text.startswith("KeyError: 'no such buoy' (an unexpected failure")
+    logged = [e for e in read_session_log(tmp_path / "session" / "session.jsonl") if e["kind"] == "error"]
+    assert len(logged) == 1 and logged[0]["text"] == text and "KeyError" in logged[0]["traceback"]
+    assert [e["text"] for e in shown if e["kind"] == "error"] == [text]  # the page's observer got it after the fail

@@ -47,6 +47,7 @@ class Reader:
 
 READERS = {
     "test": Reader(("evaluate", "toy_gate", "--test-file", "{}", "--no-confidence", "--out", "reports"), ("reports",)),
+    "dev": Reader(("calibrate", "toy_gate", "--dev", "{}")),  # a development file: read as a test file is
     "memory": Reader(("plan", "toy_gate", "cross the gate", "--memory", "{}")),
     "script": Reader(("run", "rami_poc", "--script", "{}", "--session-dir", "sessions"), ("sessions",)),
     "state": Reader(("run", "toy_gate", "--resume", "--session-dir", "{}"), file_name="state.json", in_folder="held"),
@@ -147,6 +148,12 @@ CONTENT_CASES: list[tuple[str, str, Maker]] = [
     ("test", "nul_in_tag", _text('{"command": "go", "expected": ["pass\\u0000through"]}\n')),
     ("test", "command_300_kb", _text(json.dumps({**GOOD_CASE, "command": "cross " * 50_000}) + "\n")),
     ("test", "huge_integer", _text('{"command": "go", "expected": ["pass through"], "n": ' + "9" * 5000 + "}\n")),
+    # development files (issue 36: a TypeError or a UnicodeEncodeError there, as in a test file)
+    ("dev", "not_utf8", _bytes(b'{"command": "caf\xe9", "expected": ["pass through"]}\n')),
+    ("dev", "lone_surrogate_command", _text('{"command": "\\ud800 go", "expected": ["pass through"]}\n')),
+    ("dev", "escape_sequence_command", _text('{"command": "go \\u001b[31m", "expected": ["pass through"]}\n')),
+    ("dev", "command_300_kb", _text(json.dumps({**GOOD_CASE, "command": "cross " * 50_000}) + "\n")),
+    ("dev", "unknown_tag", _text(json.dumps({**GOOD_CASE, "expected": ["teleport"]}) + "\n")),
     # memory files
     ("memory", "not_utf8", _bytes(b'{"buoys_found": "\xff"}')),
     ("memory", "deep_nesting", _deep_json),

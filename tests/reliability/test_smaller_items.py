@@ -55,7 +55,7 @@ def test_other_addresses_are_not(bind: str) -> None:
     assert not is_loopback(bind)
 
 
-@pytest.mark.parametrize("bind", ["localhost", "::1"])
+@pytest.mark.parametrize("bind", ["localhost", "::1", "[::1]"])  # the last as a URL writes it
 def test_mmf_serve_on_a_loopback_name_does_not_warn(rami_cache: Path, tmp_path: Path, bind: str) -> None:
     env = {**os.environ, "MMF_CACHE_DIR": str(rami_cache)}
     args = [*_MMF, "serve", "rami_poc", "--port", "0", "--host", bind, "--session-dir", str(tmp_path)]
