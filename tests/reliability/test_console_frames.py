@@ -38,7 +38,9 @@ FRAMES: list[tuple[str, str | bytes, str]] = [
     ("binary", b"\x00\x01binary", "message refused: a binary frame"),
     ("empty_binary", b"", "message refused: a binary frame"),
     ("deeply_nested", "[" * 2000 + "]" * 2000, "message refused: nested too deeply"),
-    ("nested_object", '{"a":' * 1500 + "1" + "}" * 1500, "message refused: nested too deeply"),
+    ("nested_mixed", "[" * 1900 + '{"a": 1}' + "]" * 1900, "message refused: nested too deeply"),
+    # 1,500 nested objects take 9,001 characters: over the size cap, which answers before any parsing
+    ("nested_object", '{"a":' * 1500 + "1" + "}" * 1500, f"message refused: 9001 characters, at most {MAX_MESSAGE}"),
     ("oversized", "x" * 20_000, f"at most {MAX_MESSAGE}"),
     ("oversized_json", json.dumps({"type": "command", "text": "go " * 100_000}), f"at most {MAX_MESSAGE}"),
     ("invalid_json", "{not json", "message refused: not JSON"),

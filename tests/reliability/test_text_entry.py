@@ -141,9 +141,10 @@ steps:
 @pytest.mark.parametrize(
     ("command", "message"),
     [
-        ('"\\ud800 go"', "steps.0.command: the command is not valid Unicode: a lone surrogate U+D800"),
+        # YAML itself refuses a lone surrogate escape: one line with the file and line, before the session
+        ('"\\ud800 go"', "bad.yaml:4: YAML syntax error: found invalid Unicode character escape code"),
         ('"go \\e[2J"', "steps.0.command: the command holds the control character U+001B"),
-        ("go " * 200, f"steps.0.command: the command is 600 characters long; at most {MAX_COMMAND} are allowed"),
+        ("x" * 600, f"steps.0.command: the command is 600 characters long; at most {MAX_COMMAND} are allowed"),
     ],
     ids=["lone_surrogate", "escape_sequence", "too_long"],
 )
