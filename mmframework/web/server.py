@@ -117,6 +117,7 @@ def open_console(
         sock = socket.socket(socket.AF_INET6 if ":" in bind else socket.AF_INET, socket.SOCK_STREAM)
         sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
         sock.bind((bind, port))
+        sock.listen(2048)  # uvicorn's backlog: the URL printed next is answered even before uvicorn runs
     except OSError as exc:
         raise MmfError(f"cannot listen on {bind}:{port}: {exc.strerror or exc}") from None
     actual = sock.getsockname()[1]
