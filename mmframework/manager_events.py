@@ -25,6 +25,7 @@ EventKind = Literal[
     "resume",
     "link_lost",
     "link_back",
+    "error",
 ]
 """Every kind of step the manager records; ``MissionManager.emit`` takes no other (mypy checks the callers)."""
 

@@ -103,7 +103,8 @@ def serve_command(
         Path | None, typer.Option(help="With --ros: link file [default: ros_link.yaml by the spec].")
     ] = None,
     bind_host: Annotated[
-        str, typer.Option("--host", help="Address to listen on. Anything but 127.0.0.1 exposes the console.")
+        str,
+        typer.Option("--host", help="Address to listen on. Any but loopback (127.0.0.1, ::1, localhost) exposes it."),
     ] = "127.0.0.1",
     port: Annotated[int, typer.Option(help="TCP port; 0 picks a free one.")] = 8765,
     access_log: Annotated[bool, typer.Option(help="Log every HTTP request.")] = False,
@@ -119,12 +120,13 @@ def serve_command(
     from mmframework.fileio import write_text_atomic
     from mmframework.manager.script import load_script, run_script
     from mmframework.manager.session import SessionPaths
-    from mmframework.web.server import LOOPBACK
+    from mmframework.web.server import check_port, is_loopback
 
     if ros and (scenario is not None or realtime):
         raise MmfError("--scenario and --realtime belong to the vehicle side with --ros: `mmf vehicle VEHICLE --ros`")
+    check_port(port)  # before the spec and the model load
     h = host()
-    loaded = load_script(script) if script is not None else None
+    loaded = load_script(script, vehicle=h.load_vehicle(vehicle).vehicle.name) if script is not None else None
     if loaded is not None and scenario is None and loaded.scenario is not None and script is not None and not ros:
         scenario = script.parent / loaded.scenario
     folder = session_dir or _default_session_dir(Path(vehicle).stem if vehicle.endswith(".yaml") else vehicle)
@@ -155,7 +157,7 @@ def serve_command(
         realtime=realtime,
     )
     with served as console:
-        if bind_host != LOOPBACK:
+        if not is_loopback(bind_host):
             echo(
                 f"WARNING: the console listens on {bind_host}, not only on this machine. Anyone who can reach "
                 "the port and has the URL's token controls the vehicle; the connection is not encrypted."

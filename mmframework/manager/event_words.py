@@ -233,6 +233,11 @@ def _link_back(d: Mapping[str, Any]) -> EventWords:
     return EventWords("link back", f"link back: {d.get('topic')} heard again after {_seconds(d.get('lost_s'))}")
 
 
+def _error(d: Mapping[str, Any]) -> EventWords:
+    # The traceback stays in the session log (for developers); the operator reads the one line.
+    return EventWords("error", f"error: {d.get('text')}; the session goes on")
+
+
 def _command(d: Mapping[str, Any]) -> EventWords:
     return EventWords("command", str(d.get("text", "")))
 
@@ -256,10 +261,12 @@ _WORDS: dict[str, Callable[[Mapping[str, Any]], EventWords]] = {
     "resume": _resume,
     "link_lost": _link_lost,
     "link_back": _link_back,
+    "error": _error,
 }
 
-CHAT_QUIET = frozenset({"command", "clarify", "repeat", "rephrase"})
-"""Kinds the terminal chat does not print: the operator typed the command and answered the question there."""
+CHAT_QUIET = frozenset({"command", "clarify", "repeat", "rephrase", "error"})
+"""Kinds the terminal chat does not print: the operator typed the command and answered the question there, and
+the chat prints an error's line itself (``MissionManager.record_failure`` returns it)."""
 
 
 def _unknown(kind: str, fields: Mapping[str, Any]) -> EventWords:
