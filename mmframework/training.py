@@ -52,7 +52,8 @@ class TrainOverrides:
 
     Attributes:
         epochs: Replaces ``model.training.epochs``.
-        examples_per_batch: Replaces ``dataset.examples_per_batch`` (small models for tests and CI).
+        examples_per_batch: Replaces ``dataset.examples_per_batch`` (small models for tests and CI); a plan's own
+            ``examples`` is scaled by the same factor.
         dataset_seed: Seed of the dataset builder instead of ``dataset.seed``.
         seed: Training seed (initialisation and shuffling) instead of ``model.training.seed``: another
             draw of the same schedule, to measure the spread of a figure.
@@ -71,9 +72,17 @@ class TrainOverrides:
 def apply_overrides(spec: VehicleSpec, overrides: TrainOverrides) -> VehicleSpec:
     """A copy of ``spec`` with the overrides applied (the spec models are frozen)."""
     training = _given(epochs=overrides.epochs, seed=overrides.seed)
-    dataset = _given(examples_per_batch=overrides.examples_per_batch, seed=overrides.dataset_seed)
+    dataset: dict[str, Any] = _given(examples_per_batch=overrides.examples_per_batch, seed=overrides.dataset_seed)
     if training:
         spec = with_training(spec, **training)
+    if overrides.examples_per_batch is not None:
+        # Plans with their own batch size shrink (or grow) alike, so a small test model keeps the spec's
+        # proportions: a skip batch of 300 beside batches of 6 would teach it to skip everything.
+        factor = overrides.examples_per_batch / spec.dataset.examples_per_batch
+        dataset["plans"] = [
+            p if p.examples is None else p.model_copy(update={"examples": max(1, round(p.examples * factor))})
+            for p in spec.dataset.plans
+        ]
     if dataset:
         spec = spec.model_copy(update={"dataset": spec.dataset.model_copy(update=dataset)})
     return spec

@@ -170,7 +170,8 @@ def one_file_data(path: Path) -> dict[str, Any]:
     """The spec at ``path`` as one mapping: its dataset files merged in and its ``data`` section dropped.
 
     Written out, it loads from any folder as a one-file spec with the same hash (prompt template overrides
-    still name files relative to the spec). Tools and tests that rewrite a spec start from it.
+    still name files relative to the spec; a fitted novelty limit, which needs the development sets, is
+    dropped). Tools and tests that rewrite a spec start from it.
 
     Raises:
         SpecError: the spec or a data file does not read, or the spec is not a mapping.
@@ -181,6 +182,11 @@ def one_file_data(path: Path) -> dict[str, Any]:
         raise SpecError("top level must be a mapping", file=where, line=1)
     merged, _ = merge_dataset_files(data, path, where, lines)
     merged.pop("data", None)
+    confidence = merged.get("confidence")
+    if isinstance(confidence, dict) and confidence.get("novelty_limit") == "fitted":
+        # A fitted limit is fitted on the development sets of the dropped data section; the copy decides as the
+        # thesis does (confidence is no part of the model's hash).
+        confidence["novelty_limit"] = None
     return merged
 
 

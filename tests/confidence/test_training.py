@@ -10,7 +10,7 @@ import pytest
 
 from mmframework.dataset import build_dataset
 from mmframework.errors import MmfError
-from mmframework.plugins import PluginHost
+from mmframework.plugins import PluginHost, make_host
 from mmframework.spec.models import RequestMirror, VehicleSpec
 from mmframework.testing.lookup import LookupPlanner
 from mmframework.training import (
@@ -53,6 +53,16 @@ def test_overrides_change_the_hash(toy_spec: VehicleSpec) -> None:
     assert reseeded.model.training.epochs == toy_spec.model.training.epochs
     assert spec_hash(reseeded) not in {spec_hash(toy_spec), spec_hash(small)}
     assert spec_hash(toy_spec) == spec_hash(toy_spec.model_copy())
+
+
+def test_a_smaller_batch_override_shrinks_plans_with_their_own_size_alike() -> None:
+    # rami_poc: batches of 100, clear memory 15 and skip 300; a test model of 6 per batch keeps the proportions.
+    spec = make_host().load_vehicle("rami_poc")
+    sizes = {p.id: p.examples for p in spec.dataset.plans if p.examples is not None}
+    small = apply_overrides(spec, TrainOverrides(examples_per_batch=6))
+    scaled = {p.id: p.examples for p in small.dataset.plans if p.examples is not None}
+    assert scaled == {k: max(1, round(v * 6 / spec.dataset.examples_per_batch)) for k, v in sizes.items()}
+    assert max(scaled.values()) == 18 and min(scaled.values()) == 1
 
 
 def test_manager_only_fields_keep_the_model(toy_spec: VehicleSpec) -> None:

@@ -3,7 +3,8 @@
 The real manager, prompts, confidence, decision, trees and world run; the rule model (``rule_model``) stands in
 for the network so that each path is reached on purpose: a task that fails until the manager gives up, a
 confirmed plan kept against its re-plan, a dialogue that ends in "rephrase", a repeated mission, a skip, an
-operation that always asks (answered yes, then no), a stop, and a resumed session. A lost and a regained link
+operation that always asks (answered yes, then no), a stop, a command that ends in an error, a task whose
+outcome over a link is unknown, and a resumed session. A lost and a regained link
 come from the live console's own link watch (``mmframework.web.live``), fed a silence it measured.
 """
 
@@ -14,6 +15,7 @@ from typing import Any
 
 from rule_model import Rule, RuleModel
 
+from mmframework.bt.executor import TaskResult
 from mmframework.manager import ScriptedOperator
 from mmframework.manager.planning import ModelPlanner
 from mmframework.manager.session import open_manager
@@ -58,6 +60,12 @@ def every_event(host: PluginHost, folder: Path) -> list[dict[str, Any]]:
         for command, answers in COMMANDS:
             manager.operator = ScriptedOperator(answers)
             manager.handle(command)
+        # A command that ends in an error (a plugin's bug): one line for the operator, the session goes on.
+        manager.record_failure("check the valve", ValueError("the valve sensor did not answer"))
+        # A task over a link whose outcome is unknown: the manager asks before it re-plans (answered no).
+        manager.operator = ScriptedOperator(["no"])
+        unknown = TaskResult("survey", "UNKNOWN", (), 0, 0.0, 0.0, reason="no answer to the cancel in 2.0 s")
+        manager._replan_unknown(PendingTask("survey", "look around"), unknown)
         liveness = LinkLiveness("/odom", link_lost_s=3.0, emit=manager.emit, started=100.0)
         liveness.heard(100.5)
         liveness.check(103.537)  # 3.037 s of silence: lost

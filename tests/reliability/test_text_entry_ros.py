@@ -61,8 +61,10 @@ def test_the_chat_over_ros_refuses_bad_lines_and_the_next_command_runs_on_the_ve
         if chat.stdout is not None:
             chat.stdout.close()
         stop_process(vehicle)
-    assert "error: input line 1 is not UTF-8 text (byte 0xff at column 4); it was ignored" in seen
-    assert any(line.startswith("error: input line 2 holds the control character U+001B") for line in seen)
+    # stderr and stdout share the pipe: a banner written between an error and its newline may join its line.
+    output = "\n".join(seen)
+    assert "error: input line 1 is not UTF-8 text (byte 0xff at column 4); it was ignored" in output
+    assert "error: input line 2 holds the control character U+001B" in output
     assert "< go to received goal: SUCCESS" in seen, seen
     assert not any("Traceback" in line for line in seen)
     logged = read_session_log(tmp_path / "chat" / "session.jsonl")

@@ -90,10 +90,10 @@
       case "command": return node("div", "msg command", e.text);
       case "plan": return planCard(e, w);
       case "clarify": case "repeat": case "rephrase": return question(w);
-      case "confirm": return question(w, w.line);
+      case "confirm": case "unknown_outcome": return question(w, w.line);
       case "task_start": return said("msg task", w);
       case "task_result": return said(e.status !== "SUCCESS" ? "msg task bad" : "msg task", w);
-      case "give_up": case "link_lost": return said("msg error", w);
+      case "give_up": case "link_lost": case "error": return said("msg error", w);
       default: return said("msg system", w);
     }
   }
