@@ -51,8 +51,9 @@ def test_the_session_makes_every_kind_with_raw_numbers_to_round(events: list[dic
 
 @pytest.mark.slow
 def test_every_event_kind_reads_as_words_in_the_page(
-    browser: Any, events: list[dict[str, Any]], tmp_path: Path
+    browser: Any, events: list[dict[str, Any]], tmp_path: Path, rami_cache: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
+    monkeypatch.setenv("MMF_CACHE_DIR", str(rami_cache))  # the session's small model: a fresh machine has no other
     host = make_host()
     manager = open_manager(host, "rami_poc", session_dir=tmp_path / "shown")
     console = open_console(manager, host, [*events, OLD_KIND], port=0)
