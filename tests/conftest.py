@@ -43,3 +43,43 @@ def rami_cache(tmp_path_factory: pytest.TempPathFactory) -> Path:
         else:
             os.environ["MMF_CACHE_DIR"] = before
     return cache
+
+
+DEFAULT_CACHE = Path.home() / ".cache" / "mmframework" / "adapters"
+"""Where `mmf train` puts the vehicles' default models when MMF_CACHE_DIR is not set."""
+
+
+@pytest.fixture(scope="session")
+def model_cache(tmp_path_factory: pytest.TempPathFactory) -> object:
+    """``model_cache(vehicle)``: a cache folder holding a trained model of the vehicle's current spec.
+
+    The default cache when it has one (a developer's trained default model, only read), else a small model
+    (1 epoch, 6 examples per batch) trained once per session into a temporary cache.
+    """
+    from mmframework.cli import main
+    from mmframework.plugins import make_host
+    from mmframework.store import find_adapter
+
+    trained: dict[str, Path] = {}
+
+    def find(vehicle: str) -> Path:
+        if vehicle in trained:
+            return trained[vehicle]
+        spec = make_host().load_vehicle(vehicle)
+        if find_adapter(spec, DEFAULT_CACHE) is not None:
+            trained[vehicle] = DEFAULT_CACHE
+            return DEFAULT_CACHE
+        cache = tmp_path_factory.mktemp(f"{vehicle}-cache")
+        before = os.environ.get("MMF_CACHE_DIR")
+        os.environ["MMF_CACHE_DIR"] = str(cache)
+        try:
+            assert main(["train", vehicle, "--epochs", "1", "--examples-per-batch", "6"]) == 0
+        finally:
+            if before is None:
+                os.environ.pop("MMF_CACHE_DIR", None)
+            else:
+                os.environ["MMF_CACHE_DIR"] = before
+        trained[vehicle] = cache
+        return cache
+
+    return find

@@ -22,6 +22,9 @@ from .progress import StageProgress, TrainingProgress, duration
 
 if TYPE_CHECKING:
     from mmframework.planner.backend import EpochMetrics
+    from mmframework.plugins import PluginHost
+    from mmframework.spec.models import VehicleSpec
+    from mmframework.trained import TrainedModel
     from mmframework.training import TrainPlan
 
 
@@ -141,24 +144,22 @@ def train_command(
             echo("confidence.novelty_limit is 'fitted': fitted on the development sets")
             _say_novelty_limit(stored)
     if spec.confidence.decision == "fitted" and not (outcome.adapter_dir / DECISION_FILE).is_file():
-        from mmframework.store import load_planner
-
         echo("")
         echo("confidence.decision is 'fitted': fitting the decision (mmf calibrate)")
-        planner = load_planner(spec, h, adapter=outcome.adapter_dir)
-        _fit_and_report(h, spec, planner, outcome.adapter_dir, _spec_dev_set(h, vehicle, spec))
+        _fit_and_report(h, _load_offline(h, spec, outcome.adapter_dir), _spec_dev_set(h, vehicle, spec))
 
 
-def _load(vehicle: str, adapter: Path | None) -> tuple[Any, Any, Any]:
-    from mmframework.store import load_planner
+def _load_offline(h: PluginHost, spec: VehicleSpec, adapter: Path | None) -> TrainedModel:
+    """The trained model as one bundle, for the offline commands: a model trained before novelty existed gets
+    its novelty index rebuilt from its training split (``model_novelty``)."""
+    from mmframework.trained import load_trained
+    from mmframework.training import model_novelty
 
-    h = host()
-    spec = h.load_vehicle(vehicle)
-    return h, spec, load_planner(spec, h, adapter=adapter)
+    return load_trained(spec, h, adapter=adapter, novelty=lambda folder: model_novelty(spec, h, folder))
 
 
 def _model_folder(spec: Any, adapter: Path | None) -> Path:
-    """The folder of the loaded model (``_load`` raised already when there is none)."""
+    """The folder of the model ``adapter`` names, else the store's model of ``spec``."""
     from mmframework.store import find_adapter
 
     folder = adapter or find_adapter(spec)
@@ -224,21 +225,17 @@ def plan_command(
     decision_scheme: DecisionOption = None,
 ) -> None:
     """Plan one command with the trained model and say what the manager would decide (execute, clarify, skip)."""
-    from mmframework.confidence.decision import decide, policy_for
+    from mmframework.confidence.decision import decide
     from mmframework.confidence.scorer import plan_command as make_plan
     from mmframework.memory import MissionMemory
     from mmframework.prompts import output_tags
-    from mmframework.store import load_planner
-    from mmframework.training import model_novelty
 
     h = host()
     spec = _with_scheme(h.load_vehicle(vehicle), decision_scheme)
     # The memory file is read before the model loads: a bad file fails in a moment, not after seconds.
     mission = MissionMemory.load(spec, memory) if memory is not None else MissionMemory.defaults(spec)
-    planner = load_planner(spec, h, adapter=adapter)
-    folder = _model_folder(spec, adapter)
-    policy = policy_for(spec, folder)
-    novelty = model_novelty(spec, h, folder)
+    trained = _load_offline(h, spec, adapter)
+    planner, policy, novelty = trained.model, trained.policy, trained.novelty
     started = time.perf_counter()
     result = make_plan(spec, planner, mission, command, host=h, confidence=confidence, seed=seed)
     similarity = novelty.similarity([result.command])[0]
@@ -322,9 +319,8 @@ def evaluate_command(
     decision_scheme: DecisionOption = None,
 ) -> None:
     """Evaluate the trained model: the thesis's detailed metrics report, confidence calibration and decisions."""
-    from mmframework.confidence.decision import policy_for
     from mmframework.evaluation import evaluate_planner, render_markdown, test_items, write_report
-    from mmframework.training import apply_overrides, model_novelty, read_metadata, trained_overrides
+    from mmframework.training import apply_overrides, read_metadata, trained_overrides
 
     if sum(x is not None for x in (test_file, dev_set, exam_set)) > 1:
         raise MmfError("give one of --test-file, --dev-set and --exam-set")
@@ -337,12 +333,11 @@ def evaluate_command(
         from mmframework.fileio import check_input
 
         check_input(test_file, "test file", error=DatasetError)  # before the model loads
-    h, spec, planner = _load(vehicle, adapter)
-    spec = _with_scheme(spec, decision_scheme)
-    folder = _model_folder(spec, adapter)
-    policy = policy_for(spec, folder)
-    novelty = model_novelty(spec, h, folder)
-    meta = read_metadata(folder)
+    h = host()
+    spec = _with_scheme(h.load_vehicle(vehicle), decision_scheme)
+    trained = _load_offline(h, spec, adapter)
+    policy = trained.policy
+    meta = read_metadata(trained.folder)
     overrides = trained_overrides(meta)
     data_spec = apply_overrides(spec, overrides)  # the test split of the dataset the model was trained on
     items, source = test_items(data_spec, h, test_file=test_file)
@@ -353,7 +348,7 @@ def evaluate_command(
 
     report = evaluate_planner(
         spec,
-        planner,
+        trained.model,
         items,
         host=h,
         source=source,
@@ -363,7 +358,7 @@ def evaluate_command(
         seed=seed,
         progress=progress,
         policy=policy,
-        novelty=novelty,
+        novelty=trained.novelty,
     )
     written = write_report(report, out or Path("reports") / spec.vehicle.name)
     echo(render_markdown(report))
@@ -419,11 +414,12 @@ def calibrate_command(
     if novelty_only:
         _fit_novelty_and_report(vehicle, adapter, dev, novel_share)
         return
-    h, spec, planner = _load(vehicle, adapter)
-    folder = _model_folder(spec, adapter)
+    h = host()
+    spec = h.load_vehicle(vehicle)
+    trained = _load_offline(h, spec, adapter)
     dev = dev or _spec_dev_set(h, vehicle, spec)
     share = 0.02 if novel_share is None else novel_share
-    _fit_and_report(h, spec, planner, folder, dev, target_error=target_error, novel_share=share, seed=seed)
+    _fit_and_report(h, trained, dev, target_error=target_error, novel_share=share, seed=seed)
 
 
 def _fit_novelty_and_report(vehicle: str, adapter: Path | None, dev: Path | None, novel_share: float | None) -> None:
@@ -470,25 +466,23 @@ def _spec_dev_set(h: Any, vehicle: str, spec: Any) -> Path | None:
 
 
 def _fit_and_report(
-    h: Any,
-    spec: Any,
-    planner: Any,
-    folder: Path,
+    h: PluginHost,
+    trained: TrainedModel,
     dev: Path | None,
     *,
     target_error: float = 0.01,
     novel_share: float = 0.02,
     seed: int = 0,
 ) -> None:
-    """Fit the decision of the model in ``folder``, write ``decision.json`` there and print what it does."""
+    """Fit the decision of the ``trained`` model, write ``decision.json`` in its folder and print what it does."""
     from mmframework.evaluation.calibrate import calibrate_planner, fitting_items
-    from mmframework.training import apply_overrides, model_novelty, read_metadata, trained_overrides
+    from mmframework.training import apply_overrides, read_metadata, trained_overrides
 
+    spec, planner, folder, novelty = trained.spec, trained.model, trained.folder, trained.novelty
     data_spec = apply_overrides(spec, trained_overrides(read_metadata(folder)))
     items, source = fitting_items(data_spec, h, dev_file=dev)
     if not items:
         raise MmfError(f"no examples to fit the decision on in {source}")
-    novelty = model_novelty(spec, h, folder)
 
     def progress(stage: str, done: int, total: int) -> None:
         sys.stderr.write(f"\r{stage}: {done}/{total}   ")

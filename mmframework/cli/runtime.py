@@ -2,103 +2,65 @@
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 from typing import Annotated
 
 import typer
 
-from mmframework.errors import MmfError
-
 from .app import app, echo, host
-
-
-def _default_session_dir(vehicle: str) -> Path:
-    return Path("sessions") / vehicle
+from .session import (
+    ConfidenceOption,
+    DecisionOption,
+    LinkOption,
+    ResumeOption,
+    RosOption,
+    ScenarioOption,
+    SeedOption,
+    SessionDirOption,
+    SessionRequest,
+    open_session,
+)
 
 
 @app.command("run")
 def run_command(
     vehicle: Annotated[str, typer.Argument(help="Vehicle name or spec path.")],
     script: Annotated[Path | None, typer.Option(help="Scripted session YAML; without it, an interactive chat.")] = None,
-    session_dir: Annotated[
-        Path | None, typer.Option(help="Session log and saved state (default sessions/VEHICLE).")
-    ] = None,
-    resume: Annotated[
-        bool, typer.Option(help="Restore memory, completed tasks and the queue of the last run.")
-    ] = False,
-    scenario: Annotated[Path | None, typer.Option(help="World scenario file.")] = None,
-    confidence: Annotated[bool, typer.Option(help="Score plans (OC, SRC, CS) and clarify low ones.")] = True,
-    seed: Annotated[int, typer.Option(help="World and paraphrase seed.")] = 0,
+    session_dir: SessionDirOption = None,
+    resume: ResumeOption = False,
+    scenario: ScenarioOption = None,
+    confidence: ConfidenceOption = True,
+    seed: SeedOption = 0,
     report: Annotated[Path | None, typer.Option(help="Where to write the session report JSON.")] = None,
     plot: Annotated[Path | None, typer.Option(help="Draw the mission map to this PNG (vehicles with a map).")] = None,
     realtime: Annotated[bool, typer.Option(help="Pace the simulation in wall-clock time.")] = False,
-    decision: Annotated[
-        str | None,
-        typer.Option(
-            help="Decision scheme instead of the spec's confidence.decision: 'thesis' or 'fitted' (`mmf calibrate`)."
-        ),
-    ] = None,
-    ros: Annotated[bool, typer.Option("--ros", help="Run on the live vehicle through ROS_MASTER_URI.")] = False,
-    link: Annotated[
-        Path | None, typer.Option(help="With --ros: link file [default: ros_link.yaml by the spec].")
-    ] = None,
+    decision: DecisionOption = None,
+    ros: RosOption = False,
+    link: LinkOption = None,
 ) -> None:
     """Run the mission manager: plan requests, ask when unsure, execute behavior trees, re-plan failures."""
-    from mmframework.fileio import check_input, check_output
-    from mmframework.manager.script import load_script, run_script
-    from mmframework.manager.session import SessionPaths, open_manager
+    from mmframework.fileio import check_output
 
-    if decision not in (None, "thesis", "fitted"):
-        raise MmfError(f"--decision: expected 'thesis' or 'fitted', got {decision!r}")
-    # Inputs and output paths are checked before the model loads and the session starts.
-    if scenario is not None:
-        check_input(scenario, "scenario file")
+    # Output paths are checked before the model loads and the session starts (open_session checks the inputs).
     for output, what in ((report, "session report"), (plot, "map PNG")):
         if output is not None:
             check_output(output, what)
     h = host()
-    loaded = load_script(script) if script is not None else None
-    if loaded is not None and scenario is None and loaded.scenario is not None:
-        scenario = (script.parent / loaded.scenario) if script is not None else None
-        if scenario is not None:
-            check_input(scenario, "scenario file (named by the script)")
-    folder = session_dir or _default_session_dir(Path(vehicle).stem if vehicle.endswith(".yaml") else vehicle)
-    runner = None
-    if ros:
-        from .live import open_link_executor
-
-        runner = open_link_executor(h, vehicle, link)
-    manager = open_manager(
-        h,
-        vehicle,
-        session_dir=folder,
-        scenario=scenario,
-        seed=seed,
-        resume=resume,
-        score=confidence,
-        realtime=realtime,
-        decision_scheme="fitted" if decision == "fitted" else "thesis" if decision == "thesis" else None,
-        runner=runner,
+    request = SessionRequest(
+        vehicle, script, session_dir, resume, scenario, confidence, seed, realtime, decision, ros, link
     )
+    session = open_session(h, request)
     try:
-        if loaded is None:
+        if session.script is None:
             from mmframework.manager.chat import run_chat
 
-            run_chat(manager)
+            run_chat(session.manager)
         else:
-            result = run_script(manager, loaded)  # a resumed queue first, with the script's operator
-            echo(result.render())
-            from mmframework.fileio import write_text_atomic
-
-            out = report or SessionPaths(folder).report
-            write_text_atomic(out, json.dumps(result.to_dict(), indent=2, sort_keys=True) + "\n")
-            echo(f"\nreport written to {out}; session log {SessionPaths(folder).log}")
+            session.play_script(report)
+            echo(f"\nreport written to {report or session.paths.report}; session log {session.paths.log}")
     finally:
-        manager.close()
-        if runner is not None:
-            runner.link.close()
+        session.close()
     if plot is not None:
         from .logs import plot_world
 
-        plot_world(h, manager.spec, manager.executor.world, plot)
+        plot_world(h, session.manager.spec, session.manager.executor.world, plot)

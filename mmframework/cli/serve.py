@@ -8,7 +8,18 @@ from typing import Annotated
 import typer
 
 from .app import app, echo, host
-from .runtime import _default_session_dir
+from .session import (
+    ConfidenceOption,
+    DecisionOption,
+    LinkOption,
+    ResumeOption,
+    RosOption,
+    ScenarioOption,
+    SeedOption,
+    SessionDirOption,
+    SessionRequest,
+    open_session,
+)
 
 
 @app.command("serve")
@@ -17,16 +28,15 @@ def serve_command(
     script: Annotated[
         Path | None, typer.Option(help="Play this session script first (its report is written), then serve.")
     ] = None,
-    session_dir: Annotated[
-        Path | None, typer.Option(help="Session log and saved state (default sessions/VEHICLE).")
-    ] = None,
-    resume: Annotated[
-        bool, typer.Option(help="Restore memory, completed tasks and the queue of the last run.")
-    ] = False,
-    scenario: Annotated[Path | None, typer.Option(help="World scenario file.")] = None,
-    confidence: Annotated[bool, typer.Option(help="Score plans (OC, SRC, CS) and clarify low ones.")] = True,
-    seed: Annotated[int, typer.Option(help="World and paraphrase seed.")] = 0,
+    session_dir: SessionDirOption = None,
+    resume: ResumeOption = False,
+    scenario: ScenarioOption = None,
+    confidence: ConfidenceOption = True,
+    seed: SeedOption = 0,
     realtime: Annotated[bool, typer.Option(help="Pace the simulation in wall-clock time (watch it move).")] = False,
+    decision: DecisionOption = None,
+    ros: RosOption = False,
+    link: LinkOption = None,
     bind_host: Annotated[
         str, typer.Option("--host", help="Address to listen on. Anything but 127.0.0.1 exposes the console.")
     ] = "127.0.0.1",
@@ -36,36 +46,22 @@ def serve_command(
     """Run the mission manager and serve its console: chat, plans and confidence, questions, tasks, the map.
 
     Prints one URL with a random access token; open it in a browser. One browser holds control, others
-    watch. A later ``--ros`` (as ``mmf run`` gets it) goes where the world is made, in ``open_manager``.
+    watch. The session is opened as `mmf run` opens it (`--ros` included); the console draws whatever world
+    it is given.
     """
-    import json
-
-    from mmframework.fileio import write_text_atomic
-    from mmframework.manager.script import load_script, run_script
-    from mmframework.manager.session import SessionPaths, open_manager
     from mmframework.manager.session_log import read_session_log
     from mmframework.web.server import LOOPBACK, open_console
 
     h = host()
-    loaded = load_script(script) if script is not None else None
-    if loaded is not None and scenario is None and loaded.scenario is not None and script is not None:
-        scenario = script.parent / loaded.scenario
-    folder = session_dir or _default_session_dir(Path(vehicle).stem if vehicle.endswith(".yaml") else vehicle)
-    # The place for `--ros`: when `mmf run` gains its ROS mode, the same option and the same world it makes go
-    # into this open_manager call; the console itself needs nothing else (it draws whatever world it is given).
-    manager = open_manager(
-        h, vehicle, session_dir=folder, scenario=scenario, seed=seed, resume=resume, score=confidence, realtime=realtime
+    request = SessionRequest(
+        vehicle, script, session_dir, resume, scenario, confidence, seed, realtime, decision, ros, link
     )
-    paths = SessionPaths(folder)
+    session = open_session(h, request)
+    paths = session.paths
     try:
-        if loaded is not None:
-            if manager.pending:
-                manager.run_pending()
-            result = run_script(manager, loaded)
-            echo(result.render())
-            write_text_atomic(paths.report, json.dumps(result.to_dict(), indent=2, sort_keys=True) + "\n")
+        session.play_script()  # a resumed queue first, with the script's operator
         console = open_console(
-            manager,
+            session.manager,
             h,
             read_session_log(paths.log) if paths.log.exists() else [],
             bind=bind_host,
@@ -77,8 +73,8 @@ def serve_command(
                 f"WARNING: the console listens on {bind_host}, not only on this machine. Anyone who can reach "
                 "the port and has the URL's token controls the vehicle; the connection is not encrypted."
             )
-        echo(f"mmf console for {manager.spec.vehicle.name}; open this URL (Ctrl-C stops):")
+        echo(f"mmf console for {session.manager.spec.vehicle.name}; open this URL (Ctrl-C stops):")
         echo(f"    {console.url}")
         console.run()
     finally:
-        manager.close()
+        session.close()

@@ -1,4 +1,4 @@
-"""Assembles a manager for a vehicle: spec, trained planner, world, executor, session log and state."""
+"""Assembles a manager for a vehicle: spec, trained model (one bundle), world, executor, session log and state."""
 
 from __future__ import annotations
 
@@ -18,6 +18,7 @@ from .state import ManagerState
 if TYPE_CHECKING:
     from mmframework.confidence.decision import DecisionPolicy, Scheme
     from mmframework.plugins import PluginHost
+    from mmframework.spec.models import VehicleSpec
 
     from .runner import TaskRunner
 
@@ -85,24 +86,13 @@ def open_manager(
             by ``close()`` or when the process ends, however it ends.
     """
     paths = SessionPaths(session_dir)
+    options = SessionOptions(
+        operator, planner, scenario, seed, resume, score, realtime, policy, decision_scheme, runner
+    )
     # One process per session folder: a second `mmf run --resume` would interleave the log and the state.
     lock = FileLock(paths.lock, f"session {session_dir}").acquire()
     try:
-        manager = _assemble(
-            host,
-            vehicle,
-            paths,
-            operator,
-            planner,
-            scenario,
-            seed,
-            resume,
-            score,
-            realtime,
-            policy,
-            decision_scheme,
-            runner,
-        )
+        manager = _assemble(host, vehicle, paths, options)
     except BaseException:
         lock.release()
         raise
@@ -110,77 +100,51 @@ def open_manager(
     return manager
 
 
-def _assemble(
-    host: PluginHost,
-    vehicle: str,
-    paths: SessionPaths,
-    operator: Operator | None,
-    planner: Planner | None,
-    scenario: Path | None,
-    seed: int,
-    resume: bool,
-    score: bool,
-    realtime: bool,
-    policy: DecisionPolicy | None,
-    decision_scheme: Scheme | None,
-    runner: TaskRunner | None,
-) -> MissionManager:
+@dataclass(frozen=True)
+class SessionOptions:
+    """What ``open_manager`` was asked for, besides the vehicle and the folder (see its arguments)."""
+
+    operator: Operator | None = None
+    planner: Planner | None = None
+    scenario: Path | None = None
+    seed: int = 0
+    resume: bool = False
+    score: bool = True
+    realtime: bool = False
+    policy: DecisionPolicy | None = None
+    decision_scheme: Scheme | None = None
+    runner: TaskRunner | None = None
+
+
+def _assemble(host: PluginHost, vehicle: str, paths: SessionPaths, options: SessionOptions) -> MissionManager:
     from mmframework.bt.executor import Executor
     from mmframework.memory import MissionMemory
 
     spec = host.load_vehicle(vehicle)
-    if decision_scheme is not None:
-        spec = spec.model_copy(update={"confidence": spec.confidence.model_copy(update={"decision": decision_scheme})})
-    saved = ManagerState.load(paths.state) if resume else None  # a broken state file fails before the model loads
-    if planner is None:
-        from mmframework.confidence.decision import policy_for
-        from mmframework.confidence.novelty import stored_novelty_index
-        from mmframework.store import find_adapter, load_planner
-
-        folder = find_adapter(spec)
-        model = load_planner(spec, host, adapter=folder)
-        assert folder is not None  # load_planner found the folder, or raised
-        novelty = stored_novelty_index(folder, spec.vehicle.name)
-        planner = ModelPlanner(spec, host, model, seed=seed, novelty=novelty)
-        policy = policy or policy_for(spec, folder)
-    elif policy is None:
-        from mmframework.confidence.decision import policy_for
-
-        folder = None
-        deciding = spec
-        if spec.confidence.decision == "fitted":
-            # A caller that loaded the model itself (the Zeno experiment): the fit and the novelty index of the
-            # spec's cached model. A caller with another model folder passes ``policy`` and its planner's novelty.
-            from mmframework.confidence.novelty import stored_novelty_index
-            from mmframework.store import find_adapter
-
-            folder = find_adapter(spec)
-            if folder is not None and isinstance(planner, ModelPlanner) and planner.novelty is None:
-                planner.novelty = stored_novelty_index(folder, spec.vehicle.name)
-        elif spec.confidence.novelty_limit == "fitted":
-            # A planner given without its model folder or policy has no novelty index the stored limit belongs
-            # to (its similarity is unknown): the thesis's CS rule decides alone.
-            unlimited = spec.confidence.model_copy(update={"novelty_limit": None})
-            deciding = spec.model_copy(update={"confidence": unlimited})
-        policy = policy_for(deciding, folder)
+    if options.decision_scheme is not None:
+        confidence = spec.confidence.model_copy(update={"decision": options.decision_scheme})
+        spec = spec.model_copy(update={"confidence": confidence})
+    # A broken state file fails before the model loads.
+    saved = ManagerState.load(paths.state) if options.resume else None
+    planner, policy = _planner_and_policy(host, spec, options)
     executor: TaskRunner
-    if runner is not None:
-        executor = runner
+    if options.runner is not None:
+        executor = options.runner
     else:
-        world = host.make_world(spec, scenario, seed)
-        executor = Executor(spec, host, world, MissionMemory(spec), realtime=realtime)
-    if not resume and paths.log.exists():
+        world = host.make_world(spec, options.scenario, options.seed)
+        executor = Executor(spec, host, world, MissionMemory(spec), realtime=options.realtime)
+    if not options.resume and paths.log.exists():
         # A new session starts a new log; the old one is kept beside it.
         paths.log.rename(paths.root / f"session-{int(time.time())}.jsonl")
     manager = MissionManager(
         spec,
         planner,
         executor,
-        operator or ScriptedOperator(),
+        options.operator or ScriptedOperator(),
         host=host,
         log=SessionLog(paths.log),
         state_path=paths.state,
-        score=score,
+        score=options.score,
         policy=policy,
     )
     if saved is not None:
@@ -190,3 +154,34 @@ def _assemble(
             manager.close()  # the session log is open already
             raise
     return manager
+
+
+def _planner_and_policy(host: PluginHost, spec: VehicleSpec, options: SessionOptions) -> tuple[Planner, DecisionPolicy]:
+    """The session's planner and its policy: the vehicle's trained model as one bundle, unless one was given."""
+    from mmframework.confidence.decision import policy_for
+
+    if options.planner is None:
+        from mmframework.trained import load_trained
+
+        trained = load_trained(spec, host)
+        planner = ModelPlanner(spec, host, trained.model, seed=options.seed, novelty=trained.novelty)
+        return planner, options.policy or trained.policy
+    if options.policy is not None:
+        return options.planner, options.policy
+    folder = None
+    deciding = spec
+    if spec.confidence.decision == "fitted":
+        # A caller that loaded the model itself (the Zeno experiment): the fit and the novelty index of the
+        # spec's cached model. A caller with another model folder passes ``policy`` and its planner's novelty.
+        from mmframework.confidence.novelty import stored_novelty_index
+        from mmframework.store import find_adapter
+
+        folder = find_adapter(spec)
+        if folder is not None and isinstance(options.planner, ModelPlanner) and options.planner.novelty is None:
+            options.planner.novelty = stored_novelty_index(folder, spec.vehicle.name)
+    elif spec.confidence.novelty_limit == "fitted":
+        # A planner given without its model folder or policy has no novelty index the stored limit belongs
+        # to (its similarity is unknown): the thesis's CS rule decides alone.
+        unlimited = spec.confidence.model_copy(update={"novelty_limit": None})
+        deciding = spec.model_copy(update={"confidence": unlimited})
+    return options.planner, policy_for(deciding, folder)

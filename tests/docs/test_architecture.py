@@ -27,7 +27,7 @@ LAYERS: list[set[str]] = [
     {"plugins"},
     {"prompts", "planner"},
     {"confidence", "store"},
-    {"bt", "dataset"},
+    {"bt", "dataset", "trained"},
     {"manager", "link", "training", "btcpp"},
     {"evaluation"},
     {"suggest", "docgen", "scaffold", "builtins", "testing", "web"},
