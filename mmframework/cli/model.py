@@ -226,37 +226,33 @@ def plan_command(
 ) -> None:
     """Plan one command with the trained model and say what the manager would decide (execute, clarify, skip)."""
     from mmframework.confidence.decision import decide
-    from mmframework.confidence.scorer import plan_command as make_plan
+    from mmframework.confidence.paraphrase import normalise_command
+    from mmframework.manager.planning import ModelPlanner, PlanRequest
     from mmframework.memory import MissionMemory
-    from mmframework.prompts import output_tags
+    from mmframework.trained import load_trained
 
     h = host()
     spec = _with_scheme(h.load_vehicle(vehicle), decision_scheme)
     # The memory file is read before the model loads: a bad file fails in a moment, not after seconds.
     mission = MissionMemory.load(spec, memory) if memory is not None else MissionMemory.defaults(spec)
-    trained = _load_offline(h, spec, adapter)
-    planner, policy, novelty = trained.model, trained.policy, trained.novelty
+    # The session's bundle and planner: the stored novelty index (no dataset is built to plan), the same
+    # prompt, decoding, scoring and decision as `mmf run` and `mmf serve`.
+    trained = load_trained(spec, h, adapter=adapter)
+    planner = ModelPlanner(spec, h, trained.model, seed=seed, novelty=trained.novelty)
+    policy = trained.policy
     started = time.perf_counter()
-    result = make_plan(spec, planner, mission, command, host=h, confidence=confidence, seed=seed)
-    similarity = novelty.similarity([result.command])[0]
+    planned = planner.plan(mission, PlanRequest(command), score=confidence)
     elapsed = time.perf_counter() - started
-    tags = [t for t in result.plan.split(", ") if t]
-    known = set(output_tags(spec, h))
-    c = result.confidence
     decision = decide(
-        tags,
-        [t for t in tags if t not in known],
-        policy,
-        oc=c.oc if c is not None else None,
-        src=c.src if c is not None else None,
-        similarity=similarity,
+        planned.tags, planned.unknown_tags, policy, oc=planned.oc, src=planned.src, similarity=planned.similarity
     )
+    similarity = planned.similarity or 0.0  # the bundle always has a novelty index
     if as_json:
         data: dict[str, Any] = {
             "vehicle": spec.vehicle.name,
-            "command": result.command,
-            "plan": result.plan,
-            "tags": tags,
+            "command": normalise_command(command),
+            "plan": planned.text,
+            "tags": list(planned.tags),
             "seconds": round(elapsed, 4),
             "similarity": similarity,
             "decision": decision.action,
@@ -266,37 +262,30 @@ def plan_command(
             "decision_scheme": decision.scheme,
         }
         if verbose:
-            data["prompt"] = result.prompt
-        if result.confidence is not None:
-            c = result.confidence
-            data |= {
-                "oc": c.oc,
-                "src": c.src,
-                "cs": c.cs,
-                "threshold": c.threshold,
-                "needs_clarification": c.needs_clarification,
-            }
+            data["prompt"] = planned.prompt
+        if planned.cs is not None:
+            data |= {"oc": planned.oc, "src": planned.src, "cs": planned.cs}
             if verbose:
-                data["confidence"] = c.as_dict()
+                data["confidence"] = planned.details
         echo(json.dumps(data, sort_keys=True))
         return
     if verbose:
-        echo(result.prompt)
+        echo(planned.prompt)
         echo("")
-    echo(f"plan: {result.plan}")
+    echo(f"plan: {planned.text}")
     why = f" ({decision.explain()})" if decision.reasons else ""
     echo(f"decision: {decision.action}{why}")
     echo(f"similarity to the training commands: {similarity:.3f}")
-    if result.confidence is not None:
-        c = result.confidence
+    if planned.cs is not None:
         echo(
-            f"OC {c.oc:.1f}  SRC {c.src:.1f}  CS {c.cs:.1f}  "
+            f"OC {planned.oc:.1f}  SRC {planned.src:.1f}  CS {planned.cs:.1f}  "
             f"({decision.scheme} score {decision.score or 0.0:.1f}, threshold {decision.threshold:g})"
         )
         if verbose:
-            for variant, plan in zip(c.oc_variants, c.oc_plans, strict=True):
+            d = planned.details
+            for variant, plan in zip(d["oc_variants"], d["oc_plans"], strict=True):
                 echo(f"  OC  {variant!r} -> {plan}")
-            for variant, answer in zip(c.src_variants, c.src_answers, strict=True):
+            for variant, answer in zip(d["src_variants"], d["src_answers"], strict=True):
                 echo(f"  SRC {variant!r} -> {answer}")
 
 

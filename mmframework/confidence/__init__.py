@@ -17,7 +17,6 @@ from mmframework.confidence.scorer import (
 )
 from mmframework.confidence.scores import (
     confidence_score,
-    needs_clarification,
     observed_consistency,
     parse_reflection,
     self_reflection_certainty,
@@ -32,7 +31,6 @@ __all__ = [
     "ScoredPlan",
     "confidence_score",
     "make_paraphraser",
-    "needs_clarification",
     "observed_consistency",
     "parse_reflection",
     "plan_command",

@@ -1,8 +1,8 @@
 """How well confidence scores predict a correct plan: AUROC, calibration error, threshold sweep.
 
 Pure numpy, no torch: the evaluation report and its tests use these directly. Scores are
-percentages (0-100); a plan is *accepted* when its score is at least the threshold, as in
-``scores.needs_clarification``.
+percentages (0-100); a plan is *accepted* when its score is at least the threshold, as
+``confidence.decision.decide`` accepts it.
 """
 
 from __future__ import annotations

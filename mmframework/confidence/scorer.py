@@ -19,7 +19,6 @@ from typing import TYPE_CHECKING, Any
 from mmframework.confidence.paraphrase import Paraphraser, make_paraphraser, normalise_command
 from mmframework.confidence.scores import (
     confidence_score,
-    needs_clarification,
     observed_consistency,
     parse_reflection,
     self_reflection_certainty,
@@ -46,8 +45,7 @@ class Confidence:
         src: Self-reflection Certainty, mean answer in percent.
         cs: Confidence score ``beta*oc + (1-beta)*src``.
         beta: Weight of OC in CS.
-        threshold: CS below this asks for clarification.
-        needs_clarification: ``cs < threshold``.
+        threshold: The spec's CS threshold (what the manager does is ``confidence.decision.decide``'s verdict).
         plan: The plan that was scored.
         oc_variants: Commands re-planned for OC.
         oc_plans: The plan of each OC variant.
@@ -62,7 +60,6 @@ class Confidence:
     cs: float
     beta: float
     threshold: float
-    needs_clarification: bool
     plan: str
     oc_variants: tuple[str, ...] = ()
     oc_plans: tuple[str, ...] = ()
@@ -227,7 +224,6 @@ def score_confidence_batch(
                 cs=cs,
                 beta=conf.beta,
                 threshold=conf.threshold,
-                needs_clarification=needs_clarification(cs, conf.threshold),
                 plan=request.plan,
                 oc_variants=tuple(ocv),
                 oc_plans=plans,

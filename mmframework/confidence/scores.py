@@ -82,16 +82,10 @@ def confidence_score(oc: float, src: float, beta: float) -> float:
     return beta * oc + (1.0 - beta) * src
 
 
-def needs_clarification(cs: float, threshold: float) -> bool:
-    """True when the confidence score is below the threshold (a score equal to it is accepted)."""
-    return cs < threshold
-
-
 __all__ = [
     "REFLECTION_VALUES",
     "UNPARSEABLE_CERTAINTY",
     "confidence_score",
-    "needs_clarification",
     "normalise_plan",
     "observed_consistency",
     "parse_reflection",

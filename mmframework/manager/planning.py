@@ -152,16 +152,19 @@ class ModelPlanner:
     def plan(self, memory: MissionMemory, request: PlanRequest, *, score: bool) -> PlanOutcome:
         import time
 
+        from mmframework.confidence.paraphrase import normalise_command
         from mmframework.confidence.scorer import ConfidenceRequest, plan_constraint, score_confidence_batch
 
         started = time.perf_counter()
-        prompt = self._prompt(memory, request, request.command)
+        # Whitespace collapsed at the model boundary: `mmf plan` and a session plan the same text.
+        command = normalise_command(request.command)
+        prompt = self._prompt(memory, request, command)
         constraint = plan_constraint(self.spec, self.host)
         text = self.model.generate([prompt], constraint=constraint, temperature=0.0)[0].strip()
         tags = split_plan(text)
         known = set(self.known_tags())
         unknown = tuple(t for t in tags if t not in known)
-        similarity = self.similarity(request.command)
+        similarity = self.similarity(command)
         if not score:
             return PlanOutcome(
                 prompt, text, tags, unknown, seconds=time.perf_counter() - started, similarity=similarity
@@ -177,7 +180,7 @@ class ModelPlanner:
         (conf,) = score_confidence_batch(
             self.spec,
             self.model,
-            [ConfidenceRequest(request.command, text, prompt_for)],
+            [ConfidenceRequest(command, text, prompt_for)],
             paraphraser=self.paraphraser,
             constraint=constraint,
             seed=self.seed,
@@ -194,6 +197,7 @@ class ModelPlanner:
             details={
                 "oc_variants": list(conf.oc_variants),
                 "oc_plans": list(conf.oc_plans),
+                "src_variants": list(conf.src_variants),
                 "src_answers": list(conf.src_answers),
             },
             similarity=similarity,

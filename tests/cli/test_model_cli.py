@@ -112,7 +112,8 @@ def test_plan_json_with_confidence(mmf, tmp_path: Path) -> None:  # type: ignore
     assert code == 0
     data = json.loads(out)
     assert data["plan"] == "pass through"
-    assert {"oc", "src", "cs", "needs_clarification", "threshold"} <= set(data)
+    assert {"oc", "src", "cs", "decision", "decision_score", "decision_threshold"} <= set(data)
+    assert "needs_clarification" not in data  # the decision is the only verdict
     assert 0 <= data["cs"] <= 100
 
 

@@ -37,7 +37,7 @@ def test_each_path_of_the_rule() -> None:
 
 
 def test_thesis_cs_equal_to_the_threshold_runs() -> None:
-    # CS = 0.8 * 50 + 0.2 * 50 = 50: equal to the threshold is accepted, as scores.needs_clarification says.
+    # CS = 0.8 * 50 + 0.2 * 50 = 50: equal to the threshold is accepted (thesis 4.4: CS below it asks).
     d = decide(["survey"], [], THESIS, oc=50, src=50)
     assert d.action == "execute" and d.score == pytest.approx(50.0)
     assert decide(["survey"], [], THESIS, oc=45, src=50).action == "clarify"

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import pytest
 
+from mmframework.confidence.decision import decide, thesis_policy
 from mmframework.confidence.paraphrase import LexicalParaphraser, ModelParaphraser
 from mmframework.confidence.scorer import ConfidenceRequest, plan_command, score_confidence, score_confidence_batch
 from mmframework.errors import MmfError
@@ -48,7 +49,8 @@ def test_exact_scores(toy_spec: VehicleSpec, host: PluginHost) -> None:
     assert conf.oc == pytest.approx(500 / 7)
     assert conf.src == pytest.approx(60.0)  # (1 + 1 + 0.5 + 0 + 0.5) / 5
     assert conf.cs == pytest.approx(0.8 * 500 / 7 + 0.2 * 60.0)
-    assert conf.needs_clarification is False
+    verdict = decide(("pass through",), (), thesis_policy(toy_spec), oc=conf.oc, src=conf.src)
+    assert verdict.action == "execute"  # CS 69 clears the toy spec's threshold
     assert conf.src_certainties == (1.0, 1.0, 0.5, 0.0, 0.5)
     assert conf.oc_plans[-2:] == ("surface", "catch ring")
 
@@ -65,7 +67,9 @@ def test_low_cs_asks_for_clarification(toy_spec: VehicleSpec, host: PluginHost) 
         paraphraser=FixedParaphraser(OC_VARIANTS, SRC_VARIANTS),
     )
     assert (conf.oc, conf.src, conf.cs) == (0.0, 0.0, 0.0)
-    assert conf.needs_clarification
+    verdict = decide(("pass through",), (), thesis_policy(toy_spec), oc=conf.oc, src=conf.src)
+    assert verdict.action == "clarify"
+    assert [r.code for r in verdict.reasons] == ["low_confidence"]
 
 
 def test_three_generate_calls_per_request(toy_spec: VehicleSpec, host: PluginHost) -> None:

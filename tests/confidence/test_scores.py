@@ -6,7 +6,6 @@ import pytest
 
 from mmframework.confidence.scores import (
     confidence_score,
-    needs_clarification,
     observed_consistency,
     parse_reflection,
     self_reflection_certainty,
@@ -60,8 +59,3 @@ def test_confidence_score_weights_oc_by_beta() -> None:
 def test_confidence_score_rejects_bad_beta() -> None:
     with pytest.raises(ValueError, match="beta must be in"):
         confidence_score(1.0, 1.0, 1.5)
-
-
-def test_threshold_accepts_equal_scores() -> None:
-    assert needs_clarification(49.9, 50.0)
-    assert not needs_clarification(50.0, 50.0)
