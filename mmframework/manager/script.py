@@ -48,8 +48,9 @@ class SessionScript(BaseModel):
 def load_script(path: Path) -> SessionScript:
     """Read a session script; problems are one-line errors naming file and line."""
     from mmframework.fileio import check_input
-    from mmframework.spec.loader import _clean_loc, read_yaml
+    from mmframework.spec.loader import clean_loc
     from mmframework.spec.positions import line_of
+    from mmframework.spec.yaml_read import read_yaml
 
     check_input(path, "session script")  # read_yaml would block on a FIFO and read /dev/zero forever
     data, lines = read_yaml(path)
@@ -57,7 +58,7 @@ def load_script(path: Path) -> SessionScript:
         return SessionScript.model_validate(data)
     except ValidationError as exc:
         error = exc.errors(include_url=False)[0]
-        loc = _clean_loc(error["loc"])
+        loc = clean_loc(error["loc"])
         raise SpecError(error["msg"], file=str(path), line=line_of(lines, loc), field=".".join(loc) or None) from None
 
 

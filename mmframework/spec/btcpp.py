@@ -356,7 +356,7 @@ def import_btcpp_trees(data: dict[str, Any], spec_path: Path, sources: SourceMap
     trees = data.get("behavior_trees")
     if not isinstance(trees, dict) or not any(_is_entry(v) for v in trees.values()):
         return data, []
-    from .loader import _location
+    from .yaml_read import location
 
     memory = data.get("memory")
     fields = {m.get("name") for m in memory if isinstance(m, dict)} if isinstance(memory, list) else set()
@@ -367,7 +367,7 @@ def import_btcpp_trees(data: dict[str, Any], spec_path: Path, sources: SourceMap
             continue
         path = _entry_file(str(name), entry, spec_path, sources)
         if path not in documents:
-            documents[path] = read_document(path, _location(path))
+            documents[path] = read_document(path, location(path))
         entries[str(name)] = (path, _entry_tree(str(name), entry, documents[path], sources))
     # A SubTree ID names the spec subtree imported from that tree of the same file, else the spec subtree itself.
     imported_as = {(path, ident): name for name, (path, ident) in entries.items()}

@@ -90,7 +90,7 @@ def merge_dataset_files(
         SpecError: a file outside the spec's folder and package, unreadable, not a mapping, or giving a
             name or a scalar twice; the message names the file and line.
     """
-    from .loader import _location, read_yaml
+    from .yaml_read import location, read_yaml
 
     sources = SourceMap(where, lines)
     names = dataset_file_names(data, where, lines)
@@ -114,7 +114,7 @@ def merge_dataset_files(
         except SpecError as exc:
             line = line_of(lines, tuple(field.split(".")))
             raise SpecError(exc.reason, file=where, line=line, field=field, hint=exc.hint) from None
-        file_where = _location(path)
+        file_where = location(path)
         content, file_lines = read_yaml(path)
         if content is None:
             continue  # an empty data file adds nothing

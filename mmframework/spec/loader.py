@@ -7,7 +7,6 @@ import threading
 from pathlib import Path
 from typing import Any
 
-import yaml
 from pydantic import ValidationError
 
 from mmframework.errors import SpecError
@@ -15,52 +14,10 @@ from mmframework.errors import SpecError
 from .btcpp import import_btcpp_trees
 from .data_files import SourceMap, merge_dataset_files
 from .models import VehicleSpec
-from .positions import node_lines
-from .yaml_guard import check_node_graph, read_spec_text
+from .yaml_read import location, read_yaml
 
 
-def _location(path: Path) -> str:
-    try:
-        return str(path.resolve().relative_to(Path.cwd()))
-    except (ValueError, OSError, RuntimeError):  # outside the cwd, or a symlink loop
-        return str(path)
-
-
-# The C loader when PyYAML has libyaml; both are the safe loader (no python/ tags).
-_SafeLoader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
-
-
-def read_yaml(path: Path) -> tuple[Any, dict[tuple[str, ...], int]]:
-    """Parse a YAML file with ``safe_load`` and return its data and the line of every node path."""
-    where = _location(path)
-    text = read_spec_text(path, where)
-    try:
-        # One parse: compose the node tree (for line numbers), check it, then construct plain data from it.
-        loader = _SafeLoader(text)
-        try:
-            node = loader.get_single_node()
-            check_node_graph(node, where)
-            data = loader.construct_document(node) if node is not None else None
-        finally:
-            loader.dispose()
-        lines = node_lines(node)
-    except yaml.MarkedYAMLError as exc:
-        mark = exc.problem_mark or exc.context_mark
-        line = mark.line + 1 if mark is not None else None
-        problem = exc.problem or exc.context or "invalid YAML"
-        hint = None
-        if "python/" in str(exc):
-            problem = "tag refused: only plain YAML is accepted"
-            hint = "remove the !!python tag; specs are loaded with yaml.safe_load"
-        raise SpecError(f"YAML syntax error: {problem}", file=where, line=line, hint=hint) from None
-    except yaml.YAMLError as exc:
-        raise SpecError(f"YAML error: {exc}", file=where) from None
-    except RecursionError:
-        raise SpecError("YAML nested too deeply", file=where) from None
-    return data, lines
-
-
-def _clean_loc(raw: tuple[Any, ...]) -> tuple[str, ...]:
+def clean_loc(raw: tuple[Any, ...]) -> tuple[str, ...]:
     """Drop the union tags pydantic inserts after every behavior-tree node position."""
     loc = [str(p) for p in raw]
     out: list[str] = []
@@ -95,7 +52,7 @@ _NODE_TAGS = _node_tags()
 
 def _first_error(exc: ValidationError) -> tuple[tuple[str, ...], str, str | None]:
     error = exc.errors(include_url=False)[0]
-    loc = _clean_loc(error["loc"])
+    loc = clean_loc(error["loc"])
     kind = error["type"]
     msg = error["msg"]
     hint = None
@@ -153,7 +110,7 @@ def read_sources(path: Path) -> SourceMap:
 
     A spec that does not read gives an empty map: this is only called while reporting another error.
     """
-    where = _location(path)
+    where = location(path)
     try:
         data, lines = read_yaml(path)
         if not isinstance(data, dict):
@@ -175,7 +132,7 @@ def one_file_data(path: Path) -> dict[str, Any]:
     Raises:
         SpecError: the spec or a data file does not read, or the spec is not a mapping.
     """
-    where = _location(path)
+    where = location(path)
     data, lines = read_yaml(path)
     if not isinstance(data, dict):
         raise SpecError("top level must be a mapping", file=where, line=1)
@@ -185,7 +142,7 @@ def one_file_data(path: Path) -> dict[str, Any]:
 
 
 def _load_spec(path: Path) -> tuple[VehicleSpec, list[Path]]:
-    where = _location(path)
+    where = location(path)
     data, lines = read_yaml(path)
     if data is None:
         raise SpecError("empty spec file", file=where, hint="start from `mmf new-vehicle NAME`")

@@ -21,7 +21,8 @@ ARCHITECTURE_MD = ROOT / "docs" / "architecture.md"
 
 # The layers of docs/architecture.md ("Dependency direction"), lowest first.
 LAYERS: list[set[str]] = [
-    {"errors", "resources", "fileio", "manager_events", "hookspecs", "__init__", "world"},
+    {"errors"},
+    {"resources", "fileio", "manager_events", "hookspecs", "__init__", "world"},
     {"templating", "spec", "logs", "scene"},
     {"memory"},
     {"plugins"},
@@ -39,7 +40,6 @@ EXCEPTIONS = {
     ("spec", "memory"): "spec checks memory templates at load time, lazily",
     ("spec", "prompts"): "spec renders prompt-template overrides once at load time, lazily",
     ("spec", "templating"): "spec compiles the constraints and correction texts at load time, lazily",
-    ("fileio", "errors"): "fileio's input, output and lock checks raise MmfError (both in layer 0)",
 }
 PLUGINS = ("rami_poc", "zeno_ros", "hull_inspector")
 # The two pipelines of docs/architecture.md ("One core, two pipelines"): neither imports the other, even for
