@@ -5,7 +5,8 @@ from __future__ import annotations
 
 import sys
 
-# typer vendors its own click: catch typer's Abort/Exit and its ClickException, not the click package's.
+# typer vendors its own click (from 0.26.0, the floor in pyproject.toml): catch typer's Abort/Exit and its
+# ClickException, not the click package's. typer exports no ClickException of its own.
 from typer import Abort, Exit
 from typer._click import ClickException
 
@@ -19,7 +20,9 @@ from . import (  # noqa: F401
     live,
     logs,
     model,
+    plan,
     runtime,
+    send,
     serve,
     suggest,
     tree,

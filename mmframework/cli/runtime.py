@@ -61,6 +61,6 @@ def run_command(
     finally:
         session.close()
     if plot is not None:
-        from .logs import plot_world
+        from .send import plot_world
 
         plot_world(h, session.manager.spec, session.manager.executor.world, plot)
