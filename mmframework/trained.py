@@ -22,6 +22,10 @@ if TYPE_CHECKING:
     from mmframework.spec.models import VehicleSpec
 
 
+NoveltyLoader = Callable[[Path], "NoveltyIndex"]
+"""Finds the novelty index of a model folder (default: the stored one; offline commands may rebuild it)."""
+
+
 @dataclass(frozen=True)
 class TrainedModel:
     """A loaded model and what its folder holds beside it.
@@ -30,13 +34,22 @@ class TrainedModel:
         spec: the spec the model is used with (its ``confidence.decision`` picks the policy).
         folder: the model folder in the store (or the one ``--adapter`` named).
         model: the loaded planner model.
-        novelty: the similarity index of its training commands.
+        find_novelty: finds the similarity index of its training commands (``novelty``).
     """
 
     spec: VehicleSpec
     folder: Path
     model: PlannerModel
-    novelty: NoveltyIndex = field(repr=False)
+    find_novelty: NoveltyLoader = field(repr=False)
+
+    @cached_property
+    def novelty(self) -> NoveltyIndex:
+        """The similarity index of its training commands, found when first asked for.
+
+        Lazy so that an offline command which does not need it (``mmf evaluate --no-confidence`` without a
+        novelty limit) does not rebuild it; ``load_trained``'s default finds the stored index at once.
+        """
+        return self.find_novelty(self.folder)
 
     @cached_property
     def policy(self) -> DecisionPolicy:
@@ -52,10 +65,6 @@ class TrainedModel:
         return policy_for(self.spec, self.folder)
 
 
-NoveltyLoader = Callable[[Path], "NoveltyIndex"]
-"""Finds the novelty index of a model folder (default: the stored one; offline commands may rebuild it)."""
-
-
 def load_trained(
     spec: VehicleSpec,
     host: PluginHost,
@@ -69,8 +78,8 @@ def load_trained(
         spec: the vehicle spec.
         host: the plugin host (model backends).
         adapter: a model folder instead of the store's newest model of this spec.
-        novelty: how the folder's novelty index is found; default the stored index, which is an error to lack
-            (the online side never builds a dataset).
+        novelty: how the folder's novelty index is found, when first asked for; default the stored index, found
+            at once, which is an error to lack (the online side never builds a dataset).
 
     Raises:
         MmfError: no trained model (``mmf train`` first), or its folder has no novelty index.
@@ -82,5 +91,8 @@ def load_trained(
     folder = adapter or find_adapter(spec)
     if folder is None:  # load_planner found a folder, or raised; only a cache emptied in between gets here
         raise MmfError(f"no trained model for {spec.vehicle.name!r}: run `mmf train {spec.vehicle.name}`")
-    index = novelty(folder) if novelty is not None else stored_novelty_index(folder, spec.vehicle.name)
-    return TrainedModel(spec, folder, model, index)
+    if novelty is not None:
+        return TrainedModel(spec, folder, model, novelty)
+    # The online side finds its stored index now: a folder without one fails at start, not at the first command.
+    index = stored_novelty_index(folder, spec.vehicle.name)
+    return TrainedModel(spec, folder, model, lambda _folder: index)

@@ -2,8 +2,10 @@
 # A real RViz showing the Zeno vehicle side's markers, captured to a PNG (docs/ros.md, RViz; docs/rviz.png).
 # Starts, on a free loopback port and a virtual display, roscore, `mmf vehicle zeno_ros --ros`, a few missions
 # with `mmf send zeno_ros --ros`, then `rviz -d tools/zeno.rviz`; captures the screen and stops what it started.
+# The Displays panel (Global Status expanded) is also cut out to OUT-status.png, and the script fails when any
+# status in it is a warning or an error (tools/rviz_status.py).
 # Needs `make setup-ros` and, as root: apt-get install rviz xvfb imagemagick.
-#     bash tools/rviz-snapshot.sh [OUT.png]
+#     bash tools/rviz-snapshot.sh [OUT.png]       (RVIZ_CONFIG=FILE.rviz: another view)
 set -euo pipefail
 OUT=$(realpath -m "${1:-$(dirname "$0")/../docs/rviz.png}")  # before the cd: a relative OUT is the caller's
 cd "$(dirname "$0")/.."
@@ -36,8 +38,21 @@ grep -q "memory completed_missions: .*NE quadrant survey" "$WORK/send.log" \
 start xvfb.log bash -c "exec Xvfb -displayfd 3 -screen 0 1280x800x24 3>'$WORK/display'"
 wait_for display "[0-9]"
 export DISPLAY=":$(head -1 "$WORK/display")"
-start rviz.log env LIBGL_ALWAYS_SOFTWARE=1 rviz -d tools/zeno.rviz
+start rviz.log env LIBGL_ALWAYS_SOFTWARE=1 rviz -d "${RVIZ_CONFIG:-tools/zeno.rviz}"
 wait_for rviz.log "OpenGl version"
-sleep 10  # the latched markers arrive, and RViz draws a few frames
-import -display "$DISPLAY" -window root "$OUT"
-echo "wrote $OUT (logs in $WORK)"
+STATUS="${OUT%.png}-status.png"
+capture() { import -display "$DISPLAY" -window root "$OUT"
+            # The Displays panel of a 1280x800 RViz 1.14 window: below the tool bar, left of the view's splitter.
+            convert "$OUT" -crop 342x260+0+63 +repage "$STATUS"; }
+# RViz paints its window a while after it starts (longer on a loaded machine): capture until the panel is there,
+# then again once the latched markers and the transforms have had time to arrive.
+for try in $(seq 90); do
+    capture
+    .venv/bin/python tools/rviz_status.py --drawn "$STATUS" >/dev/null && break
+    [ "$try" = 90 ] && { echo "rviz-snapshot: RViz never drew its window (see $WORK/rviz.log)" >&2; exit 1; }
+    sleep 2
+done
+sleep 10
+capture
+echo "wrote $OUT and $STATUS (logs in $WORK)"
+.venv/bin/python tools/rviz_status.py "$STATUS"

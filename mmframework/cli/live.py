@@ -15,10 +15,13 @@ from .app import app, echo, host
 if TYPE_CHECKING:
     from mmframework.bt.executor import TaskResult
     from mmframework.link.executor import LinkExecutor
+    from mmframework.link.ros1.watch import VehicleWatch
     from mmframework.link.spec import LinkSpec
+    from mmframework.manager.manager import MissionManager
     from mmframework.manager.mission_loop import SendTranscript
     from mmframework.plugins import PluginHost
     from mmframework.spec.models import VehicleSpec
+    from mmframework.web.live import LiveFeed
 
 
 def load_vehicle_link(h: PluginHost, vehicle: str, link: Path | None) -> tuple[VehicleSpec, LinkSpec]:
@@ -30,13 +33,28 @@ def load_vehicle_link(h: PluginHost, vehicle: str, link: Path | None) -> tuple[V
 
 
 def open_link_executor(h: PluginHost, vehicle: str, link: Path | None) -> LinkExecutor:
-    """A ``LinkExecutor`` over an opened ROS 1 link to the live vehicle (``ROS_MASTER_URI``)."""
+    """A ``LinkExecutor`` over an opened ROS 1 link to the live vehicle (``ROS_MASTER_URI``).
+
+    The link file's transport picks the link: topics (``ros1``) or an actionlib server (``ros1_action``). What
+    opening did (a dead manager's node cleaned up) is printed to stderr as ``note:`` lines.
+    """
     from mmframework.link.executor import LinkExecutor
-    from mmframework.link.ros1.manager_link import Ros1MissionLink
+    from mmframework.link.protocol import MissionLink
+    from mmframework.link.spec import TopicLinkFile
 
     spec, link_spec = load_vehicle_link(h, vehicle, link)
-    ros_link = Ros1MissionLink(link_spec)
+    ros_link: MissionLink
+    if isinstance(link_spec.file, TopicLinkFile):
+        from mmframework.link.ros1.manager_link import Ros1MissionLink
+
+        ros_link = Ros1MissionLink(link_spec)
+    else:
+        from mmframework.link.ros1.action_link import Ros1ActionLink
+
+        ros_link = Ros1ActionLink(link_spec)
     ros_link.open()
+    for note in ros_link.notes():
+        typer.echo(f"note: {note}", err=True)
     return LinkExecutor(spec, link_spec, ros_link)
 
 
@@ -78,7 +96,7 @@ def vehicle_command(
     run_spec = spec.model_copy(update={"operations": effective_operations(h, spec)})
     executor = Executor(run_spec, h, world=world, memory=MissionMemory(run_spec))
     server = VehicleServer(link_spec, world, executor, speed=speed, node_name=f"{spec.vehicle.name}_vehicle")
-    topic = link_spec.file.start.topic
+    topic = server.file.start.topic
     server.serve(
         ready=lambda: echo(
             f"vehicle {spec.vehicle.name} serving on {uri}: missions on {topic}",
@@ -88,8 +106,11 @@ def vehicle_command(
 
 def send_over_link(
     h: PluginHost, vehicle: str, tags: list[str], *, link: Path | None, keep_going: bool
-) -> list[TaskResult]:
-    """`mmf send --ros`: each tag as a start message to the live vehicle, its events printed as they ended."""
+) -> tuple[list[TaskResult], int]:
+    """`mmf send --ros`: each tag as a start message to the live vehicle, its events printed as they ended.
+
+    Returns the results of the missions that ran and the length of the queue the tags expanded to.
+    """
     from mmframework.manager.mission_loop import MissionRuntime, memory_lines
 
     executor = open_link_executor(h, vehicle, link)
@@ -104,7 +125,7 @@ def send_over_link(
         executor.link.close()
     for line in memory_lines(runtime.memory):
         echo(line)
-    return results
+    return results, len(queue)
 
 
 def _link_transcript(executor: LinkExecutor) -> SendTranscript:
@@ -134,3 +155,29 @@ def _link_transcript(executor: LinkExecutor) -> SendTranscript:
             self.say(f"  -> {result.status}{latency}{reason}")
 
     return LinkTranscript(echo)
+
+
+def open_live_feed(manager: MissionManager, executor: LinkExecutor) -> tuple[LiveFeed, VehicleWatch]:
+    """`mmf serve --ros`: the console's live feed, filled by a watch on the link's node (closed by the caller).
+
+    The map comes from what the vehicle side publishes (odometry, mission objects, markers); silence on the
+    heartbeat topic for the link's ``timeouts.link_lost_s`` is the manager's ``link_lost`` event.
+    """
+    import time
+
+    from mmframework.link.ros1.env import master_uri
+    from mmframework.link.ros1.watch import VehicleWatch
+    from mmframework.web.live import LinkLiveness, LiveFeed, LiveScene
+
+    spec = executor.link_spec.file
+    name = manager.spec.vehicle.name
+    if spec.heartbeat is None:
+        raise MmfError(
+            f"{executor.link_spec.path}: heartbeat: mmf serve --ros draws the vehicle and watches the link from its "
+            "heartbeat topic; add a heartbeat section (docs/ros.md), or use mmf run --ros"
+        )
+    liveness = LinkLiveness(spec.heartbeat.topic, spec.timeouts.link_lost_s, manager.emit, time.monotonic())
+    feed = LiveFeed(LiveScene(f"{name} live at {master_uri()}", name), liveness)
+    watch = VehicleWatch(executor.link_spec, feed)
+    watch.open()
+    return feed, watch

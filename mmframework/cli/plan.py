@@ -30,8 +30,10 @@ def plan_command(
     from mmframework.confidence.paraphrase import normalise_command
     from mmframework.manager.planning import ModelPlanner, PlanRequest
     from mmframework.memory import MissionMemory
+    from mmframework.text import check_text
     from mmframework.trained import load_trained
 
+    command = check_text(command, "command")  # checked where it enters: before the spec, the memory, the model
     h = host()
     spec = with_scheme(h.load_vehicle(vehicle), decision_scheme)
     # The memory file is read before the model loads: a bad file fails in a moment, not after seconds.

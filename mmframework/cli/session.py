@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import json
 from dataclasses import dataclass
 from pathlib import Path
@@ -13,10 +14,13 @@ from mmframework.errors import MmfError
 
 if TYPE_CHECKING:
     from mmframework.link.executor import LinkExecutor
+    from mmframework.link.ros1.watch import VehicleWatch
     from mmframework.manager.manager import MissionManager
+    from mmframework.manager.planning import Planner
     from mmframework.manager.script import SessionReport, SessionScript
     from mmframework.manager.session import SessionPaths
     from mmframework.plugins import PluginHost
+    from mmframework.web.live import LiveFeed
 
 # The options both commands take, declared once.
 SessionDirOption = Annotated[
@@ -62,12 +66,17 @@ class SessionRequest:
 
 @dataclass
 class CliSession:
-    """An open session: its manager, the script to play (if any), its files and the live link (with ``--ros``)."""
+    """An open session: its manager, the script to play (if any), its files and the live link (with ``--ros``).
+
+    `mmf serve --ros` adds the console's live feed and the watch that fills it (``open_live_feed``).
+    """
 
     manager: MissionManager
     script: SessionScript | None
     paths: SessionPaths
     runner: LinkExecutor | None = None
+    feed: LiveFeed | None = None
+    watch: VehicleWatch | None = None
 
     def play_script(self, report: Path | None = None) -> SessionReport | None:
         """Play the script (a resumed queue first, with the script's operator), print it and write its report."""
@@ -83,13 +92,28 @@ class CliSession:
         write_text_atomic(report or self.paths.report, json.dumps(result.to_dict(), indent=2, sort_keys=True) + "\n")
         return result
 
+    def open_live_feed(self) -> LiveFeed | None:
+        """With ``--ros``: the console's live feed, filled by a watch on the link's node; None in-process."""
+        if self.runner is None:
+            return None
+        from .live import open_live_feed
+
+        self.feed, self.watch = open_live_feed(self.manager, self.runner)
+        return self.feed
+
     def close(self) -> None:
-        """Close the manager (its log, its lock), then the link."""
-        try:
-            self.manager.close()
-        finally:
+        """Close the live feed, its watch, the manager (its log, its lock), then the link, in that order.
+
+        The feed goes first: a link event after ``manager.close`` would write to a closed session log.
+        """
+        with contextlib.ExitStack() as stack:  # callbacks run last-in first-out, each even if one raised
             if self.runner is not None:
-                self.runner.link.close()
+                stack.callback(self.runner.link.close)
+            stack.callback(self.manager.close)
+            if self.watch is not None:
+                stack.callback(self.watch.close)
+            if self.feed is not None:
+                stack.callback(self.feed.close)
 
 
 def default_session_dir(vehicle: str) -> Path:
@@ -97,10 +121,15 @@ def default_session_dir(vehicle: str) -> Path:
     return Path("sessions") / (Path(vehicle).stem if vehicle.endswith(".yaml") else vehicle)
 
 
-def open_session(h: PluginHost, request: SessionRequest) -> CliSession:
+def open_session(h: PluginHost, request: SessionRequest, *, planner: Planner | None = None) -> CliSession:
     """Check the inputs, open the link (``--ros``) and the manager: the one assembly of `mmf run` and `mmf serve`.
 
     Inputs are checked before the model loads and the session starts, so a bad file fails in a moment.
+
+    Args:
+        h: the plugin host.
+        request: what the command line asked for.
+        planner: default the vehicle's trained planner (tests and benchmarks plan on a rule model).
     """
     from mmframework.fileio import check_input
     from mmframework.manager.script import load_script
@@ -111,10 +140,13 @@ def open_session(h: PluginHost, request: SessionRequest) -> CliSession:
     scenario = request.scenario
     if scenario is not None:
         check_input(scenario, "scenario file")
-    loaded = load_script(request.script) if request.script is not None else None
-    if loaded is not None and request.script is not None and scenario is None and loaded.scenario is not None:
-        scenario = request.script.parent / loaded.scenario
-        check_input(scenario, "scenario file (named by the script)")
+    loaded = None
+    if request.script is not None:
+        loaded = load_script(request.script, vehicle=h.load_vehicle(request.vehicle).vehicle.name)
+        # With --ros the world is the vehicle side's: the script's scenario is not this process's to load.
+        if scenario is None and loaded.scenario is not None and not request.ros:
+            scenario = request.script.parent / loaded.scenario
+            check_input(scenario, "scenario file (named by the script)")
     folder = request.session_dir or default_session_dir(request.vehicle)
     runner = None
     if request.ros:
@@ -133,6 +165,7 @@ def open_session(h: PluginHost, request: SessionRequest) -> CliSession:
             realtime=request.realtime,
             decision_scheme="fitted" if request.decision == "fitted" else "thesis" if request.decision else None,
             runner=runner,
+            planner=planner,
         )
     except BaseException:
         if runner is not None:

@@ -10,6 +10,7 @@ re-plans automatically with the failure context. Every step goes to the session 
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import threading
 from collections import deque
@@ -19,8 +20,8 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from mmframework.confidence.decision import Decision, DecisionPolicy, decide, thesis_policy
-from mmframework.errors import MmfError
-from mmframework.manager_events import ManagerEvent
+from mmframework.errors import MmfError, shorten
+from mmframework.manager_events import EventKind, ManagerEvent
 from mmframework.prompts.inputs import Clarification, FailureContext, RepeatAnswer
 from mmframework.world import Snapshots, snapshot
 
@@ -47,7 +48,8 @@ class CommandOutcome:
     Attributes:
         command: the command as typed.
         status: ``done`` (every task succeeded or was skipped), ``failed`` (a task failed after the allowed
-            re-plans), ``stopped``, ``rephrase`` (dialogue rounds used up) or ``skipped`` (plan was ``skip``).
+            re-plans), ``stopped``, ``rephrase`` (dialogue rounds used up), ``skipped`` (plan was ``skip``) or
+            ``unknown`` (a task may still run on the vehicle and the operator chose not to re-plan).
         plan: the accepted plan (tags), empty when none was accepted.
         confidence: CS of the accepted plan, in percent.
         clarifications: dialogue rounds asked.
@@ -135,6 +137,8 @@ class MissionManager:
         self.completed: list[str] = []
         self.pending: deque[PendingTask] = deque()
         self._stop = threading.Event()
+        # One event at a time: the session log's lines and the observers' order stay whole.
+        self._emitting = threading.RLock()
         self.stop_after_ticks: int | None = None
         # Run by close() after the log: open_manager releases the session's lock file here.
         self.on_close: list[Callable[[], None]] = []
@@ -143,15 +147,16 @@ class MissionManager:
 
     # ------------------------------------------------------------------ events and state
 
-    def emit(self, event_kind: str, /, **data: Any) -> None:
-        """Record one manager step."""
-        event = ManagerEvent(event_kind, data)
-        if self.log is not None:
-            self.log.write(event)
-        if self.host is not None:
-            self.host.observe_manager_event(event)
-        if self.on_event is not None:
-            self.on_event(event)
+    def emit(self, event_kind: EventKind, /, **data: Any) -> None:
+        """Record one manager step; safe from another thread (a live link's watch reports a lost link)."""
+        with self._emitting:
+            event = ManagerEvent(event_kind, data)
+            if self.log is not None:
+                self.log.write(event)
+            if self.host is not None:
+                self.host.observe_manager_event(event)
+            if self.on_event is not None:
+                self.on_event(event)
 
     def save_state(self) -> None:
         """Persist memory, completed tasks and the queue (atomic)."""
@@ -192,6 +197,42 @@ class MissionManager:
     def request_stop(self) -> None:
         """Interrupt the running subtree at its next tick and drop the queue."""
         self._stop.set()
+
+    def record_failure(self, command: str, exc: Exception) -> str:
+        """A command that ended in an error instead of an outcome: the session goes on after it.
+
+        What it still had queued is dropped (never run by the next command), the state is saved and the
+        error goes to the session log and the observers as an ``error`` event, with the traceback when the
+        failure is not an ``MmfError`` (a bug, in the framework or a plugin). Front ends call it and go on.
+
+        Returns:
+            The one line to show the operator.
+        """
+        import traceback
+
+        if isinstance(exc, MmfError):
+            text = shorten(str(exc), 1000)
+            data: dict[str, Any] = {"command": command, "text": text}
+        else:
+            words = shorten(" ".join(str(exc).split()) or "no message")
+            text = f"{type(exc).__name__}: {words} (an unexpected failure; its traceback is in the session log)"
+            data = {"command": command, "text": text, "traceback": "".join(traceback.format_exception(exc))}
+        self.pending.clear()
+        # A disk or an observer that fails again must not hide the first failure, which the caller shows: each
+        # recipient of the error gets it, in emit's order, whatever the one before it did.
+        with contextlib.suppress(Exception):
+            self.save_state()
+        event = ManagerEvent("error", data)
+        recipients = [
+            self.log.write if self.log is not None else None,
+            self.host.observe_manager_event if self.host is not None else None,
+            self.on_event,
+        ]
+        for deliver in recipients:
+            if deliver is not None:
+                with contextlib.suppress(Exception):
+                    deliver(event)
+        return text
 
     # ------------------------------------------------------------------ the loop
 
@@ -263,6 +304,10 @@ class MissionManager:
                 continue
             if result.status == "ABORTED":
                 return "stopped"
+            if result.status == "UNKNOWN" and not self._replan_unknown(task, result):
+                self.pending.clear()
+                self.save_state()
+                return "unknown"
             if outcome.replans >= self.spec.manager.max_replans:
                 self.pending.clear()
                 self.save_state()
@@ -273,6 +318,19 @@ class MissionManager:
         return "done"
 
     # ------------------------------------------------------------------ steps
+
+    def _replan_unknown(self, task: PendingTask, result: TaskResult) -> bool:
+        """Ask before re-planning a task that may still run on the vehicle: a re-plan could run two missions."""
+        question = Question(
+            "unknown_outcome",
+            f"'{task.tag}' may still run on the vehicle ({result.reason}). Re-plan anyway? "
+            "(yes re-plans as after a failure; anything else drops the queue)",
+            (task.tag,),
+        )
+        answer = self.operator.answer(question)
+        replan = is_affirmative(answer)
+        self.emit("unknown_outcome", question=question.text, answer=answer, tag=task.tag, replan=replan)
+        return replan
 
     def _plan(self, request: PlanRequest, outcome: CommandOutcome) -> PlanOutcome:
         planned = self.planner.plan(self.memory, request, score=self.score)

@@ -9,15 +9,20 @@ chat does on stdin.
 from __future__ import annotations
 
 import contextlib
+import logging
 import queue
 import threading
 import time
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
+from functools import partial
 from typing import TYPE_CHECKING, Any
 
-from mmframework.errors import MmfError
+from mmframework.errors import MmfError, quote
+from mmframework.manager.event_words import event_words, plain
 from mmframework.manager.manager import STOP_WORDS
 from mmframework.manager.operator import Question
+from mmframework.text import MAX_COMMAND, check_text
 
 from .hub import ConsoleHub
 
@@ -25,13 +30,18 @@ if TYPE_CHECKING:
     from mmframework.manager.manager import MissionManager
     from mmframework.manager_events import ManagerEvent
     from mmframework.plugins import PluginHost
+    from mmframework.scene import Scene
 
-MAX_TEXT = 500
-"""Longest command or answer, in characters."""
+    from .live import LiveFeed
+
+MAX_TEXT = MAX_COMMAND
+"""Longest command or answer, in characters (the limit of every surface)."""
 MAX_WAITING = 16
 """Commands that may wait while the manager is busy."""
 PROGRESS_PERIOD = 0.25
 """Seconds between live updates while a task runs."""
+
+_LOG = logging.getLogger("mmframework.web")
 
 # The buttons offered for each kind of question; any other kind (e.g. a confirmation) gets yes / no.
 CHOICES: dict[str, list[str]] = {
@@ -121,12 +131,16 @@ class ConsoleSession:
         manager: an open manager (``open_manager``); the session sets its operator and event callbacks.
         host: the plugin host, for the vehicle's scene.
         hub: where browsers get the session from; its history should hold the session log so far.
+        live: a live vehicle's feed (`mmf serve --ros`): its map replaces the plugin's scene of the world.
     """
 
-    def __init__(self, manager: MissionManager, host: PluginHost, hub: ConsoleHub) -> None:
+    def __init__(
+        self, manager: MissionManager, host: PluginHost, hub: ConsoleHub, live: LiveFeed | None = None
+    ) -> None:
         self.manager = manager
         self.host = host
         self.hub = hub
+        self.live = live
         self.closing = threading.Event()
         self.operator = WebOperator(hub, self.closing)
         self._commands: queue.Queue[str | None] = queue.Queue(maxsize=MAX_WAITING)
@@ -143,9 +157,11 @@ class ConsoleSession:
     # ------------------------------------------------------------------ browser side (any thread)
 
     def start(self) -> None:
-        """Publish the first state and start the manager thread."""
+        """Publish the first state and start the manager thread (and the live feed's)."""
         self._publish_state()
         self._thread.start()
+        if self.live is not None:
+            self.live.start(self.hub)
 
     def submit(self, text: object) -> None:
         """Queue an operator command; ``stop`` and ``abort`` also interrupt the running task at once."""
@@ -169,6 +185,8 @@ class ConsoleSession:
     def close(self, timeout: float = 5.0) -> None:
         """Stop the manager thread (the running task is interrupted) and wait for it."""
         self.closing.set()
+        if self.live is not None:
+            self.live.close()
         self.manager.request_stop()
         with contextlib.suppress(queue.Full):
             self._commands.put_nowait(None)
@@ -179,7 +197,7 @@ class ConsoleSession:
     def _run(self) -> None:
         try:
             if self.manager.pending:
-                self._serve(self.manager.run_pending)
+                self._serve("(resumed queue)", self.manager.run_pending)
             while not self.closing.is_set():
                 text = self._commands.get()
                 if text is None:
@@ -188,29 +206,38 @@ class ConsoleSession:
                     if self._waiting:
                         self._waiting.pop(0)
                 self.operator.stopping = None
-                self._serve(lambda t=text: self.manager.handle(t))
+                self._serve(text, partial(self._handle, text))
         except _Shutdown:
             return
 
-    def _serve(self, work: Any) -> None:
+    def _handle(self, command: str) -> str:
+        return self.manager.handle(command).status
+
+    def _serve(self, command: str, work: Callable[[], str]) -> None:
+        """Run one command on the manager thread; whatever it raises ends the command, never the thread."""
         self._busy = True
         try:
-            outcome = work()
-            status = outcome if isinstance(outcome, str) else outcome.status
+            status = work()
             self.hub.publish({"type": "outcome", "status": status})
         except _Shutdown:
             raise
-        except MmfError as exc:  # a task or plan error ends this command, not the console
-            self.hub.publish({"type": "error", "text": str(exc)})
+        except Exception as exc:  # noqa: BLE001 - a plan error, a task error or a bug: the console goes on
+            text = self.manager.record_failure(command, exc)  # the session log, with the traceback of a bug
+            if not isinstance(exc, MmfError):
+                _LOG.error("the manager failed on %s: %s", quote(command, 80), text)
+            self.hub.publish({"type": "error", "text": text})
         finally:
             self._busy = False
             self._progress = _Progress()
-            self._publish_state()
+            try:
+                self._publish_state()
+            except Exception as exc:  # noqa: BLE001 - e.g. a plugin's describe_scene failing: the state waits
+                _LOG.error("the console's state could not be published: %s: %s", type(exc).__name__, exc)
 
     def _on_event(self, event: ManagerEvent) -> None:
-        # The prompt stays in the session log: the page never shows it, and it is most of a plan event's size.
-        shown = {k: v for k, v in event.to_dict().items() if k != "prompt"}
-        self.hub.publish({"type": "event", "event": shown})
+        self.hub.publish({"type": "event", "event": shown_event(event.to_dict())})
+        if threading.current_thread() is not self._thread:
+            return  # a live link's watch: the manager's thread alone reads its queue and memory for the state
         if event.kind == "task_start":
             self._progress = _Progress(tag=str(event.data.get("tag")))
         self._publish_state()
@@ -237,12 +264,17 @@ class ConsoleSession:
     def snapshot(self) -> dict[str, Any]:
         """Memory, tasks and the map now (called on the manager's thread, or before it starts)."""
         manager = self.manager
-        scene = self.host.describe_scene(manager.spec, manager.executor.world)
+        if self.live is not None:
+            scene: Scene | None = self.live.scene()
+        else:
+            scene = self.host.describe_scene(manager.spec, manager.executor.world)
         with self._waiting_lock:
             waiting = list(self._waiting)
+        memory = manager.memory.as_dict()
         return {
             "vehicle": manager.spec.vehicle.name,
-            "memory": manager.memory.as_dict(),
+            "memory": memory,
+            "memory_words": {name: plain(value) for name, value in memory.items()},
             "completed": list(manager.completed),
             "pending": [p.tag for p in manager.pending],
             "running": self._progress.tag,
@@ -250,15 +282,24 @@ class ConsoleSession:
             "waiting": waiting,
             "threshold": manager.spec.confidence.threshold,
             "scene": scene.to_json_dict() if scene is not None else None,
+            "link": self.live.link_state() if self.live is not None else None,
         }
 
 
+LOG_ONLY = frozenset({"prompt", "traceback"})
+"""Event fields that stay in the session log: the page never shows a plan's prompt (most of its size) or a
+failure's traceback (for developers)."""
+
+
+def shown_event(event: Mapping[str, Any]) -> dict[str, Any]:
+    """An event as the page gets it: its fields without ``LOG_ONLY`` and its words (``event_words``)."""
+    shown = {k: v for k, v in event.items() if k not in LOG_ONLY}
+    shown["words"] = event_words(shown).as_dict()
+    return shown
+
+
 def _checked(raw: object, what: str, *, allow_empty: bool = False) -> str:
-    if not isinstance(raw, str):
-        raise ConsoleError(f"the {what} must be text")
-    text = raw.strip()
-    if len(text) > MAX_TEXT:
-        raise ConsoleError(f"the {what} is {len(text)} characters long; at most {MAX_TEXT} are allowed")
-    if not text and not allow_empty:
-        raise ConsoleError(f"the {what} is empty")
-    return text
+    """A browser's command or answer, checked where it enters (``mmframework.text``): valid Unicode, no control
+    character but tab and newline, at most ``MAX_TEXT`` characters."""
+    text = raw.strip() if isinstance(raw, str) else raw
+    return check_text(text, what, limit=MAX_TEXT, allow_empty=allow_empty, error=ConsoleError)

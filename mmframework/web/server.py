@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import ipaddress
 import socket
 import threading
 from collections.abc import Callable
@@ -11,7 +12,7 @@ from typing import TYPE_CHECKING
 from mmframework.errors import MmfError
 
 from .app import make_app, new_token
-from .console import ConsoleSession
+from .console import ConsoleSession, shown_event
 from .hub import ConsoleHub
 
 if TYPE_CHECKING:
@@ -20,9 +21,36 @@ if TYPE_CHECKING:
     from mmframework.manager.manager import MissionManager
     from mmframework.plugins import PluginHost
 
+    from .live import LiveFeed
+
 LOOPBACK = "127.0.0.1"
-WS_MAX_SIZE = 16 * 1024
-"""uvicorn closes a WebSocket whose message is larger (the app's own limit is lower)."""
+WS_MAX_SIZE = 1024 * 1024
+"""uvicorn closes a WebSocket whose message is larger, with code 1009; the app refuses a message over
+``app.MAX_MESSAGE`` with a reply, so anything a browser's field can hold gets an answer, not a closed socket."""
+
+
+def is_loopback(bind: str) -> bool:
+    """Whether ``bind`` (an address or a host name) reaches this machine only: 127.0.0.0/8, ::1, localhost."""
+    try:
+        return ipaddress.ip_address(bind.strip("[]")).is_loopback
+    except ValueError:
+        pass
+    try:
+        found = socket.getaddrinfo(bind, None, proto=socket.IPPROTO_TCP)
+    except (OSError, UnicodeError):
+        return False
+    return bool(found) and all(ipaddress.ip_address(str(info[4][0]).split("%")[0]).is_loopback for info in found)
+
+
+def check_port(port: int) -> int:
+    """``port`` when it is a TCP port (0 picks a free one).
+
+    Raises:
+        MmfError: outside 0 to 65535.
+    """
+    if not 0 <= port <= 65535:
+        raise MmfError(f"--port {port}: a TCP port is 0 to 65535 (0 picks a free one)")
+    return port
 
 
 @dataclass
@@ -71,6 +99,7 @@ def open_console(
     bind: str = LOOPBACK,
     port: int = 0,
     log: Callable[[str], None] | None = None,
+    live: LiveFeed | None = None,
 ) -> Console:
     """A console over ``manager``, bound to ``bind:port`` (0 picks a free port).
 
@@ -81,20 +110,28 @@ def open_console(
         bind: the address to listen on; loopback unless the operator asks for another.
         port: the TCP port; 0 for any free one.
         log: where uvicorn's access and error lines go; None keeps only warnings.
+        live: a live vehicle's feed (`mmf serve --ros`): its map replaces the plugin's scene, and it starts
+            and stops with the manager's thread.
     """
     import uvicorn
 
+    check_port(port)
+    if bind.startswith("[") and bind.endswith("]"):
+        bind = bind[1:-1]  # an IPv6 address as a URL writes it: [::1]
     try:
         sock = socket.socket(socket.AF_INET6 if ":" in bind else socket.AF_INET, socket.SOCK_STREAM)
         sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
         sock.bind((bind, port))
+        # Listening now, not when uvicorn starts: the URL is printed before, and a browser (or a test) that
+        # opens it at once waits in the backlog (uvicorn's size) instead of being refused.
+        sock.listen(2048)
     except OSError as exc:
         raise MmfError(f"cannot listen on {bind}:{port}: {exc.strerror or exc}") from None
     actual = sock.getsockname()[1]
     token = new_token()
-    # Plan events' prompts stay in the session log (see ConsoleSession._on_event).
-    hub = ConsoleHub([{k: v for k, v in event.items() if k != "prompt"} for event in history])
-    session = ConsoleSession(manager, host, hub)
+    # Plan events' prompts and failures' tracebacks stay in the session log (console.LOG_ONLY).
+    hub = ConsoleHub([shown_event(event) for event in history])
+    session = ConsoleSession(manager, host, hub, live)
     app = make_app(session, hub, token=token, port=actual)
     config = uvicorn.Config(
         app,

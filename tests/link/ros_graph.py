@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import os
 import shutil
 import signal
@@ -24,9 +25,11 @@ def ros_missing() -> str | None:
     if shutil.which("roscore") is None:
         return "roscore not installed (make setup-ros)"
     try:
+        import actionlib  # noqa: F401
+        import genmsg  # noqa: F401
         import rospy  # noqa: F401
     except ImportError as exc:
-        return f"rospy not importable ({exc}); make setup-ros"
+        return f"ROS 1 not importable ({exc}); make setup-ros"
     return None
 
 
@@ -47,12 +50,14 @@ def free_port() -> int:
 def stop_process(proc: subprocess.Popen[str], sig: int = signal.SIGINT, timeout: float = 10.0) -> None:
     """Stop ``proc`` and the children it started (its own process group, created at start)."""
     if proc.poll() is None:
-        os.killpg(proc.pid, sig)
+        with contextlib.suppress(ProcessLookupError):
+            os.killpg(proc.pid, sig)
         try:
             proc.wait(timeout)
         except subprocess.TimeoutExpired:
-            os.killpg(proc.pid, signal.SIGKILL)
-            proc.wait(timeout)
+            with contextlib.suppress(ProcessLookupError):
+                os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait(120)  # a loaded machine reaps slowly; SIGKILL cannot be ignored
 
 
 class RosGraph:
@@ -80,16 +85,23 @@ class RosGraph:
         self.started.append(proc)
         return proc
 
-    def start_master(self) -> None:
-        self.spawn(["roscore", "-p", str(self.port)], "roscore.log")
-        deadline = time.monotonic() + 30
-        while time.monotonic() < deadline:
-            try:
-                with xmlrpc.client.ServerProxy(self.env["ROS_MASTER_URI"]) as proxy:
-                    proxy.getPid("/probe")
-                return
-            except OSError:
-                time.sleep(0.2)
+    def start_master(self, attempts: int = 3) -> None:
+        """Start roscore and wait until the master answers.
+
+        On a loaded machine (training beside the tests) roscore's own launcher may give up on its master
+        after about 10 s ("could not contact master") and exit: it is started again, up to ``attempts`` times.
+        """
+        for _ in range(attempts):
+            core = self.spawn(["roscore", "-p", str(self.port)], "roscore.log")
+            deadline = time.monotonic() + 90
+            while time.monotonic() < deadline and core.poll() is None:
+                try:
+                    with xmlrpc.client.ServerProxy(self.env["ROS_MASTER_URI"]) as proxy:
+                        proxy.getPid("/probe")
+                    return
+                except OSError:
+                    time.sleep(0.2)
+            stop_process(core)
         pytest.fail(f"roscore did not start: {(self.home / 'roscore.log').read_text()}")
 
     def start_vehicle(self, *extra: str, name: str = "vehicle") -> subprocess.Popen[str]:
@@ -111,6 +123,13 @@ class RosGraph:
         return subprocess.run([*MMF, *args], env=self.env, capture_output=True, text=True, timeout=timeout)
 
     def stop_all(self) -> None:
+        """Stop every process started here, the master last; one that will not stop does not spare the rest."""
+        failed: list[str] = []
         for proc in reversed(self.started):
-            stop_process(proc)
+            try:
+                stop_process(proc)
+            except subprocess.TimeoutExpired as exc:
+                failed.append(str(exc))
         self.started.clear()
+        if failed:
+            raise AssertionError(f"processes that did not stop: {failed}")

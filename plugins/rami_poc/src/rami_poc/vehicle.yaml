@@ -166,11 +166,11 @@ dataset:
 # `benchmarks/build_dev_sets.py`: they choose models and thresholds; the test split judges them.
 data:
   dataset: [data/requests.yaml, data/plans.yaml, data/phrasings.yaml]
-  # Training phrasings of nine blind writers, one style each (data/phrasings/briefs/), filtered against every
+  # Training phrasings of eight blind writers, one style each (data/phrasings/briefs/), filtered against every
   # held-out command into data/phrasings.yaml by `benchmarks/build_phrasings.py`.
   phrasings:
     file: data/phrasings.yaml
-    sources: [data/phrasings/terse, data/phrasings/chatty, data/phrasings/indirect, data/phrasings/questions, data/phrasings/nonnative, data/phrasings/typos, data/phrasings/jargon, data/phrasings/polite, data/phrasings/formal]
+    sources: [data/phrasings/terse, data/phrasings/chatty, data/phrasings/indirect, data/phrasings/questions, data/phrasings/nonnative, data/phrasings/typos, data/phrasings/jargon, data/phrasings/polite]
   dev_sets:
     in_domain:
       file: data/dev/in_domain.jsonl
@@ -209,11 +209,11 @@ data:
 
 # The thesis's schedule (batch 8 x 2, warm-up 50, linear decay, patience 3, threshold 0.05) on the
 # embedded default: 5 cheap epochs train the decoder on cached encoder outputs, then 2 LoRA epochs
-# (docs/training.md). About 15 minutes on 2 cores.
+# (docs/training.md). About 8 minutes on 2 cores.
 model:
   training:
     epochs: 7
-    frozen_encoder_epochs: 4
+    frozen_encoder_epochs: 5
     group_by_length: true
   # RAMI's requests differ in meaning, which the pooled sentence embedding catches; the decoder reads
   # the command only through the summary and request slots (docs/training.md).
