@@ -45,6 +45,17 @@ class TerminalOperator:
         return "" if line is _EOF else str(line)
 
 
+def _one_line_at_a_time(write: Callable[[str], None]) -> Callable[[str], None]:
+    """``write`` under a lock: print writes a line and its newline apart, so two threads could join lines."""
+    lock = threading.Lock()
+
+    def locked(text: str) -> None:
+        with lock:
+            write(text)
+
+    return locked
+
+
 def describe(event: ManagerEvent) -> str | None:
     """The chat's lines for a manager event (``event_words``), or None for what the dialogue showed already."""
     if event.kind in CHAT_QUIET:
@@ -54,6 +65,7 @@ def describe(event: ManagerEvent) -> str | None:
 
 def run_chat(manager: MissionManager, stdin: TextIO = sys.stdin, write: Callable[[str], None] = print) -> None:
     """Run the interactive chat until /quit or end of input."""
+    write = _one_line_at_a_time(write)  # the reader thread's errors and the manager's lines share the terminal
     lines: queue.Queue[object] = queue.Queue()
     manager.operator = TerminalOperator(lines, write)
 
