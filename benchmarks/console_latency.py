@@ -220,6 +220,7 @@ class RosGraph:
 def measure_live(browser: Any, loads: int, missions: int, speed: float, folder: Path) -> dict[str, Any]:
     """The console over the live link: loads, event and odometry latencies, and a killed vehicle side."""
     from mmframework.cli.serve import served_console
+    from mmframework.cli.session import SessionRequest
     from mmframework.link.spec import link_path_for, load_link
 
     graph = RosGraph(folder / "ros", speed)
@@ -228,9 +229,8 @@ def measure_live(browser: Any, loads: int, missions: int, speed: float, folder: 
     host = make_host()
     declared = load_link(link_path_for(host.spec_path("zeno_ros"))).file.timeouts.link_lost_s
     try:
-        with served_console(
-            host, "zeno_ros", session_dir=folder / "live", ros=True, planner=zeno_planner(host)
-        ) as console:
+        request = SessionRequest("zeno_ros", session_dir=folder / "live", ros=True)
+        with served_console(host, request, planner=zeno_planner(host)) as console:
             console.start_in_thread()
             console.session.manager.operator = AlwaysYes()
             page = browser.new_page(viewport={"width": 1400, "height": 900})

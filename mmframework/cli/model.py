@@ -1,13 +1,11 @@
-"""Commands about the planner model: train, plan, evaluate.
+"""Commands about the planner model: train, evaluate, calibrate (`mmf plan` is in plan.py).
 
 Heavy imports (torch through the backends, matplotlib) happen inside the command functions.
 """
 
 from __future__ import annotations
 
-import json
 import sys
-import time
 from collections.abc import Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated, Any
@@ -22,6 +20,9 @@ from .progress import StageProgress, TrainingProgress, duration
 
 if TYPE_CHECKING:
     from mmframework.planner.backend import EpochMetrics
+    from mmframework.plugins import PluginHost
+    from mmframework.spec.models import VehicleSpec
+    from mmframework.trained import TrainedModel
     from mmframework.training import TrainPlan
 
 
@@ -141,24 +142,22 @@ def train_command(
             echo("confidence.novelty_limit is 'fitted': fitted on the development sets")
             _say_novelty_limit(stored)
     if spec.confidence.decision == "fitted" and not (outcome.adapter_dir / DECISION_FILE).is_file():
-        from mmframework.store import load_planner
-
         echo("")
         echo("confidence.decision is 'fitted': fitting the decision (mmf calibrate)")
-        planner = load_planner(spec, h, adapter=outcome.adapter_dir)
-        _fit_and_report(h, spec, planner, outcome.adapter_dir, _spec_dev_set(h, vehicle, spec))
+        _fit_and_report(h, _load_offline(h, spec, outcome.adapter_dir), _spec_dev_set(h, vehicle, spec))
 
 
-def _load(vehicle: str, adapter: Path | None) -> tuple[Any, Any, Any]:
-    from mmframework.store import load_planner
+def _load_offline(h: PluginHost, spec: VehicleSpec, adapter: Path | None) -> TrainedModel:
+    """The trained model as one bundle, for the offline commands: a model trained before novelty existed gets
+    its novelty index rebuilt from its training split (``model_novelty``)."""
+    from mmframework.trained import load_trained
+    from mmframework.training import model_novelty
 
-    h = host()
-    spec = h.load_vehicle(vehicle)
-    return h, spec, load_planner(spec, h, adapter=adapter)
+    return load_trained(spec, h, adapter=adapter, novelty=lambda folder: model_novelty(spec, h, folder))
 
 
 def _model_folder(spec: Any, adapter: Path | None) -> Path:
-    """The folder of the loaded model (``_load`` raised already when there is none)."""
+    """The folder of the model ``adapter`` names, else the store's model of ``spec``."""
     from mmframework.store import find_adapter
 
     folder = adapter or find_adapter(spec)
@@ -167,7 +166,7 @@ def _model_folder(spec: Any, adapter: Path | None) -> Path:
     return folder
 
 
-def _with_scheme(spec: Any, scheme: str | None) -> Any:
+def with_scheme(spec: Any, scheme: str | None) -> Any:
     """``spec`` with ``confidence.decision`` replaced by the command line's ``--decision``."""
     if scheme is None:
         return spec
@@ -211,100 +210,6 @@ DecisionOption = Annotated[
 ]
 
 
-@app.command("plan")
-def plan_command(
-    vehicle: Annotated[str, typer.Argument(help="Registered vehicle name or spec file.")],
-    command: Annotated[str, typer.Argument(help="The operator's command.")],
-    memory: Annotated[Path | None, typer.Option("--memory", help="Mission memory JSON (field -> value).")] = None,
-    as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
-    verbose: Annotated[bool, typer.Option("--verbose", help="Also print the prompt.")] = False,
-    confidence: Annotated[bool, typer.Option("--confidence", help="Also compute OC, SRC and CS.")] = False,
-    seed: Annotated[int, typer.Option("--seed", help="Seed of the paraphrases and of the sampled OC plans.")] = 0,
-    adapter: Annotated[Path | None, typer.Option("--adapter", help="Model folder instead of the cache.")] = None,
-    decision_scheme: DecisionOption = None,
-) -> None:
-    """Plan one command with the trained model and say what the manager would decide (execute, clarify, skip)."""
-    from mmframework.confidence.decision import decide, policy_for
-    from mmframework.confidence.scorer import plan_command as make_plan
-    from mmframework.memory import MissionMemory
-    from mmframework.prompts import output_tags
-    from mmframework.store import load_planner
-    from mmframework.text import check_text
-    from mmframework.training import model_novelty
-
-    command = check_text(command, "command")  # checked where it enters: before the spec, the memory, the model
-    h = host()
-    spec = _with_scheme(h.load_vehicle(vehicle), decision_scheme)
-    # The memory file is read before the model loads: a bad file fails in a moment, not after seconds.
-    mission = MissionMemory.load(spec, memory) if memory is not None else MissionMemory.defaults(spec)
-    planner = load_planner(spec, h, adapter=adapter)
-    folder = _model_folder(spec, adapter)
-    policy = policy_for(spec, folder)
-    novelty = model_novelty(spec, h, folder)
-    started = time.perf_counter()
-    result = make_plan(spec, planner, mission, command, host=h, confidence=confidence, seed=seed)
-    similarity = novelty.similarity([result.command])[0]
-    elapsed = time.perf_counter() - started
-    tags = [t for t in result.plan.split(", ") if t]
-    known = set(output_tags(spec, h))
-    c = result.confidence
-    decision = decide(
-        tags,
-        [t for t in tags if t not in known],
-        policy,
-        oc=c.oc if c is not None else None,
-        src=c.src if c is not None else None,
-        similarity=similarity,
-    )
-    if as_json:
-        data: dict[str, Any] = {
-            "vehicle": spec.vehicle.name,
-            "command": result.command,
-            "plan": result.plan,
-            "tags": tags,
-            "seconds": round(elapsed, 4),
-            "similarity": similarity,
-            "decision": decision.action,
-            "reasons": [{"code": r.code, "text": r.text} for r in decision.reasons],
-            "decision_score": decision.score,
-            "decision_threshold": decision.threshold,
-            "decision_scheme": decision.scheme,
-        }
-        if verbose:
-            data["prompt"] = result.prompt
-        if result.confidence is not None:
-            c = result.confidence
-            data |= {
-                "oc": c.oc,
-                "src": c.src,
-                "cs": c.cs,
-                "threshold": c.threshold,
-                "needs_clarification": c.needs_clarification,
-            }
-            if verbose:
-                data["confidence"] = c.as_dict()
-        echo(json.dumps(data, sort_keys=True))
-        return
-    if verbose:
-        echo(result.prompt)
-        echo("")
-    echo(f"plan: {result.plan}")
-    why = f" ({decision.explain()})" if decision.reasons else ""
-    echo(f"decision: {decision.action}{why}")
-    echo(f"similarity to the training commands: {similarity:.3f}")
-    if result.confidence is not None:
-        c = result.confidence
-        echo(
-            f"OC {c.oc:.1f}  SRC {c.src:.1f}  CS {c.cs:.1f}  "
-            f"({decision.scheme} score {decision.score or 0.0:.1f}, threshold {decision.threshold:g})"
-        )
-        if verbose:
-            for variant, plan in zip(c.oc_variants, c.oc_plans, strict=True):
-                echo(f"  OC  {variant!r} -> {plan}")
-            for variant, answer in zip(c.src_variants, c.src_answers, strict=True):
-                echo(f"  SRC {variant!r} -> {answer}")
-
-
 @app.command("evaluate")
 def evaluate_command(
     vehicle: Annotated[str, typer.Argument(help="Registered vehicle name or spec file.")],
@@ -331,12 +236,10 @@ def evaluate_command(
         raise MmfError("give one of --test-file, --dev-set and --exam-set")
     if test_file is not None:  # a file too large is refused at once, before the spec, the model or numpy load
         check_line_count(test_file, "test file", error=DatasetError)
-    from mmframework.confidence.decision import policy_for
     from mmframework.evaluation import evaluate_planner, render_markdown, test_items, write_report
     from mmframework.evaluation.cases import read_cases
     from mmframework.evaluation.runner import items_from_cases
-    from mmframework.store import load_planner
-    from mmframework.training import apply_overrides, model_novelty, read_metadata, trained_overrides
+    from mmframework.training import apply_overrides, read_metadata, trained_overrides
 
     if dev_set is not None:
         test_file = _named_dev_set(vehicle, dev_set)
@@ -344,16 +247,14 @@ def evaluate_command(
         test_file = _named_exam_set(vehicle, exam_set)
     progress = StageProgress()
     h = host()
-    spec = _with_scheme(h.load_vehicle(vehicle), decision_scheme)
+    spec = with_scheme(h.load_vehicle(vehicle), decision_scheme)
     # The cases are read (with their bar) before the model loads: a bad line fails in a moment, not after it.
     cases = read_cases(test_file, spec, h, progress=progress) if test_file is not None else None
-    planner = load_planner(spec, h, adapter=adapter)
-    folder = _model_folder(spec, adapter)
-    policy = policy_for(spec, folder)
+    trained = _load_offline(h, spec, adapter)
+    policy = trained.policy
     # Without confidence the novelty of a request matters only to a decision with a novelty limit.
     needs_novelty = not no_confidence or policy.novelty_limit is not None
-    novelty = model_novelty(spec, h, folder) if needs_novelty else None
-    meta = read_metadata(folder)
+    meta = read_metadata(trained.folder)
     overrides = trained_overrides(meta)
     data_spec = apply_overrides(spec, overrides)  # the test split of the dataset the model was trained on
     if cases is not None and test_file is not None:
@@ -365,7 +266,7 @@ def evaluate_command(
 
     report = evaluate_planner(
         spec,
-        planner,
+        trained.model,
         items,
         host=h,
         source=source,
@@ -375,7 +276,7 @@ def evaluate_command(
         seed=seed,
         progress=progress,
         policy=policy,
-        novelty=novelty,
+        novelty=trained.novelty if needs_novelty else None,
     )
     written = write_report(report, out or Path("reports") / spec.vehicle.name)
     echo(render_markdown(report))
@@ -436,11 +337,12 @@ def calibrate_command(
     if novelty_only:
         _fit_novelty_and_report(vehicle, adapter, dev, novel_share)
         return
-    h, spec, planner = _load(vehicle, adapter)
-    folder = _model_folder(spec, adapter)
+    h = host()
+    spec = h.load_vehicle(vehicle)
+    trained = _load_offline(h, spec, adapter)
     dev = dev or _spec_dev_set(h, vehicle, spec)
     share = 0.02 if novel_share is None else novel_share
-    _fit_and_report(h, spec, planner, folder, dev, target_error=target_error, novel_share=share, seed=seed)
+    _fit_and_report(h, trained, dev, target_error=target_error, novel_share=share, seed=seed)
 
 
 def _fit_novelty_and_report(vehicle: str, adapter: Path | None, dev: Path | None, novel_share: float | None) -> None:
@@ -487,26 +389,24 @@ def _spec_dev_set(h: Any, vehicle: str, spec: Any) -> Path | None:
 
 
 def _fit_and_report(
-    h: Any,
-    spec: Any,
-    planner: Any,
-    folder: Path,
+    h: PluginHost,
+    trained: TrainedModel,
     dev: Path | None,
     *,
     target_error: float = 0.01,
     novel_share: float = 0.02,
     seed: int = 0,
 ) -> None:
-    """Fit the decision of the model in ``folder``, write ``decision.json`` there and print what it does."""
+    """Fit the decision of the ``trained`` model, write ``decision.json`` in its folder and print what it does."""
     from mmframework.evaluation.calibrate import calibrate_planner, fitting_items
-    from mmframework.training import apply_overrides, model_novelty, read_metadata, trained_overrides
+    from mmframework.training import apply_overrides, read_metadata, trained_overrides
 
+    spec, planner, folder, novelty = trained.spec, trained.model, trained.folder, trained.novelty
     data_spec = apply_overrides(spec, trained_overrides(read_metadata(folder)))
     progress = StageProgress()
     items, source = fitting_items(data_spec, h, dev_file=dev, progress=progress)
     if not items:
         raise MmfError(f"no examples to fit the decision on in {source}")
-    novelty = model_novelty(spec, h, folder)
 
     fitted = calibrate_planner(
         spec,

@@ -467,7 +467,7 @@ REFERENCE = "docs/link-reference.md lists every key, its type and its default"
 
 
 def _read(path: Path, what: str, hint: str) -> tuple[Any, dict[tuple[str, ...], int]]:
-    from mmframework.spec.loader import read_yaml
+    from mmframework.spec.yaml_read import read_yaml
 
     if not path.is_file():
         raise LinkSpecError(f"cannot read the {what} (no such file)", file=str(path), hint=hint)

@@ -86,8 +86,9 @@ def load_script(path: Path, *, vehicle: str | None = None) -> SessionScript:
         vehicle: The vehicle it is to run on; a script whose ``vehicle:`` names another is refused.
     """
     from mmframework.fileio import check_input
-    from mmframework.spec.loader import _clean_loc, read_yaml
+    from mmframework.spec.loader import clean_loc
     from mmframework.spec.positions import line_of
+    from mmframework.spec.yaml_read import read_yaml
 
     check_input(path, "session script")  # read_yaml would block on a FIFO and read /dev/zero forever
     data, lines = read_yaml(path)
@@ -95,7 +96,7 @@ def load_script(path: Path, *, vehicle: str | None = None) -> SessionScript:
         script = SessionScript.model_validate(data)
     except ValidationError as exc:
         error = exc.errors(include_url=False)[0]
-        loc = _clean_loc(error["loc"])
+        loc = clean_loc(error["loc"])
         msg = error["msg"].removeprefix("Value error, ")
         raise SpecError(msg, file=str(path), line=line_of(lines, loc), field=".".join(loc) or None) from None
     if vehicle is not None and script.vehicle is not None and script.vehicle != vehicle:

@@ -19,6 +19,7 @@ from rule_model import RuleModel  # noqa: E402
 from session_driver import RULES  # noqa: E402
 
 from mmframework.cli.serve import served_console  # noqa: E402
+from mmframework.cli.session import SessionRequest  # noqa: E402
 from mmframework.manager.planning import ModelPlanner  # noqa: E402
 from mmframework.plugins import make_host  # noqa: E402
 
@@ -26,7 +27,7 @@ from mmframework.plugins import make_host  # noqa: E402
 def main(session: Path) -> int:
     host = make_host()
     planner = ModelPlanner(host.load_vehicle("zeno_ros"), host, RuleModel(RULES))
-    with served_console(host, "zeno_ros", session_dir=session, ros=True, planner=planner) as console:
+    with served_console(host, SessionRequest("zeno_ros", session_dir=session, ros=True), planner=planner) as console:
         print(console.url, flush=True)
         try:
             console.run()
