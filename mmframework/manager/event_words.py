@@ -200,13 +200,11 @@ def _give_up(d: Mapping[str, Any]) -> EventWords:
 
 
 def _unknown_outcome(d: Mapping[str, Any]) -> EventWords:
+    answer = d.get("answer")
+    said = "(none)" if answer in (None, "") else str(answer)
     then = "re-planned as after a failure" if d.get("replan") else "not re-planned, queue dropped"
     line = f"'{d.get('tag')}' may still run on the vehicle: {then}"
-    return EventWords("outcome unknown", line, question=_text(d.get("question")), answer=_text(d.get("answer")))
-
-
-def _text(value: object) -> str | None:
-    return None if value is None else str(value)
+    return EventWords("outcome unknown", line, question=str(d.get("question", "")), answer=said)
 
 
 def _resume(d: Mapping[str, Any]) -> EventWords:

@@ -33,19 +33,29 @@ def require_master(timeout: float = 2.0) -> str:
         LinkError: nothing answers at ``ROS_MASTER_URI`` (one line naming it).
     """
     uri = master_uri()
+    answered, reason = probe_pid(uri, timeout)
+    if answered is None:
+        msg = f"no ROS master at ROS_MASTER_URI={uri} ({reason}); start roscore or point ROS_MASTER_URI at the vehicle"
+        raise LinkError(msg)
+    if not answered:
+        raise LinkError(f"the ROS master at ROS_MASTER_URI={uri} did not answer getPid")
+    return uri
+
+
+def probe_pid(api: str, timeout: float) -> tuple[bool | None, str]:
+    """Ask the XML-RPC server at ``api`` (a master or a node) for ``getPid`` within ``timeout`` seconds.
+
+    Returns:
+        (True, "") when it answers with success, (False, "") when it answers otherwise, and (None, why) when
+        nothing answers (``why``: the socket error or the exception's name).
+    """
     previous = socket.getdefaulttimeout()
     socket.setdefaulttimeout(timeout)
     try:
-        with xmlrpc.client.ServerProxy(uri) as proxy:
+        with xmlrpc.client.ServerProxy(api) as proxy:
             answer: Any = proxy.getPid("/mmf_probe")
-        code = answer[0]
+        return answer[0] == 1, ""
     except (OSError, xmlrpc.client.Error, ValueError) as exc:
-        reason = exc.strerror if isinstance(exc, OSError) and exc.strerror else type(exc).__name__
-        msg = f"no ROS master at ROS_MASTER_URI={uri} ({reason}); start roscore or point ROS_MASTER_URI at the vehicle"
-        raise LinkError(msg) from None
+        return None, exc.strerror if isinstance(exc, OSError) and exc.strerror else type(exc).__name__
     finally:
         socket.setdefaulttimeout(previous)
-    if code != 1:
-        msg = f"the ROS master at ROS_MASTER_URI={uri} did not answer getPid"
-        raise LinkError(msg)
-    return uri

@@ -7,12 +7,12 @@ unregistered here (what ``rosnode cleanup`` does) and the caller logs that it wa
 
 from __future__ import annotations
 
-import socket
-import xmlrpc.client
 from dataclasses import dataclass
 from typing import Any
 
 from mmframework.link.errors import LinkError
+
+from .env import probe_pid
 
 PROBE_TIMEOUT_S = 1.0
 """How long a registered node has to answer getPid (loopback answers in about a millisecond)."""
@@ -29,18 +29,10 @@ class OtherNode:
 
 
 def _answers(api: str) -> tuple[bool, str]:
-    previous = socket.getdefaulttimeout()
-    socket.setdefaulttimeout(PROBE_TIMEOUT_S)
-    try:
-        with xmlrpc.client.ServerProxy(api) as proxy:
-            answer: Any = proxy.getPid("/mmf_probe")
-        code = answer[0]
-    except (OSError, xmlrpc.client.Error, ValueError) as exc:
-        reason = exc.strerror if isinstance(exc, OSError) and exc.strerror else type(exc).__name__
+    answered, reason = probe_pid(api, PROBE_TIMEOUT_S)
+    if answered is None:
         return False, f"its node did not answer at {api} ({reason})"
-    finally:
-        socket.setdefaulttimeout(previous)
-    return code == 1, f"it answers at {api}"
+    return answered, f"it answers at {api}"
 
 
 def publishers_of(master: Any, topic: str) -> list[OtherNode]:

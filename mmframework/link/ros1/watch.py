@@ -14,6 +14,7 @@ from collections.abc import Sequence
 from typing import TYPE_CHECKING, Any, Protocol
 
 from mmframework.link.live import LiveObject, Shape
+from mmframework.link.spec import TopicLinkFile
 
 from .messages import message_class
 from .vehicle_side import MARKERS_TOPIC
@@ -116,10 +117,9 @@ class VehicleWatch:
             self._subscribers.append(
                 rospy.Subscriber(spec.heartbeat.topic, heartbeat, self._on_heartbeat, queue_size=10)
             )
-        objects_section = getattr(spec, "objects", None)  # topic links only
-        if objects_section is not None:
-            objects = message_class(objects_section.type, dirs)
-            self._subscribers.append(rospy.Subscriber(objects_section.topic, objects, self._on_objects, queue_size=10))
+        if isinstance(spec, TopicLinkFile) and spec.objects is not None:  # an action link has no objects topic
+            objects = message_class(spec.objects.type, dirs)
+            self._subscribers.append(rospy.Subscriber(spec.objects.topic, objects, self._on_objects, queue_size=10))
         self._subscribers.append(rospy.Subscriber(self.markers_topic, MarkerArray, self._on_markers, queue_size=2))
 
     def close(self) -> None:
