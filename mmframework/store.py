@@ -1,8 +1,9 @@
 """The model store: where a vehicle's trained planner lives in the cache, and loading it.
 
-A trained model lives in ``<cache root>/<vehicle>-<hash12>/`` where the hash covers the spec
-(canonical JSON of its ``model_dump``) and the dataset (``dataset_hash``), so editing either trains
-a new model and an unchanged pair is never trained twice. The cache root is ``$MMF_CACHE_DIR`` or
+A trained model lives in ``<cache root>/<vehicle>-<hash12>/`` where the hash covers what trains it: the
+spec's training inputs (``spec.training_inputs``: the dataset templates, operations, memory, prompts and
+model settings, not the behavior trees or the manager's settings) and the dataset (``dataset_hash``), so
+editing either trains a new model and an unchanged pair is never trained twice. The cache root is ``$MMF_CACHE_DIR`` or
 ``~/.cache/mmframework/adapters``. ``metadata.json`` is written last: a folder without it is an
 interrupted run, never mistaken for a trained model.
 
@@ -22,6 +23,7 @@ from mmframework.errors import MmfError
 from mmframework.fileio import read_input_text
 from mmframework.planner.backend import ModelBackend, PlannerModel
 from mmframework.planner.errors import ModelNotFoundError
+from mmframework.spec.training_inputs import training_inputs
 
 if TYPE_CHECKING:
     from mmframework.plugins import PluginHost
@@ -31,61 +33,14 @@ METADATA_FILE = "metadata.json"
 CACHE_ENV = "MMF_CACHE_DIR"
 
 
-UNTRAINED_SECTIONS = ("confidence",)
-"""Spec sections that only shape planning, never the dataset or the model: tuning them keeps the model."""
-
-FILE_SECTIONS = ("data",)
-"""Spec sections that say where data is written, not what it is: the loader merges the dataset files into
-``dataset``, which is hashed, so moving phrasings between the spec and its data files keeps the model."""
-
-
-LATER_OPTIONAL_FIELDS = (
-    ("dataset", "mirrors"),
-    ("dataset", "phrasings"),
-    ("dataset", "augmentation"),
-    ("model", "training", "refit_with_validation"),
-    ("model", "training", "group_by_length"),
-)
-"""Fields added to the spec later: left empty (or false), they are not hashed, so older models keep their folder."""
-
-LATER_OPTIONAL_PLAN_FIELDS = ("test_examples",)
-"""Fields of a ``dataset.plans`` entry added later: left null, they are not hashed."""
-
-RETIRED_FIELDS: dict[tuple[str, ...], Any] = {("model", "generation", "num_beams"): 1}
-"""Fields removed from the spec, each with the only value it could take: hashed as if still there, so the
-models trained while it existed keep their folder."""
-
-
 def spec_hash(spec: VehicleSpec) -> str:
-    """sha256 of the spec's canonical JSON (sorted keys, no spaces), without the untrained and file sections."""
-    data = spec.model_dump(mode="json", exclude={*UNTRAINED_SECTIONS, *FILE_SECTIONS})
-    drop_manager_only_fields(data)
-    # An empty field added after models were trained must not orphan them.
-    for *parents, name in LATER_OPTIONAL_FIELDS:
-        section = data
-        for key in parents:
-            section = section[key]
-        if not section[name]:
-            del section[name]
-    for plan in data["dataset"]["plans"]:
-        for name in LATER_OPTIONAL_PLAN_FIELDS:
-            if plan.get(name) is None:
-                plan.pop(name, None)
-    for (*parents, name), value in RETIRED_FIELDS.items():
-        section = data
-        for key in parents:
-            section = section[key]
-        section[name] = value
-    text = json.dumps(data, sort_keys=True, separators=(",", ":"), ensure_ascii=False)
+    """sha256 of the canonical JSON (sorted keys, no spaces) of what trains the model (``training_inputs``).
+
+    Behavior trees, the manager's and the confidence settings and the data files' locations are marked
+    untrained in ``spec.models``: editing them keeps the model.
+    """
+    text = json.dumps(training_inputs(spec), sort_keys=True, separators=(",", ":"), ensure_ascii=False)
     return hashlib.sha256(text.encode("utf-8")).hexdigest()
-
-
-def drop_manager_only_fields(data: dict[str, Any]) -> None:
-    """Remove fields that only steer the manager's decision from a spec dump, so they never change the hash."""
-    for operation in data.get("operations", []):
-        operation.pop("confirm", None)
-    for name in ("decision", "fit_on"):
-        data.get("confidence", {}).pop(name, None)
 
 
 def cache_root() -> Path:
@@ -174,11 +129,7 @@ def load_planner(
 
 __all__ = [
     "CACHE_ENV",
-    "FILE_SECTIONS",
-    "LATER_OPTIONAL_FIELDS",
     "METADATA_FILE",
-    "RETIRED_FIELDS",
-    "UNTRAINED_SECTIONS",
     "adapter_dir",
     "cache_root",
     "find_adapter",

@@ -11,6 +11,8 @@ from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, PrivateAttr, ValidationInfo, field_validator, model_validator
 
+from .training_inputs import UNTRAINED
+
 PromptType = Literal["classic", "clarification", "failure", "repeat"]
 
 
@@ -137,14 +139,14 @@ class Operation(StrictModel):
         description="Name tag the planner outputs, e.g. 'find yellow buoy'.", pattern=r"^[A-Za-z0-9][A-Za-z0-9 _\-]*$"
     )
     description: str = Field(description="What the operation does, for operators and docs.")
-    subtree: str | None = Field(
+    subtree: Annotated[str | None, UNTRAINED] = Field(
         None, description="Behavior tree run for this tag; null for tags handled by the manager (skip)."
     )
     parameters: list[OperationParameter] = Field(default_factory=list, description="Optional parameters.")
-    confirm: bool = Field(
+    confirm: Annotated[bool, UNTRAINED] = Field(
         False,
         description="The manager asks the operator before running it, however confident the plan: "
-        "a yes runs it, a no drops it (for operations hard to undo). Manager-only: not in the model hash.",
+        "a yes runs it, a no drops it (for operations hard to undo). Manager-only: editing it keeps the trained model.",
     )
 
 
@@ -567,16 +569,20 @@ class ConfidenceSpec(StrictModel):
 
 
 class ManagerSpec(StrictModel):
-    max_clarification_rounds: int = Field(
+    max_clarification_rounds: Annotated[int, UNTRAINED] = Field(
         3, ge=1, le=100, strict=True, description="Dialogue rounds before asking to rephrase."
     )
-    max_replans: int = Field(2, ge=0, le=100, strict=True, description="Automatic re-plans after failures per command.")
+    max_replans: Annotated[int, UNTRAINED] = Field(
+        2, ge=0, le=100, strict=True, description="Automatic re-plans after failures per command."
+    )
     skip_tag: str = Field("skip", description="Tag that does nothing.")
-    repeat_check: bool = Field(True, strict=True, description="Ask before repeating a completed task.")
-    repeat_check_tags: list[str] | None = Field(
+    repeat_check: Annotated[bool, UNTRAINED] = Field(
+        True, strict=True, description="Ask before repeating a completed task."
+    )
+    repeat_check_tags: Annotated[list[str] | None, UNTRAINED] = Field(
         None, description="Tags the repeat check watches; null watches every tag."
     )
-    completed_field: str | None = Field(
+    completed_field: Annotated[str | None, UNTRAINED] = Field(
         None, description="Memory field (list) that records completed tasks; null keeps them outside memory."
     )
 
@@ -754,7 +760,7 @@ class VehicleSpec(StrictModel):
     operations_source: str | None = Field(
         None, description="Plugin hook that supplies extra operations at every call (e.g. a missions file)."
     )
-    behavior_trees: dict[str, TreeNode] = Field(
+    behavior_trees: Annotated[dict[str, TreeNode], UNTRAINED] = Field(
         default_factory=dict,
         description="Named subtrees: a tree node, or {btcpp: FILE, id: ID} for a <BehaviorTree> of a BehaviorTree.CPP "
         "v4 XML file beside the spec, read into the same nodes (docs/btcpp.md).",
@@ -764,9 +770,11 @@ class VehicleSpec(StrictModel):
     keyword_filters: KeywordFilters = Field(default_factory=KeywordFilters, description="Context filter.")
     prompts: PromptSpec = Field(default_factory=PromptSpec, description="Prompt texts and templates.")
     dataset: DatasetSpec = Field(description="Dataset templates.")
-    confidence: ConfidenceSpec = Field(default_factory=ConfidenceSpec, description="Confidence scoring.")
+    confidence: Annotated[ConfidenceSpec, UNTRAINED] = Field(
+        default_factory=ConfidenceSpec, description="Confidence scoring."
+    )
     manager: ManagerSpec = Field(default_factory=ManagerSpec, description="Manager behaviour.")
-    data: DataFiles = Field(
+    data: Annotated[DataFiles, UNTRAINED] = Field(
         default_factory=DataFiles, description="Data files beside the spec: dataset phrasings, development sets."
     )
 

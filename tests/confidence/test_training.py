@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import hashlib
-import json
 from pathlib import Path
 
 import pytest
@@ -73,22 +71,26 @@ def test_manager_only_fields_keep_the_model(toy_spec: VehicleSpec) -> None:
     assert spec_hash(asking) == spec_hash(toy_spec) == spec_hash(fitted)
 
 
-def test_mirrors_change_the_hash_only_when_declared(toy_spec: VehicleSpec) -> None:
-    # Left empty, the later field is not hashed: the hash is the one of a spec without it.
-    # `data` only says which files the dataset was written in: never hashed.
-    data = toy_spec.model_dump(mode="json", exclude={"confidence", "data"})
-    del data["dataset"]["mirrors"]
-    del data["dataset"]["phrasings"]
-    del data["dataset"]["augmentation"]
-    for plan in data["dataset"]["plans"]:
-        del plan["test_examples"]
-    del data["model"]["training"]["refit_with_validation"]
-    del data["model"]["training"]["group_by_length"]
-    data["model"]["generation"]["num_beams"] = 1  # retired, hashed with its one value
-    for operation in data["operations"]:
-        del operation["confirm"]  # manager-only: never hashed
-    text = json.dumps(data, sort_keys=True, separators=(",", ":"), ensure_ascii=False)
-    assert spec_hash(toy_spec) == hashlib.sha256(text.encode("utf-8")).hexdigest()
+def test_what_never_trains_keeps_the_hash() -> None:
+    # Behavior trees, an operation's subtree, the manager's settings but skip_tag, confidence: none trains.
+    spec = make_host().load_vehicle("rami_poc")
+    first = next(op for op in spec.operations if op.subtree is not None)
+    edited = spec.model_dump(mode="json")
+    edited["behavior_trees"][first.subtree]["name"] = "edited tree"
+    edited["manager"].update(max_replans=0, repeat_check=False)
+    edited["confidence"].update(threshold=71.0, n_oc=3)
+    assert spec_hash(VehicleSpec.model_validate(edited)) == spec_hash(spec)
+    skip_renamed = spec.model_dump(mode="json")
+    skip_renamed["manager"]["skip_tag"] = first.tag  # the dataset's skip plans use it
+    assert spec_hash(VehicleSpec.model_validate(skip_renamed)) != spec_hash(spec)
+
+
+def test_a_field_at_its_default_is_not_hashed(toy_spec: VehicleSpec) -> None:
+    # Written out at its default, a field hashes as if absent: a field added later keeps older models.
+    explicit = toy_spec.model_dump(mode="json")
+    explicit["model"]["training"]["group_by_length"] = False
+    explicit["dataset"]["mirrors"] = []
+    assert spec_hash(VehicleSpec.model_validate(explicit)) == spec_hash(toy_spec)
     mirror = RequestMirror(words={"go": "come"}, requests={"gate": "up"})
     mirrored = toy_spec.model_copy(update={"dataset": toy_spec.dataset.model_copy(update={"mirrors": [mirror]})})
     assert spec_hash(mirrored) != spec_hash(toy_spec)
