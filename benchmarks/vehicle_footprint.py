@@ -7,8 +7,9 @@ Uses the vehicle's trained model (``mmf train VEHICLE`` first; ``MMF_CACHE_DIR``
 - launch to ready of ``mmf run VEHICLE`` (the chat's first line: the model, the novelty index and the
   world loaded), and its first command answered; of ``mmf serve VEHICLE --port 0`` (the console's page
   served); ``mmf plan VEHICLE COMMAND --confidence`` as a whole process; ``mmf --help``;
-- plan, and plan with confidence, novelty and the manager's decision (the manager's ``ModelPlanner``
-  and decision policy, the vehicle's classic test commands), median and p95 over ``--requests``;
+- plan (the prompt and the model's plan alone), and plan with confidence, novelty and the manager's
+  decision (the manager's ``ModelPlanner`` and decision policy, the vehicle's classic test commands),
+  median and p95 over ``--requests``;
 - peak RSS of the in-process run and of the ``mmf run`` process after a scored command;
 - the CPU share of one core that ``mmf run`` and ``mmf serve`` use while idle between commands.
 
@@ -183,9 +184,9 @@ def measure_latency(vehicle: str, requests: int) -> dict[str, tuple[float, float
     folder = find_adapter(spec)
     if folder is None:
         raise SystemExit(f"no trained model of {vehicle}: run `mmf train {vehicle}`")
-    planner = ModelPlanner(
-        spec, host, load_planner(spec, host, adapter=folder), novelty=stored_novelty_index(folder, vehicle)
-    )
+    model = load_planner(spec, host, adapter=folder)
+    planner = ModelPlanner(spec, host, model, novelty=stored_novelty_index(folder, vehicle))
+    plan_alone = ModelPlanner(spec, host, model)  # the model's plan, without the novelty signal
     policy = policy_for(spec, folder)
     records = [r for r in build_dataset(spec, host=host).test if r.prompt_type == "classic"]
     chosen = [records[i % len(records)] for i in range(requests)]
@@ -194,7 +195,7 @@ def measure_latency(vehicle: str, requests: int) -> dict[str, tuple[float, float
         memory = MissionMemory(spec, dict(record.memory))  # type: ignore[attr-defined]
         command = record.command + salt  # type: ignore[attr-defined]
         started = time.perf_counter()
-        outcome = planner.plan(memory, PlanRequest(command), score=score)
+        outcome = (planner if score else plan_alone).plan(memory, PlanRequest(command), score=score)
         if score:
             decide(
                 outcome.tags,

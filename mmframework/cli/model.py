@@ -12,7 +12,6 @@ from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
-from mmframework.confidence.decision import NOVELTY_LIMIT_FILE
 from mmframework.errors import MmfError
 
 from .app import app, echo, host
@@ -354,6 +353,8 @@ def _fit_novelty_and_report(vehicle: str, adapter: Path | None, dev: Path | None
     folder = _model_folder(spec, adapter)
     fitted = fit_stored_novelty_limit(spec, h, folder, files=None if dev is None else [dev], share=novel_share)
     _say_novelty_limit(fitted)
+    from mmframework.confidence.decision import NOVELTY_LIMIT_FILE  # not at import: `mmf --help` skips the spec
+
     echo(f"wrote {folder / NOVELTY_LIMIT_FILE}; `confidence.novelty_limit: fitted` uses it")
 
 

@@ -10,8 +10,6 @@ from mmframework.confidence.paraphrase import LexicalParaphraser, ModelParaphras
 from mmframework.confidence.scorer import (
     Confidence,
     ConfidenceRequest,
-    ScoredPlan,
-    plan_command,
     score_confidence,
     score_confidence_batch,
 )
@@ -28,12 +26,10 @@ __all__ = [
     "LexicalParaphraser",
     "ModelParaphraser",
     "Paraphraser",
-    "ScoredPlan",
     "confidence_score",
     "make_paraphraser",
     "observed_consistency",
     "parse_reflection",
-    "plan_command",
     "score_confidence",
     "score_confidence_batch",
     "self_reflection_certainty",

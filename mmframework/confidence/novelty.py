@@ -17,7 +17,7 @@ import contextlib
 import io
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import cached_property, lru_cache
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -120,9 +120,14 @@ class NoveltyIndex:
         keys = [normalise_command(c) for c in commands]
         distinct = list(dict.fromkeys(keys))
         queries = embed_commands(distinct, progress=progress)
-        nearest = (queries @ self.vectors.T.astype(np.float32)).max(axis=1)
+        nearest = (queries @ self._widened_transpose).max(axis=1)
         by_key = {key: float(min(1.0, max(-1.0, s))) for key, s in zip(distinct, nearest, strict=True)}
         return [by_key[key] for key in keys]
+
+    @cached_property
+    def _widened_transpose(self) -> npt.NDArray[np.float32]:
+        # Widened once, not at every command: a few MB kept instead of milliseconds spent per request.
+        return self.vectors.T.astype(np.float32)
 
     def save(self, directory: Path) -> Path:
         """Write ``novelty.npz`` (float16: a few hundred kB for thousands of commands) atomically."""

@@ -1,11 +1,11 @@
 """Confidence of a plan (thesis 4.4): paraphrase, re-plan, self-reflect, combine.
 
-Every variant of a request is generated in one batch: one ``generate`` call for the original
-plan, one for all Observed Consistency plans and one for all Self-reflection answers, so a plan
-with full confidence costs three calls (plus one per variant set with the ``model`` paraphraser).
+Every variant of a request is generated in one batch: one ``generate`` call for the Observed
+Consistency plans (and the plan itself, when it is not made yet) and one for all Self-reflection
+answers, so a plan with full confidence costs two calls (plus one per variant set with the ``model``
+paraphraser, and one for the plan when ``confidence.oc_plan_temperature`` samples the OC plans).
 Repeated prompts in a batch are decoded once (decoding is greedy, so they give the same output),
-unless ``confidence.oc_plan_temperature`` samples the OC plans.
-``score_confidence_batch`` goes further and scores many requests in the same two calls.
+unless the OC plans are sampled. ``score_confidence_batch`` scores many requests in the same two calls.
 """
 
 from __future__ import annotations
@@ -13,10 +13,10 @@ from __future__ import annotations
 import itertools
 import time
 from collections.abc import Callable, Sequence
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass
 from typing import TYPE_CHECKING, Any
 
-from mmframework.confidence.paraphrase import Paraphraser, make_paraphraser, normalise_command
+from mmframework.confidence.paraphrase import Paraphraser, make_paraphraser
 from mmframework.confidence.scores import (
     confidence_score,
     observed_consistency,
@@ -79,27 +79,17 @@ class ConfidenceRequest:
 
     Attributes:
         command: The operator's command.
-        plan: The plan generated for it.
+        plan: The plan generated for it; None: decoded from ``prompt`` in the same call as the OC plans
+            (the manager's plan with confidence: one call fewer).
         prompt_for: Builds the planning prompt of a variant command (same memory, same prompt kind).
         prompt: The prompt that produced ``plan``, when known: a variant with the same prompt reuses
-            the plan instead of decoding it again.
+            the plan instead of decoding it again. Required when ``plan`` is None.
     """
 
     command: str
-    plan: str
+    plan: str | None
     prompt_for: PromptForCommand
     prompt: str | None = None
-
-
-@dataclass(frozen=True)
-class ScoredPlan:
-    """A plan, the prompt that produced it, and its confidence (None when not scored)."""
-
-    command: str
-    prompt: str
-    plan: str
-    confidence: Confidence | None = None
-    generate_calls: int = field(default=1)
 
 
 def plan_constraint(spec: VehicleSpec, host: PluginHost, constrained: bool | None = None) -> OutputConstraint | None:
@@ -155,6 +145,12 @@ def _generate_unique(
     return [outputs[p] for p in prompts]
 
 
+def _plan_prompt(request: ConfidenceRequest) -> str:
+    if request.prompt is None:
+        raise ValueError(f"a request without a plan needs its prompt: {request.command!r}")
+    return request.prompt
+
+
 def score_confidence_batch(
     spec: VehicleSpec,
     planner: PlannerModel,
@@ -165,7 +161,7 @@ def score_confidence_batch(
     seed: int = 0,
     answer_options: Sequence[str] = DEFAULT_ANSWER_OPTIONS,
 ) -> list[Confidence]:
-    """Score many plans with two ``generate`` calls in all (OC plans, then SRC answers).
+    """Score many plans with two ``generate`` calls in all (OC plans with the plans not yet made, then SRC answers).
 
     Args:
         spec: Vehicle spec; its ``confidence`` section sets counts, temperatures, beta, threshold.
@@ -191,17 +187,22 @@ def score_confidence_batch(
         paraphraser.paraphrase(r.command, conf.n_src, temperature=conf.src_temperature, seed=seed + 1) for r in requests
     ]
     oc_prompts = [r.prompt_for(v) for r, vs in zip(requests, oc_variants, strict=True) for v in vs]
+    plan_prompts = [_plan_prompt(r) for r in requests if r.plan is None]
     if conf.oc_plan_temperature > 0:
-        # Sampled plans: a repeated variant is a fresh draw, so every prompt is decoded.
+        # Sampled plans: a repeated variant is a fresh draw, so every prompt is decoded; the plans are greedy.
+        decoded = _generate_unique(planner, plan_prompts, constraint, {})
         oc_plans = planner.generate(
             oc_prompts, constraint=constraint, temperature=conf.oc_plan_temperature, seed=seed + 2
         )
     else:
-        known = {r.prompt: r.plan for r in requests if r.prompt is not None}
-        oc_plans = _generate_unique(planner, oc_prompts, constraint, known)
+        known = {r.prompt: r.plan for r in requests if r.prompt is not None and r.plan is not None}
+        outputs = _generate_unique(planner, [*plan_prompts, *oc_prompts], constraint, known)
+        decoded, oc_plans = outputs[: len(plan_prompts)], outputs[len(plan_prompts) :]
+    found = iter(decoded)
+    plans = [r.plan if r.plan is not None else next(found) for r in requests]
     src_prompts = [
-        reflection_prompt(spec, r.prompt_for(v), r.plan)
-        for r, vs in zip(requests, src_variants, strict=True)
+        reflection_prompt(spec, r.prompt_for(v), plan)
+        for r, plan, vs in zip(requests, plans, src_variants, strict=True)
         for v in vs
     ]
     answer_constraint = OneOf(answer_options) if constraint is not None else None
@@ -209,12 +210,12 @@ def score_confidence_batch(
     each = (time.perf_counter() - started) / len(requests)
     results = []
     oc_at = src_at = 0
-    for request, ocv, srcv in zip(requests, oc_variants, src_variants, strict=True):
-        plans = tuple(oc_plans[oc_at : oc_at + len(ocv)])
+    for plan, ocv, srcv in zip(plans, oc_variants, src_variants, strict=True):
+        variant_plans = tuple(oc_plans[oc_at : oc_at + len(ocv)])
         replies = tuple(answers[src_at : src_at + len(srcv)])
         oc_at += len(ocv)
         src_at += len(srcv)
-        oc = observed_consistency(request.plan, plans)
+        oc = observed_consistency(plan, variant_plans)
         src = self_reflection_certainty(replies)
         cs = confidence_score(oc, src, conf.beta)
         results.append(
@@ -224,9 +225,9 @@ def score_confidence_batch(
                 cs=cs,
                 beta=conf.beta,
                 threshold=conf.threshold,
-                plan=request.plan,
+                plan=plan,
                 oc_variants=tuple(ocv),
-                oc_plans=plans,
+                oc_plans=variant_plans,
                 src_variants=tuple(srcv),
                 src_answers=replies,
                 src_certainties=tuple(parse_reflection(a) for a in replies),
@@ -273,57 +274,11 @@ def score_confidence(
     )[0]
 
 
-def plan_command(
-    spec: VehicleSpec,
-    planner: PlannerModel,
-    memory: MissionMemory,
-    command: str,
-    *,
-    host: PluginHost,
-    confidence: bool = True,
-    seed: int = 0,
-    paraphraser: Paraphraser | None = None,
-    constrained: bool | None = None,
-) -> ScoredPlan:
-    """Plan ``command`` (one ``generate`` call) and, with ``confidence``, score the plan (two more).
-
-    Args:
-        spec: Vehicle spec.
-        planner: Loaded planner.
-        memory: Current mission memory.
-        command: The operator's command.
-        host: Plugin host.
-        confidence: Also compute OC, SRC and CS.
-        seed: Paraphraser seed.
-        paraphraser: Overrides the spec's paraphraser.
-        constrained: Overrides ``model.constrained_decoding``.
-    """
-    text = normalise_command(command)
-    prompt_for = classic_prompt_for(spec, memory, host)
-    prompt = prompt_for(text)
-    constraint = plan_constraint(spec, host, constrained)
-    plan = planner.generate([prompt], constraint=constraint, temperature=0.0)[0]
-    if not confidence:
-        return ScoredPlan(text, prompt, plan)
-    chosen = paraphraser or make_paraphraser(spec, host, planner)
-    scored = score_confidence_batch(
-        spec,
-        planner,
-        [ConfidenceRequest(text, plan, prompt_for, prompt)],
-        paraphraser=chosen,
-        constraint=constraint,
-        seed=seed,
-    )[0]
-    return ScoredPlan(text, prompt, plan, scored, generate_calls=3)
-
-
 __all__ = [
     "Confidence",
     "ConfidenceRequest",
     "PromptForCommand",
-    "ScoredPlan",
     "classic_prompt_for",
-    "plan_command",
     "plan_constraint",
     "reflection_prompt",
     "score_confidence",

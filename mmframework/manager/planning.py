@@ -160,12 +160,12 @@ class ModelPlanner:
         command = normalise_command(request.command)
         prompt = self._prompt(memory, request, command)
         constraint = plan_constraint(self.spec, self.host)
-        text = self.model.generate([prompt], constraint=constraint, temperature=0.0)[0].strip()
-        tags = split_plan(text)
         known = set(self.known_tags())
-        unknown = tuple(t for t in tags if t not in known)
-        similarity = self.similarity(command)
         if not score:
+            text = self.model.generate([prompt], constraint=constraint, temperature=0.0)[0].strip()
+            tags = split_plan(text)
+            unknown = tuple(t for t in tags if t not in known)
+            similarity = self.similarity(command)
             return PlanOutcome(
                 prompt, text, tags, unknown, seconds=time.perf_counter() - started, similarity=similarity
             )
@@ -177,14 +177,19 @@ class ModelPlanner:
 
             return self._prompt(MissionMemory(self.spec, snapshot), request, command)
 
+        # The plan is decoded in the OC variants' batch: two generate calls in all instead of three.
         (conf,) = score_confidence_batch(
             self.spec,
             self.model,
-            [ConfidenceRequest(command, text, prompt_for)],
+            [ConfidenceRequest(command, None, prompt_for, prompt)],
             paraphraser=self.paraphraser,
             constraint=constraint,
             seed=self.seed,
         )
+        text = conf.plan.strip()
+        tags = split_plan(text)
+        unknown = tuple(t for t in tags if t not in known)
+        similarity = self.similarity(command)
         return PlanOutcome(
             prompt,
             text,

@@ -219,15 +219,13 @@ class MiniLMPlanner:
         token = torch.full((size, 1), vocab.bos_id, dtype=torch.long, device=self._device)
         cache: KVCache | None = None
         steps = min(self.max_new_tokens, self.net.max_len - 1)
-        banned = [vocab.pad_id, vocab.bos_id, vocab.unk_id]
+        masks = _AllowedRows(len(vocab), (vocab.pad_id, vocab.bos_id, vocab.unk_id), self._device)
         for position in range(steps):
             logits, cache = self.net.step(token, position, memory_kv, memory_mask, cache)
-            logits[:, banned] = -math.inf
             if trie is not None:
-                mask = torch.full_like(logits, -math.inf)
-                for b in range(size):
-                    mask[b, trie.allowed(states[b])] = 0.0
-                logits = logits + mask
+                logits = logits + torch.stack([masks.row(trie.allowed(states[b])) for b in range(size)])
+            else:
+                logits = logits + masks.banned
             if generator is not None:
                 probs = torch.softmax(logits / temperature, dim=-1)
                 nxt = torch.multinomial(probs, 1, generator=generator).squeeze(1)
@@ -261,6 +259,31 @@ class MiniLMPlanner:
         save_file(decoder, str(directory / DECODER_FILE))
         self._write_tokenizer(directory / TOKENIZER_FOLDER)
         (directory / CONFIG_FILE).write_text(json.dumps(self.config, indent=2))
+
+
+class _AllowedRows:
+    """Additive logit masks: 0 where a token may come next, -inf elsewhere and on the banned tokens.
+
+    A constraint allows the same few token sets again and again (a tag's next word, EOS or the separator), so
+    each row is built once per generation instead of once per sequence and step.
+    """
+
+    def __init__(self, size: int, banned: Sequence[int], device: torch.device) -> None:
+        self.banned = torch.zeros(size, device=device)
+        self.banned[list(banned)] = -math.inf
+        self._size = size
+        self._device = device
+        self._banned_ids = frozenset(banned)
+        self._rows: dict[tuple[int, ...], torch.Tensor] = {}
+
+    def row(self, allowed: Sequence[int]) -> torch.Tensor:
+        key = tuple(allowed)
+        found = self._rows.get(key)
+        if found is None:
+            found = torch.full((self._size,), -math.inf, device=self._device)
+            found[[t for t in key if t not in self._banned_ids]] = 0.0
+            self._rows[key] = found
+        return found
 
 
 @contextlib.contextmanager

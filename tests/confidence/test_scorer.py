@@ -6,8 +6,9 @@ import pytest
 
 from mmframework.confidence.decision import decide, thesis_policy
 from mmframework.confidence.paraphrase import LexicalParaphraser, ModelParaphraser
-from mmframework.confidence.scorer import ConfidenceRequest, plan_command, score_confidence, score_confidence_batch
+from mmframework.confidence.scorer import ConfidenceRequest, score_confidence, score_confidence_batch
 from mmframework.errors import MmfError
+from mmframework.manager.planning import ModelPlanner, PlanRequest
 from mmframework.memory import MissionMemory
 from mmframework.planner.backend import OneOf, TagSequence
 from mmframework.plugins import PluginHost
@@ -72,22 +73,44 @@ def test_low_cs_asks_for_clarification(toy_spec: VehicleSpec, host: PluginHost) 
     assert [r.code for r in verdict.reasons] == ["low_confidence"]
 
 
-def test_three_generate_calls_per_request(toy_spec: VehicleSpec, host: PluginHost) -> None:
+def test_a_greedy_scored_plan_takes_two_generate_calls(toy_spec: VehicleSpec, host: PluginHost) -> None:
+    # With greedy OC plans (the thesis's), the plan is decoded in the OC call.
+    spec = _confidence(toy_spec, oc_plan_temperature=0.0)
     planner = LookupPlanner(plans={"cross the gate": "pass through"})
-    result = plan_command(
-        toy_spec, planner, MissionMemory(toy_spec, {"buoys_found": 2}), "cross the gate", host=host, seed=3
+    result = ModelPlanner(spec, host, planner, seed=3).plan(
+        MissionMemory(spec, {"buoys_found": 2}), PlanRequest("cross the gate"), score=True
     )
-    assert len(planner.calls) == 3 == result.generate_calls
-    plan_call, oc_call, src_call = planner.calls
-    assert len(plan_call.prompts) == 1
-    # at most one prompt per variant; repeats and the original prompt are not decoded again
-    assert 1 <= len(oc_call.prompts) <= toy_spec.confidence.n_oc
-    assert len(set(oc_call.prompts)) == len(oc_call.prompts) and plan_call.prompts[0] not in oc_call.prompts
-    assert 1 <= len(src_call.prompts) <= toy_spec.confidence.n_src
-    assert isinstance(oc_call.constraint, TagSequence)
+    assert len(planner.calls) == 2
+    plan_and_oc_call, src_call = planner.calls
+    # the plan's prompt first, then at most one prompt per variant; repeats are not decoded again
+    assert plan_and_oc_call.prompts[0] == result.prompt
+    assert 1 <= len(plan_and_oc_call.prompts) <= 1 + spec.confidence.n_oc
+    assert len(set(plan_and_oc_call.prompts)) == len(plan_and_oc_call.prompts)
+    assert 1 <= len(src_call.prompts) <= spec.confidence.n_src
+    assert isinstance(plan_and_oc_call.constraint, TagSequence)
     assert src_call.constraint == OneOf(("1.0", "0.5", "0.0"))
-    assert result.confidence is not None
-    assert result.plan == "pass through"
+    assert result.text == "pass through" and result.cs is not None
+    assert all("pass through" in p for p in src_call.prompts)  # the plan just decoded is reflected on
+
+
+def test_sampled_oc_plans_keep_the_plan_greedy(toy_spec: VehicleSpec, host: PluginHost) -> None:
+    planner = LookupPlanner(plans={"cross the gate": "pass through"})
+    result = ModelPlanner(toy_spec, host, planner).plan(
+        MissionMemory(toy_spec), PlanRequest("cross the gate"), score=True
+    )
+    plan_call, oc_call, src_call = planner.calls
+    assert plan_call.prompts == (result.prompt,) and plan_call.temperature == 0.0
+    assert oc_call.temperature == toy_spec.confidence.oc_plan_temperature > 0
+    assert len(oc_call.prompts) == toy_spec.confidence.n_oc  # a sampled variant is a fresh draw, repeated or not
+    assert src_call.temperature == 0.0 and result.text == "pass through"
+
+
+def test_an_unscored_plan_takes_one_call(toy_spec: VehicleSpec, host: PluginHost) -> None:
+    planner = LookupPlanner(plans={"cross the gate": "pass through"})
+    result = ModelPlanner(toy_spec, host, planner).plan(
+        MissionMemory(toy_spec), PlanRequest("cross the gate"), score=False
+    )
+    assert len(planner.calls) == 1 and result.text == "pass through" and result.cs is None
 
 
 def test_batch_scores_many_requests_in_two_calls(toy_spec: VehicleSpec, host: PluginHost) -> None:
@@ -127,13 +150,12 @@ def test_spec_paraphraser_comes_from_the_registry(toy_spec: VehicleSpec, host: P
 def test_model_paraphraser_samples_the_planner(toy_spec: VehicleSpec, host: PluginHost) -> None:
     planner = LookupPlanner(paraphrases={"cross the gate": "go through the gate"})
     spec = toy_spec.model_copy(update={"confidence": toy_spec.confidence.model_copy(update={"paraphraser": "model"})})
-    result = plan_command(spec, planner, MissionMemory(spec), "cross the gate", host=host)
-    # one call per variant set, all variants in one batch: plan, OC variants, SRC variants, OC, SRC
+    result = ModelPlanner(spec, host, planner).plan(MissionMemory(spec), PlanRequest("cross the gate"), score=True)
+    # one call per variant set, all variants in one batch: OC variants, SRC variants, plan, OC, SRC
     assert len(planner.calls) == 5
-    sampled = planner.calls[1]
+    sampled = planner.calls[0]
     assert sampled.constraint is None and sampled.temperature == pytest.approx(0.9)
-    assert result.confidence is not None
-    assert set(result.confidence.oc_variants) == {"go through the gate"}
+    assert result.details["oc_variants"] == ["go through the gate"] * spec.confidence.n_oc
 
 
 def test_model_paraphraser_keeps_keywords_at_low_temperature(toy_spec: VehicleSpec) -> None:
