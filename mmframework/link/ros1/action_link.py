@@ -9,7 +9,6 @@ done the standard way. The tracker (``mmframework.link.tracker``) decides the ou
 
 from __future__ import annotations
 
-import os
 import time
 from collections.abc import Callable, Mapping
 from typing import Any
@@ -17,13 +16,12 @@ from typing import Any
 from mmframework.link.errors import LinkSpecError
 from mmframework.link.protocol import FinalState, MissionOutcome, MissionStart
 from mmframework.link.spec import ActionLinkFile, LinkSpec
-from mmframework.link.tracker import MissionRecord, MissionTracker
+from mmframework.link.tracker import MissionRecord
 from mmframework.logs.mission_events import MissionEvent
 
 from .env import require_master, require_rospy
 from .graph import claim_vehicle
-from .manager_link import log_event
-from .messages import message_class
+from .link_base import Ros1LinkBase
 
 STATUS_TYPE = "actionlib_msgs/GoalStatusArray"
 
@@ -51,7 +49,7 @@ STATUS_NAMES = {
 }
 
 
-class Ros1ActionLink:
+class Ros1ActionLink(Ros1LinkBase):
     """A ``MissionLink`` to an actionlib action server (``transport: ros1_action``) through ``ROS_MASTER_URI``.
 
     Args:
@@ -62,20 +60,13 @@ class Ros1ActionLink:
     def __init__(self, link_spec: LinkSpec, node_name: str = "mmf_manager") -> None:
         if not isinstance(link_spec.file, ActionLinkFile):
             raise LinkSpecError(f"{link_spec.path}: an action link needs transport: ros1_action")
-        self.link_spec = link_spec
+        super().__init__(link_spec, node_name)
         self.file: ActionLinkFile = link_spec.file
-        self.node_name = node_name
-        self.tracker = MissionTracker(self.file.timeouts)
         self._client: Any = None
         self._goal_cls: Any = None
         self._handle: Any = None
         self._goal_id = ""  # actionlib's id of the goal in flight
-        self._last_heartbeat: float | None = None
         self._count = 0
-        self._opened = False
-
-    def _cls(self, type_name: str) -> Any:
-        return message_class(type_name, self.link_spec.message_dirs)
 
     def open(self) -> None:
         """Check the master, refuse when a live manager already sends goals (dead ones are cleaned up)."""
@@ -83,14 +74,13 @@ class Ros1ActionLink:
         uri = require_master()
         import actionlib
         import rospy
-        from rosgraph_msgs.msg import Log
 
         spec = self.file
         for note in claim_vehicle(f"{spec.action.name}/goal", uri):
             self.tracker.note(note)
         action_cls = self._cls(f"{spec.action.type}Action")
         self._goal_cls = self._cls(f"{spec.action.type}Goal")
-        rospy.init_node(f"{self.node_name}_{os.getpid()}", disable_signals=True, disable_rosout=False)
+        self._init_node()
         self._client = actionlib.ActionClient(spec.action.name, action_cls)
         beat_topic, beat_type = (
             (spec.heartbeat.topic, spec.heartbeat.type)
@@ -103,37 +93,12 @@ class Ros1ActionLink:
         rospy.Subscriber(
             f"{spec.action.name}/result", self._cls(f"{spec.action.type}ActionResult"), self._on_result, queue_size=10
         )
-        rospy.Subscriber(spec.log.topic, Log, self._on_log, queue_size=1000)
-        self._opened = True
-
-    def close(self) -> None:
-        """Shut the node down."""
-        if self._opened:
-            import rospy
-
-            rospy.signal_shutdown("manager closed")
-            self._opened = False
-
-    def notes(self) -> list[str]:
-        """Notes since the last call (dead nodes cleaned up, lost goals, unknown result words, ...)."""
-        return self.tracker.notes()
 
     @property
     def _beat_topic(self) -> str:
         return self.file.heartbeat.topic if self.file.heartbeat is not None else f"{self.file.action.name}/status"
 
     # ------------------------------------------------------------------ callbacks (rospy threads)
-
-    def _on_heartbeat(self, _msg: Any) -> None:
-        self._last_heartbeat = time.monotonic()
-
-    def _on_log(self, msg: Any) -> None:
-        event = log_event(self.link_spec, msg)
-        if event is None:
-            return
-        with self.tracker.lock:
-            if self.tracker.current is not None:
-                self.tracker.add_event(self.tracker.current, event)
 
     def _final(self, status: int, text: str, result: Any) -> tuple[FinalState, str] | None:
         """The task state and reason of a goal that reached ``status`` (None: not terminal, or lost)."""

@@ -9,7 +9,6 @@ the link file declares, and the tracker reports UNKNOWN unless the vehicle confi
 
 from __future__ import annotations
 
-import os
 import time
 from collections.abc import Callable, Mapping
 from typing import Any
@@ -18,33 +17,14 @@ from mmframework.link.errors import LinkSpecError
 from mmframework.link.protocol import MissionOutcome, MissionStart
 from mmframework.link.spec import LinkSpec, TopicLinkFile
 from mmframework.link.status import read_status
-from mmframework.link.tracker import POLL_S, MissionRecord, MissionTracker
-from mmframework.logs.levels import Level
-from mmframework.logs.mission_events import MissionEvent
+from mmframework.link.tracker import POLL_S, MissionRecord
 
 from .env import require_master, require_rospy
 from .graph import claim_vehicle, subscribers_of
-from .messages import message_class
-
-ROS_LEVELS: dict[int, Level] = {1: "DEBUG", 2: "INFO", 4: "WARN", 8: "ERROR", 16: "FATAL"}
+from .link_base import Ros1LinkBase
 
 
-def stamp_ns(msg: Any) -> int:
-    """The message's header stamp in ns, or now when it has none."""
-    header = getattr(msg, "header", None)
-    stamp = getattr(header, "stamp", None)
-    return int(stamp.to_nsec()) if stamp is not None else time.time_ns()
-
-
-def log_event(link_spec: LinkSpec, msg: Any) -> MissionEvent | None:
-    """A ``rosgraph_msgs/Log`` as a mission event, or None for a node the link file does not list."""
-    nodes = link_spec.file.log.nodes
-    if nodes is not None and msg.name not in nodes:
-        return None
-    return MissionEvent(stamp_ns(msg), ROS_LEVELS.get(int(msg.level), "INFO"), msg.name, msg.msg, "/rosout")
-
-
-class Ros1MissionLink:
+class Ros1MissionLink(Ros1LinkBase):
     """A ``MissionLink`` over ROS 1 topics (``transport: ros1``) through ``ROS_MASTER_URI``.
 
     Args:
@@ -55,64 +35,39 @@ class Ros1MissionLink:
     def __init__(self, link_spec: LinkSpec, node_name: str = "mmf_manager") -> None:
         if not isinstance(link_spec.file, TopicLinkFile):
             raise LinkSpecError(f"{link_spec.path}: a topic link needs transport: ros1")
-        self.link_spec = link_spec
+        super().__init__(link_spec, node_name)
         self.file: TopicLinkFile = link_spec.file
-        self.node_name = node_name
-        self.tracker = MissionTracker(self.file.timeouts)
         self._known_ids: set[int] = set()
         self._sent_name = ""  # what a status names the mission in flight by (its tag, or the echoed field)
         echoed = self.file.status.echoes_field
         self._names = {str(fields.get(echoed, tag)) if echoed else tag for tag, fields in link_spec.table.items()}
-        self._last_heartbeat: float | None = None
         self._no_subscriber_since: float | None = None
         self._next_id = int(time.time() * 1000) % 2_000_000_000
         self._publisher: Any = None
         self._start_cls: Any = None
-        self._opened = False
 
     # ------------------------------------------------------------------ connection
-
-    def _cls(self, type_name: str) -> Any:
-        return message_class(type_name, self.link_spec.message_dirs)
 
     def open(self) -> None:
         """Check the master, refuse when a live manager already drives the vehicle (dead ones are cleaned up)."""
         require_rospy()
         uri = require_master()
         import rospy
-        from rosgraph_msgs.msg import Log
 
         spec = self.file
         for note in claim_vehicle(spec.start.topic, uri):
             self.tracker.note(note)
         self._start_cls = self._cls(spec.start.type)
         status_cls = self._cls(spec.status.type)
-        rospy.init_node(f"{self.node_name}_{os.getpid()}", disable_signals=True, disable_rosout=False)
+        self._init_node()
         self._publisher = rospy.Publisher(spec.start.topic, self._start_cls, queue_size=10, latch=False)
         rospy.Subscriber(spec.status.topic, status_cls, self._on_status, queue_size=100)
-        rospy.Subscriber(spec.log.topic, Log, self._on_log, queue_size=1000)
         if spec.heartbeat is not None:
             rospy.Subscriber(spec.heartbeat.topic, self._cls(spec.heartbeat.type), self._on_heartbeat, queue_size=10)
         if spec.objects is not None:
             rospy.Subscriber(spec.objects.topic, self._cls(spec.objects.type), self._on_objects, queue_size=100)
-        self._opened = True
-
-    def close(self) -> None:
-        """Shut the node down."""
-        if self._opened:
-            import rospy
-
-            rospy.signal_shutdown("manager closed")
-            self._opened = False
-
-    def notes(self) -> list[str]:
-        """Notes since the last call (dead nodes cleaned up, statuses for unknown mission ids, ...)."""
-        return self.tracker.notes()
 
     # ------------------------------------------------------------------ callbacks (rospy threads)
-
-    def _on_heartbeat(self, _msg: Any) -> None:
-        self._last_heartbeat = time.monotonic()
 
     def _matching(self, mission_id: int | None, tag: str | None) -> MissionRecord | None:
         current = self.tracker.current
@@ -145,14 +100,6 @@ class Ros1MissionLink:
                 tracker.mark(record, None)
             else:
                 tracker.mark(record, reading.state, "" if reading.state == "SUCCESS" else reading.reason)
-
-    def _on_log(self, msg: Any) -> None:
-        event = log_event(self.link_spec, msg)
-        if event is None:
-            return
-        with self.tracker.lock:
-            if self.tracker.current is not None:
-                self.tracker.add_event(self.tracker.current, event)
 
     def _on_objects(self, msg: Any) -> None:
         spec = self.file.objects
