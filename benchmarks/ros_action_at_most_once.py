@@ -13,8 +13,6 @@ is 0), then writes every trial to a JSON file.
 from __future__ import annotations
 
 import argparse
-import collections
-import json
 import sys
 import tempfile
 import time
@@ -35,15 +33,11 @@ from action_trials import (  # noqa: E402  # noqa: E402
 )
 from at_most_once import slow_delays  # noqa: E402
 from ros_graph import RosGraph, stop_process  # noqa: E402
+from trial_outcome import show, summarise  # noqa: E402
 
 
-def _show(trial: ActionTrial) -> None:
-    row = trial.row()
-    print(
-        f"{row['kind']:<10} {row['variant']:<40} -> {row['reported']:<8} after {row['report_after_s']:5.2f} s, "
-        f"server {'/'.join(row['server']) or '-'}, late runs {row['late_runs']}",
-        flush=True,
-    )
+def _server(trial: ActionTrial) -> str:
+    return f"server {'/'.join(trial.row()['server']) or '-'}"
 
 
 def main() -> int:
@@ -62,30 +56,22 @@ def main() -> int:
         server = bench.server("server-busy")
         for _ in range(args.busy):
             trials.append(busy_trial(bench))
-            _show(trials[-1])
+            show(trials[-1], _server(trials[-1]))
         stop_process(server)
         server = bench.server("server-slow", ns=SLOW_ACTION)
         for delay in slow_delays(args.slow, start_s=START_S, cancel_s=CANCEL_S):
             trials.append(slow_trial(bench, delay))
-            _show(trials[-1])
+            show(trials[-1], _server(trials[-1]))
         stop_process(server)
         server = bench.server("server-restart")
         for k in range(args.restarted):
             trial, server = restarted_trial(bench, server, patient=k % 2 == 0)
             trials.append(trial)
-            _show(trial)
+            show(trial, _server(trial))
         stop_process(server)
     finally:
         graph.stop_all()
-    late = sum(len(t.late_runs) for t in trials)
-    outcomes = collections.Counter((t.kind, t.reported) for t in trials)
-    took = time.monotonic() - began
-    print(f"\n{len(trials)} trials in {took:.0f} s; goals begun after a FAILURE/UNKNOWN report: {late}")
-    for (kind, reported), count in sorted(outcomes.items()):
-        print(f"  {kind:<10} {reported:<8} {count}")
-    args.out.write_text(json.dumps([t.row() for t in trials], indent=2) + "\n")
-    print(f"trials written to {args.out}")
-    return 1 if late else 0
+    return summarise(trials, time.monotonic() - began, args.out, "goals begun")
 
 
 if __name__ == "__main__":

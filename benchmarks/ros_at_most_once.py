@@ -13,8 +13,6 @@ target is 0), then writes every trial to a JSON file.
 from __future__ import annotations
 
 import argparse
-import collections
-import json
 import sys
 import tempfile
 import time
@@ -25,15 +23,7 @@ sys.path.insert(0, str(ROOT / "tests" / "link"))
 
 from at_most_once import Bench, Trial, busy_trial, restarted_trial, slow_delays, slow_trial  # noqa: E402
 from ros_graph import RosGraph, stop_process  # noqa: E402
-
-
-def _show(trial: Trial) -> None:
-    row = trial.row()
-    print(
-        f"{row['kind']:<10} {row['variant']:<40} -> {row['reported']:<8} after {row['report_after_s']:5.2f} s, "
-        f"late runs {row['late_runs']}",
-        flush=True,
-    )
+from trial_outcome import show, summarise  # noqa: E402
 
 
 def main() -> int:
@@ -52,31 +42,23 @@ def main() -> int:
         vehicle = bench.vehicle(bench.link, "vehicle-busy")
         for _ in range(args.busy):
             trials.append(busy_trial(bench))
-            _show(trials[-1])
+            show(trials[-1])
         stop_process(vehicle)
         vehicle = bench.vehicle(bench.slow_vehicle_link, "vehicle-slow")
         for delay in slow_delays(args.slow):
             trials.append(slow_trial(bench, delay))
-            _show(trials[-1])
+            show(trials[-1])
         stop_process(vehicle)
         vehicle = bench.vehicle(bench.link, "vehicle-restart-0")
         for k in range(args.restarted):
             trial, vehicle = restarted_trial(bench, vehicle, patient=k % 2 == 0)
             trials.append(trial)
-            _show(trial)
+            show(trial)
         stop_process(vehicle)
         bench.close()
     finally:
         graph.stop_all()
-    late = sum(len(t.late_runs) for t in trials)
-    outcomes = collections.Counter((t.kind, t.reported) for t in trials)
-    took = time.monotonic() - began
-    print(f"\n{len(trials)} trials in {took:.0f} s; missions run after a FAILURE/UNKNOWN report: {late}")
-    for (kind, reported), count in sorted(outcomes.items()):
-        print(f"  {kind:<10} {reported:<8} {count}")
-    args.out.write_text(json.dumps([t.row() for t in trials], indent=2) + "\n")
-    print(f"trials written to {args.out}")
-    return 1 if late else 0
+    return summarise(trials, time.monotonic() - began, args.out, "missions run")
 
 
 if __name__ == "__main__":

@@ -21,6 +21,7 @@ from typing import Any
 import yaml
 from manager_output import ManagerOutput
 from ros_graph import MMF, RosGraph, stop_process
+from trial_outcome import TrialOutcome, read_outcome
 
 ROOT = Path(__file__).resolve().parents[2]
 HERE = Path(__file__).resolve().parent
@@ -45,15 +46,9 @@ def write_link(folder: Path, name: str, **timeouts: float) -> Path:
 
 
 @dataclass
-class ActionTrial:
+class ActionTrial(TrialOutcome):
     """One trial: what the manager reported, and what the server did with the goal."""
 
-    kind: str
-    variant: str
-    reported: str = ""
-    reason: str = ""
-    sent_at: float = 0.0
-    reported_at: float = 0.0
     journal: list[dict[str, Any]] = field(default_factory=list)
 
     @property
@@ -64,15 +59,7 @@ class ActionTrial:
         return [j for j in self.journal if j["name"] == GOAL and j["event"] == "began" and j["t"] > self.reported_at]
 
     def row(self) -> dict[str, Any]:
-        return {
-            "kind": self.kind,
-            "variant": self.variant,
-            "reported": self.reported,
-            "reason": self.reason,
-            "report_after_s": round(self.reported_at - self.sent_at, 3),
-            "late_runs": len(self.late_runs),
-            "server": [j["event"] for j in self.journal if j["name"] == GOAL],
-        }
+        return {**super().row(), "server": [j["event"] for j in self.journal if j["name"] == GOAL]}
 
 
 class ActionBench:
@@ -145,18 +132,6 @@ class ActionBench:
 
     def run_manager(self, trial: ActionTrial, link: Path | None = None) -> None:
         read_outcome(self.send(link), trial, self.graph.home / f"manager-{trial.kind}-{self._count}.log")
-
-
-def read_outcome(proc: subprocess.Popen[str], trial: ActionTrial, log: Path) -> None:
-    """Run ``proc`` to its end; note when it sent the goal and when and how it reported it."""
-    output = ManagerOutput(proc)
-    try:
-        trial.sent_at = output.wait_for("== ")
-        trial.reported_at, trial.reported, trial.reason = output.report()
-        proc.wait(60)
-    finally:
-        stop_process(proc)  # nothing to do when it ended by itself
-        output.finish(log)
 
 
 def busy_trial(bench: ActionBench) -> ActionTrial:

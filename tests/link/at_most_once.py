@@ -26,6 +26,7 @@ from typing import Any, Literal
 import yaml
 from manager_output import ManagerOutput
 from ros_graph import MMF, RosGraph, stop_process
+from trial_outcome import TrialOutcome, read_outcome
 
 from mmframework.plugins import make_host
 
@@ -64,15 +65,9 @@ def write_link(
 
 
 @dataclass
-class Trial:
+class Trial(TrialOutcome):
     """One trial: what the manager reported, and what the vehicle did after."""
 
-    kind: str
-    variant: str
-    reported: str = ""
-    reason: str = ""
-    reported_at: float = 0.0
-    sent_at: float = 0.0
     statuses: list[dict[str, Any]] = field(default_factory=list)
 
     @property
@@ -85,16 +80,6 @@ class Trial:
             for s in self.statuses
             if s["tag"] == TAG and s["state"] in ("RUNNING", "SUCCESS") and s["t"] > self.reported_at
         ]
-
-    def row(self) -> dict[str, Any]:
-        return {
-            "kind": self.kind,
-            "variant": self.variant,
-            "reported": self.reported,
-            "reason": self.reason,
-            "report_after_s": round(self.reported_at - self.sent_at, 3),
-            "late_runs": len(self.late_runs),
-        }
 
 
 class Bench:
@@ -245,18 +230,6 @@ def restarted_trial(
     time.sleep(2.0)  # the restarted side would have run a start it got
     trial.statuses = [s for s in bench.read_statuses() if s["t"] >= since]
     return trial, vehicle
-
-
-def read_outcome(proc: subprocess.Popen[str], trial: Trial, log: Path) -> None:
-    """Run ``proc`` to its end; note when it sent the mission and when and how it reported it."""
-    output = ManagerOutput(proc)
-    try:
-        trial.sent_at = output.wait_for("== ")
-        trial.reported_at, trial.reported, trial.reason = output.report()
-        proc.wait(60)
-    finally:
-        stop_process(proc)  # nothing to do when it ended by itself
-        output.finish(log)
 
 
 def slow_delays(count: int, seed: int = 0, *, start_s: float = START_S, cancel_s: float = CANCEL_S) -> list[float]:
