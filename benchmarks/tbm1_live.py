@@ -11,15 +11,13 @@ the live run served every task the in-process run served. Needs the default Zeno
 
 from __future__ import annotations
 
-import os
-import signal
-import socket
 import subprocess
 import sys
 import tempfile
 import time
-import xmlrpc.client
 from pathlib import Path
+
+from ros_processes import start_roscore, start_vehicle, stop
 
 from mmframework.manager.session_log import read_session_log
 
@@ -27,35 +25,6 @@ SCRIPT = (
     Path(__file__).resolve().parents[1] / "plugins" / "zeno_ros" / "src" / "zeno_ros" / "scripts" / "tbm1_live.yaml"
 )
 MMF = [sys.executable, "-m", "mmframework"]
-
-
-def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return int(s.getsockname()[1])
-
-
-def _spawn(args: list[str], log: Path) -> subprocess.Popen[bytes]:
-    with log.open("w") as out:
-        return subprocess.Popen(args, stdout=out, stderr=subprocess.STDOUT, start_new_session=True)
-
-
-def _stop(proc: subprocess.Popen[bytes]) -> None:
-    if proc.poll() is None:
-        os.killpg(proc.pid, signal.SIGINT)
-        proc.wait(15)
-
-
-def _wait_for(predicate: object, what: str, timeout: float = 60) -> None:
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        try:
-            if predicate():  # type: ignore[operator]
-                return
-        except OSError:
-            pass
-        time.sleep(0.2)
-    raise SystemExit(f"{what} did not start")
 
 
 def _served(folder: Path, extra: list[str]) -> list[tuple[str, str]]:
@@ -77,25 +46,15 @@ def _served(folder: Path, extra: list[str]) -> list[tuple[str, str]]:
 def main() -> None:
     home = Path(tempfile.mkdtemp(prefix="mmf-tbm1-"))
     local = _served(home / "local", [])
-    uri = f"http://127.0.0.1:{_free_port()}"
-    os.environ.update({"ROS_MASTER_URI": uri, "ROS_HOME": str(home), "ROS_IP": "127.0.0.1"})
-    core = _spawn(["roscore", "-p", uri.rsplit(":", 1)[1]], home / "roscore.log")
+    core = start_roscore(home)
     vehicle: subprocess.Popen[bytes] | None = None
     try:
-
-        def master_up() -> bool:
-            with xmlrpc.client.ServerProxy(uri) as proxy:
-                proxy.getPid("/bench")
-            return True
-
-        _wait_for(master_up, "roscore")
-        vehicle = _spawn([*MMF, "vehicle", "zeno_ros", "--ros", "--speed", "0"], home / "vehicle.log")
-        _wait_for(lambda: "serving on" in (home / "vehicle.log").read_text(), "the vehicle side")
+        vehicle = start_vehicle([*MMF, "vehicle", "zeno_ros", "--ros", "--speed", "0"], home / "vehicle.log")
         live = _served(home / "ros", ["--ros"])
     finally:
         if vehicle is not None:
-            _stop(vehicle)
-        _stop(core)
+            stop(vehicle)
+        stop(core)
     served = [r for r in local if r[1] == "SUCCESS"]
     missing = [r for r in served if r not in live]
     print(f"live run serves {len(served) - len(missing)} of the {len(served)} tasks the in-process run serves")
