@@ -34,7 +34,7 @@ def main() -> int:
     host = make_host()
     started = time.perf_counter()
     spec = host.load_vehicle("zeno_ros")
-    operations = [*spec.operations, *host.extra_operations(spec)]
+    operations = [*spec.operations, *host.vehicle_for(spec).extra_operations()]
     loading = time.perf_counter() - started
     times: list[float] = []
     text = ""

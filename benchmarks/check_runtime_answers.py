@@ -100,7 +100,7 @@ def main() -> int:
         return 1
     items, _ = test_items(apply_overrides(spec, trained_overrides(read_metadata(folder))), host)
     novelty = model_novelty(spec, host, folder)
-    runtime = evaluate(spec, host, load_planner(spec, host, adapter=folder), items, novelty)
+    runtime = evaluate(spec, host, load_planner(host.vehicle_for(spec), adapter=folder), items, novelty)
     reference = evaluate(spec, host, load_reference_planner(folder), items, None)
     commands = [r["command"] for r in reference["results"]]
     for result, similarity in zip(reference["results"], reference_similarities(novelty.vectors, commands), strict=True):

@@ -90,22 +90,22 @@ def main() -> int:
             train_vehicle(
                 spec, host, overrides=TrainOverrides(epochs=args.epochs, examples_per_batch=args.examples_per_batch)
             )
-    inner = backend_for(spec, host).load(args.adapter) if args.adapter else load_planner(spec, host)
+    inner = backend_for(spec, host).load(args.adapter) if args.adapter else load_planner(host.vehicle_for(spec))
     folder = args.adapter or find_adapter(spec)
     novelty = model_novelty(spec, host, folder)  # computed and cached once when the folder lacks it
     policy = thesis_policy(spec)
-    known = set(output_tags(spec, host))
+    known = set(output_tags(host.vehicle_for(spec)))
     planner = CountingPlanner(inner)
     from mmframework.dataset import build_dataset
 
-    records = [r for r in build_dataset(spec, host=host).test if r.prompt_type == "classic"]
+    records = [r for r in build_dataset(host.vehicle_for(spec)).test if r.prompt_type == "classic"]
     if not records:
         print("no classic test records", file=sys.stderr)
         return 1
     requests = [records[i % len(records)] for i in range(args.requests)]
     # warm-up: first calls allocate buffers and load kernels
     for r in requests[:3]:
-        plan_command(spec, planner, MissionMemory(spec, dict(r.memory)), r.command, host=host)
+        plan_command(host.vehicle_for(spec), planner, MissionMemory(spec, dict(r.memory)), r.command)
         novelty.similarity([r.command])
     rows = {}
     modes = (("plan only", False, False), ("plan + confidence", True, False), ("+ novelty, decision", True, True))
@@ -115,7 +115,7 @@ def main() -> int:
         for i, r in enumerate(requests):
             memory = MissionMemory(spec, dict(r.memory))
             started = time.perf_counter()
-            scored = plan_command(spec, planner, memory, r.command, host=host, confidence=confidence, seed=i)
+            scored = plan_command(host.vehicle_for(spec), planner, memory, r.command, confidence=confidence, seed=i)
             if with_novelty and scored.confidence is not None:
                 similarity = novelty.similarity([scored.command])[0]
                 tags = [t for t in scored.plan.split(", ") if t]

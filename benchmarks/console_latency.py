@@ -103,7 +103,7 @@ def wait_idle(console: Console, timeout: float = 600) -> None:
 
 def zeno_planner(host: PluginHost) -> ModelPlanner:
     model = LookupPlanner(plans={GOAL_AND_GATE: "go to received goal, cross gate"})
-    return ModelPlanner(host.load_vehicle("zeno_ros"), host, model)
+    return ModelPlanner(host.vehicle_for(host.load_vehicle("zeno_ros")), model)
 
 
 def measure_zeno(browser: Any, loads: int, missions: int, folder: Path) -> tuple[list[float], list[float], list[float]]:
@@ -138,8 +138,8 @@ def measure_watchers(browser: Any, commands: int, watchers: int, rounds: int, fo
 
     host = make_host()
     spec = host.load_vehicle("rami_poc")
-    model = load_planner(spec, host)
-    console, manager = start(host, "rami_poc", ModelPlanner(spec, host, model), folder / "rami")
+    model = load_planner(host.vehicle_for(spec))
+    console, manager = start(host, "rami_poc", ModelPlanner(host.vehicle_for(spec), model), folder / "rami")
     seconds: dict[str, list[float]] = {"none": [], "watched": []}
     try:
         for round_index in range(rounds * 2):

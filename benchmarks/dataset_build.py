@@ -44,11 +44,11 @@ def main() -> int:
 
     host = make_host()
     spec = host.load_vehicle(args.vehicle)
-    dataset = build_dataset(spec, seed=args.seed, host=host)  # warm-up: imports, template compilation
+    dataset = build_dataset(host.vehicle_for(spec), seed=args.seed)  # warm-up: imports, template compilation
     times = []
     for _ in range(args.runs):
         start = time.perf_counter()
-        build_dataset(spec, seed=args.seed, host=host)
+        build_dataset(host.vehicle_for(spec), seed=args.seed)
         times.append(time.perf_counter() - start)
     stats = dataset.stats
     records = stats.train + stats.val + stats.test

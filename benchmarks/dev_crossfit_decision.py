@@ -50,7 +50,7 @@ def main() -> None:
     args = parser.parse_args()
     host = make_host()
     spec = host.load_vehicle(args.vehicle)
-    tags = list(output_tags(spec, host))
+    tags = list(output_tags(host.vehicle_for(spec)))
     base = thesis_policy(spec)
     results = results_of(json.loads(args.report.read_text(encoding="utf-8")))
     folds = [results[0::2], results[1::2]]

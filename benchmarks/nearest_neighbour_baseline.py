@@ -43,7 +43,7 @@ def main() -> None:
     args = parser.parse_args()
     host = make_host()
     spec = host.load_vehicle(args.vehicle)
-    data = build_dataset(spec, host=host)
+    data = build_dataset(host.vehicle_for(spec))
     train = [r for r in (*data.train, *data.val) if r.prompt_type != "self_reflection"]
     test = list(data.test)
     folder = str(default_encoder_path())

@@ -65,7 +65,7 @@ def main() -> None:
     args = parser.parse_args()
     host = make_host(args.plugins_dir)
     spec = host.load_vehicle(args.vehicle)
-    data = build_dataset(spec, host=host)
+    data = build_dataset(host.vehicle_for(spec))
     train = command_requests([*data.train, *data.val], spec)
     test = command_requests(list(data.test), spec)
     names = sorted({request for _, request in train})

@@ -183,11 +183,11 @@ def measure_latency(vehicle: str, requests: int) -> dict[str, tuple[float, float
     folder = find_adapter(spec)
     if folder is None:
         raise SystemExit(f"no trained model of {vehicle}: run `mmf train {vehicle}`")
-    planner = ModelPlanner(
-        spec, host, load_planner(spec, host, adapter=folder), novelty=stored_novelty_index(folder, vehicle)
+    planner = ModelPlanner(host.vehicle_for(
+        spec), load_planner(host.vehicle_for(spec), adapter=folder), novelty=stored_novelty_index(folder, vehicle)
     )
     policy = policy_for(spec, folder)
-    records = [r for r in build_dataset(spec, host=host).test if r.prompt_type == "classic"]
+    records = [r for r in build_dataset(host.vehicle_for(spec)).test if r.prompt_type == "classic"]
     chosen = [records[i % len(records)] for i in range(requests)]
 
     def one(record: object, score: bool, salt: str) -> float:

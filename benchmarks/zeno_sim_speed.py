@@ -31,13 +31,13 @@ def run_once() -> tuple[float, float, list[str]]:
     """One repetition: (simulated seconds, wall seconds, 'tag: STATUS' for every mission)."""
     host = make_host()
     spec = host.load_vehicle("zeno_ros")
-    operations = [*spec.operations, *host.extra_operations(spec)]
+    operations = [*spec.operations, *host.vehicle_for(spec).extra_operations()]
     run_spec = spec.model_copy(update={"operations": operations})
     simulated = wall = 0.0
     outcomes: list[str] = []
     for sequence in SEQUENCES:
-        world = host.make_world(spec, None, 0)
-        executor = Executor(run_spec, host, world=world, memory=MissionMemory(run_spec))
+        world = host.vehicle_for(spec).make_world(None, 0)
+        executor = Executor(host.vehicle_for(run_spec), world=world, memory=MissionMemory(run_spec))
         started = time.perf_counter()
         for tag in world.expand(sequence):
             result = executor.run_task(tag, should_stop=world.stop_requested)

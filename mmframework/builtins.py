@@ -47,19 +47,19 @@ def _model(spec: VehicleSpec, planner: PlannerModel | None = None) -> Paraphrase
 
 
 @mmframework.hookimpl
-def register_model_backends(register: RegisterBackend) -> None:
+def mmf_register_model_backends(register: RegisterBackend) -> None:
     register("minilm-seq2seq", _minilm_seq2seq)
     register("hf-seq2seq", _hf_seq2seq)
 
 
 @mmframework.hookimpl
-def register_paraphrasers(register: RegisterParaphraser) -> None:
+def mmf_register_paraphrasers(register: RegisterParaphraser) -> None:
     register("lexical", _lexical)
     register("model", _model)
 
 
 @mmframework.hookimpl
-def register_behaviours(register: RegisterBehaviour) -> None:
+def mmf_register_behaviours(register: RegisterBehaviour) -> None:
     from mmframework.bt.leaves import register_core_behaviours
 
     register_core_behaviours(register)

@@ -25,6 +25,7 @@ from mmframework import hookimpl, hookspecs
 from mmframework.errors import MmfError, PluginError
 
 if TYPE_CHECKING:
+    from mmframework.catalogue import Vehicle
     from mmframework.manager_events import ManagerEvent
     from mmframework.memory import MissionMemory
     from mmframework.scene import Scene
@@ -83,7 +84,7 @@ class DataVehicle:
         self.spec = spec
 
     @hookimpl
-    def register_vehicles(self, register: hookspecs.RegisterVehicle) -> None:
+    def mmf_register_vehicles(self, register: hookspecs.RegisterVehicle) -> None:
         register(self.name, self.spec)
 
 
@@ -106,7 +107,9 @@ class PluginHost:
         self.failures: list[PluginFailure] = []
         self._registries: dict[str, Registry] = {}
         self._versions: dict[str, str] = {}
-        self._checked_specs: dict[int, VehicleSpec] = {}  # id -> spec whose plugin names resolved
+        # (id of the spec, name it was looked up by) -> its checked catalogue entry
+        self._catalogue: dict[tuple[int, str | None], Vehicle] = {}
+        self._callers: dict[tuple[str, str | None], Any] = {}
 
     # ------------------------------------------------------------------ discovery
 
@@ -237,63 +240,66 @@ class PluginHost:
 
     def vehicles(self) -> Registry:
         """Vehicle name to spec path."""
-        return self._collect("vehicle", "register_vehicles")
+        return self._collect("vehicle", "mmf_register_vehicles")
 
     def behaviours(self) -> Registry:
         """Behaviour name to leaf factory."""
-        return self._collect("behaviour", "register_behaviours")
+        return self._collect("behaviour", "mmf_register_behaviours")
 
     def model_backends(self) -> Registry:
         """Backend name to backend factory."""
-        return self._collect("model backend", "register_model_backends")
+        return self._collect("model backend", "mmf_register_model_backends")
 
     def paraphrasers(self) -> Registry:
         """Paraphraser name to factory."""
-        return self._collect("paraphraser", "register_paraphrasers")
+        return self._collect("paraphraser", "mmf_register_paraphrasers")
 
     # ------------------------------------------------------------------ other hooks
 
-    def render_memory_context(self, spec: VehicleSpec, memory: MissionMemory, command: str) -> list[str] | None:
-        """A plugin's context sentences for ``command``, or None to use the keyword filter."""
-        result: list[str] | None = self.pm.hook.render_memory_context(spec=spec, memory=memory, command=command)
-        return result
-
-    def extra_operations(self, spec: VehicleSpec) -> list[Operation]:
-        """Operations plugins supply at call time, in plugin order."""
-        results: list[list[Operation] | None] = self.pm.hook.extra_operations(spec=spec)
-        return [op for ops in reversed(results) if ops for op in ops]
-
-    def build_extra_examples(self, spec: VehicleSpec, seed: int) -> list[dict[str, Any]]:
-        """Extra dataset cases from every plugin."""
-        results: list[list[dict[str, Any]] | None] = self.pm.hook.build_extra_examples(spec=spec, seed=seed)
-        return [case for cases in reversed(results) if cases for case in cases]
-
-    def make_world(self, spec: VehicleSpec, scenario: Path | None, seed: int) -> World | None:
-        """The vehicle's world or simulator, or None when no plugin makes one."""
-        world: World | None = self.pm.hook.make_world(spec=spec, scenario=scenario, seed=seed)
-        return world
-
     def ingest_logs(self, path: Path, vehicle: str | None) -> Any:
-        """An ``IngestResult`` from the first plugin that reads ``path``."""
-        return self.pm.hook.ingest_logs(path=path, vehicle=vehicle)
+        """An ``IngestResult`` from the first plugin that reads ``path``: the owner of ``vehicle``'s hooks only."""
+        return self._caller("mmf_ingest_logs", self._owner_of_name(vehicle))(path=path, vehicle=vehicle)
 
     def observe_manager_event(self, event: ManagerEvent) -> None:
         """Tell every plugin about a manager step."""
-        self.pm.hook.observe_manager_event(event=event)
+        self.pm.hook.mmf_observe_manager_event(event=event)
 
     def run_experiment(
         self, vehicle: str, out: Path, quick: bool, sessions: int | None = None, adapter: Path | None = None
     ) -> Path | None:
-        """Run a vehicle's experiment harness; None when no plugin has one."""
-        result: Path | None = self.pm.hook.run_experiment(
+        """Run a vehicle's experiment harness (its plugin's hook); None when it has none."""
+        result: Path | None = self._caller("mmf_run_experiment", self._owner_of_name(vehicle))(
             vehicle=vehicle, out=out, quick=quick, sessions=sessions, adapter=adapter
         )
         return result
 
-    def describe_scene(self, spec: VehicleSpec, world: World) -> Scene | None:
-        """The world's current scene from the first plugin that draws it; None when none does."""
-        result: Scene | None = self.pm.hook.describe_scene(spec=spec, world=world)
-        return result
+    # ------------------------------------------------------------------ per-vehicle dispatch
+
+    def _vehicle_plugins(self) -> set[str]:
+        """Names of the plugins that register at least one vehicle."""
+        return set(self.vehicles().owners.values())
+
+    def _owner_of_name(self, vehicle: str | None) -> str | None:
+        """The plugin that registered the vehicle ``vehicle``, or None (no name, or no plugin holds it)."""
+        return self.vehicles().owners.get(vehicle) if vehicle is not None else None
+
+    def _caller(self, hook: str, owner: str | None) -> Any:
+        """``hook`` called on ``owner`` only; with no owner, on the plugins that register no vehicle.
+
+        A vehicle plugin thus never sees another vehicle's calls and compares no names (pluggy's
+        ``subset_hook_caller``, as pytest calls per-item hooks on their own plugins).
+        """
+        key = (hook, owner)
+        cached = self._callers.get(key)
+        if cached is None:
+            others = self._vehicle_plugins() - ({owner} if owner is not None else set())
+            removed = [p for name, p in self.pm.list_name_plugin() if name in others]
+            cached = self._callers[key] = self.pm.subset_hook_caller(hook, remove_plugins=removed)
+        return cached
+
+    def hooks_for(self, owner: str | None) -> OwnerHooks:
+        """The per-vehicle hooks of a vehicle that ``owner`` registered (None: a spec no plugin registered)."""
+        return OwnerHooks(self, owner)
 
     # ------------------------------------------------------------------ vehicles
 
@@ -305,22 +311,102 @@ class PluginHost:
         path: Path = self.vehicles().get(name_or_path)
         return path
 
-    def load_vehicle(self, name_or_path: str) -> VehicleSpec:
-        """Load and validate a vehicle spec by vehicle name or file path.
+    def vehicle(self, name_or_path: str) -> Vehicle:
+        """Load and check a vehicle by vehicle name or spec file: the catalogue entry every caller reads.
 
-        Besides the spec's own checks, every name it gives the plugins must resolve (``spec.plugin_names``).
+        Besides the spec's own checks, its templates render and every name it gives the plugins resolves
+        (``catalogue.checks``). The owner is the plugin that registered the name; a spec given as a file
+        belongs to the plugin that registered a vehicle of its ``vehicle.name`` (a variant of that vehicle,
+        sharing its models), else to none: then its per-vehicle hooks go to the plugins that register no vehicle.
         """
+        from mmframework.catalogue import Vehicle
+        from mmframework.catalogue.checks import check_vehicle
         from mmframework.spec import load_spec
-        from mmframework.spec.plugin_names import check_plugin_names
 
         path = self.spec_path(name_or_path)
         spec = load_spec(path)
+        registered_as = None if Path(path) == Path(name_or_path) else name_or_path
+        key = (id(spec), registered_as)
+        cached = self._catalogue.get(key)
         # Specs are cached frozen objects: check each one once per host (the checks call plugin hooks).
-        if self._checked_specs.get(id(spec)) is not spec:
-            registered_as = None if Path(path) == Path(name_or_path) else name_or_path
-            check_plugin_names(spec, self, Path(path), registered_as=registered_as)
-            self._checked_specs[id(spec)] = spec
-        return spec
+        if cached is not None and cached.spec is spec:
+            return cached
+        vehicles = self.vehicles()
+        owner = vehicles.owners.get(registered_as or spec.vehicle.name)
+        vehicle = Vehicle(
+            spec,
+            path=Path(path),
+            owner=owner,
+            behaviours=self.behaviours().items,
+            model_backends=self.model_backends().items,
+            paraphrasers=self.paraphrasers().items,
+            hooks=self.hooks_for(owner),
+        )
+        check_vehicle(vehicle, vehicles, registered_as=registered_as)
+        self._catalogue[key] = vehicle
+        return vehicle
+
+    def vehicle_for(self, spec: VehicleSpec) -> Vehicle:
+        """The catalogue entry of a spec already loaded and changed (training overrides, a refit): unchecked.
+
+        Its owner is the plugin that registered a vehicle of its ``vehicle.name``, as for a spec file.
+        """
+        from mmframework.catalogue import Vehicle
+
+        owner = self.vehicles().owners.get(spec.vehicle.name)
+        return Vehicle(
+            spec,
+            owner=owner,
+            behaviours=self.behaviours().items,
+            model_backends=self.model_backends().items,
+            paraphrasers=self.paraphrasers().items,
+            hooks=self.hooks_for(owner),
+        )
+
+    def load_vehicle(self, name_or_path: str) -> VehicleSpec:
+        """The checked spec of ``vehicle(name_or_path)``, for callers that need the spec alone."""
+        return self.vehicle(name_or_path).spec
+
+
+class OwnerHooks:
+    """The per-vehicle hooks of one vehicle, called on the plugin that registered it (``catalogue.VehicleHooks``).
+
+    Args:
+        host: the loaded host.
+        owner: the plugin that registered the vehicle; None for a spec no plugin registered.
+    """
+
+    def __init__(self, host: PluginHost, owner: str | None) -> None:
+        self._host = host
+        self._owner = owner
+
+    def _call(self, hook: str, **kwargs: Any) -> Any:
+        return self._host._caller(hook, self._owner)(**kwargs)
+
+    def extra_operations(self, spec: VehicleSpec) -> list[Operation]:
+        """Operations the plugins supply now, in plugin order."""
+        results: list[list[Operation] | None] = self._call("mmf_extra_operations", spec=spec)
+        return [op for ops in reversed(results) if ops for op in ops]
+
+    def render_memory_context(self, spec: VehicleSpec, memory: MissionMemory, command: str) -> list[str] | None:
+        """The plugin's context sentences for ``command``, or None to use the keyword filter."""
+        result: list[str] | None = self._call("mmf_render_memory_context", spec=spec, memory=memory, command=command)
+        return result
+
+    def build_extra_examples(self, spec: VehicleSpec, seed: int) -> list[dict[str, Any]]:
+        """Extra dataset cases, in plugin order."""
+        results: list[list[dict[str, Any]] | None] = self._call("mmf_build_extra_examples", spec=spec, seed=seed)
+        return [case for cases in reversed(results) if cases for case in cases]
+
+    def make_world(self, spec: VehicleSpec, scenario: Path | None, seed: int) -> World | None:
+        """The vehicle's world or simulator, or None when its plugin makes none."""
+        world: World | None = self._call("mmf_make_world", spec=spec, scenario=scenario, seed=seed)
+        return world
+
+    def describe_scene(self, spec: VehicleSpec, world: World) -> Scene | None:
+        """The world's current scene, or None when the plugin draws none."""
+        result: Scene | None = self._call("mmf_describe_scene", spec=spec, world=world)
+        return result
 
 
 def _same_file(module: ModuleType, file: Path) -> bool:
@@ -332,4 +418,4 @@ def make_host(plugins_dir: Path | None = None, *, entry_points: bool = True) -> 
     return PluginHost().load(plugins_dir, entry_points=entry_points)
 
 
-__all__ = ["ENTRY_POINT_GROUP", "PluginFailure", "PluginHost", "Registry", "make_host"]
+__all__ = ["ENTRY_POINT_GROUP", "OwnerHooks", "PluginFailure", "PluginHost", "Registry", "make_host"]

@@ -26,7 +26,7 @@ from mmframework.planner.errors import ModelNotFoundError
 from mmframework.spec.training_inputs import training_inputs
 
 if TYPE_CHECKING:
-    from mmframework.plugins import PluginHost
+    from mmframework.catalogue import Vehicle
     from mmframework.spec.models import VehicleSpec
 
 METADATA_FILE = "metadata.json"
@@ -87,14 +87,13 @@ def find_adapter(spec: VehicleSpec, root: Path | None = None) -> Path | None:
     return None
 
 
-def load_planner(
-    spec: VehicleSpec, host: PluginHost, *, adapter: Path | None = None, root: Path | None = None
-) -> PlannerModel:
-    """Load the trained planner of ``spec`` (or the model folder ``adapter``).
+def load_planner(vehicle: Vehicle, *, adapter: Path | None = None, root: Path | None = None) -> PlannerModel:
+    """Load the trained planner of the vehicle's spec (or the model folder ``adapter``) with its model backend.
 
     Raises:
         MmfError: When no trained model matches: ``run `mmf train VEHICLE```.
     """
+    spec = vehicle.spec
     if adapter is not None and read_metadata(adapter) is None:
         # MMF_CACHE_DIR is beside the point here: the folder given is not a model folder.
         if not adapter.exists():
@@ -117,7 +116,11 @@ def load_planner(
         )
         raise MmfError(msg)
     backend_name = str(meta.get("backend", spec.model.backend))
-    backend: ModelBackend = host.model_backends().get(backend_name)()
+    factory = vehicle.model_backends.get(backend_name)
+    if factory is None:
+        known = ", ".join(sorted(vehicle.model_backends)) or "none"
+        raise MmfError(f"unknown model backend {backend_name!r} (known: {known})")
+    backend: ModelBackend = factory()
     try:
         return backend.load(directory)
     except MmfError:

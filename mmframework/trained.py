@@ -18,7 +18,7 @@ if TYPE_CHECKING:
     from mmframework.confidence.decision import DecisionPolicy
     from mmframework.confidence.novelty import NoveltyIndex
     from mmframework.planner.backend import PlannerModel
-    from mmframework.plugins import PluginHost
+    from mmframework.catalogue import Vehicle
     from mmframework.spec.models import VehicleSpec
 
 
@@ -66,17 +66,15 @@ class TrainedModel:
 
 
 def load_trained(
-    spec: VehicleSpec,
-    host: PluginHost,
+    vehicle: Vehicle,
     *,
     adapter: Path | None = None,
     novelty: NoveltyLoader | None = None,
 ) -> TrainedModel:
-    """The trained model of ``spec`` in the store (or the folder ``adapter``), loaded as one bundle.
+    """The trained model of the vehicle's spec in the store (or the folder ``adapter``), loaded as one bundle.
 
     Args:
-        spec: the vehicle spec.
-        host: the plugin host (model backends).
+        vehicle: the vehicle (its spec and the model backends).
         adapter: a model folder instead of the store's newest model of this spec.
         novelty: how the folder's novelty index is found, when first asked for; default the stored index, found
             at once, which is an error to lack (the online side never builds a dataset).
@@ -87,7 +85,8 @@ def load_trained(
     from mmframework.confidence.novelty import stored_novelty_index
     from mmframework.store import find_adapter, load_planner
 
-    model = load_planner(spec, host, adapter=adapter)
+    spec = vehicle.spec
+    model = load_planner(vehicle, adapter=adapter)
     folder = adapter or find_adapter(spec)
     if folder is None:  # load_planner found a folder, or raised; only a cache emptied in between gets here
         raise MmfError(f"no trained model for {spec.vehicle.name!r}: run `mmf train {spec.vehicle.name}`")

@@ -128,7 +128,7 @@ def train_settings(spec: VehicleSpec, host: PluginHost) -> TrainSettings:
         group_by_length=training.group_by_length,
         max_new_tokens=model.generation.max_new_tokens,
         constrained_decoding=model.constrained_decoding,
-        output_tags=output_tags(spec, host),
+        output_tags=output_tags(host.vehicle_for(spec)),
         answer_options=DEFAULT_ANSWER_OPTIONS,
         **optional,
     )
@@ -270,7 +270,7 @@ def train_vehicle(
 
     overrides = overrides or TrainOverrides()
     effective = apply_overrides(spec, overrides)
-    data = dataset or build_dataset(effective, host=host)
+    data = dataset or build_dataset(host.vehicle_for(effective))
     digest = dataset_hash(data)
     target = adapter_dir(effective, digest, root)
     # A second `mmf train` into the same model folder stops here instead of writing beside the first.
@@ -386,7 +386,7 @@ def fit_stored_novelty_limit(
     if not chosen:
         msg = f"{spec.vehicle.name} names no development set to fit the novelty limit on (data.dev_sets)"
         raise MmfError(msg)
-    cases = [(c.command, c.expected) for file in chosen for c in read_test_file(file, spec, host=host)]
+    cases = [(c.command, c.expected) for file in chosen for c in read_test_file(file, host.vehicle_for(spec))]
     fitted = fit_novelty_limit(
         cases,
         model_novelty(spec, host, folder),
@@ -412,7 +412,7 @@ def model_novelty(spec: VehicleSpec, host: PluginHost, folder: Path) -> NoveltyI
 
     def training_records() -> list[Record]:
         trained = apply_overrides(spec, trained_overrides(read_metadata(folder)))
-        data = build_dataset(trained, host=host)
+        data = build_dataset(host.vehicle_for(trained))
         refit = trained.model.training.refit_with_validation
         return [*data.train, *data.val] if refit else list(data.train)
 

@@ -34,7 +34,7 @@ def test_plugins_dir_loads_local_plugins_after_entry_points(tmp_path: Path) -> N
         "local_vehicle",
         f"""
 @mmframework.hookimpl
-def register_vehicles(register):
+def mmf_register_vehicles(register):
     register("local_demo", {str(VALID)!r})
 """,
     )
@@ -68,7 +68,7 @@ def test_duplicate_vehicle_names_name_both_plugins(tmp_path: Path) -> None:
         "copycat",
         f"""
 @mmframework.hookimpl
-def register_vehicles(register):
+def mmf_register_vehicles(register):
     register("rami_poc", {str(VALID)!r})
 """,
     )

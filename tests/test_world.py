@@ -20,7 +20,7 @@ from mmframework.spec.models import VehicleSpec
 @pytest.fixture
 def rami(plugin_host: PluginHost) -> tuple[VehicleSpec, worlds.World]:
     spec = plugin_host.load_vehicle("rami_poc")
-    world = plugin_host.make_world(spec, None, 0)
+    world = plugin_host.vehicle_for(spec).make_world(None, 0)
     assert world is not None
     return spec, world
 
@@ -29,7 +29,7 @@ def rami(plugin_host: PluginHost) -> tuple[VehicleSpec, worlds.World]:
 def zeno(plugin_host: PluginHost, monkeypatch: pytest.MonkeyPatch) -> tuple[VehicleSpec, worlds.World]:
     monkeypatch.delenv("MMF_ZENO_MISSIONS", raising=False)
     spec = plugin_host.load_vehicle("zeno_ros")
-    world = plugin_host.make_world(spec, None, 0)
+    world = plugin_host.vehicle_for(spec).make_world(None, 0)
     assert world is not None
     return spec, world
 
@@ -99,12 +99,12 @@ def test_the_executor_takes_the_world_clock_and_gives_the_world_the_memory(
     spec, world = rami
     assert isinstance(world, worlds.HasClock)
     memory = MissionMemory(spec)
-    executor = Executor(spec, plugin_host, world, memory)
+    executor = Executor(plugin_host.vehicle_for(spec), world, memory)
     assert executor.clock is world.clock
     memory.update({"yellow_buoys": 2})
     executor.run_task("survey")
     assert world.memory_view()["yellow_buoys"] == 2  # type: ignore[attr-defined]
-    bare = Executor(spec, plugin_host, None, MissionMemory(spec))
+    bare = Executor(plugin_host.vehicle_for(spec), None, MissionMemory(spec))
     assert bare.clock is not world.clock
 
 
@@ -129,7 +129,7 @@ def test_the_rule_based_loop_runs_rami_with_neutral_world_parts(
     plugin_host: PluginHost, rami: tuple[VehicleSpec, worlds.World]
 ) -> None:
     spec, world = rami
-    runtime = rule_based_runtime(plugin_host, spec, world)
+    runtime = rule_based_runtime(plugin_host.vehicle_for(spec), world)
     told = Told()
     queue = runtime.queue_for(["acquire target", "skip", "move to waypoint"], told)
     results = runtime.run_queue(queue, told)
@@ -153,6 +153,6 @@ def test_without_a_completed_field_the_memory_keeps_no_list(
     assert spec.manager.completed_field is None
     memory = MissionMemory(spec)
     before = memory.as_dict()
-    runtime = MissionRuntime(Executor(spec, plugin_host, world, memory), completed_field=None)
+    runtime = MissionRuntime(Executor(plugin_host.vehicle_for(spec), world, memory), completed_field=None)
     assert runtime.run_task("acquire target").succeeded
     assert set(memory.as_dict()) == set(before)

@@ -2,7 +2,8 @@
 
 The manager calls::
 
-    executor = Executor(spec, host, world=host.make_world(spec, None, seed), memory=memory)
+    vehicle = host.vehicle(name)
+    executor = Executor(vehicle, world=vehicle.make_world(None, seed), memory=memory)
     result = executor.run_task("pass through", {}, should_stop=lambda: stop_requested)
     if result.status == "FAILURE":
         sentences = events_as_sentences(result)

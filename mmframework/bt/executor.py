@@ -12,13 +12,14 @@ from __future__ import annotations
 import contextlib
 import time
 import uuid
-from collections.abc import Callable, Iterable, Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, Literal
 
 import py_trees
 from py_trees.common import Status
 
+from mmframework.catalogue import as_vehicle
 from mmframework.errors import MmfError
 from mmframework.memory import MissionMemory
 from mmframework.world import HasClock, adopt_memory
@@ -31,6 +32,7 @@ from .errors import TaskError
 from .task_events import LOG_TOPIC, log_event, memory_event, status_event
 
 if TYPE_CHECKING:
+    from mmframework.catalogue import Vehicle
     from mmframework.logs.mission_events import MissionEvent
     from mmframework.spec.models import Operation, VehicleSpec
     from mmframework.world import World
@@ -115,9 +117,10 @@ class Executor:
     parameters from ``context.task`` and ``context.params`` when they initialise.
 
     Args:
-        spec: the vehicle spec (operations and ``behavior_trees``).
-        behaviours: a ``PluginHost``, its behaviour ``Registry`` or a mapping of name to leaf factory.
-        world: what the leaves act on (``host.make_world(...)``); a ``HasClock`` world's clock, when it is a
+        vehicle: the vehicle (``PluginHost.vehicle``): its spec's ``behavior_trees``, its behaviours and its
+            operations, asked of its plugin at every lookup (a missions file that is reloaded); a bare spec
+            with ``behaviours`` for tests and tools that run trees without plugins.
+        world: what the leaves act on (``vehicle.make_world(...)``); a ``HasClock`` world's clock, when it is a
             ``MissionClock``, is the mission clock, and an ``AdoptsMemory`` world is given the memory before
             every task, so it can follow a memory that changed outside the tasks (restored from a saved
             session, set by the operator). See ``mmframework.world``.
@@ -127,31 +130,27 @@ class Executor:
             when ``realtime``).
         tick_period: mission seconds between ticks; a ``SimulatedClock`` is advanced by it after each tick.
         realtime: sleep ``tick_period`` wall seconds between ticks (real vehicles); off for simulation.
-        extra_operations: operations known only at call time, asked at every lookup (e.g. a missions file
-            that is reloaded); default the host's ``extra_operations`` hook when ``behaviours`` is a host.
+        behaviours: overrides the vehicle's behaviours: a behaviour ``Registry`` or a mapping of name to
+            leaf factory.
     """
 
     def __init__(
         self,
-        spec: VehicleSpec,
-        behaviours: Any,
+        vehicle: Vehicle | VehicleSpec,
         world: World | None = None,
         memory: MissionMemory | None = None,
         *,
         clock: MissionClock | None = None,
         tick_period: float = 1.0,
         realtime: bool = False,
-        extra_operations: Callable[[], Iterable[Operation]] | None = None,
+        behaviours: Any = None,
     ) -> None:
         if tick_period <= 0:
             msg = f"tick_period must be positive, got {tick_period}"
             raise ValueError(msg)
-        self.spec = spec
-        self.registry = behaviour_registry(behaviours)
-        host_extra = getattr(behaviours, "extra_operations", None)
-        if extra_operations is None and callable(host_extra):
-            extra_operations = lambda: host_extra(spec)  # noqa: E731 - bound to this spec
-        self.extra_operations = extra_operations
+        self.vehicle = as_vehicle(vehicle)
+        spec = self.spec = self.vehicle.spec
+        self.registry = behaviour_registry(self.vehicle.behaviours if behaviours is None else behaviours)
         self.world = world
         self.memory = memory if memory is not None else MissionMemory(spec)
         if clock is None and isinstance(world, HasClock) and isinstance(world.clock, MissionClock):
@@ -185,7 +184,7 @@ class Executor:
             return self.spec.operation(tag)
         except KeyError:
             pass
-        extra = list(self.extra_operations()) if self.extra_operations is not None else []
+        extra = self.vehicle.extra_operations()
         for op in extra:
             if op.tag == tag:
                 return op

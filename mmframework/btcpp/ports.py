@@ -16,7 +16,7 @@ from typing import Any
 
 from mmframework.bt.leaves import CheckMemory, Step
 from mmframework.spec.btcpp import JSON_PREFIX, JSON_TYPE, STRING_TYPE, encode_value
-from mmframework.spec.plugin_names import keyword_parameters
+from mmframework.catalogue.plugin_checks import keyword_parameters
 
 from .errors import ExportError
 

@@ -67,13 +67,11 @@ def _validate_link(h: PluginHost, name: str, spec: VehicleSpec, given: Path | No
     """The link beside the spec (or ``given``), checked against its messages and the spec."""
     from mmframework.link.check import check_link
     from mmframework.link.spec import LINK_FILE, link_path_for, load_link
-    from mmframework.manager.mission_loop import effective_operations
-
     if given is None and not (h.spec_path(name).parent / LINK_FILE).is_file():
         return
     path = link_path_for(h.spec_path(name), given)
     link = load_link(path)
-    operations = [op.tag for op in effective_operations(h, spec)]
+    operations = list(h.vehicle(name).tags())
     report = check_link(link, operations, [m.name for m in spec.memory], spec.manager.skip_tag)
     echo(f"{path}: ok ({report.summary})")
     for note in report.notes:

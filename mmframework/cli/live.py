@@ -83,18 +83,18 @@ def vehicle_command(
     from mmframework.bt.executor import Executor
     from mmframework.link.ros1.env import require_master, require_rospy
     from mmframework.link.ros1.vehicle_side import VehicleServer
-    from mmframework.manager.mission_loop import effective_operations
     from mmframework.memory import MissionMemory
 
     h = host()
     spec, link_spec = load_vehicle_link(h, vehicle, link)
+    entry = h.vehicle(vehicle)
     require_rospy()
     uri = require_master()
-    world = h.make_world(spec, scenario, seed)
+    world = entry.make_world(scenario, seed)
     if world is None:
         raise MmfError(f"vehicle {spec.vehicle.name!r} has no world to serve (no make_world for it)")
-    run_spec = spec.model_copy(update={"operations": effective_operations(h, spec)})
-    executor = Executor(run_spec, h, world=world, memory=MissionMemory(run_spec))
+    run_spec = spec.model_copy(update={"operations": entry.operations()})
+    executor = Executor(dataclasses.replace(entry, spec=run_spec), world=world, memory=MissionMemory(run_spec))
     server = VehicleServer(link_spec, world, executor, speed=speed, node_name=f"{spec.vehicle.name}_vehicle")
     topic = server.file.start.topic
     server.serve(

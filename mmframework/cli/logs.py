@@ -94,11 +94,7 @@ def missions_command(
     vehicle: Annotated[str, typer.Argument(help="Vehicle name or spec path.")],
 ) -> None:
     """List the mission tags a vehicle accepts now (its missions file is read at every call)."""
-    from mmframework.manager.mission_loop import effective_operations
-
-    h = host()
-    spec = h.load_vehicle(vehicle)
-    operations = effective_operations(h, spec)
+    operations = host().vehicle(vehicle).operations()
     width = max(len(op.tag) for op in operations)
     for op in operations:
         runs = f" [{op.subtree}]" if op.subtree else ""

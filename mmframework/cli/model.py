@@ -153,7 +153,7 @@ def _load_offline(h: PluginHost, spec: VehicleSpec, adapter: Path | None) -> Tra
     from mmframework.trained import load_trained
     from mmframework.training import model_novelty
 
-    return load_trained(spec, h, adapter=adapter, novelty=lambda folder: model_novelty(spec, h, folder))
+    return load_trained(h.vehicle_for(spec), adapter=adapter, novelty=lambda folder: model_novelty(spec, h, folder))
 
 
 def _model_folder(spec: Any, adapter: Path | None) -> Path:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+from dataclasses import replace
 import time
 from pathlib import Path
 from typing import Annotated, Any
@@ -35,13 +36,15 @@ def plan_command(
 
     command = check_text(command, "command")  # checked where it enters: before the spec, the memory, the model
     h = host()
-    spec = with_scheme(h.load_vehicle(vehicle), decision_scheme)
+    entry = h.vehicle(vehicle)
+    entry = replace(entry, spec=with_scheme(entry.spec, decision_scheme))
+    spec = entry.spec
     # The memory file is read before the model loads: a bad file fails in a moment, not after seconds.
     mission = MissionMemory.load(spec, memory) if memory is not None else MissionMemory.defaults(spec)
     # The session's bundle and planner: the stored novelty index (no dataset is built to plan), the same
     # prompt, decoding, scoring and decision as `mmf run` and `mmf serve`.
-    trained = load_trained(spec, h, adapter=adapter)
-    planner = ModelPlanner(spec, h, trained.model, seed=seed, novelty=trained.novelty)
+    trained = load_trained(entry, adapter=adapter)
+    planner = ModelPlanner(entry, trained.model, seed=seed, novelty=trained.novelty)
     policy = trained.policy
     started = time.perf_counter()
     planned = planner.plan(mission, PlanRequest(command), score=confidence)

@@ -63,4 +63,4 @@ def run_command(
     if plot is not None:
         from .send import plot_world
 
-        plot_world(h, session.manager.spec, session.manager.executor.world, plot)
+        plot_world(h.vehicle_for(session.manager.spec), session.manager.executor.world, plot)

@@ -21,8 +21,7 @@ from .app import app, echo, host
 if TYPE_CHECKING:
     from mmframework.bt.executor import TaskResult
     from mmframework.logs.mission_events import BagFormat
-    from mmframework.plugins import PluginHost
-    from mmframework.spec.models import VehicleSpec
+    from mmframework.catalogue import Vehicle
     from mmframework.world import World
 
 _BAG_FORMATS = ("ros1", "ros2-mcap", "ros2-sqlite3")
@@ -85,13 +84,13 @@ def send_command(
         sent, queued = send_over_link(h, vehicle, tags, link=link, keep_going=keep_going)
         _raise_unless_all_succeeded(sent, queued)
         return
-    spec = h.load_vehicle(vehicle)
-    world = h.make_world(spec, scenario, seed)
+    entry = h.vehicle(vehicle)
+    spec = entry.spec
+    world = entry.make_world(scenario, seed)
     if world is None:
         raise MmfError(no_world_message(spec.vehicle.name, h.spec_path(vehicle)))
     results, queued = dispatch_missions(
-        h,
-        spec,
+        entry,
         world,
         tags,
         bag=bag,
@@ -134,8 +133,7 @@ class MissionFailedError(MmfError):
 
 
 def dispatch_missions(
-    h: PluginHost,
-    spec: VehicleSpec,
+    vehicle: Vehicle,
     world: World,
     tags: list[str],
     *,
@@ -153,8 +151,9 @@ def dispatch_missions(
     from mmframework.manager.mission_loop import SendTranscript, memory_lines, rule_based_runtime
     from mmframework.world import RecordsBags
 
+    spec = vehicle.spec
     transcript = SendTranscript(echo, verbose=verbose)
-    runtime = rule_based_runtime(h, spec, world, realtime=realtime)
+    runtime = rule_based_runtime(vehicle, world, realtime=realtime)
     queue = runtime.queue_for(tags, transcript)
     if bag is not None:
         if not isinstance(world, RecordsBags):
@@ -169,20 +168,20 @@ def dispatch_missions(
             if written is not None:
                 echo(f"bag written to {written}")
         if plot is not None:
-            plot_world(h, spec, world, plot)
+            plot_world(vehicle, world, plot)
     for line in memory_lines(runtime.memory):
         echo(line)
     return results, len(queue)
 
 
-def plot_world(h: PluginHost, spec: VehicleSpec, world: World, path: Path) -> None:
+def plot_world(vehicle: Vehicle, world: World, path: Path) -> None:
     """Draw the world's scene (the ``describe_scene`` hook, as the web console shows it) to ``path``.
 
     A world without a scene that is still ``Plottable`` draws itself.
     """
     from mmframework.world import Plottable
 
-    scene = h.describe_scene(spec, world)
+    scene = vehicle.describe_scene(world)
     try:
         if scene is not None:
             from mmframework.scene.plot import draw_scene

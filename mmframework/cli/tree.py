@@ -49,8 +49,9 @@ def tree_command(
         if path is not None:
             check_output(path, what)
     h = host()
-    spec = h.load_vehicle(vehicle)
-    operations = [*spec.operations, *h.extra_operations(spec)]
+    entry = h.vehicle(vehicle)
+    spec = entry.spec
+    operations = entry.operations()
     users: dict[str, list[str]] = {}
     for op in operations:
         if op.subtree is not None:

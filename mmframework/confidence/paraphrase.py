@@ -29,7 +29,7 @@ from mmframework.spec.mirrors import training_variations
 
 if TYPE_CHECKING:
     from mmframework.planner.backend import PlannerModel
-    from mmframework.plugins import PluginHost
+    from mmframework.catalogue import Vehicle
     from mmframework.spec.models import VehicleSpec
 
 HIGH_TEMPERATURE = 1.0
@@ -289,13 +289,20 @@ def paraphrase_prompt_for(spec: VehicleSpec) -> Callable[[str], str]:
     return lambda command: DEFAULT_PARAPHRASE_PROMPT.format(command=command)
 
 
-def make_paraphraser(spec: VehicleSpec, host: PluginHost, planner: PlannerModel | None) -> Paraphraser:
+def make_paraphraser(vehicle: Vehicle, planner: PlannerModel | None) -> Paraphraser:
     """The paraphraser named by ``spec.confidence.paraphraser``, built by its registered factory.
 
     Raises:
         MmfError: If no plugin registers that name (the message lists the known ones).
     """
-    factory = host.paraphrasers().get(spec.confidence.paraphraser)
+    from mmframework.errors import MmfError
+
+    spec = vehicle.spec
+    name = spec.confidence.paraphraser
+    factory = vehicle.paraphrasers.get(name)
+    if factory is None:
+        known = ", ".join(sorted(vehicle.paraphrasers)) or "none"
+        raise MmfError(f"unknown paraphraser {name!r} (known: {known})")
     paraphraser: Paraphraser = factory(spec, planner)
     return paraphraser
 

@@ -10,7 +10,6 @@ unless ``confidence.oc_plan_temperature`` samples the OC plans.
 
 from __future__ import annotations
 
-import itertools
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import asdict, dataclass, field
@@ -23,13 +22,13 @@ from mmframework.confidence.scores import (
     parse_reflection,
     self_reflection_certainty,
 )
-from mmframework.planner.backend import DEFAULT_ANSWER_OPTIONS, OneOf, OutputConstraint, TagSequence
-from mmframework.prompts import output_tags
+from mmframework.catalogue import longest_tag_run
+from mmframework.planner.backend import DEFAULT_ANSWER_OPTIONS, OneOf, OutputConstraint
 
 if TYPE_CHECKING:
     from mmframework.memory import MissionMemory
     from mmframework.planner.backend import PlannerModel
-    from mmframework.plugins import PluginHost
+    from mmframework.catalogue import Vehicle
     from mmframework.spec.models import VehicleSpec
 
 PromptForCommand = Callable[[str], str]
@@ -102,33 +101,17 @@ class ScoredPlan:
     generate_calls: int = field(default=1)
 
 
-def plan_constraint(spec: VehicleSpec, host: PluginHost, constrained: bool | None = None) -> OutputConstraint | None:
-    """``TagSequence`` of the spec's tags plus plugins' extra operations, or None for free decoding.
-
-    A tag may follow itself as many times as it does at most in the spec's dataset plans.
-    """
-    if not (spec.model.constrained_decoding if constrained is None else constrained):
-        return None
-    return TagSequence(output_tags(spec, host), max_repeat=longest_tag_run(spec))
+def plan_constraint(vehicle: Vehicle, constrained: bool | None = None) -> OutputConstraint | None:
+    """The vehicle's decoding constraint (``Vehicle.constraint``): its tags, or None for free decoding."""
+    return vehicle.constraint(constrained)
 
 
-def longest_tag_run(spec: VehicleSpec) -> int:
-    """Most times one tag appears in a row in any of the spec's dataset plans (at least 1)."""
-    longest = 1
-    for entry in spec.dataset.plans:
-        run = 1
-        for before, tag in itertools.pairwise(entry.plan):
-            run = run + 1 if tag == before else 1
-            longest = max(longest, run)
-    return longest
-
-
-def classic_prompt_for(spec: VehicleSpec, memory: MissionMemory, host: PluginHost) -> PromptForCommand:
+def classic_prompt_for(vehicle: Vehicle, memory: MissionMemory) -> PromptForCommand:
     """A ``PromptForCommand`` building classic prompts over ``memory`` with ``build_prompt``."""
     from mmframework.prompts import build_prompt
 
     def prompt_for(command: str) -> str:
-        return build_prompt(spec, memory, command, kind="classic", host=host)
+        return build_prompt(vehicle, memory, command, kind="classic")
 
     return prompt_for
 
@@ -237,13 +220,12 @@ def score_confidence_batch(
 
 
 def score_confidence(
-    spec: VehicleSpec,
+    vehicle: Vehicle,
     planner: PlannerModel,
     memory: MissionMemory,
     command: str,
     plan: str,
     *,
-    host: PluginHost,
     seed: int = 0,
     paraphraser: Paraphraser | None = None,
     constrained: bool | None = None,
@@ -252,12 +234,11 @@ def score_confidence(
     """OC, SRC and CS of ``plan`` for ``command`` under ``memory``; two ``generate`` calls.
 
     Args:
-        spec: Vehicle spec.
+        vehicle: The vehicle (spec, paraphrasers, operations, context hook).
         planner: Loaded planner.
         memory: Mission memory the plan was made with; every variant's context is refiltered from it.
         command: The operator's command.
         plan: The plan to score (tags joined by ``", "``).
-        host: Plugin host (paraphrasers, extra operations, context plugins).
         seed: Paraphraser seed; same seed, same variants.
         paraphraser: Overrides the spec's ``confidence.paraphraser``.
         constrained: Overrides ``model.constrained_decoding``.
@@ -266,20 +247,19 @@ def score_confidence(
     Returns:
         The scores, the variants and the model's answers.
     """
-    chosen = paraphraser or make_paraphraser(spec, host, planner)
-    request = ConfidenceRequest(command, plan, prompt_for or classic_prompt_for(spec, memory, host))
+    chosen = paraphraser or make_paraphraser(vehicle, planner)
+    request = ConfidenceRequest(command, plan, prompt_for or classic_prompt_for(vehicle, memory))
     return score_confidence_batch(
-        spec, planner, [request], paraphraser=chosen, constraint=plan_constraint(spec, host, constrained), seed=seed
+        vehicle.spec, planner, [request], paraphraser=chosen, constraint=vehicle.constraint(constrained), seed=seed
     )[0]
 
 
 def plan_command(
-    spec: VehicleSpec,
+    vehicle: Vehicle,
     planner: PlannerModel,
     memory: MissionMemory,
     command: str,
     *,
-    host: PluginHost,
     confidence: bool = True,
     seed: int = 0,
     paraphraser: Paraphraser | None = None,
@@ -288,26 +268,25 @@ def plan_command(
     """Plan ``command`` (one ``generate`` call) and, with ``confidence``, score the plan (two more).
 
     Args:
-        spec: Vehicle spec.
+        vehicle: The vehicle.
         planner: Loaded planner.
         memory: Current mission memory.
         command: The operator's command.
-        host: Plugin host.
         confidence: Also compute OC, SRC and CS.
         seed: Paraphraser seed.
         paraphraser: Overrides the spec's paraphraser.
         constrained: Overrides ``model.constrained_decoding``.
     """
     text = normalise_command(command)
-    prompt_for = classic_prompt_for(spec, memory, host)
+    prompt_for = classic_prompt_for(vehicle, memory)
     prompt = prompt_for(text)
-    constraint = plan_constraint(spec, host, constrained)
+    constraint = vehicle.constraint(constrained)
     plan = planner.generate([prompt], constraint=constraint, temperature=0.0)[0]
     if not confidence:
         return ScoredPlan(text, prompt, plan)
-    chosen = paraphraser or make_paraphraser(spec, host, planner)
+    chosen = paraphraser or make_paraphraser(vehicle, planner)
     scored = score_confidence_batch(
-        spec,
+        vehicle.spec,
         planner,
         [ConfidenceRequest(text, plan, prompt_for, prompt)],
         paraphraser=chosen,

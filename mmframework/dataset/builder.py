@@ -8,6 +8,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
+from mmframework.catalogue import as_vehicle
 from mmframework.memory import MissionMemory
 from mmframework.prompts import plan_text
 
@@ -18,7 +19,7 @@ from .stats import EXTRA_BATCH, DatasetStats, collect_stats
 from .testfile import case_to_prompt, known_tags, parse_case
 
 if TYPE_CHECKING:
-    from mmframework.plugins import PluginHost
+    from mmframework.catalogue import Vehicle
     from mmframework.spec.models import VehicleSpec
 
 SPLITS = ("train", "val", "test")
@@ -50,7 +51,7 @@ class Dataset:
 
 
 def build_dataset(
-    spec: VehicleSpec, *, seed: int | None = None, filtering: bool | None = None, host: PluginHost | None = None
+    vehicle: Vehicle | VehicleSpec, *, seed: int | None = None, filtering: bool | None = None
 ) -> Dataset:
     """Build the dataset of thesis 4.3.1 from ``spec.dataset``.
 
@@ -61,19 +62,20 @@ def build_dataset(
     test variations, with the same ratios.
 
     Args:
-        spec: the vehicle spec.
+        vehicle: the vehicle: its spec, context hook, operations and extra examples (a bare spec: no plugin).
         seed: the seed; None uses ``spec.dataset.seed``. The same spec and seed give the same records.
         filtering: override of ``spec.keyword_filters.enabled`` (the thesis's "keyword filter off" run).
-        host: the plugin host: context hook, extra operations and extra examples. None uses none.
 
     Raises:
         DatasetError: an assignment no memory state satisfies, a bad constraint, a bad plugin case.
         SpecError: a template that does not render.
     """
+    vehicle = as_vehicle(vehicle)
+    spec = vehicle.spec
     seed = spec.dataset.seed if seed is None else seed
     enabled = spec.keyword_filters.enabled if filtering is None else filtering
     batches = plan_batches(spec)
-    maker = ExampleMaker(spec, batches, host=host, filtering=enabled)
+    maker = ExampleMaker(vehicle, batches, filtering=enabled)
     planned: list[Record] = []
     reflections: list[Record] = []
     test: list[Record] = []
@@ -81,7 +83,7 @@ def build_dataset(
         planned += maker.batch_records(batch, "train", _stream(seed, batch.id, "train"))
         reflections += maker.reflection_records(batch, _stream(seed, batch.id, "self_reflection"))
         test += maker.batch_records(batch, "test", _stream(seed, batch.id, "test"))
-    pool = planned + reflections + _plugin_records(spec, host, seed, batches, enabled)
+    pool = planned + reflections + _plugin_records(vehicle, seed, batches, enabled)
     _stream(seed, "split").shuffle(pool)
     n_val = share(len(pool), spec.dataset.validation_fraction)
     val, train = tuple(pool[:n_val]), tuple(pool[n_val:])
@@ -118,20 +120,17 @@ def _stream(seed: int, *parts: str) -> random.Random:
     return random.Random(":".join([str(seed), *parts]))
 
 
-def _plugin_records(
-    spec: VehicleSpec, host: PluginHost | None, seed: int, batches: Sequence[Batch], filtering: bool
-) -> list[Record]:
-    if host is None:
-        return []
+def _plugin_records(vehicle: Vehicle, seed: int, batches: Sequence[Batch], filtering: bool) -> list[Record]:
+    spec = vehicle.spec
     by_plan = {b.plan: b for b in batches}
-    tags = known_tags(spec, host)
+    tags = known_tags(vehicle)
     records = []
-    for i, data in enumerate(host.build_extra_examples(spec, seed)):
+    for i, data in enumerate(vehicle.build_extra_examples(seed)):
         case = parse_case(data, spec, where=f"build_extra_examples: case {i}", tags=tags)
         batch = by_plan.get(case.expected)
         records.append(
             Record(
-                prompt=case_to_prompt(spec, case, host, filtering=filtering),
+                prompt=case_to_prompt(vehicle, case, filtering=filtering),
                 target=plan_text(case.expected),
                 prompt_type=case.prompt_type,
                 batch_id=f"{EXTRA_BATCH}:{batch.id}" if batch is not None else EXTRA_BATCH,

@@ -116,7 +116,7 @@ def build_dev_sets(spec: VehicleSpec, sets: Sequence[Sequence[DevSource]], *, se
     Raises:
         DatasetError: a source names a request with no classic plan.
     """
-    maker = ExampleMaker(spec, plan_batches(spec), host=None, filtering=None)
+    maker = ExampleMaker(spec, plan_batches(spec), filtering=None)
     seen = seen_commands(spec)
     return tuple(_build(maker, sources, seen, seed) for sources in sets)
 
@@ -183,7 +183,7 @@ def spec_dev_sets(spec: VehicleSpec) -> dict[str, DevSet]:
     Raises:
         DatasetError: a source or a kept set cannot be read, or a source names a request with no classic plan.
     """
-    maker = ExampleMaker(spec, plan_batches(spec), host=None, filtering=None)
+    maker = ExampleMaker(spec, plan_batches(spec), filtering=None)
     seen = seen_commands(spec)
     built: dict[str, DevSet] = {}
     for section, name, held_out in spec.data.held_out_sets():

@@ -20,6 +20,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, Literal
 
+from mmframework.catalogue import as_vehicle
 from mmframework.memory import MissionMemory, join_context
 from mmframework.prompts import (
     Clarification,
@@ -40,7 +41,7 @@ from .records import SELF_REFLECTION, Record
 from .states import StateSampler, freeze_state
 
 if TYPE_CHECKING:
-    from mmframework.plugins import PluginHost
+    from mmframework.catalogue import Vehicle
     from mmframework.spec.models import VehicleSpec
 
 Split = Literal["train", "test"]
@@ -89,19 +90,17 @@ class _Situation:
 class ExampleMaker:
     """Builds the records of every batch of one spec, through ``build_prompt`` as the manager does."""
 
-    def __init__(
-        self, spec: VehicleSpec, batches: Sequence[Batch], *, host: PluginHost | None, filtering: bool | None
-    ) -> None:
-        self.spec = spec
+    def __init__(self, vehicle: Vehicle | VehicleSpec, batches: Sequence[Batch], *, filtering: bool | None) -> None:
+        self.vehicle = as_vehicle(vehicle)
+        spec = self.spec = self.vehicle.spec
         self.batches = list(batches)
-        self.host = host
         self.filtering = filtering
         self.sampler = StateSampler(spec)
         self._memories: dict[tuple[Any, ...], MissionMemory] = {}
         self._all_plans = {b.plan for b in self.batches}
         self._exclusions: dict[str, list[dict[str, Any]]] = {}
         # One snapshot: a plugin may re-read its operations file at every call; the dataset uses one list.
-        self.operations = available_operations(spec, host)
+        self.operations = available_operations(self.vehicle)
         self.train_variations = training_variations(spec)
         enabled = spec.keyword_filters.enabled
         self.keywords = sorted({k for ks in spec.keyword_filters.fields.values() for k in ks}) if enabled else []
@@ -326,7 +325,7 @@ class ExampleMaker:
         failure: FailureContext | None = None,
         repeat: RepeatAnswer | None = None,
     ) -> str:
-        context = prompt_context(self.spec, s.memory, s.command, host=self.host, filtering=self.filtering)
+        context = prompt_context(self.vehicle, s.memory, s.command, filtering=self.filtering)
         return render_prompt(
             self.spec,
             self.operations,

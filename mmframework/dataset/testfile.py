@@ -10,6 +10,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, cast
 
+from mmframework.catalogue import as_vehicle
 from mmframework.errors import DatasetError, quote, shorten
 from mmframework.fileio import parse_json, read_input_text
 from mmframework.memory import MissionMemory
@@ -17,7 +18,7 @@ from mmframework.prompts import PROMPT_KINDS, Clarification, FailureContext, Pro
 from mmframework.spec.values import check_memory_value
 
 if TYPE_CHECKING:
-    from mmframework.plugins import PluginHost
+    from mmframework.catalogue import Vehicle
     from mmframework.spec.models import VehicleSpec
 
 CASE_KEYS = ("command", "memory", "expected", "prompt_type", "previous_response", "clarification", "failure", "repeat")
@@ -55,13 +56,13 @@ class Case:
     repeat: str | None = None
 
 
-def read_test_file(path: Path | str, spec: VehicleSpec, *, host: PluginHost | None = None) -> list[Case]:
+def read_test_file(path: Path | str, vehicle: Vehicle | VehicleSpec) -> list[Case]:
     """Read and check an external test file; blank lines are skipped.
 
     Args:
         path: the JSONL file.
-        spec: the vehicle spec the cases are checked against (memory fields, tags).
-        host: the plugin host, whose ``extra_operations`` tags are accepted too.
+        vehicle: the vehicle the cases are checked against (memory fields, tags with its plugin's operations);
+            a bare spec knows its own tags only.
 
     Raises:
         DatasetError: one line naming the file, the line and the field, e.g.
@@ -69,7 +70,8 @@ def read_test_file(path: Path | str, spec: VehicleSpec, *, host: PluginHost | No
     """
     path = Path(path)
     text = read_input_text(path, "test file", error=DatasetError)
-    tags = known_tags(spec, host)
+    spec = as_vehicle(vehicle).spec
+    tags = known_tags(vehicle)
     cases = []
     for number, line in enumerate(text.splitlines(), start=1):
         if not line.strip():
@@ -80,14 +82,12 @@ def read_test_file(path: Path | str, spec: VehicleSpec, *, host: PluginHost | No
     return cases
 
 
-def known_tags(spec: VehicleSpec, host: PluginHost | None = None) -> list[str] | None:
-    """Tags a case may name; None when the spec takes its operations from a plugin and none is given."""
-    tags = list(spec.tags)
-    if host is not None:
-        tags += [op.tag for op in host.extra_operations(spec) if op.tag not in tags]
-    elif spec.operations_source is not None:
+def known_tags(vehicle: Vehicle | VehicleSpec) -> list[str] | None:
+    """Tags a case may name (``Vehicle.tags``); None for a bare spec that takes its operations from a plugin."""
+    vehicle = as_vehicle(vehicle)
+    if not vehicle.has_plugins and vehicle.spec.operations_source is not None:
         return None
-    return tags
+    return list(vehicle.tags())
 
 
 def parse_case(data: Any, spec: VehicleSpec, *, where: str, tags: Sequence[str] | None = None) -> Case:
@@ -137,15 +137,12 @@ def parse_case(data: Any, spec: VehicleSpec, *, where: str, tags: Sequence[str] 
     )
 
 
-def case_to_prompt(
-    spec: VehicleSpec, case: Case, host: PluginHost | None = None, *, filtering: bool | None = None
-) -> str:
+def case_to_prompt(vehicle: Vehicle | VehicleSpec, case: Case, *, filtering: bool | None = None) -> str:
     """The prompt the manager would build for ``case`` (through ``build_prompt``).
 
     Args:
-        spec: the vehicle spec.
+        vehicle: the vehicle (context hook, operations); a bare spec uses no plugin.
         case: the test case.
-        host: the plugin host (context hook, extra operations).
         filtering: override of ``spec.keyword_filters.enabled``.
     """
     clarification = repeat = None
@@ -153,15 +150,15 @@ def case_to_prompt(
         clarification = Clarification(case.previous_response or (), case.clarification or "")
     if case.prompt_type == "repeat":
         repeat = RepeatAnswer(case.previous_response or (), case.repeat or "")
+    spec = as_vehicle(vehicle).spec
     return build_prompt(
-        spec,
+        vehicle,
         MissionMemory(spec, case.memory),
         case.command,
         kind=case.prompt_type,
         clarification=clarification,
         failure=case.failure,
         repeat=repeat,
-        host=host,
         filtering=filtering,
     )
 

@@ -53,7 +53,7 @@ def test_items(
         return items_from_cases(spec, cases, host, progress=progress), str(test_file)
     from mmframework.dataset import build_dataset
 
-    data = build_dataset(spec, seed=dataset_seed, host=host)
+    data = build_dataset(host.vehicle_for(spec), seed=dataset_seed)
     seed = spec.dataset.seed if dataset_seed is None else dataset_seed
     return items_from_records(spec, data.test, host), f"test split of the built dataset (seed {seed})"
 
@@ -108,7 +108,7 @@ def evaluate_planner(
         spec.vehicle.name,
         source,
         results,
-        output_tags(spec, host),
+        output_tags(host.vehicle_for(spec)),
         threshold=spec.confidence.threshold,
         target_error=target_error,
         settings=settings,

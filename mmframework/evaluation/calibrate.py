@@ -44,7 +44,7 @@ def fitting_items(
         return items_from_cases(spec, cases, host, progress=progress), str(dev_file)
     from mmframework.dataset import build_dataset
 
-    data = build_dataset(spec, host=host)
+    data = build_dataset(host.vehicle_for(spec))
     return items_from_records(spec, data.val, host), f"validation split of the built dataset (seed {spec.dataset.seed})"
 
 
@@ -90,7 +90,7 @@ def calibrate_planner(
         progress=progress,
         novelty=novelty,
     )
-    examples = fit_examples(results, output_tags(spec, host), spec.manager.skip_tag)
+    examples = fit_examples(results, output_tags(host.vehicle_for(spec)), spec.manager.skip_tag)
     in_domain = [
         r.similarity for r in results if r.similarity is not None and not is_out_of_domain(r, spec.manager.skip_tag)
     ]

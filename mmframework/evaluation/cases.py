@@ -55,7 +55,7 @@ def read_cases(
 
     total = check_line_count(path, what, limit=limit, error=DatasetError)
     text = read_input_text(path, what, error=DatasetError)
-    tags = known_tags(spec, host)
+    tags = known_tags(host.vehicle_for(spec) if host is not None else spec)
     cases: list[Case] = []
     # A file read in a blink shows no bar: a bad line's error then stays the one line on stderr.
     shown = progress if total >= READ_PROGRESS_EVERY else None

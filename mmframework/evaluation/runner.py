@@ -114,7 +114,7 @@ def items_from_cases(
         batch = batches.get(tuple(case.expected))
         key = _case_key(case)
         if key not in built:
-            built[key] = case_to_prompt(spec, case, host)
+            built[key] = case_to_prompt(host.vehicle_for(spec), case)
         items.append(
             EvalItem(
                 built[key],
@@ -142,7 +142,7 @@ def _prompt_for(spec: VehicleSpec, case: Case, host: PluginHost) -> Callable[[st
     from mmframework.dataset import case_to_prompt
 
     def build(command: str) -> str:
-        return case_to_prompt(spec, dataclasses.replace(case, command=command), host)
+        return case_to_prompt(host.vehicle_for(spec), dataclasses.replace(case, command=command))
 
     return build
 
@@ -204,13 +204,13 @@ def evaluate_items(
         novelty: The model's novelty index: each command's similarity to the training commands (each distinct
             command embedded once); None measures none.
     """
-    constraint = plan_constraint(spec, host, constrained)
+    constraint = plan_constraint(host.vehicle_for(spec), constrained)
     main_constrained = constraint is not None
     n = len(items)
     predicted = _plans(planner, items, constraint, batch_size, "plans", progress)
     other: list[str] | None = None
     if unconstrained:
-        opposite = None if main_constrained else plan_constraint(spec, host, True)
+        opposite = None if main_constrained else plan_constraint(host.vehicle_for(spec), True)
         other = _plans(planner, items, opposite, batch_size, "comparison plans", progress)
     on = predicted if main_constrained else other
     off = other if main_constrained else predicted
@@ -225,7 +225,7 @@ def evaluate_items(
     if confidence and n:
         from mmframework.confidence.paraphrase import make_paraphraser
 
-        chosen = paraphraser or make_paraphraser(spec, host, planner)
+        chosen = paraphraser or make_paraphraser(host.vehicle_for(spec), planner)
         if progress:
             progress("confidence", 0, n)
         for chunk in _chunks(n, confidence_batch):

@@ -32,7 +32,6 @@ from .state import ManagerState, PendingTask
 
 if TYPE_CHECKING:
     from mmframework.bt.executor import TaskResult
-    from mmframework.plugins import PluginHost
     from mmframework.spec.models import VehicleSpec
 
     from .runner import TaskRunner
@@ -99,7 +98,8 @@ class MissionManager:
         planner: plans prompt requests and scores them.
         executor: runs tasks on the world; its memory is the mission memory.
         operator: answers clarification and repeat questions.
-        host: plugin host, for ``observe_manager_event``; None observes nothing.
+        observe: called with every event (``PluginHost.observe_manager_event``, every plugin's hook); None
+            observes nothing.
         log: the session log; None keeps no log.
         state_path: where memory, completed tasks and the queue are saved after every task.
         on_event: also called with every event (the terminal chat prints from it).
@@ -114,7 +114,7 @@ class MissionManager:
         executor: TaskRunner,
         operator: Operator,
         *,
-        host: PluginHost | None = None,
+        observe: Callable[[ManagerEvent], None] | None = None,
         log: SessionLog | None = None,
         state_path: Path | None = None,
         on_event: Callable[[ManagerEvent], None] | None = None,
@@ -126,7 +126,7 @@ class MissionManager:
         self.planner = planner
         self.executor = executor
         self.operator = operator
-        self.host = host
+        self.observe = observe
         self.log = log
         self.state_path = state_path
         self.on_event = on_event
@@ -153,8 +153,8 @@ class MissionManager:
             event = ManagerEvent(event_kind, data)
             if self.log is not None:
                 self.log.write(event)
-            if self.host is not None:
-                self.host.observe_manager_event(event)
+            if self.observe is not None:
+                self.observe(event)
             if self.on_event is not None:
                 self.on_event(event)
 
@@ -225,7 +225,7 @@ class MissionManager:
         event = ManagerEvent("error", data)
         recipients = [
             self.log.write if self.log is not None else None,
-            self.host.observe_manager_event if self.host is not None else None,
+            self.observe,
             self.on_event,
         ]
         for deliver in recipients:

@@ -25,8 +25,7 @@ if TYPE_CHECKING:
     from mmframework.bt.executor import TaskResult
     from mmframework.logs.mission_events import MissionEvent
     from mmframework.memory import MissionMemory
-    from mmframework.plugins import PluginHost
-    from mmframework.spec.models import Operation, VehicleSpec
+    from mmframework.catalogue import Vehicle
     from mmframework.world import World
 
     from .runner import TaskRunner
@@ -49,17 +48,6 @@ def record_completed(memory: MissionMemory, field: str | None, tag: str) -> None
     done = list(memory[field])
     if tag not in done:
         memory.update({field: [*done, tag]}, source="manager")
-
-
-def effective_operations(host: PluginHost, spec: VehicleSpec) -> list[Operation]:
-    """The spec's operations followed by those plugins supply now; a spec tag wins over a plugin's."""
-    operations = list(spec.operations)
-    seen = {op.tag for op in operations}
-    for op in host.extra_operations(spec):
-        if op.tag not in seen:
-            seen.add(op.tag)
-            operations.append(op)
-    return operations
 
 
 class QueueObserver:
@@ -217,8 +205,7 @@ class MissionRuntime:
 
 
 def rule_based_runtime(
-    host: PluginHost,
-    spec: VehicleSpec,
+    vehicle: Vehicle,
     world: World,
     *,
     memory: MissionMemory | None = None,
@@ -227,22 +214,24 @@ def rule_based_runtime(
     """The rule-based manager's runtime (`mmf send`): the in-process executor over ``world``.
 
     Args:
-        host: the plugin host (behaviours, operations supplied at call time).
-        spec: the vehicle spec.
+        vehicle: the vehicle (behaviours, its operations as they are now).
         world: the world ``make_world`` made.
         memory: the mission memory, carried across calls; a fresh one when None.
         realtime: run at wall-clock pace: a ``PacedRealtime`` world paces itself, otherwise the executor sleeps.
     """
+    from dataclasses import replace
+
     from mmframework.bt.executor import Executor
     from mmframework.memory import MissionMemory
 
-    operations = effective_operations(host, spec)
+    spec = vehicle.spec
+    operations = vehicle.operations()
     run_spec = spec.model_copy(update={"operations": operations})
     paced = isinstance(world, PacedRealtime)
     if realtime and isinstance(world, PacedRealtime):
         world.realtime = True
     memory = memory if memory is not None else MissionMemory(run_spec)
-    executor = Executor(run_spec, host, world=world, memory=memory, realtime=realtime and not paced)
+    executor = Executor(replace(vehicle, spec=run_spec), world=world, memory=memory, realtime=realtime and not paced)
     return MissionRuntime(
         executor,
         completed_field=spec.manager.completed_field,
@@ -310,7 +299,6 @@ __all__ = [
     "MissionRuntime",
     "QueueObserver",
     "SendTranscript",
-    "effective_operations",
     "event_line",
     "memory_lines",
     "record_completed",

@@ -97,8 +97,7 @@ class ModelPlanner:
     """A trained ``PlannerModel`` behind the manager: prompt building, decoding constraint, confidence.
 
     Args:
-        spec: the vehicle spec.
-        host: the plugin host (extra operations, context hook, paraphrasers).
+        vehicle: the vehicle (its operations, context hook, paraphrasers).
         model: the loaded planner model.
         paraphraser: command variants for confidence; default the spec's paraphraser.
         seed: paraphrase seed; each call advances it so repeated commands get fresh variants.
@@ -107,8 +106,7 @@ class ModelPlanner:
 
     def __init__(
         self,
-        spec: VehicleSpec,
-        host: PluginHost,
+        vehicle: Vehicle,
         model: PlannerModel,
         *,
         paraphraser: Paraphraser | None = None,
@@ -117,10 +115,10 @@ class ModelPlanner:
     ) -> None:
         from mmframework.confidence.paraphrase import make_paraphraser
 
-        self.spec = spec
-        self.host = host
+        self.vehicle = vehicle
+        self.spec = vehicle.spec
         self.model = model
-        self.paraphraser = paraphraser or make_paraphraser(spec, host, model)
+        self.paraphraser = paraphraser or make_paraphraser(vehicle, model)
         self.seed = seed
         self.novelty = novelty
         self._similarity: dict[str, float] = {}
@@ -135,31 +133,30 @@ class ModelPlanner:
 
     def known_tags(self) -> Sequence[str]:
         # Re-read at every call: a plugin's missions file may have gained a mission.
-        return output_tags(self.spec, self.host)
+        return self.vehicle.tags()
 
     def _prompt(self, memory: MissionMemory, request: PlanRequest, command: str) -> str:
         return build_prompt(
-            self.spec,
+            self.vehicle,
             memory,
             command,
             kind=request.kind,
             clarification=request.clarification,
             failure=request.failure,
             repeat=request.repeat,
-            host=self.host,
         )
 
     def plan(self, memory: MissionMemory, request: PlanRequest, *, score: bool) -> PlanOutcome:
         import time
 
         from mmframework.confidence.paraphrase import normalise_command
-        from mmframework.confidence.scorer import ConfidenceRequest, plan_constraint, score_confidence_batch
+        from mmframework.confidence.scorer import ConfidenceRequest, score_confidence_batch
 
         started = time.perf_counter()
         # Whitespace collapsed at the model boundary: `mmf plan` and a session plan the same text.
         command = normalise_command(request.command)
         prompt = self._prompt(memory, request, command)
-        constraint = plan_constraint(self.spec, self.host)
+        constraint = self.vehicle.constraint()
         text = self.model.generate([prompt], constraint=constraint, temperature=0.0)[0].strip()
         tags = split_plan(text)
         known = set(self.known_tags())

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -17,8 +17,8 @@ from .state import ManagerState
 
 if TYPE_CHECKING:
     from mmframework.confidence.decision import DecisionPolicy, Scheme
+    from mmframework.catalogue import Vehicle
     from mmframework.plugins import PluginHost
-    from mmframework.spec.models import VehicleSpec
 
     from .runner import TaskRunner
 
@@ -120,19 +120,21 @@ def _assemble(host: PluginHost, vehicle: str, paths: SessionPaths, options: Sess
     from mmframework.bt.executor import Executor
     from mmframework.memory import MissionMemory
 
-    spec = host.load_vehicle(vehicle)
+    entry = host.vehicle(vehicle)
+    spec = entry.spec
     if options.decision_scheme is not None:
         confidence = spec.confidence.model_copy(update={"decision": options.decision_scheme})
         spec = spec.model_copy(update={"confidence": confidence})
+        entry = replace(entry, spec=spec)
     # A broken state file fails before the model loads.
     saved = ManagerState.load(paths.state) if options.resume else None
-    planner, policy = _planner_and_policy(host, spec, options)
+    planner, policy = _planner_and_policy(entry, options)
     executor: TaskRunner
     if options.runner is not None:
         executor = options.runner
     else:
-        world = host.make_world(spec, options.scenario, options.seed)
-        executor = Executor(spec, host, world, MissionMemory(spec), realtime=options.realtime)
+        world = entry.make_world(options.scenario, options.seed)
+        executor = Executor(entry, world, MissionMemory(spec), realtime=options.realtime)
     if not options.resume and paths.log.exists():
         # A new session starts a new log; the old one is kept beside it.
         paths.log.rename(paths.root / f"session-{int(time.time())}.jsonl")
@@ -141,7 +143,7 @@ def _assemble(host: PluginHost, vehicle: str, paths: SessionPaths, options: Sess
         planner,
         executor,
         options.operator or ScriptedOperator(),
-        host=host,
+        observe=host.observe_manager_event,
         log=SessionLog(paths.log),
         state_path=paths.state,
         score=options.score,
@@ -156,15 +158,16 @@ def _assemble(host: PluginHost, vehicle: str, paths: SessionPaths, options: Sess
     return manager
 
 
-def _planner_and_policy(host: PluginHost, spec: VehicleSpec, options: SessionOptions) -> tuple[Planner, DecisionPolicy]:
+def _planner_and_policy(vehicle: Vehicle, options: SessionOptions) -> tuple[Planner, DecisionPolicy]:
     """The session's planner and its policy: the vehicle's trained model as one bundle, unless one was given."""
     from mmframework.confidence.decision import policy_for
 
+    spec = vehicle.spec
     if options.planner is None:
         from mmframework.trained import load_trained
 
-        trained = load_trained(spec, host)
-        planner = ModelPlanner(spec, host, trained.model, seed=options.seed, novelty=trained.novelty)
+        trained = load_trained(vehicle)
+        planner = ModelPlanner(vehicle, trained.model, seed=options.seed, novelty=trained.novelty)
         return planner, options.policy or trained.policy
     if options.policy is not None:
         return options.planner, options.policy

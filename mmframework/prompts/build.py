@@ -6,57 +6,53 @@ from collections.abc import Mapping, Sequence
 from typing import TYPE_CHECKING, Any
 
 from mmframework.memory import MissionMemory
+from mmframework.spec.models import VehicleSpec
 
 from .inputs import PROMPT_KINDS, Clarification, FailureContext, PromptKind, RepeatAnswer
 from .render import clarification_prompt, classic_prompt, failure_prompt, repeat_prompt
 
 if TYPE_CHECKING:
-    from mmframework.plugins import PluginHost
-    from mmframework.spec.models import Operation, VehicleSpec
+    from mmframework.catalogue import Vehicle
+    from mmframework.spec.models import Operation
 
 
-def available_operations(spec: VehicleSpec, host: PluginHost | None = None) -> list[str]:
-    """The tags the planner may choose: the spec's operations, then the host's ``extra_operations``.
-
-    A tag supplied twice (by the spec and a plugin) is listed once, where it first appears.
-    """
-    tags = list(spec.tags)
-    if host is not None:
-        for op in host.extra_operations(spec):
-            if op.tag not in tags:
-                tags.append(op.tag)
-    return tags
+# prompts sits below the catalogue: a bare spec is taken as it is (a vehicle without plugin hooks), and a
+# ``Vehicle`` is only read, never built here.
 
 
-def output_tags(spec: VehicleSpec, host: PluginHost) -> tuple[str, ...]:
+def available_operations(vehicle: Vehicle | VehicleSpec) -> list[str]:
+    """The tags the planner may choose: the vehicle's operations (the spec's, then its plugin's), each once."""
+    return list(output_tags(vehicle))
+
+
+def output_tags(vehicle: Vehicle | VehicleSpec) -> tuple[str, ...]:
     """Tags the planner may emit: the prompt's available operations (spec, then plugins' extras).
 
     Training gives them to the backend as the plans' vocabulary, and planning constrains decoding to them.
     """
-    return tuple(available_operations(spec, host))
+    return tuple(vehicle.tags) if isinstance(vehicle, VehicleSpec) else vehicle.tags()
 
 
 def prompt_context(
-    spec: VehicleSpec,
+    vehicle: Vehicle | VehicleSpec,
     memory: MissionMemory | Mapping[str, Any],
     command: str,
     *,
-    host: PluginHost | None = None,
     filtering: bool | None = None,
 ) -> list[str]:
-    """The context sentences of ``command``: the host's ``render_memory_context`` hook when a plugin answers,
+    """The context sentences of ``command``: the vehicle plugin's ``mmf_render_memory_context`` when it answers,
     else the keyword filter over the memory's rendered fields.
 
     Args:
-        spec: the vehicle spec.
+        vehicle: the vehicle (a bare spec: no plugin hook).
         memory: the mission memory, or a mapping of field to value (missing fields keep their defaults).
         command: the operator's request.
-        host: the plugin host; None skips the hook.
         filtering: override of ``spec.keyword_filters.enabled`` (False puts every field in the context).
     """
+    spec = vehicle if isinstance(vehicle, VehicleSpec) else vehicle.spec
     mission = memory if isinstance(memory, MissionMemory) else MissionMemory(spec, memory)
-    if host is not None:
-        sentences = host.render_memory_context(spec, mission, command)
+    if not isinstance(vehicle, VehicleSpec):
+        sentences = vehicle.render_memory_context(mission, command)
         if sentences is not None:
             return list(sentences)
     return mission.context(command, filtering=filtering)
@@ -90,7 +86,7 @@ def render_prompt(
 
 
 def build_prompt(
-    spec: VehicleSpec,
+    vehicle: Vehicle | VehicleSpec,
     memory: MissionMemory | Mapping[str, Any],
     command: str,
     *,
@@ -98,28 +94,27 @@ def build_prompt(
     clarification: Clarification | None = None,
     failure: FailureContext | None = None,
     repeat: RepeatAnswer | None = None,
-    host: PluginHost | None = None,
     filtering: bool | None = None,
 ) -> str:
     """Build the prompt the planner sees, computing the context and the available operations.
 
     Args:
-        spec: the vehicle spec.
+        vehicle: the vehicle: its spec, operations and context hook (a bare spec: no plugin hook).
         memory: the mission memory, or a mapping of field to value.
         command: the operator's request.
         kind: ``classic``, ``clarification``, ``failure`` or ``repeat``.
         clarification: required for (and only for) ``kind="clarification"``.
         failure: required for (and only for) ``kind="failure"``.
         repeat: required for (and only for) ``kind="repeat"``.
-        host: the plugin host: its ``render_memory_context`` hook and ``extra_operations``.
         filtering: override of ``spec.keyword_filters.enabled``.
 
     Raises:
         ValueError: the inputs do not match ``kind``.
     """
     _check_inputs(kind, clarification=clarification, failure=failure, repeat=repeat)
-    operations = available_operations(spec, host)
-    context = prompt_context(spec, memory, command, host=host, filtering=filtering)
+    spec = vehicle if isinstance(vehicle, VehicleSpec) else vehicle.spec
+    operations = available_operations(vehicle)
+    context = prompt_context(vehicle, memory, command, filtering=filtering)
     return render_prompt(
         spec, operations, context, command, kind=kind, clarification=clarification, failure=failure, repeat=repeat
     )

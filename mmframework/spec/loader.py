@@ -166,7 +166,4 @@ def _load_spec(path: Path) -> tuple[VehicleSpec, list[Path]]:
         loc = tuple(exc.field.split(".")) if exc.field else ()
         file, line = sources.locate(loc)
         raise SpecError(exc.reason, file=file, line=line, field=exc.field, hint=exc.hint) from None
-    from .templates_check import check_templates
-
-    check_templates(spec, path, lines)
     return spec, [*(path.parent / name for name in spec.data.dataset), *xml_files]

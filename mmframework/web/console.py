@@ -267,7 +267,7 @@ class ConsoleSession:
         if self.live is not None:
             scene: Scene | None = self.live.scene()
         else:
-            scene = self.host.describe_scene(manager.spec, manager.executor.world)
+            scene = self.host.vehicle_for(manager.spec).describe_scene(manager.executor.world)
         with self._waiting_lock:
             waiting = list(self._waiting)
         memory = manager.memory.as_dict()

@@ -130,7 +130,7 @@ def run(registry: dict[str, Callable[..., py_trees.behaviour.Behaviour]]) -> Cal
 
     def _run(trees: dict[str, Any], tag: str | None = None, **kwargs: Any) -> Any:
         spec = toy_spec(trees)
-        executor = Executor(spec, registry)
+        executor = Executor(spec, behaviours=registry)
         return executor.run_task(tag or next(iter(trees)).replace("_", " "), **kwargs)
 
     return _run

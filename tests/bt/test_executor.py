@@ -12,10 +12,11 @@ from py_trees.common import Status
 
 from mmframework.bt.clock import SimulatedClock, WallClock
 from mmframework.bt.errors import TaskError
+from mmframework.catalogue import NoHooks, Vehicle
 from mmframework.bt.executor import Executor, TaskResult
 from mmframework.bt.task_events import LOG_TOPIC, MEMORY_TOPIC, STATUS_TOPIC, events_as_sentences, status_change
 from mmframework.memory import MissionMemory
-from mmframework.spec.models import Operation
+from mmframework.spec.models import Operation, VehicleSpec
 
 from .conftest import leaf, toy_spec
 
@@ -63,7 +64,7 @@ def test_retry_gives_up_after_its_attempts(run: Run) -> None:
 
 def test_timeout_counts_mission_time_not_wall_time(registry: Any) -> None:
     spec = toy_spec({"slow": {"type": "timeout", "duration": 5, "child": leaf("core.wait", ticks=1000)}})
-    executor = Executor(spec, registry, tick_period=0.5)
+    executor = Executor(spec, behaviours=registry, tick_period=0.5)
     began = time.monotonic()
     result = executor.run_task("slow")
     assert time.monotonic() - began < 5  # the simulated clock never sleeps
@@ -108,7 +109,7 @@ def test_repeat_needs_that_many_successes(run: Run) -> None:
 
 def test_one_shot_runs_its_child_once_per_executor(registry: Any) -> None:
     spec = toy_spec({"once": {"type": "one_shot", "child": leaf("core.log", message="done once")}})
-    executor = Executor(spec, registry)
+    executor = Executor(spec, behaviours=registry)
     first, second = executor.run_task("once"), executor.run_task("once")
     assert first.status == second.status == "SUCCESS"
     assert [t for _, _, t in _logs(first)] == ["done once"]
@@ -162,7 +163,7 @@ def test_memory_round_trip_through_the_blackboard(registry: Any) -> None:
         }
     )
     memory = MissionMemory(spec, {"count": 1, "colours": ["blue"]})
-    result = Executor(spec, registry, memory=memory).run_task("count up")
+    result = Executor(spec, behaviours=registry, memory=memory).run_task("count up")
     assert result.status == "SUCCESS"
     assert memory.as_dict() == {"count": 2, "flag": True, "colours": ["blue", "red"]}
     assert result.memory_changes == {"count": (1, 2), "flag": (False, True), "colours": (["blue"], ["blue", "red"])}
@@ -174,7 +175,7 @@ def test_memory_round_trip_through_the_blackboard(registry: Any) -> None:
 def test_memory_is_published_fresh_for_every_task(registry: Any) -> None:
     spec = toy_spec({"check": leaf("core.check_memory", field="count", equals=3, message="count is not 3")})
     memory = MissionMemory(spec)
-    executor = Executor(spec, registry, memory=memory)
+    executor = Executor(spec, behaviours=registry, memory=memory)
     assert executor.run_task("check").status == "FAILURE"
     memory.update({"count": 3})  # e.g. the manager, between tasks
     assert executor.run_task("check").status == "SUCCESS"
@@ -183,7 +184,7 @@ def test_memory_is_published_fresh_for_every_task(registry: Any) -> None:
 def test_reset_memory_restores_defaults(registry: Any) -> None:
     spec = toy_spec({"forget": leaf("core.reset_memory")})
     memory = MissionMemory(spec, {"count": 4, "flag": True, "colours": ["red"]})
-    result = Executor(spec, registry, memory=memory).run_task("forget")
+    result = Executor(spec, behaviours=registry, memory=memory).run_task("forget")
     assert memory.as_dict() == {"count": 0, "flag": False, "colours": []}
     assert [t for _, _, t in _logs(result)] == ["Mission memory cleared."]
 
@@ -191,7 +192,7 @@ def test_reset_memory_restores_defaults(registry: Any) -> None:
 def test_a_bad_memory_write_stops_the_tree_and_names_the_field(registry: Any) -> None:
     spec = toy_spec({"bad": {"type": "sequence", "children": [leaf("test.bad_writer")]}})
     memory = MissionMemory(spec)
-    executor = Executor(spec, registry, memory=memory)
+    executor = Executor(spec, behaviours=registry, memory=memory)
     with pytest.raises(TaskError, match=r"task 'bad': .*'count' is 99, above maximum 5"):
         executor.run_task("bad")
     assert memory["count"] == 0
@@ -201,7 +202,7 @@ def test_a_bad_memory_write_stops_the_tree_and_names_the_field(registry: Any) ->
 def test_stray_keys_under_the_memory_namespace_are_dropped(registry: Any) -> None:
     py_trees.blackboard.Blackboard.set("/memory/other_vehicle_field", 1)
     spec = toy_spec({"noop": leaf("core.succeed")})
-    assert Executor(spec, registry).run_task("noop").status == "SUCCESS"
+    assert Executor(spec, behaviours=registry).run_task("noop").status == "SUCCESS"
     assert not py_trees.blackboard.Blackboard.exists("/memory/other_vehicle_field")
 
 
@@ -210,7 +211,7 @@ def test_stray_keys_under_the_memory_namespace_are_dropped(registry: Any) -> Non
 
 def test_stop_lands_at_the_next_tick_and_stops_the_tree(registry: Any) -> None:
     spec = toy_spec({"long": {"type": "sequence", "children": [leaf("core.wait", ticks=10), leaf("core.succeed")]}})
-    executor = Executor(spec, registry)
+    executor = Executor(spec, behaviours=registry)
     asked = 0
 
     def should_stop() -> bool:
@@ -241,7 +242,7 @@ def test_tick_limit_fails_the_task(run: Run) -> None:
 
 
 def test_skip_and_unknown_tags_are_not_executable(registry: Any) -> None:
-    executor = Executor(toy_spec({"noop": leaf("core.succeed")}), registry)
+    executor = Executor(toy_spec({"noop": leaf("core.succeed")}), behaviours=registry)
     with pytest.raises(TaskError, match=r"operation 'skip' has no subtree \(subtree: null\) and cannot be executed"):
         executor.run_task("skip")
     with pytest.raises(TaskError, match=r"unknown operation tag 'fly' \(known: noop, skip\)"):
@@ -263,7 +264,7 @@ def test_params_merge_defaults_and_are_checked(registry: Any) -> None:
             }
         ],
     )
-    executor = Executor(spec, registry)
+    executor = Executor(spec, behaviours=registry)
     result = executor.run_task("go", {"speed": 2})
     assert result.params == {"speed": 2, "colour": "red"}
     with pytest.raises(TaskError, match=r"operation 'go' has no parameter 'depth' \(known: speed, colour\)"):
@@ -277,7 +278,12 @@ def test_params_merge_defaults_and_are_checked(registry: Any) -> None:
 def test_extra_operations_are_looked_up_at_call_time(registry: Any) -> None:
     spec = toy_spec({"noop": leaf("core.log", message="extra ran")})
     extra = [Operation(tag="late tag", description="added later", subtree="noop")]
-    executor = Executor(spec, registry, extra_operations=lambda: extra)
+
+    class LateOperations(NoHooks):
+        def extra_operations(self, spec: VehicleSpec) -> list[Operation]:
+            return extra
+
+    executor = Executor(Vehicle(spec, behaviours=registry, hooks=LateOperations()))
     assert executor.run_task("late tag").status == "SUCCESS"
 
 
@@ -287,7 +293,7 @@ def test_behaviour_exceptions_propagate_after_stopping_the_tree(registry: Any) -
             raise RuntimeError("sensor driver crashed")
 
     spec = toy_spec({"crash": {"type": "sequence", "children": [leaf("core.wait"), leaf("test.broken")]}})
-    executor = Executor(spec, {**registry, "test.broken": lambda name, context: Broken(name)})
+    executor = Executor(spec, behaviours={**registry, "test.broken": lambda name, context: Broken(name)})
     with pytest.raises(RuntimeError, match="sensor driver crashed"):
         executor.run_task("crash")
     assert executor.tree("crash").root.status == Status.INVALID
@@ -295,7 +301,7 @@ def test_behaviour_exceptions_propagate_after_stopping_the_tree(registry: Any) -
 
 def test_bad_tick_period() -> None:
     with pytest.raises(ValueError, match="tick_period must be positive"):
-        Executor(toy_spec({"noop": leaf("core.succeed")}), {}, tick_period=0)
+        Executor(toy_spec({"noop": leaf("core.succeed")}), behaviours={}, tick_period=0)
 
 
 # --------------------------------------------------------------------------- events and clocks
@@ -314,7 +320,7 @@ def test_events_in_order_with_mission_timestamps(registry: Any) -> None:
             }
         }
     )
-    result = Executor(spec, registry, tick_period=2.0).run_task("story")
+    result = Executor(spec, behaviours=registry, tick_period=2.0).run_task("story")
     assert result.status == "SUCCESS" and result.ticks == 2
     assert [(e.time_ns, e.node, e.text) for e in result.events] == [
         (0, "start", "Mission started."),
@@ -336,7 +342,7 @@ def test_events_in_order_with_mission_timestamps(registry: Any) -> None:
 def test_a_second_run_starts_from_invalid_and_continues_the_clock(registry: Any) -> None:
     clock = SimulatedClock(100.0)
     spec = toy_spec({"noop": leaf("core.succeed", ticks=2)})
-    executor = Executor(spec, registry, clock=clock)
+    executor = Executor(spec, behaviours=registry, clock=clock)
     first, second = executor.run_task("noop"), executor.run_task("noop")
     assert (first.started, first.finished, second.started, second.finished) == (100.0, 102.0, 102.0, 104.0)
     assert _changes(second, "succeed") == ["INVALID -> RUNNING", "RUNNING -> SUCCESS"]
@@ -347,14 +353,14 @@ def test_the_world_clock_is_the_mission_clock(registry: Any) -> None:
         clock = SimulatedClock(50.0)
 
     world = World()
-    executor = Executor(toy_spec({"noop": leaf("core.wait", ticks=3)}), registry, world)
+    executor = Executor(toy_spec({"noop": leaf("core.wait", ticks=3)}), world, behaviours=registry)
     assert executor.context.world is world
     result = executor.run_task("noop")
     assert result.started == 50.0 and world.clock.now() == 53.0
 
 
 def test_realtime_paces_ticks_on_the_wall_clock(registry: Any) -> None:
-    executor = Executor(toy_spec({"noop": leaf("core.wait", ticks=3)}), registry, tick_period=0.01, realtime=True)
+    executor = Executor(toy_spec({"noop": leaf("core.wait", ticks=3)}), behaviours=registry, tick_period=0.01, realtime=True)
     assert isinstance(executor.clock, WallClock)
     result = executor.run_task("noop")
     assert result.status == "SUCCESS" and result.finished - result.started >= 0.02

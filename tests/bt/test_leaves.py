@@ -33,7 +33,7 @@ def test_builtins_register_every_core_leaf() -> None:
 )
 def test_check_memory(params: dict[str, Any], memory: dict[str, Any], expected: str, registry: Any) -> None:
     spec = toy_spec({"check": leaf("core.check_memory", **params)})
-    assert Executor(spec, registry, memory=MissionMemory(spec, memory)).run_task("check").status == expected
+    assert Executor(spec, behaviours=registry, memory=MissionMemory(spec, memory)).run_task("check").status == expected
 
 
 def test_check_memory_takes_one_comparison() -> None:
@@ -54,7 +54,7 @@ def test_log_and_wait_checks() -> None:
 
 def test_wait_for_mission_seconds(registry: Any) -> None:
     spec = toy_spec({"pause": leaf("core.wait", ticks=1, seconds=4.5)})
-    result = Executor(spec, registry, tick_period=1.0).run_task("pause")
+    result = Executor(spec, behaviours=registry, tick_period=1.0).run_task("pause")
     assert result.status == "SUCCESS" and result.ticks == 6  # done at mission time 5.0 >= 4.5
 
 

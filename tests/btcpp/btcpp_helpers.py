@@ -15,7 +15,7 @@ VEHICLES = ["rami_poc", "zeno_ros", "hull_inspector"]
 
 def task_operations(host: PluginHost, spec: VehicleSpec) -> list[Operation]:
     """Every operation of the vehicle, a plugin's extra ones included."""
-    return [*spec.operations, *host.extra_operations(spec)]
+    return [*spec.operations, *host.vehicle_for(spec).extra_operations()]
 
 
 def export_to(host: PluginHost, vehicle: str, folder: Path) -> tuple[VehicleSpec, Path]:

@@ -38,7 +38,7 @@ def _scripted_tags(script: Path) -> list[str]:
 
 def _run(host: PluginHost, vehicle: str, scenario: Path | None, tags: list[str]) -> list[TracedRun]:
     spec = host.load_vehicle(vehicle)
-    recorder = TraceRecorder(Executor(spec, host, host.make_world(spec, scenario, 0)))
+    recorder = TraceRecorder(Executor(host.vehicle_for(spec), host.vehicle_for(spec).make_world(scenario, 0)))
     return [recorder.run_task(tag) for tag in tags]
 
 
@@ -181,7 +181,7 @@ def test_every_mapped_construct_agrees_on_btcpp(host: PluginHost, checker: Path,
     from mmframework.btcpp import export_btcpp
 
     spec = load_spec(_construct_spec(tmp_path))
-    recorder = TraceRecorder(Executor(spec, host, host.make_world(spec, None, 0)))
+    recorder = TraceRecorder(Executor(host.vehicle_for(spec), host.vehicle_for(spec).make_world(None, 0)))
     # "try decorated" twice: the second run finds its one_shot done and ends in the retried failure again.
     runs = [recorder.run_task(f"try {name}") for name in [*CONSTRUCTS, "decorated"]]
     assert [r.status for r in runs] == ["SUCCESS", "SUCCESS", "SUCCESS", "SUCCESS", "FAILURE", "FAILURE", "FAILURE"]
@@ -198,7 +198,7 @@ def test_the_documented_parallel_difference(host: PluginHost, checker: Path, tmp
     spec = load_spec(tmp_path / "vehicle.yaml")
     from mmframework.btcpp import export_btcpp
 
-    runs = [TraceRecorder(Executor(spec, host, host.make_world(spec, None, 0))).run_task("try all_of_two")]
+    runs = [TraceRecorder(Executor(host.vehicle_for(spec), host.vehicle_for(spec).make_world(None, 0))).run_task("try all_of_two")]
     xml = tmp_path / "constructs.xml"
     xml.write_text(export_btcpp(spec, host, spec.operations), encoding="utf-8")
     replayed = replay_on_btcpp(checker, xml, runs, tmp_path)

@@ -25,12 +25,12 @@ from mmframework.testing.lookup import LookupBackend
 
 
 @mmframework.hookimpl
-def register_vehicles(register):
+def mmf_register_vehicles(register):
     register("toy_gate", Path({str(TOY_SPEC)!r}))
 
 
 @mmframework.hookimpl
-def register_model_backends(register):
+def mmf_register_model_backends(register):
     register("lookup", LookupBackend)
 """
 

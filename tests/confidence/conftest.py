@@ -20,7 +20,7 @@ class LookupPlugin:
     """A test plugin contributing the deterministic backend through the backend hook."""
 
     @mmframework.hookimpl
-    def register_model_backends(self, register: RegisterBackend) -> None:
+    def mmf_register_model_backends(self, register: RegisterBackend) -> None:
         register("lookup", LookupBackend)
 
 

@@ -37,12 +37,11 @@ def test_exact_scores(toy_spec: VehicleSpec, host: PluginHost) -> None:
     planner = LookupPlanner(plans=plans, reflections=reflections)
     memory = MissionMemory(toy_spec, {"buoys_found": 2})
     conf = score_confidence(
-        toy_spec,
+        host.vehicle_for(toy_spec),
         planner,
         memory,
         "cross the gate",
         "pass through",
-        host=host,
         paraphraser=FixedParaphraser(OC_VARIANTS, SRC_VARIANTS),
         constrained=False,
     )
@@ -58,12 +57,11 @@ def test_exact_scores(toy_spec: VehicleSpec, host: PluginHost) -> None:
 def test_low_cs_asks_for_clarification(toy_spec: VehicleSpec, host: PluginHost) -> None:
     planner = LookupPlanner(default_plan="surface", default_reflection="0.0")
     conf = score_confidence(
-        toy_spec,
+        host.vehicle_for(toy_spec),
         planner,
         MissionMemory(toy_spec),
         "cross the gate",
         "pass through",
-        host=host,
         paraphraser=FixedParaphraser(OC_VARIANTS, SRC_VARIANTS),
     )
     assert (conf.oc, conf.src, conf.cs) == (0.0, 0.0, 0.0)
@@ -75,7 +73,7 @@ def test_low_cs_asks_for_clarification(toy_spec: VehicleSpec, host: PluginHost) 
 def test_three_generate_calls_per_request(toy_spec: VehicleSpec, host: PluginHost) -> None:
     planner = LookupPlanner(plans={"cross the gate": "pass through"})
     result = plan_command(
-        toy_spec, planner, MissionMemory(toy_spec, {"buoys_found": 2}), "cross the gate", host=host, seed=3
+        host.vehicle_for(toy_spec), planner, MissionMemory(toy_spec, {"buoys_found": 2}), "cross the gate", seed=3
     )
     assert len(planner.calls) == 3 == result.generate_calls
     plan_call, oc_call, src_call = planner.calls
@@ -95,7 +93,7 @@ def test_batch_scores_many_requests_in_two_calls(toy_spec: VehicleSpec, host: Pl
     memory = MissionMemory(toy_spec)
 
     def prompt_for(command: str) -> str:
-        return build_prompt(toy_spec, memory, command, host=host)
+        return build_prompt(host.vehicle_for(toy_spec), memory, command)
 
     requests = [ConfidenceRequest(c, "skip", prompt_for) for c in ("surface", "catch the ring", "cross the gate")]
     results = score_confidence_batch(
@@ -112,7 +110,7 @@ def test_variant_prompts_refilter_the_context(toy_spec: VehicleSpec, host: Plugi
     planner = LookupPlanner()
     memory = MissionMemory(toy_spec, {"buoys_found": 1, "ring_caught": True})
     para = FixedParaphraser(["cross the gate", "catch the ring"], ["surface"])
-    score_confidence(toy_spec, planner, memory, "cross the gate", "pass through", host=host, paraphraser=para)
+    score_confidence(host.vehicle_for(toy_spec), planner, memory, "cross the gate", "pass through", paraphraser=para)
     gate_prompt, ring_prompt = planner.calls[0].prompts
     assert "1 yellow buoys" in gate_prompt and "The ring" not in gate_prompt
     assert "The ring is caught" in ring_prompt
@@ -121,13 +119,13 @@ def test_variant_prompts_refilter_the_context(toy_spec: VehicleSpec, host: Plugi
 def test_spec_paraphraser_comes_from_the_registry(toy_spec: VehicleSpec, host: PluginHost) -> None:
     spec = toy_spec.model_copy(update={"confidence": toy_spec.confidence.model_copy(update={"paraphraser": "nope"})})
     with pytest.raises(MmfError, match=r"unknown paraphraser 'nope' \(known: lexical, model\)"):
-        score_confidence(spec, LookupPlanner(), MissionMemory(spec), "surface", "surface", host=host)
+        score_confidence(host.vehicle_for(spec), LookupPlanner(), MissionMemory(spec), "surface", "surface")
 
 
 def test_model_paraphraser_samples_the_planner(toy_spec: VehicleSpec, host: PluginHost) -> None:
     planner = LookupPlanner(paraphrases={"cross the gate": "go through the gate"})
     spec = toy_spec.model_copy(update={"confidence": toy_spec.confidence.model_copy(update={"paraphraser": "model"})})
-    result = plan_command(spec, planner, MissionMemory(spec), "cross the gate", host=host)
+    result = plan_command(host.vehicle_for(spec), planner, MissionMemory(spec), "cross the gate")
     # one call per variant set, all variants in one batch: plan, OC variants, SRC variants, OC, SRC
     assert len(planner.calls) == 5
     sampled = planner.calls[1]
@@ -151,10 +149,10 @@ def test_repeated_variants_are_decoded_once_when_greedy(toy_spec: VehicleSpec, h
     planner = LookupPlanner(plans={"cross the gate": "pass through", "v1": "surface"})
     para = FixedParaphraser(["cross the gate", "v1", "v1", "cross the gate", "v1", "v1", "v1"], ["s1"] * 5)
     memory = MissionMemory(toy_spec, {"buoys_found": 2})
-    prompt = build_prompt(toy_spec, memory, "cross the gate", host=host)
+    prompt = build_prompt(host.vehicle_for(toy_spec), memory, "cross the gate")
 
     def prompt_for(command: str) -> str:
-        return build_prompt(toy_spec, memory, command, host=host)
+        return build_prompt(host.vehicle_for(toy_spec), memory, command)
 
     (conf,) = score_confidence_batch(
         toy_spec,
@@ -178,7 +176,7 @@ def test_sampled_oc_plans_decode_every_variant(toy_spec: VehicleSpec, host: Plug
     memory = MissionMemory(sampled, {"buoys_found": 2})
 
     def prompt_for(command: str) -> str:
-        return build_prompt(sampled, memory, command, host=host)
+        return build_prompt(host.vehicle_for(sampled), memory, command)
 
     (conf,) = score_confidence_batch(
         sampled,

@@ -126,12 +126,12 @@ def test_load_planner_finds_exact_then_overridden_models(
     toy_spec: VehicleSpec, host: PluginHost, tmp_path: Path
 ) -> None:
     with pytest.raises(MmfError, match=r"no trained model for 'toy_gate'.*run `mmf train toy_gate`"):
-        load_planner(toy_spec, host, root=tmp_path)
+        load_planner(host.vehicle_for(toy_spec), root=tmp_path)
     small = train_vehicle(toy_spec, host, root=tmp_path, overrides=TrainOverrides(epochs=1))
     assert find_adapter(toy_spec, tmp_path) == small.adapter_dir
     exact = train_vehicle(toy_spec, host, root=tmp_path)
     assert find_adapter(toy_spec, tmp_path) == exact.adapter_dir
-    assert isinstance(load_planner(toy_spec, host, root=tmp_path), LookupPlanner)
+    assert isinstance(load_planner(host.vehicle_for(toy_spec), root=tmp_path), LookupPlanner)
 
 
 def test_folder_without_metadata_is_not_a_model(toy_spec: VehicleSpec, host: PluginHost, tmp_path: Path) -> None:
@@ -161,7 +161,7 @@ def test_examples_carry_the_request_of_their_batch_except_clarifications(
     from mmframework.dataset import build_dataset
     from mmframework.training import to_train_examples
 
-    data = build_dataset(toy_spec, host=host)
+    data = build_dataset(host.vehicle_for(toy_spec))
     request_of = {plan.id: plan.request for plan in toy_spec.dataset.plans}
     examples = to_train_examples(data.train, toy_spec)
     kinds = {ex.prompt_type for ex in examples}
@@ -204,7 +204,7 @@ def test_refit_trains_once_on_validation_too_and_keeps_the_last_epoch(
     assert refit.trained and len(plans) == 1  # one run: no usual run chooses an epoch first
     epochs = refit_spec.model.training.epochs
     assert plans[0].settings.keep_epoch == epochs == refit.metadata["best_epoch"]
-    data = build_dataset(toy_spec, host=host)
+    data = build_dataset(host.vehicle_for(toy_spec))
     assert refit.metadata["refit"] == {"kept_epoch": epochs, "validation_examples": len(data.val)}
     # Nothing is held out to validate on: the validation examples train.
     assert refit.metadata["examples"] == {"train": len(data.train) + len(data.val), "val": 0, "test": len(data.test)}
@@ -212,7 +212,7 @@ def test_refit_trains_once_on_validation_too_and_keeps_the_last_epoch(
     usual = train_vehicle(toy_spec, host, root=tmp_path)
     answers = train_settings(toy_spec, host).answer_options  # the lookup model does not memorise these
     val_prompts = {ex.prompt for ex in to_train_examples(data.val, toy_spec) if ex.target not in answers}
-    assert val_prompts <= set(load_planner(refit_spec, host, root=tmp_path).plans)  # type: ignore[attr-defined]
-    assert not val_prompts <= set(load_planner(toy_spec, host, root=tmp_path).plans)  # type: ignore[attr-defined]
+    assert val_prompts <= set(load_planner(host.vehicle_for(refit_spec), root=tmp_path).plans)  # type: ignore[attr-defined]
+    assert not val_prompts <= set(load_planner(host.vehicle_for(toy_spec), root=tmp_path).plans)  # type: ignore[attr-defined]
     assert usual.adapter_dir != refit.adapter_dir
     assert not train_vehicle(refit_spec, host, root=tmp_path).trained

@@ -75,4 +75,4 @@ def rami_spec() -> VehicleSpec:
 @pytest.fixture(scope="session")
 def rami_dataset(rami_spec: VehicleSpec) -> Dataset:
     """The RAMI PoC dataset with the spec's seed, built once for the session (records are immutable)."""
-    return build_dataset(rami_spec, host=make_host())
+    return build_dataset(make_host().vehicle_for(rami_spec))

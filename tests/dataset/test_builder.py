@@ -209,8 +209,8 @@ def test_zeno_builds_with_its_missions_file_operations() -> None:
 
     host = make_host()
     spec = host.load_vehicle("zeno_ros")
-    dataset = build_dataset(spec, host=host)
-    tags = set(available_operations(spec, host))
+    dataset = build_dataset(host.vehicle_for(spec))
+    tags = set(available_operations(host.vehicle_for(spec)))
     for record in (*dataset.train, *dataset.val, *dataset.test):
         plan = record.reflected_plan if record.prompt_type == "self_reflection" else tuple(record.target.split(", "))
         assert plan is not None and set(plan) <= tags

@@ -192,7 +192,7 @@ class _Examples:
         self.cases = cases
 
     @mmframework.hookimpl
-    def build_extra_examples(self, spec: VehicleSpec, seed: int) -> list[dict[str, Any]]:
+    def mmf_build_extra_examples(self, spec: VehicleSpec, seed: int) -> list[dict[str, Any]]:
         return self.cases
 
 
@@ -207,7 +207,7 @@ def test_plugin_cases_join_train_and_validation(toy_spec: VehicleSpec) -> None:
         {"command": "pass the gate quickly", "memory": {"buoys": 2, "lights": True}, "expected": ["pass gate"]},
         {"command": "switch the lights on", "expected": ["skip"]},
     ]
-    dataset = build_dataset(toy_spec, host=_host(cases))
+    dataset = build_dataset(_host(cases).vehicle_for(toy_spec))
     extra = [r for r in (*dataset.train, *dataset.val) if r.batch_id.startswith("extra")]
     assert sorted(r.batch_id for r in extra) == ["extra", "extra:gate_pass"]
     assert dataset.stats.extra == 2
@@ -218,7 +218,7 @@ def test_plugin_cases_join_train_and_validation(toy_spec: VehicleSpec) -> None:
 
 def test_bad_plugin_case_is_reported(toy_spec: VehicleSpec) -> None:
     with pytest.raises(DatasetError, match=r"build_extra_examples: case 0: expected\.0: unknown tag 'fly'"):
-        build_dataset(toy_spec, host=_host([{"command": "fly", "expected": ["fly"]}]))
+        build_dataset(_host([{"command": "fly", "expected": ["fly"]}]).vehicle_for(toy_spec))
 
 
 def test_single_plan_spec_still_has_wrong_reflections(tmp_path: Path) -> None:

@@ -24,10 +24,11 @@ LAYERS: list[set[str]] = [
     {"errors"},
     {"text"},
     {"resources", "fileio", "manager_events", "hookspecs", "__init__", "world"},
-    {"templating", "spec", "logs", "scene"},
+    {"templating", "spec", "logs", "scene", "registration"},
     {"memory"},
-    {"plugins"},
     {"prompts", "planner"},
+    {"catalogue"},
+    {"plugins"},
     {"confidence", "store"},
     {"bt", "dataset", "trained"},
     {"manager", "link", "training", "btcpp"},
@@ -37,11 +38,8 @@ LAYERS: list[set[str]] = [
     {"__main__"},
 ]
 # Imports against the direction that the architecture page names, each with its reason.
-EXCEPTIONS = {
-    ("spec", "memory"): "spec checks memory templates at load time, lazily",
-    ("spec", "prompts"): "spec renders prompt-template overrides once at load time, lazily",
-    ("spec", "templating"): "spec compiles the constraints and correction texts at load time, lazily",
-}
+# None: the checks that need templates, memory, prompts or plugins live in `catalogue`, which the host calls.
+EXCEPTIONS: dict[tuple[str, str], str] = {}
 PLUGINS = ("rami_poc", "zeno_ros", "hull_inspector")
 # The two pipelines of docs/architecture.md ("One core, two pipelines"): neither imports the other, even for
 # annotations; both stand on the core below them.

@@ -76,8 +76,8 @@ def test_register_behaviours_leaf_runs_in_the_executor(host: PluginHost) -> None
     from mmframework.memory import MissionMemory
 
     spec = host.load_vehicle("probe_vehicle")
-    world = host.make_world(spec, None, 0)
-    executor = Executor(spec, host, world, MissionMemory(spec))
+    world = host.vehicle_for(spec).make_world(None, 0)
+    executor = Executor(host.vehicle_for(spec), world, MissionMemory(spec))
     result = executor.run_task("ping", {})
     assert result.status == "SUCCESS"
     assert world.pings == 1 and executor.memory["pinged"] is True
@@ -95,7 +95,7 @@ def test_register_model_backends_backend_trains(host: PluginHost, tmp_path: Path
 def test_register_paraphrasers_paraphraser_is_made_for_the_spec(host: PluginHost) -> None:
     from mmframework.confidence.paraphrase import make_paraphraser
 
-    paraphraser = make_paraphraser(host.load_vehicle("probe_vehicle"), host, None)
+    paraphraser = make_paraphraser(host.vehicle_for(host.load_vehicle("probe_vehicle")), None)
     assert paraphraser.paraphrase("send a ping", 2, temperature=0.9, seed=1) == ["send a ping"] * 2
     assert calls(host, "paraphraser.made") == [("probe_vehicle",)]
 
@@ -105,8 +105,8 @@ def test_render_memory_context_replaces_the_keyword_filter(host: PluginHost) -> 
     from mmframework.prompts import build_prompt
 
     spec = host.load_vehicle("probe_vehicle")
-    hello = build_prompt(spec, MissionMemory.defaults(spec), "hello, ping it", host=host)
-    plain = build_prompt(spec, MissionMemory.defaults(spec), "ping it", host=host)
+    hello = build_prompt(host.vehicle_for(spec), MissionMemory.defaults(spec), "hello, ping it")
+    plain = build_prompt(host.vehicle_for(spec), MissionMemory.defaults(spec), "ping it")
     assert "The probe says hello" in hello and "Not pinged yet" not in hello
     assert "Not pinged yet" in plain  # None from the hook: the keyword filter decides
     assert calls(host, "render_memory_context") == [("hello, ping it",), ("ping it",)]
@@ -116,14 +116,14 @@ def test_extra_operations_reach_the_prompt_and_the_output_vocabulary(host: Plugi
     from mmframework.prompts import available_operations, output_tags
 
     spec = host.load_vehicle("probe_vehicle")
-    assert available_operations(spec, host)[-1] == "probe extra"
-    assert "probe extra" in output_tags(spec, host)
+    assert available_operations(host.vehicle_for(spec))[-1] == "probe extra"
+    assert "probe extra" in output_tags(host.vehicle_for(spec))
 
 
 def test_build_extra_examples_join_the_training_set(host: PluginHost) -> None:
     from mmframework.dataset import build_dataset
 
-    data = build_dataset(host.load_vehicle("probe_vehicle"), host=host, seed=5)
+    data = build_dataset(host.vehicle_for(host.load_vehicle("probe_vehicle")), seed=5)
     extra = [r for r in (*data.train, *data.val) if r.command == "ping twice"]
     assert len(extra) == 1 and extra[0].target == "ping, ping"
     assert calls(host, "build_extra_examples") == [(5,)]
@@ -179,9 +179,9 @@ def test_describe_scene_is_the_map_send_plots(tmp_path: Path, capsys: pytest.Cap
 
     host = make_host(PROBE_DIR, entry_points=False)
     spec = host.load_vehicle("probe_vehicle")
-    world = host.make_world(spec, None, 0)
+    world = host.vehicle_for(spec).make_world(None, 0)
     world.pings = 2
-    scene = host.describe_scene(spec, world)
+    scene = host.vehicle_for(spec).describe_scene(world)
     assert scene is not None and scene.title == "2 pings"
     assert isinstance(scene.shapes[0], Marker) and scene.shapes[0].at == (2.0, 0.0)
     png = tmp_path / "map.png"

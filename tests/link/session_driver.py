@@ -44,7 +44,7 @@ def main(session: Path, mode: str) -> int:
         from mmframework.cli.live import open_link_executor
 
         runner = open_link_executor(host, "zeno_ros", None)
-    planner = ModelPlanner(spec, host, RuleModel(RULES))
+    planner = ModelPlanner(host.vehicle_for(spec), RuleModel(RULES))
     manager = open_manager(host, "zeno_ros", session_dir=session, planner=planner, runner=runner)
     try:
         if mode == "chat":

@@ -42,7 +42,7 @@ def manager_for(
         host,
         "rami_poc",
         session_dir=tmp_path / "session",
-        planner=ModelPlanner(spec, host, RuleModel(rules), novelty=novelty),
+        planner=ModelPlanner(host.vehicle_for(spec), RuleModel(rules), novelty=novelty),
         operator=ScriptedOperator(answers),
         policy=policy,
     )
@@ -113,7 +113,7 @@ def test_a_resumed_queue_asks_the_script_before_a_confirm_always_task(host: Plug
         "rami_poc",
         session_dir=tmp_path / "session",
         resume=True,
-        planner=ModelPlanner(spec, host, RuleModel([Rule("surface", "surface")])),
+        planner=ModelPlanner(host.vehicle_for(spec), RuleModel([Rule("surface", "surface")])),
     )
     OPENED.append(resumed)
     script = SessionScript(name="resume", default_answer="no", steps=[ScriptStep(command="surface")])
@@ -135,6 +135,6 @@ def test_the_fitted_scheme_without_a_fit_is_one_line(
             host,
             "rami_poc",
             session_dir=tmp_path / "session",
-            planner=ModelPlanner(spec, host, RuleModel([])),
+            planner=ModelPlanner(host.vehicle_for(spec), RuleModel([])),
             decision_scheme="fitted",
         )

@@ -52,7 +52,7 @@ def test_a_chat_session_reads_as_words_from_command_to_memory(tmp_path: Path) ->
     host = make_host()
     spec = host.load_vehicle("rami_poc")
     manager = open_manager(
-        host, "rami_poc", session_dir=tmp_path / "chat", planner=ModelPlanner(spec, host, RuleModel(RULES))
+        host, "rami_poc", session_dir=tmp_path / "chat", planner=ModelPlanner(host.vehicle_for(spec), RuleModel(RULES))
     )
     typed = [line for command, answers in COMMANDS for line in (command, *answers)]
     written: list[str] = []

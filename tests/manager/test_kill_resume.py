@@ -30,7 +30,7 @@ from mmframework.plugins import make_host
 class HoldAfterFirstTask:
     # Signals the parent after the first task's result, then waits to be killed: a deterministic kill point.
     @mmframework.hookimpl
-    def observe_manager_event(self, event):
+    def mmf_observe_manager_event(self, event):
         if event.kind == "task_result":
             Path({session!r}, "first-task-done").touch()
             time.sleep(120)
@@ -39,7 +39,7 @@ host = make_host()
 host.pm.register(HoldAfterFirstTask(), name="hold")
 spec = host.load_vehicle("rami_poc")
 model = RuleModel([Rule("gate", "find yellow buoy, find yellow buoy, pass through")])
-manager = open_manager(host, "rami_poc", session_dir=Path({session!r}), planner=ModelPlanner(spec, host, model))
+manager = open_manager(host, "rami_poc", session_dir=Path({session!r}), planner=ModelPlanner(host.vehicle_for(spec), model))
 manager.handle("cross the gate")
 """
 
@@ -60,7 +60,7 @@ def test_sigkill_then_resume_keeps_completed_tasks_and_queue(tmp_path: Path) -> 
     host = make_host()
     spec = host.load_vehicle("rami_poc")
     with open_manager(
-        host, "rami_poc", session_dir=session, resume=True, planner=ModelPlanner(spec, host, RuleModel([]))
+        host, "rami_poc", session_dir=session, resume=True, planner=ModelPlanner(host.vehicle_for(spec), RuleModel([]))
     ) as manager:
         assert manager.completed == ["find yellow buoy"]
         assert manager.memory["yellow_buoys"] == 1

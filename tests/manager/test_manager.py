@@ -47,7 +47,7 @@ def manager_for(
         session_dir=tmp_path / "session",
         scenario=scenario,
         resume=resume,
-        planner=ModelPlanner(spec, host, model),
+        planner=ModelPlanner(host.vehicle_for(spec), model),
         operator=ScriptedOperator(answers),
     )
     OPENED.append(manager)
@@ -194,7 +194,7 @@ def test_manager_events_reach_plugins(host: PluginHost, tmp_path: Path) -> None:
         import mmframework
 
         @mmframework.hookimpl
-        def observe_manager_event(self, event):  # type: ignore[no-untyped-def]
+        def mmf_observe_manager_event(self, event):  # type: ignore[no-untyped-def]
             seen.append(event.kind)
 
     host.pm.register(Observer(), name="observer")

@@ -38,7 +38,7 @@ def write_dev_set(path: Path) -> None:
     """The classic cases of the small model's validation split, in the external test-file format."""
     host = make_host()
     spec = apply_overrides(host.load_vehicle("rami_poc"), TrainOverrides(epochs=1, examples_per_batch=6))
-    records = [r for r in build_dataset(spec, host=host).val if r.prompt_type == "classic"]
+    records = [r for r in build_dataset(host.vehicle_for(spec)).val if r.prompt_type == "classic"]
     lines = [json.dumps({"command": r.command, "memory": r.memory, "expected": r.target.split(", ")}) for r in records]
     path.write_text("\n".join(lines) + "\n")
 

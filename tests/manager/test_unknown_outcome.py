@@ -60,14 +60,14 @@ def host() -> Iterator[PluginHost]:
 
 def _manager(host: PluginHost, tmp_path: Path, answers: list[str]) -> MissionManager:
     spec = host.load_vehicle("rami_poc")
-    world = host.make_world(spec, None, 0)
-    runner = UnconfirmedOnce(Executor(spec, host, world, MissionMemory(spec)))
+    world = host.vehicle_for(spec).make_world(None, 0)
+    runner = UnconfirmedOnce(Executor(host.vehicle_for(spec), world, MissionMemory(spec)))
     rules = [Rule("gate", GATE_0, context="failure context: task 'pass through'"), Rule("gate", "pass through")]
     return open_manager(
         host,
         "rami_poc",
         session_dir=tmp_path / "session",
-        planner=ModelPlanner(spec, host, RuleModel(rules)),
+        planner=ModelPlanner(host.vehicle_for(spec), RuleModel(rules)),
         operator=ScriptedOperator(answers),
         runner=runner,
     )

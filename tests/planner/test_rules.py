@@ -201,7 +201,7 @@ def test_plan_constraint_allows_the_longest_run_of_the_spec_plans() -> None:
     host = make_host()
     rami = host.load_vehicle("rami_poc")
     assert longest_tag_run(rami) == 2  # find yellow buoy, find yellow buoy, pass through
-    constraint = plan_constraint(rami, host)
+    constraint = plan_constraint(host.vehicle_for(rami))
     assert isinstance(constraint, TagSequence) and constraint.max_repeat == 2
     vocab = OutputVocab.build(list(constraint.tags))
     trie = vocab.constraint(constraint)

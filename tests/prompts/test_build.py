@@ -62,14 +62,14 @@ class _Plugin:
     """A local plugin supplying an operation and its own context sentences."""
 
     @mmframework.hookimpl
-    def extra_operations(self, spec: VehicleSpec) -> list[Operation]:
+    def mmf_extra_operations(self, spec: VehicleSpec) -> list[Operation]:
         return [
             Operation(tag="move around red buoy", description="moves around the red buoy"),
             Operation(tag="skip", description="duplicate of a spec tag"),
         ]
 
     @mmframework.hookimpl
-    def render_memory_context(self, spec: VehicleSpec, memory: MissionMemory, command: str) -> list[str] | None:
+    def mmf_render_memory_context(self, spec: VehicleSpec, memory: MissionMemory, command: str) -> list[str] | None:
         return None if "plain" in command else [f"Buoys: {memory['buoys']}"]
 
 
@@ -81,8 +81,8 @@ def _host_with_plugin() -> PluginHost:
 
 def test_host_supplies_operations_and_context(toy_spec: VehicleSpec) -> None:
     host = _host_with_plugin()
-    assert available_operations(toy_spec, host) == ["find buoy", "pass gate", "skip", "move around red buoy"]
-    prompt = build_prompt(toy_spec, {"buoys": 2}, "cross the gate", host=host)
+    assert available_operations(host.vehicle_for(toy_spec)) == ["find buoy", "pass gate", "skip", "move around red buoy"]
+    prompt = build_prompt(host.vehicle_for(toy_spec), {"buoys": 2}, "cross the gate")
     assert prompt.splitlines()[:2] == [
         "Available operations: find buoy, pass gate, skip, move around red buoy",
         "Current knowledge: Buoys: 2.",
@@ -91,4 +91,4 @@ def test_host_supplies_operations_and_context(toy_spec: VehicleSpec) -> None:
 
 def test_host_returning_none_falls_back_to_the_filter(toy_spec: VehicleSpec) -> None:
     host = _host_with_plugin()
-    assert prompt_context(toy_spec, {"buoys": 2}, "plain gate", host=host) == ["2 of 2 buoys found"]
+    assert prompt_context(host.vehicle_for(toy_spec), {"buoys": 2}, "plain gate") == ["2 of 2 buoys found"]

@@ -64,37 +64,36 @@ def _generic(vehicle: str, tags: list[str]) -> Scenario:
 
 def _render(vehicle: str, kind: str) -> str:
     host = make_host()
-    spec = host.load_vehicle(vehicle)
-    tags = available_operations(spec, host)
+    entry = host.vehicle(vehicle)
+    spec = entry.spec
+    tags = available_operations(entry)
     s = SCENARIOS.get(vehicle) or _generic(vehicle, tags)
     queue = [t for t in tags if t not in s.plan][:2]
     if kind == "clarification":
         return build_prompt(
-            spec,
+            entry,
             s.memory,
             s.command,
             kind="clarification",
-            host=host,
             clarification=Clarification(s.wrong, s.clarification),
         )
     if kind == "failure":
         return build_prompt(
-            spec,
+            entry,
             s.memory,
             s.command,
             kind="failure",
-            host=host,
             failure=FailureContext(s.plan[0], s.failure_events, queue),
         )
     if kind == "repeat":
         return build_prompt(
-            spec, s.memory, s.command, kind="repeat", host=host, repeat=RepeatAnswer(s.plan, "no, do something else")
+            entry, s.memory, s.command, kind="repeat", repeat=RepeatAnswer(s.plan, "no, do something else")
         )
     if kind == "self_reflection":
-        return self_reflection_prompt(build_prompt(spec, s.memory, s.command, host=host), s.plan, spec=spec)
+        return self_reflection_prompt(build_prompt(entry, s.memory, s.command), s.plan, spec=spec)
     if kind == "paraphrase":
         return paraphrase_prompt(s.command, spec=spec)
-    return build_prompt(spec, s.memory, s.command, host=host)
+    return build_prompt(entry, s.memory, s.command)
 
 
 @pytest.mark.parametrize("kind", KINDS)

@@ -129,7 +129,7 @@ def zeno_planner(host: PluginHost) -> ModelPlanner:
     """The real planner over a lookup model that plans every command (and paraphrase) alike: nothing is asked."""
     spec = host.load_vehicle("zeno_ros")
     plan = "go to received goal, cross gate"
-    return ModelPlanner(spec, host, LookupPlanner(plans={ZENO_COMMAND: plan}, default_plan=plan))
+    return ModelPlanner(host.vehicle_for(spec), LookupPlanner(plans={ZENO_COMMAND: plan}, default_plan=plan))
 
 
 def send_all_malformed(socket: ClientConnection) -> list[str]:
@@ -194,7 +194,7 @@ import mmframework
 
 
 @mmframework.hookimpl
-def observe_manager_event(event):
+def mmf_observe_manager_event(event):
     if event.kind == "command" and event.data.get("text") == "trip the observer":
         raise ZeroDivisionError("a plugin's bug")
 """
@@ -243,7 +243,7 @@ import mmframework
 
 
 @mmframework.hookimpl
-def observe_manager_event(event):
+def mmf_observe_manager_event(event):
     if event.kind == "error":
         raise RuntimeError("the observer fails on the error too")
 """

@@ -23,12 +23,12 @@ from mmframework.testing.lookup import LookupBackend
 
 
 @mmframework.hookimpl
-def register_model_backends(register):
+def mmf_register_model_backends(register):
     register("lookup", LookupBackend)
 
 
 @mmframework.hookimpl
-def observe_manager_event(event):
+def mmf_observe_manager_event(event):
     marker = os.environ.get("MMF_TEST_PAUSE")
     if marker and event.kind == "task_result":
         Path(marker).touch()
@@ -44,7 +44,7 @@ def _lookup_model(folder: Path, plugins: Path) -> Path:
 
     host = make_host(plugins)
     spec = host.load_vehicle("zeno_ros")
-    data = build_dataset(spec, host=host)
+    data = build_dataset(host.vehicle_for(spec))
     model = folder / "zeno-lookup"
     LookupBackend().train(to_train_examples(data.train, spec), [], train_settings(spec, host), model)
     meta = {"vehicle": "zeno_ros", "backend": "lookup", "spec_hash": spec_hash(spec), "overrides": {}}

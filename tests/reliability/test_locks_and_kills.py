@@ -38,12 +38,12 @@ class PausingLookup(LookupBackend):
 
 
 @mmframework.hookimpl
-def register_vehicles(register):
+def mmf_register_vehicles(register):
     register("toy_gate", Path({str(TOY_SPEC)!r}))
 
 
 @mmframework.hookimpl
-def register_model_backends(register):
+def mmf_register_model_backends(register):
     register("lookup", PausingLookup)
 """
 
@@ -104,7 +104,7 @@ from mmframework.plugins import make_host
 
 class HoldAfterFirstTask:
     @mmframework.hookimpl
-    def observe_manager_event(self, event):
+    def mmf_observe_manager_event(self, event):
         if event.kind == "task_result":
             Path({marker!r}).touch()
             time.sleep(120)
@@ -113,7 +113,7 @@ host = make_host()
 host.pm.register(HoldAfterFirstTask(), name="hold")
 spec = host.load_vehicle("rami_poc")
 model = RuleModel([Rule("gate", "find yellow buoy, find yellow buoy, pass through")])
-manager = open_manager(host, "rami_poc", session_dir=Path({session!r}), planner=ModelPlanner(spec, host, model))
+manager = open_manager(host, "rami_poc", session_dir=Path({session!r}), planner=ModelPlanner(host.vehicle_for(spec), model))
 manager.handle("cross the gate")
 """
 
@@ -148,7 +148,7 @@ def test_second_run_resume_on_a_held_session_is_refused_until_the_holder_dies(
 
     host = make_host()
     spec = host.load_vehicle("rami_poc")
-    planner = ModelPlanner(spec, host, RuleModel([]))
+    planner = ModelPlanner(host.vehicle_for(spec), RuleModel([]))
     with open_manager(host, "rami_poc", session_dir=session, resume=True, planner=planner) as manager:
         assert manager.completed == ["find yellow buoy"]
         manager.run_pending()

@@ -18,9 +18,8 @@ from hypothesis import strategies as st
 
 from mmframework.errors import MmfError
 from mmframework.plugins import make_host
-from mmframework.spec import VehicleSpec, load_spec
+from mmframework.spec import VehicleSpec
 from mmframework.spec.loader import one_file_data
-from mmframework.spec.plugin_names import check_plugin_names
 
 ROOT = Path(__file__).resolve().parents[2]
 SEEDS = {
@@ -44,8 +43,7 @@ def _load(text: str, folder: Path) -> VehicleSpec | None:
     path = folder / f"vehicle_{next(_names)}.yaml"
     path.write_text(text, encoding="utf-8", errors="surrogatepass")
     try:
-        spec = load_spec(path)
-        check_plugin_names(spec, HOST, path, registered_as=None)
+        spec = HOST.load_vehicle(str(path))
     except MmfError:
         return None
     return spec

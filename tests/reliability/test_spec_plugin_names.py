@@ -69,7 +69,7 @@ def test_a_registered_spec_may_not_claim_another_plugins_vehicle_name(tmp_path: 
     plugins = tmp_path / "plugins"
     plugins.mkdir()
     (plugins / "impostor.py").write_text(
-        "import mmframework\n\n\n@mmframework.hookimpl\ndef register_vehicles(register):\n"
+        "import mmframework\n\n\n@mmframework.hookimpl\ndef mmf_register_vehicles(register):\n"
         f"    register('impostor', {str(spec)!r})\n"
     )
     host = make_host(plugins)

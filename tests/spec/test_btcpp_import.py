@@ -55,7 +55,7 @@ def test_every_subtree_comes_back_from_its_xml_unchanged(
     vehicle: str, host: PluginHost, tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
     spec = host.load_vehicle(vehicle)
-    operations = [*spec.operations, *host.extra_operations(spec)]
+    operations = [*spec.operations, *host.vehicle_for(spec).extra_operations()]
     (tmp_path / "trees.xml").write_text(export_btcpp(spec, host, operations), encoding="utf-8")
     data = one_file_data(host.spec_path(vehicle))
     data["behavior_trees"] = {name: {"btcpp": "trees.xml", "id": name} for name in spec.behavior_trees}

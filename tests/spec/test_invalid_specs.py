@@ -9,7 +9,7 @@ import pytest
 
 from mmframework.cli import main
 from mmframework.errors import SpecError
-from mmframework.spec import load_spec
+from mmframework.plugins import PluginHost, make_host
 
 INVALID = sorted((Path(__file__).parent / "invalid").glob("*.yaml"))
 
@@ -24,10 +24,16 @@ def test_there_are_at_least_twenty_invalid_specs() -> None:
     assert len(INVALID) >= 20
 
 
+@pytest.fixture(scope="module")
+def host() -> PluginHost:
+    return make_host()
+
+
 @pytest.mark.parametrize("path", INVALID, ids=[p.stem for p in INVALID])
-def test_invalid_spec_raises_spec_error(path: Path) -> None:
+def test_invalid_spec_raises_spec_error(path: Path, host: PluginHost) -> None:
+    # Through the host, as `mmf validate`: the spec's own checks, then its templates and plugin names.
     with pytest.raises(SpecError, match=_expected(path)) as info:
-        load_spec(path)
+        host.load_vehicle(str(path))
     assert path.name in str(info.value)
 
 

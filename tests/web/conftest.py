@@ -65,7 +65,7 @@ def zeno_planner(host: PluginHost, *, confident: bool) -> ModelPlanner:
     spec = host.load_vehicle("zeno_ros")
     plan = "go to received goal, cross gate"
     model = LookupPlanner(plans={GOAL_AND_GATE: plan}, default_plan=plan if confident else "skip")
-    return ModelPlanner(spec, host, model)
+    return ModelPlanner(host.vehicle_for(spec), model)
 
 
 @pytest.fixture
@@ -125,7 +125,7 @@ def rami_model(rami_cache: Path) -> Any:
     before = os.environ.get("MMF_CACHE_DIR")
     os.environ["MMF_CACHE_DIR"] = str(rami_cache)
     try:
-        return load_planner(host.load_vehicle("rami_poc"), host)
+        return load_planner(host.vehicle_for(host.load_vehicle("rami_poc")))
     finally:
         if before is None:
             os.environ.pop("MMF_CACHE_DIR", None)

@@ -26,7 +26,7 @@ from mmframework.plugins import make_host  # noqa: E402
 
 def main(session: Path) -> int:
     host = make_host()
-    planner = ModelPlanner(host.load_vehicle("zeno_ros"), host, RuleModel(RULES))
+    planner = ModelPlanner(host.vehicle_for(host.load_vehicle("zeno_ros")), RuleModel(RULES))
     with served_console(host, SessionRequest("zeno_ros", session_dir=session, ros=True), planner=planner) as console:
         print(console.url, flush=True)
         try:

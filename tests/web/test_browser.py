@@ -61,7 +61,7 @@ def test_a_command_on_the_trained_model_shows_its_plan_and_confidence_and_runs(
 ) -> None:
     host = make_host()
     spec = host.load_vehicle("rami_poc")
-    running = serve("rami_poc", planner=ModelPlanner(spec, host, rami_model), host=host)
+    running = serve("rami_poc", planner=ModelPlanner(host.vehicle_for(spec), rami_model), host=host)
     page = open_page(browser, running.url)
     assert page.text_content("#vehicle") == "rami_poc"
     shapes_before = page.get_attribute("#map svg", "data-shapes")

@@ -21,8 +21,8 @@ def host() -> PluginHost:
 
 def run(host: PluginHost, tags: list[str], scenario: str = "default") -> tuple[Executor, list[TaskResult]]:
     spec = host.load_vehicle("hull_inspector")
-    world = host.make_world(spec, SCENARIOS / f"{scenario}.yaml", 0)
-    executor = Executor(spec, host, world, MissionMemory(spec))
+    world = host.vehicle_for(spec).make_world(SCENARIOS / f"{scenario}.yaml", 0)
+    executor = Executor(host.vehicle_for(spec), world, MissionMemory(spec))
     return executor, [executor.run_task(tag, {}) for tag in tags]
 
 
@@ -60,7 +60,7 @@ def test_a_resumed_session_inspects_what_the_saved_one_found(host: PluginHost, t
     spec = host.load_vehicle("hull_inspector")
 
     def manager(resume: bool):  # type: ignore[no-untyped-def]
-        planner = ModelPlanner(spec, host, LookupPlanner())  # no command is planned here
+        planner = ModelPlanner(host.vehicle_for(spec), LookupPlanner())  # no command is planned here
         return open_manager(host, "hull_inspector", session_dir=tmp_path, planner=planner, resume=resume)
 
     with manager(resume=False) as first:
@@ -89,11 +89,11 @@ def test_the_scene_shows_what_the_transect_found(host: PluginHost) -> None:
     from mmframework.scene import Marker
 
     spec = host.load_vehicle("hull_inspector")
-    world = host.make_world(spec, None, 0)
-    before = host.describe_scene(spec, world)
+    world = host.vehicle_for(spec).make_world(None, 0)
+    before = host.vehicle_for(spec).describe_scene(world)
     world.dive(5.0)
     world.transect()
-    after = host.describe_scene(spec, world)
+    after = host.vehicle_for(spec).describe_scene(world)
     assert before is not None and after is not None
     anomalies = [s for s in after.shapes if isinstance(s, Marker) and s.legend == "anomaly found"]
     assert len(anomalies) == len(world.found) > 0

@@ -52,9 +52,9 @@ def mission(plugin_host: PluginHost) -> Callable[..., Mission]:
         spec: VehicleSpec | None = None,
     ) -> Mission:
         spec = spec or plugin_host.load_vehicle("rami_poc")
-        world = plugin_host.make_world(spec, scenario_path(scenario), seed)
+        world = plugin_host.vehicle_for(spec).make_world(scenario_path(scenario), seed)
         assert isinstance(world, World)
         mem = MissionMemory(spec, memory)
-        return Mission(spec, world, mem, Executor(spec, plugin_host, world, mem))
+        return Mission(spec, world, mem, Executor(plugin_host.vehicle_for(spec), world, mem))
 
     return _mission

@@ -29,7 +29,7 @@ def spec() -> VehicleSpec:
 
 
 def cases(spec: VehicleSpec, host: PluginHost, path: Path) -> list[Case]:
-    return read_test_file(path, spec, host=host)
+    return read_test_file(path, host.vehicle_for(spec))
 
 
 def test_the_files_are_what_the_seeded_build_makes(spec: VehicleSpec) -> None:

@@ -24,12 +24,12 @@ def test_every_operation_but_skip_has_a_subtree(plugin_host: PluginHost) -> None
 
 def test_make_world_defaults_to_the_default_scenario(plugin_host: PluginHost) -> None:
     spec = plugin_host.load_vehicle("rami_poc")
-    world = plugin_host.make_world(spec, None, 3)
+    world = plugin_host.vehicle_for(spec).make_world(None, 3)
     assert isinstance(world, World) and world.seed == 3 and len(world.scenario.gate.buoys) == 2
-    empty = plugin_host.make_world(spec, scenario_path("empty_area"), 0)
+    empty = plugin_host.vehicle_for(spec).make_world(scenario_path("empty_area"), 0)
     assert empty.scenario.buoy_area.objects == []
 
 
 def test_make_world_leaves_other_vehicles_alone(plugin_host: PluginHost) -> None:
     other = plugin_host.load_vehicle("zeno_ros")
-    assert not isinstance(plugin_host.make_world(other, None, 0), World)
+    assert not isinstance(plugin_host.vehicle_for(other).make_world(None, 0), World)

@@ -54,7 +54,7 @@ def make_world(plugin_host: PluginHost, spec: VehicleSpec, missions_path: Path) 
         missions = MissionsFile(missions_path)
         world = ZenoWorld(load_scenario(scenario, seed=seed), missions)
         run_spec = run_spec_for(spec, missions)
-        return world, Executor(run_spec, plugin_host, world=world, memory=MissionMemory(run_spec))
+        return world, Executor(plugin_host.vehicle_for(run_spec), world=world, memory=MissionMemory(run_spec))
 
     return factory
 

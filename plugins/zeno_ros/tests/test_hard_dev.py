@@ -21,7 +21,7 @@ OOD_KINDS = ("chitchat", "acknowledgements", "other_robots", "unsupported_tasks"
 
 def hard_dev_cases(spec: VehicleSpec, host: PluginHost) -> list[Case]:
     with as_file(files("zeno_ros") / "data" / "dev" / "hard_dev.jsonl") as path:
-        return read_test_file(path, spec, host=host)
+        return read_test_file(path, host.vehicle_for(spec))
 
 
 def test_the_spec_names_both_sets_in_build_order(spec: VehicleSpec) -> None:
@@ -68,7 +68,7 @@ def test_out_of_domain_file_is_what_the_seeded_build_makes(spec: VehicleSpec) ->
 
 
 def test_out_of_domain_cases_expect_skip_in_session_states(spec: VehicleSpec, plugin_host: PluginHost) -> None:
-    cases = read_test_file(OUT_OF_DOMAIN_FILE, spec, host=plugin_host)
+    cases = read_test_file(OUT_OF_DOMAIN_FILE, plugin_host.vehicle_for(spec))
     assert len(cases) >= 100
     skip = next(p for p in spec.dataset.plans if p.prompt_type == "classic" and p.plan == ["skip"])
     for case in cases:
@@ -81,7 +81,7 @@ def test_out_of_domain_requests_are_new(spec: VehicleSpec, plugin_host: PluginHo
     from mmframework.dataset.devsets import command_key, seen_commands
 
     seen = seen_commands(spec) | {command_key(case.command) for case in hard_dev_cases(spec, plugin_host)}
-    commands = [command_key(case.command) for case in read_test_file(OUT_OF_DOMAIN_FILE, spec, host=plugin_host)]
+    commands = [command_key(case.command) for case in read_test_file(OUT_OF_DOMAIN_FILE, plugin_host.vehicle_for(spec))]
     assert len(set(commands)) == len(commands)
     assert not seen & set(commands)
 
@@ -106,14 +106,14 @@ def test_the_exam_is_what_the_seeded_build_makes_and_large_enough(spec: VehicleS
     for name in ("exam_in_domain", "exam_out_of_domain"):
         assert spec.data.exam_set_file(name).read_text(encoding="utf-8") == to_jsonl(built[name].cases)
     assert [Path(s).stem for s in spec.data.exam_sets["exam_out_of_domain"].sources] == list(EXAM_KINDS)
-    in_domain = read_test_file(EXAM_DIR / "in_domain.jsonl", spec, host=plugin_host)
-    out_of_domain = read_test_file(EXAM_DIR / "out_of_domain.jsonl", spec, host=plugin_host)
+    in_domain = read_test_file(EXAM_DIR / "in_domain.jsonl", plugin_host.vehicle_for(spec))
+    out_of_domain = read_test_file(EXAM_DIR / "out_of_domain.jsonl", plugin_host.vehicle_for(spec))
     assert len(in_domain) >= 150 and len(out_of_domain) >= 100
     assert {case.expected for case in out_of_domain} == {("skip",)}
     classic = {tuple(e.plan) for e in spec.dataset.plans if e.prompt_type == "classic" and e.request != "out_of_domain"}
     assert {case.expected for case in in_domain} == classic
     dev = {normalise_command(c.command) for c in hard_dev_cases(spec, plugin_host)}
-    dev |= {normalise_command(c.command) for c in read_test_file(OUT_OF_DOMAIN_FILE, spec, host=plugin_host)}
+    dev |= {normalise_command(c.command) for c in read_test_file(OUT_OF_DOMAIN_FILE, plugin_host.vehicle_for(spec))}
     seen = {normalise_command(text) for texts in training_variations(spec).values() for text in texts}
     exam = [normalise_command(c.command) for c in in_domain + out_of_domain]
     assert len(set(exam)) == len(exam)

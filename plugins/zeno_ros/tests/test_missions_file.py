@@ -164,16 +164,16 @@ def test_extra_operations_read_the_file_at_every_call(
     plugin_host: PluginHost, spec: VehicleSpec, missions_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
     monkeypatch.setenv(MISSIONS_ENV, str(missions_path))
-    ops = {op.tag: op for op in plugin_host.extra_operations(spec)}
+    ops = {op.tag: op for op in plugin_host.vehicle_for(spec).extra_operations()}
     assert set(ops) >= THESIS_TAGS
     assert ops["cross gate"].subtree == MissionType.PASS_THROUGH_GATE.subtree == "pass_through_gate"
     assert ops["stop_mission"].subtree is None and ops["make move A"].subtree is None
     assert all(op.subtree is None or op.subtree in spec.behavior_trees for op in ops.values())
     missions_path.write_text(missions_path.read_text().replace('"central survey"', '"centre survey"'))
-    tags = [op.tag for op in plugin_host.extra_operations(spec)]
+    tags = [op.tag for op in plugin_host.vehicle_for(spec).extra_operations()]
     assert "centre survey" in tags and "central survey" not in tags
     other = spec.model_copy(update={"vehicle": spec.vehicle.model_copy(update={"name": "other"})})
-    assert plugin_host.extra_operations(other) == []
+    assert plugin_host.vehicle_for(other).extra_operations() == []
 
 
 def test_scenario_errors_name_file_line_and_field(tmp_path: Path) -> None:

@@ -56,7 +56,7 @@ def test_the_hook_gives_the_scene_and_it_plots_and_serialises(
 ) -> None:
     world, _ = make_world()
     spec = plugin_host.load_vehicle("zeno_ros")
-    scene = plugin_host.describe_scene(spec, world)
+    scene = plugin_host.vehicle_for(spec).describe_scene(world)
     assert scene is not None
     assert Scene.model_validate(scene.to_json_dict()) == scene
     png = draw_scene(scene, tmp_path / "map.png")

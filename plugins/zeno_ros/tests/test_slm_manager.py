@@ -88,7 +88,7 @@ def manager_for(
         host,
         "zeno_ros",
         session_dir=tmp_path / "session",
-        planner=ModelPlanner(spec, host, model),
+        planner=ModelPlanner(host.vehicle_for(spec), model),
         operator=ScriptedOperator(answers),
         resume=resume,
     )

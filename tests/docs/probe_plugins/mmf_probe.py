@@ -61,37 +61,37 @@ class EchoParaphraser:
 
 
 @mmframework.hookimpl
-def register_vehicles(register: RegisterVehicle) -> None:
+def mmf_register_vehicles(register: RegisterVehicle) -> None:
     record("register_vehicles")
     register("probe_vehicle", SPEC)
 
 
 @mmframework.hookimpl
-def register_behaviours(register: RegisterBehaviour) -> None:
+def mmf_register_behaviours(register: RegisterBehaviour) -> None:
     record("register_behaviours")
     register("probe.ping", Ping)
 
 
 @mmframework.hookimpl
-def register_model_backends(register: RegisterBackend) -> None:
+def mmf_register_model_backends(register: RegisterBackend) -> None:
     record("register_model_backends")
     register("probe-lookup", ProbeBackend)
 
 
 @mmframework.hookimpl
-def register_paraphrasers(register: RegisterParaphraser) -> None:
+def mmf_register_paraphrasers(register: RegisterParaphraser) -> None:
     record("register_paraphrasers")
     register("probe-echo", EchoParaphraser)
 
 
 @mmframework.hookimpl
-def render_memory_context(spec: Any, memory: Any, command: str) -> list[str] | None:
+def mmf_render_memory_context(spec: Any, memory: Any, command: str) -> list[str] | None:
     record("render_memory_context", command)
     return ["The probe says hello"] if "hello" in command else None
 
 
 @mmframework.hookimpl
-def extra_operations(spec: Any) -> list[Any] | None:
+def mmf_extra_operations(spec: Any) -> list[Any] | None:
     from mmframework.spec.models import Operation
 
     record("extra_operations")
@@ -99,19 +99,19 @@ def extra_operations(spec: Any) -> list[Any] | None:
 
 
 @mmframework.hookimpl
-def build_extra_examples(spec: Any, seed: int) -> list[dict[str, Any]] | None:
+def mmf_build_extra_examples(spec: Any, seed: int) -> list[dict[str, Any]] | None:
     record("build_extra_examples", seed)
     return [{"command": "ping twice", "expected": ["ping", "ping"], "memory": {}}]
 
 
 @mmframework.hookimpl
-def make_world(spec: Any, scenario: Path | None, seed: int) -> Any:
+def mmf_make_world(spec: Any, scenario: Path | None, seed: int) -> Any:
     record("make_world", scenario, seed)
     return ProbeWorld() if spec.vehicle.name == "probe_vehicle" else None
 
 
 @mmframework.hookimpl
-def describe_scene(spec: Any, world: Any) -> Any:
+def mmf_describe_scene(spec: Any, world: Any) -> Any:
     from mmframework.scene import Marker, Scene
 
     record("describe_scene", spec.vehicle.name)
@@ -121,7 +121,7 @@ def describe_scene(spec: Any, world: Any) -> Any:
 
 
 @mmframework.hookimpl
-def ingest_logs(path: Path, vehicle: str | None) -> Any:
+def mmf_ingest_logs(path: Path, vehicle: str | None) -> Any:
     from mmframework.logs.mission_events import IngestResult
 
     record("ingest_logs", path, vehicle)
@@ -129,12 +129,12 @@ def ingest_logs(path: Path, vehicle: str | None) -> Any:
 
 
 @mmframework.hookimpl
-def observe_manager_event(event: Any) -> None:
+def mmf_observe_manager_event(event: Any) -> None:
     record("observe_manager_event", event.kind)
 
 
 @mmframework.hookimpl
-def run_experiment(vehicle: str, out: Path, quick: bool, sessions: int | None, adapter: Path | None) -> Path | None:
+def mmf_run_experiment(vehicle: str, out: Path, quick: bool, sessions: int | None, adapter: Path | None) -> Path | None:
     record("run_experiment", vehicle, quick, sessions, adapter)
     report = out / "probe-report.md"
     report.write_text("# probe experiment\n", encoding="utf-8")

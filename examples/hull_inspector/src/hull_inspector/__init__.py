@@ -3,6 +3,6 @@
 from __future__ import annotations
 
 # Re-exported so that `mmf --plugins-dir` can load the package directly as a plugin.
-from .plugin import describe_scene, make_world, register_behaviours, register_vehicles
+from .plugin import mmf_describe_scene, mmf_make_world, mmf_register_behaviours, mmf_register_vehicles
 
-__all__ = ["describe_scene", "make_world", "register_behaviours", "register_vehicles"]
+__all__ = ["mmf_describe_scene", "mmf_make_world", "mmf_register_behaviours", "mmf_register_vehicles"]

@@ -1,4 +1,7 @@
-"""Hook implementations of the hull_inspector vehicle plugin."""
+"""Hook implementations of the hull_inspector vehicle plugin.
+
+The host calls the per-vehicle hooks for this plugin's vehicle only, so they never check a vehicle's name.
+"""
 
 from __future__ import annotations
 
@@ -6,7 +9,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 import mmframework
-from mmframework.hookspecs import RegisterBehaviour, RegisterVehicle
+from mmframework.registration import vehicle_plugin
 
 if TYPE_CHECKING:
     from mmframework.scene import Scene
@@ -17,33 +20,24 @@ if TYPE_CHECKING:
 VEHICLE = "hull_inspector"
 
 
-@mmframework.hookimpl
-def register_vehicles(register: RegisterVehicle) -> None:
-    register(VEHICLE, Path(__file__).with_name("vehicle.yaml"))
+mmf_register_vehicles, mmf_register_behaviours = vehicle_plugin(
+    VEHICLE, package="hull_inspector", behaviours="hull_inspector.behaviours:register"
+)
 
 
 @mmframework.hookimpl
-def register_behaviours(register: RegisterBehaviour) -> None:
-    from .behaviours import register as register_hull
-
-    register_hull(register)
-
-
-@mmframework.hookimpl
-def make_world(spec: VehicleSpec, scenario: Path | None, seed: int) -> HullWorld | None:
-    if spec.vehicle.name != VEHICLE:
-        return None  # another vehicle's world: let its plugin answer
+def mmf_make_world(spec: VehicleSpec, scenario: Path | None, seed: int) -> HullWorld | None:
     from .world import make_world as make_hull_world
 
     return make_hull_world(scenario, seed=seed)
 
 
 @mmframework.hookimpl
-def describe_scene(spec: VehicleSpec, world: object) -> Scene | None:
+def mmf_describe_scene(spec: VehicleSpec, world: object) -> Scene | None:
     from .world import HullWorld
 
-    if spec.vehicle.name != VEHICLE or not isinstance(world, HullWorld):
-        return None  # another vehicle's world
+    if not isinstance(world, HullWorld):
+        return None  # a world of another type: nothing to draw
     from .scene import hull_scene
 
     return hull_scene(world)

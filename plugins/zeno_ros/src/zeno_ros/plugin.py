@@ -1,17 +1,17 @@
 """Hook implementations of the zeno_ros vehicle plugin.
 
 Heavy modules (the simulator, py_trees leaves, rosbags) are imported inside the hooks, so loading the
-plugin for ``mmf --help`` stays cheap.
+plugin for ``mmf --help`` stays cheap. The per-vehicle hooks are called for the zeno_ros vehicle only (the
+host dispatches them to the plugin that registered the vehicle), so none of them looks at a vehicle's name.
 """
 
 from __future__ import annotations
 
-from importlib.resources import as_file, files
 from pathlib import Path
 from typing import TYPE_CHECKING
 
 import mmframework
-from mmframework.hookspecs import RegisterBehaviour, RegisterVehicle
+from mmframework.registration import vehicle_plugin
 
 if TYPE_CHECKING:
     from mmframework.logs.mission_events import IngestResult
@@ -28,38 +28,23 @@ VEHICLE = "zeno_ros"
 _missions_files: dict[Path, MissionsFile] = {}
 
 
-def spec_path() -> Path:
-    """The bundled vehicle spec (package data)."""
-    with as_file(files("zeno_ros") / "vehicle.yaml") as path:
-        return Path(path)
+mmf_register_vehicles, mmf_register_behaviours = vehicle_plugin(
+    VEHICLE, package="zeno_ros", behaviours="zeno_ros.behaviours:register_zeno_behaviours"
+)
 
 
 @mmframework.hookimpl
-def register_vehicles(register: RegisterVehicle) -> None:
-    register(VEHICLE, spec_path())
-
-
-@mmframework.hookimpl
-def register_behaviours(register: RegisterBehaviour) -> None:
-    from .behaviours import register_zeno_behaviours
-
-    register_zeno_behaviours(register)
-
-
-@mmframework.hookimpl
-def make_world(spec: VehicleSpec, scenario: Path | None, seed: int) -> ZenoWorld | None:
-    if spec.vehicle.name != VEHICLE:
-        return None
+def mmf_make_world(spec: VehicleSpec, scenario: Path | None, seed: int) -> ZenoWorld | None:
     from .world import make_zeno_world
 
     return make_zeno_world(scenario, seed=seed)
 
 
 @mmframework.hookimpl
-def describe_scene(spec: VehicleSpec, world: object) -> Scene | None:
+def mmf_describe_scene(spec: VehicleSpec, world: object) -> Scene | None:
     from .world import ZenoWorld
 
-    if spec.vehicle.name != VEHICLE or not isinstance(world, ZenoWorld):
+    if not isinstance(world, ZenoWorld):
         return None
     from .scene import zeno_scene
 
@@ -67,9 +52,7 @@ def describe_scene(spec: VehicleSpec, world: object) -> Scene | None:
 
 
 @mmframework.hookimpl
-def extra_operations(spec: VehicleSpec) -> list[Operation] | None:
-    if spec.vehicle.name != VEHICLE:
-        return None
+def mmf_extra_operations(spec: VehicleSpec) -> list[Operation] | None:
     from .missions import MissionsFile, default_missions_path, missions_operations
 
     path = default_missions_path()
@@ -78,18 +61,16 @@ def extra_operations(spec: VehicleSpec) -> list[Operation] | None:
 
 
 @mmframework.hookimpl
-def ingest_logs(path: Path, vehicle: str | None) -> IngestResult | None:
-    if vehicle != VEHICLE:
-        return None
+def mmf_ingest_logs(path: Path, vehicle: str | None) -> IngestResult | None:
     from .logs import ingest_zeno_bag
 
     return ingest_zeno_bag(path)
 
 
 @mmframework.hookimpl
-def run_experiment(vehicle: str, out: Path, quick: bool, sessions: int | None, adapter: Path | None) -> Path | None:
-    if vehicle != VEHICLE:
-        return None
+def mmf_run_experiment(
+    vehicle: str, out: Path, quick: bool, sessions: int | None, adapter: Path | None
+) -> Path | None:
     from mmframework.plugins import make_host
 
     from .experiment.harness import run_experiment as run

@@ -72,7 +72,7 @@ def given_planner(
     overrides it was trained with, so the test split is that of its own dataset (as `mmf evaluate --adapter`)."""
     from mmframework.training import load_planner, read_metadata, trained_overrides
 
-    model = load_planner(spec, host, adapter=adapter)  # a missing or broken folder is a one-line error
+    model = load_planner(host.vehicle_for(spec), adapter=adapter)  # a missing or broken folder is a one-line error
     meta = read_metadata(adapter) or {}
     progress(f"running the model in {adapter}")
     info = model_info(spec, adapter, meta, trained_now=False)
@@ -95,7 +95,7 @@ def prepare_planner(
 
     outcome = train_vehicle(spec, host, overrides=overrides, on_start=started, on_trained=draw_training_curves)
     info = model_info(spec, outcome.adapter_dir, outcome.metadata, trained_now=outcome.trained)
-    return load_planner(spec, host, adapter=outcome.adapter_dir), info, spec, overrides
+    return load_planner(host.vehicle_for(spec), adapter=outcome.adapter_dir), info, spec, overrides
 
 
 def test_accuracy(

@@ -162,7 +162,7 @@ def run_slm_session(
     operator = TaskOperator(session.operator)
     # A folder without a novelty index (a test's lookup model) leaves the thesis's CS rule to decide alone.
     novelty = NoveltyIndex.load(model_dir) if model_dir is not None else None
-    planner = ModelPlanner(spec, host, model, seed=seed, novelty=novelty)
+    planner = ModelPlanner(host.vehicle_for(spec), model, seed=seed, novelty=novelty)
     policy = policy_for(spec, model_dir) if novelty is not None else None
     manager = open_manager(
         host, VEHICLE, session_dir=folder, planner=planner, operator=operator, seed=seed, policy=policy
@@ -253,15 +253,16 @@ def run_rule_based_session(
     The operator sends each task's tags; after a failed mission with a plan B in ``tasks.plan_b`` they send
     plan B, once per failure, as the operators of thesis 7.3.2 did.
     """
-    from mmframework.manager.mission_loop import SendTranscript, effective_operations, memory_lines, rule_based_runtime
+    from mmframework.manager.mission_loop import SendTranscript, memory_lines, rule_based_runtime
     from mmframework.memory import MissionMemory
 
-    world = host.make_world(spec, None, seed)
+    vehicle = host.vehicle_for(spec)
+    world = vehicle.make_world(None, seed)
     if world is None:
         msg = f"no plugin makes a world for {spec.vehicle.name!r}"
         raise TypeError(msg)
     # Carried from one `mmf send` to the next, as the operator's vehicle keeps it.
-    memory = MissionMemory(spec.model_copy(update={"operations": effective_operations(host, spec)}))
+    memory = MissionMemory(spec.model_copy(update={"operations": vehicle.operations()}))
     transcript = io.StringIO()
 
     def say(line: str) -> None:
@@ -282,7 +283,7 @@ def run_rule_based_session(
                 commands += 1
                 transcript.write(f"$ mmf send zeno_ros {' '.join(repr(t) for t in tags)}\n")
                 # What `mmf send` does and prints, without its bag and map: a fresh executor per command.
-                runtime = rule_based_runtime(host, spec, world, memory=memory)
+                runtime = rule_based_runtime(vehicle, world, memory=memory)
                 results = runtime.run_queue(runtime.queue_for(tags, told), told)
                 for line in memory_lines(memory):
                     say(line)

@@ -33,7 +33,7 @@ class TagPlanner:
     def known_tags(self) -> Sequence[str]:
         from mmframework.prompts import output_tags
 
-        return output_tags(self.spec, self.host)
+        return output_tags(self.host.vehicle_for(self.spec))
 
     def plan(self, memory: MissionMemory, request: PlanRequest, *, score: bool) -> PlanOutcome:
         text = self.spec.manager.skip_tag if request.kind in {"failure", "repeat"} else request.command

@@ -3,56 +3,44 @@
 The spec models check what the spec alone decides (a subtree, a memory field); these names need the
 loaded plugins: behaviours, the model backend and its options, the paraphraser, the manager's tags
 (which may come from a plugin's ``extra_operations``), and the vehicle name an installed plugin may hold.
+The errors name the field; ``catalogue.checks`` adds the file and line.
 """
 
 from __future__ import annotations
 
 import inspect
-from collections.abc import Callable, Iterator
-from pathlib import Path
+from collections.abc import Callable, Iterator, Mapping
 from typing import TYPE_CHECKING, Any
 
 from mmframework.errors import SpecError
 
 if TYPE_CHECKING:
-    from mmframework.plugins import PluginHost
+    from mmframework.plugins import Registry
+    from mmframework.spec.models import TreeNode, VehicleSpec
 
-    from .models import TreeNode, VehicleSpec
+    from .vehicle import Vehicle
 
 # Every leaf factory is called as factory(name=..., context=..., **params).
 _LEAF_ARGUMENTS = frozenset({"name", "context"})
 
 
-def check_plugin_names(spec: VehicleSpec, host: PluginHost, spec_path: Path, *, registered_as: str | None) -> None:
-    """Raise one ``file:line: field: problem`` SpecError for the first name the plugins do not know.
+def check_plugin_names(vehicle: Vehicle, vehicles: Registry, *, registered_as: str | None) -> None:
+    """Raise one ``field: problem`` SpecError for the first name the plugins do not know.
 
     Args:
-        spec: the loaded spec.
-        host: the loaded plugins.
-        spec_path: the spec file, for the error's file and line.
+        vehicle: the loaded vehicle: its spec, the plugins' contributions and its operations.
+        vehicles: every registered vehicle.
         registered_as: the vehicle name the spec was looked up by, or None when given as a file.
     """
-    try:
-        _check_vehicle_name(spec, host, spec_path, registered_as)
-        _check_backend(spec, host)
-        _check_registered(
-            spec.confidence.paraphraser, host.paraphrasers().items, "paraphraser", "confidence.paraphraser"
-        )
-        for field, behaviour, params in _leaves(spec):
-            _check_behaviour(field, behaviour, params, host)
-        _check_manager_tags(spec, host)
-        _check_plan_tags(spec, host)
-    except SpecError as exc:
-        raise _located(exc, spec_path) from None
-
-
-def _located(exc: SpecError, spec_path: Path) -> SpecError:
-    """The same error with the spec's file and the line of its field (the YAML is read again, errors only)."""
-    from .loader import read_sources
-
-    loc = tuple(exc.field.split(".")) if exc.field else ()
-    where, line = read_sources(spec_path).locate(loc)
-    return SpecError(exc.reason, file=where, line=line, field=exc.field, hint=exc.hint)
+    spec = vehicle.spec
+    _check_vehicle_name(spec, vehicles, registered_as)
+    _check_backend(spec, vehicle.model_backends)
+    _check_registered(spec.confidence.paraphraser, vehicle.paraphrasers, "paraphraser", "confidence.paraphraser")
+    for field, behaviour, params in _leaves(spec):
+        _check_behaviour(field, behaviour, params, vehicle.behaviours)
+    tags = list(vehicle.tags())
+    _check_manager_tags(spec, tags)
+    _check_plan_tags(spec, tags)
 
 
 def _known(names: Any) -> str:
@@ -60,7 +48,7 @@ def _known(names: Any) -> str:
     return ", ".join(listed) if listed else "none registered"
 
 
-def _check_registered(name: str, items: dict[str, Any], kind: str, field: str) -> None:
+def _check_registered(name: str, items: Mapping[str, Any], kind: str, field: str) -> None:
     if name not in items:
         raise SpecError(
             f"unknown {kind} {name!r} (known: {_known(items)})",
@@ -69,13 +57,12 @@ def _check_registered(name: str, items: dict[str, Any], kind: str, field: str) -
         )
 
 
-def _check_vehicle_name(spec: VehicleSpec, host: PluginHost, spec_path: Path, registered_as: str | None) -> None:
+def _check_vehicle_name(spec: VehicleSpec, vehicles: Registry, registered_as: str | None) -> None:
     # A spec file given by path may carry an installed vehicle's name on purpose: it is a variant of that
     # vehicle (a refit schedule) and shares its models. A registered spec must not claim another
     # plugin's vehicle name: its models, datasets and `mmf train NAME` would mix with that vehicle's.
     if registered_as is None:
         return
-    vehicles = host.vehicles()
     name = spec.vehicle.name
     owner = vehicles.owners.get(registered_as, "?")
     if name in vehicles.items and name != registered_as and vehicles.owners[name] != owner:
@@ -87,8 +74,7 @@ def _check_vehicle_name(spec: VehicleSpec, host: PluginHost, spec_path: Path, re
         )
 
 
-def _check_backend(spec: VehicleSpec, host: PluginHost) -> None:
-    backends = host.model_backends().items
+def _check_backend(spec: VehicleSpec, backends: Mapping[str, Callable[..., Any]]) -> None:
     _check_registered(spec.model.backend, backends, "model backend", "model.backend")
     options = spec.model.backend_options
     accepted = keyword_parameters(backends[spec.model.backend])
@@ -152,7 +138,7 @@ def _leaves(spec: VehicleSpec) -> Iterator[tuple[str, str, dict[str, Any]]]:
 
 
 def _walk(node: TreeNode, path: str) -> Iterator[tuple[str, str, dict[str, Any]]]:
-    from .models import BehaviourNode, CompositeNode, DecoratorNode
+    from mmframework.spec.models import BehaviourNode, CompositeNode, DecoratorNode
 
     if isinstance(node, BehaviourNode):
         yield path, node.behaviour, node.params
@@ -163,8 +149,7 @@ def _walk(node: TreeNode, path: str) -> Iterator[tuple[str, str, dict[str, Any]]
         yield from _walk(node.child, f"{path}.child")
 
 
-def _check_behaviour(path: str, behaviour: str, params: dict[str, Any], host: PluginHost) -> None:
-    leaves = host.behaviours().items
+def _check_behaviour(path: str, behaviour: str, params: dict[str, Any], leaves: Mapping[str, Callable[..., Any]]) -> None:
     _check_registered(behaviour, leaves, "behaviour", f"{path}.behaviour")
     accepted = keyword_parameters(leaves[behaviour])
     if accepted is None:
@@ -182,8 +167,7 @@ def _check_behaviour(path: str, behaviour: str, params: dict[str, Any], host: Pl
             raise SpecError(f"behaviour {behaviour!r} needs parameter {key!r}", field=f"{path}.params")
 
 
-def _check_manager_tags(spec: VehicleSpec, host: PluginHost) -> None:
-    tags = [*spec.tags, *(op.tag for op in host.extra_operations(spec))]
+def _check_manager_tags(spec: VehicleSpec, tags: list[str]) -> None:
     if spec.manager.skip_tag not in tags:
         raise SpecError(
             f"skip tag {spec.manager.skip_tag!r} is not an operation (known: {_short_list(tags)})",
@@ -195,12 +179,11 @@ def _check_manager_tags(spec: VehicleSpec, host: PluginHost) -> None:
             raise SpecError(f"unknown tag {tag!r} (known: {_short_list(tags)})", field=f"manager.repeat_check_tags.{i}")
 
 
-def _check_plan_tags(spec: VehicleSpec, host: PluginHost) -> None:
+def _check_plan_tags(spec: VehicleSpec, tags: list[str]) -> None:
     # The spec alone checks plan tags only when it declares every operation; with an operations_source
     # the rest come from a plugin, known once the plugins are loaded.
     if spec.operations_source is None:
         return
-    tags = [*spec.tags, *(op.tag for op in host.extra_operations(spec))]
     for i, plan in enumerate(spec.dataset.plans):
         path = f"dataset.plans.{i}"
         named = [(f"{path}.plan.{j}", t) for j, t in enumerate(plan.plan)]

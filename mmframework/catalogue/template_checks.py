@@ -2,37 +2,35 @@
 
 Every template is compiled and rendered once in the sandbox with sample values: the memory sentences,
 the dataset's constraints and correction texts, and the prompt-template overrides. A template that
-only failed at `build-dataset` (or refused by the sandbox's limits) fails here with its file and line.
+only failed at `build-dataset` (or refused by the sandbox's limits) fails here. The errors name the field;
+``catalogue.checks`` adds the spec's file and line (an override's own syntax error names its own file).
+These checks need memory, templating and prompts, so they live above them, not in ``spec``.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable
-from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import jinja2
 
 from mmframework.errors import SpecError
 
-from .models import VehicleSpec
-from .positions import line_of
 
 if TYPE_CHECKING:
     from mmframework.memory import MissionMemory
+    from mmframework.spec.models import VehicleSpec
 
 _SAMPLE_COMMAND = "go there"
 _SAMPLE_KNOWLEDGE = "The gate is known."
 
 
-def check_templates(spec: VehicleSpec, spec_path: Path, lines: dict[tuple[str, ...], int]) -> None:
-    """Render every template of the spec once; raise a ``file:line: field: problem`` SpecError for the first failure."""
+def check_templates(spec: VehicleSpec) -> None:
+    """Render every template of the spec once; raise a ``field: problem`` SpecError for the first failure."""
     from mmframework.memory import MissionMemory
 
-    where = str(spec_path)
-
     def fail(exc: SpecError, path: tuple[str, ...], hint: str | None = None) -> SpecError:
-        return SpecError(exc.reason, file=where, line=line_of(lines, path), field=".".join(path), hint=hint or exc.hint)
+        return SpecError(exc.reason, file=exc.file, line=exc.line, field=".".join(path), hint=hint or exc.hint)
 
     memory = MissionMemory.defaults(spec)
     fields = [f.name for f in spec.memory]
@@ -44,7 +42,7 @@ def check_templates(spec: VehicleSpec, spec_path: Path, lines: dict[tuple[str, .
             raise fail(exc, ("memory", str(i), "render"), "names available: value and every memory field") from None
     _check_constraints(spec, memory, fail)
     _check_corrections(spec, fail)
-    _check_overrides(spec, where, lines)
+    _check_overrides(spec)
 
 
 Fail = Callable[[SpecError, tuple[str, ...]], SpecError]
@@ -107,21 +105,19 @@ def _check_corrections(spec: VehicleSpec, fail: Fail) -> None:
                 raise fail(exc, path) from None
 
 
-def _check_overrides(spec: VehicleSpec, where: str, lines: dict[tuple[str, ...], int]) -> None:
+def _check_overrides(spec: VehicleSpec) -> None:
     overridden = [kind for kind, rel in spec.prompts.templates.model_dump().items() if rel is not None]
     for kind in overridden:
-        path = ("prompts", "templates", kind)
+        field = ".".join(("prompts", "templates", kind))
         file = spec.prompts.templates.override(kind)
         if file is None or not file.is_file():
-            raise SpecError(
-                f"template file not found: {file}", file=where, line=line_of(lines, path), field=".".join(path)
-            )
+            raise SpecError(f"template file not found: {file}", field=field)
         try:
             jinja2.sandbox.SandboxedEnvironment().parse(file.read_text(encoding="utf-8"))
         except jinja2.TemplateSyntaxError as exc:
             raise SpecError(f"template syntax error: {exc.message}", file=str(file), line=exc.lineno) from None
         except (OSError, UnicodeDecodeError) as exc:
-            raise SpecError(f"cannot read template: {exc}", file=where, line=line_of(lines, path)) from None
+            raise SpecError(f"cannot read template: {exc}", field=field) from None
         # Rendering reports the template's file and the field; the prompt values are samples.
         _render_sample_prompt(spec, kind)
 
