@@ -38,7 +38,7 @@ def sections() -> dict[str, str]:
 
 
 def test_hookspecs_are_found() -> None:
-    assert len(hookspecs()) >= 11 and "make_world" in hookspecs()
+    assert len(hookspecs()) >= 11 and "mmf_make_world" in hookspecs()
 
 
 def test_no_section_documents_a_hook_that_does_not_exist() -> None:
@@ -67,7 +67,7 @@ def test_hook_examples_compile(hook: str) -> None:
 def test_observe_manager_event_lists_every_event_kind() -> None:
     from mmframework.manager_events import EVENT_KINDS
 
-    text = sections()["observe_manager_event"]
+    text = sections()["mmf_observe_manager_event"]
     listed = text.split("Kinds (`EVENT_KINDS`):", 1)[1].split("`event.to_dict()`", 1)[0]
     named = set(re.findall(r"`([a-z_]+)`", listed))
     assert named == set(EVENT_KINDS)
