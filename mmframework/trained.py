@@ -15,10 +15,10 @@ from typing import TYPE_CHECKING
 from mmframework.errors import MmfError
 
 if TYPE_CHECKING:
+    from mmframework.catalogue import Vehicle
     from mmframework.confidence.decision import DecisionPolicy
     from mmframework.confidence.novelty import NoveltyIndex
     from mmframework.planner.backend import PlannerModel
-    from mmframework.catalogue import Vehicle
     from mmframework.spec.models import VehicleSpec
 
 

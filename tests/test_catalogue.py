@@ -17,7 +17,7 @@ ROOT = Path(__file__).resolve().parents[1]
 PROBE_SPEC = ROOT / "tests" / "docs" / "probe_vehicle.yaml"
 
 # Two vehicle plugins, each with its own vehicle; both answer every per-vehicle hook and record each call.
-_PLUGIN = '''
+_PLUGIN = """
 from pathlib import Path
 
 import mmframework
@@ -67,7 +67,7 @@ def mmf_run_experiment(vehicle, out, quick, sessions, adapter):
 def mmf_ingest_logs(path, vehicle):
     CALLS.append(("mmf_ingest_logs", vehicle))
     return NAME
-'''
+"""
 
 
 @pytest.fixture

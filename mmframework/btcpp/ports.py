@@ -15,8 +15,8 @@ from dataclasses import dataclass
 from typing import Any
 
 from mmframework.bt.leaves import CheckMemory, Step
-from mmframework.spec.btcpp import JSON_PREFIX, JSON_TYPE, STRING_TYPE, encode_value
 from mmframework.catalogue.plugin_checks import keyword_parameters
+from mmframework.spec.btcpp import JSON_PREFIX, JSON_TYPE, STRING_TYPE, encode_value
 
 from .errors import ExportError
 

@@ -4,4 +4,4 @@ from __future__ import annotations
 
 from .vehicle import NoHooks, Vehicle, VehicleHooks, as_vehicle, longest_tag_run
 
-__all__ = ["NoHooks", "Vehicle", "as_vehicle", "VehicleHooks", "longest_tag_run"]
+__all__ = ["NoHooks", "Vehicle", "VehicleHooks", "as_vehicle", "longest_tag_run"]

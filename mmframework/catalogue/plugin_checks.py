@@ -149,7 +149,9 @@ def _walk(node: TreeNode, path: str) -> Iterator[tuple[str, str, dict[str, Any]]
         yield from _walk(node.child, f"{path}.child")
 
 
-def _check_behaviour(path: str, behaviour: str, params: dict[str, Any], leaves: Mapping[str, Callable[..., Any]]) -> None:
+def _check_behaviour(
+    path: str, behaviour: str, params: dict[str, Any], leaves: Mapping[str, Callable[..., Any]]
+) -> None:
     _check_registered(behaviour, leaves, "behaviour", f"{path}.behaviour")
     accepted = keyword_parameters(leaves[behaviour])
     if accepted is None:

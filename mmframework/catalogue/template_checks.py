@@ -16,7 +16,6 @@ import jinja2
 
 from mmframework.errors import SpecError
 
-
 if TYPE_CHECKING:
     from mmframework.memory import MissionMemory
     from mmframework.spec.models import VehicleSpec

@@ -132,7 +132,7 @@ class Vehicle:
         return tuple(op.tag for op in self.operations())
 
     def constraint(self, constrained: bool | None = None) -> OutputConstraint | None:
-        """``TagSequence`` over ``tags()``, or None for free decoding (``model.constrained_decoding``, or ``constrained``).
+        """``TagSequence`` over ``tags()``, or None for free decoding (``model.constrained_decoding``, ``constrained``).
 
         A tag may follow itself as many times as it does at most in the spec's dataset plans.
         """

@@ -67,6 +67,7 @@ def _validate_link(h: PluginHost, name: str, spec: VehicleSpec, given: Path | No
     """The link beside the spec (or ``given``), checked against its messages and the spec."""
     from mmframework.link.check import check_link
     from mmframework.link.spec import LINK_FILE, link_path_for, load_link
+
     if given is None and not (h.spec_path(name).parent / LINK_FILE).is_file():
         return
     path = link_path_for(h.spec_path(name), given)

@@ -38,13 +38,13 @@ def build_dataset_command(
     from mmframework.errors import DatasetError
     from mmframework.fileio import owned_folder_problem
 
-    plugins = host()
-    spec = plugins.load_vehicle(vehicle)
+    entry = host().vehicle(vehicle)
+    spec = entry.spec
     target = out if out is not None else DEFAULT_OUT / spec.vehicle.name
     problem = owned_folder_problem(target, OWNER)  # refused before the build, which can take a while
     if problem is not None:
         raise DatasetError(f"{target}: {problem}")
-    dataset = build_dataset(spec, seed=seed, filtering=filtering, host=plugins)
+    dataset = build_dataset(entry, seed=seed, filtering=filtering)
     write_dataset(dataset, target)
     echo(format_summary(dataset.stats))
     echo()

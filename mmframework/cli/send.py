@@ -20,8 +20,8 @@ from .app import app, echo, host
 
 if TYPE_CHECKING:
     from mmframework.bt.executor import TaskResult
-    from mmframework.logs.mission_events import BagFormat
     from mmframework.catalogue import Vehicle
+    from mmframework.logs.mission_events import BagFormat
     from mmframework.world import World
 
 _BAG_FORMATS = ("ros1", "ros2-mcap", "ros2-sqlite3")

@@ -28,8 +28,8 @@ from mmframework.memory import keyword_in
 from mmframework.spec.mirrors import training_variations
 
 if TYPE_CHECKING:
-    from mmframework.planner.backend import PlannerModel
     from mmframework.catalogue import Vehicle
+    from mmframework.planner.backend import PlannerModel
     from mmframework.spec.models import VehicleSpec
 
 HIGH_TEMPERATURE = 1.0

@@ -22,13 +22,12 @@ from mmframework.confidence.scores import (
     parse_reflection,
     self_reflection_certainty,
 )
-from mmframework.catalogue import longest_tag_run
 from mmframework.planner.backend import DEFAULT_ANSWER_OPTIONS, OneOf, OutputConstraint
 
 if TYPE_CHECKING:
+    from mmframework.catalogue import Vehicle
     from mmframework.memory import MissionMemory
     from mmframework.planner.backend import PlannerModel
-    from mmframework.catalogue import Vehicle
     from mmframework.spec.models import VehicleSpec
 
 PromptForCommand = Callable[[str], str]

@@ -50,9 +50,7 @@ class Dataset:
         return records
 
 
-def build_dataset(
-    vehicle: Vehicle | VehicleSpec, *, seed: int | None = None, filtering: bool | None = None
-) -> Dataset:
+def build_dataset(vehicle: Vehicle | VehicleSpec, *, seed: int | None = None, filtering: bool | None = None) -> Dataset:
     """Build the dataset of thesis 4.3.1 from ``spec.dataset``.
 
     One batch per expected plan, each of ``examples_per_batch`` examples (or the plan's ``examples``),

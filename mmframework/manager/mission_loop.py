@@ -23,9 +23,9 @@ from mmframework.world import PacedRealtime, RequestsStops
 
 if TYPE_CHECKING:
     from mmframework.bt.executor import TaskResult
+    from mmframework.catalogue import Vehicle
     from mmframework.logs.mission_events import MissionEvent
     from mmframework.memory import MissionMemory
-    from mmframework.catalogue import Vehicle
     from mmframework.world import World
 
     from .runner import TaskRunner

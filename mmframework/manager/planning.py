@@ -6,17 +6,16 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, Protocol
 
-from mmframework.prompts import build_prompt, output_tags
+from mmframework.prompts import build_prompt
 from mmframework.prompts.inputs import Clarification, FailureContext, PromptKind, RepeatAnswer
 
 if TYPE_CHECKING:
+    from mmframework.catalogue import Vehicle
     from mmframework.confidence.decision import Decision
     from mmframework.confidence.novelty import NoveltyIndex
     from mmframework.confidence.paraphrase import Paraphraser
     from mmframework.memory import MissionMemory
     from mmframework.planner.backend import PlannerModel
-    from mmframework.plugins import PluginHost
-    from mmframework.spec.models import VehicleSpec
 
 
 @dataclass(frozen=True)

@@ -16,8 +16,8 @@ from .session_log import SessionLog
 from .state import ManagerState
 
 if TYPE_CHECKING:
-    from mmframework.confidence.decision import DecisionPolicy, Scheme
     from mmframework.catalogue import Vehicle
+    from mmframework.confidence.decision import DecisionPolicy, Scheme
     from mmframework.plugins import PluginHost
 
     from .runner import TaskRunner

@@ -12,9 +12,9 @@ from py_trees.common import Status
 
 from mmframework.bt.clock import SimulatedClock, WallClock
 from mmframework.bt.errors import TaskError
-from mmframework.catalogue import NoHooks, Vehicle
 from mmframework.bt.executor import Executor, TaskResult
 from mmframework.bt.task_events import LOG_TOPIC, MEMORY_TOPIC, STATUS_TOPIC, events_as_sentences, status_change
+from mmframework.catalogue import NoHooks, Vehicle
 from mmframework.memory import MissionMemory
 from mmframework.spec.models import Operation, VehicleSpec
 
@@ -360,7 +360,9 @@ def test_the_world_clock_is_the_mission_clock(registry: Any) -> None:
 
 
 def test_realtime_paces_ticks_on_the_wall_clock(registry: Any) -> None:
-    executor = Executor(toy_spec({"noop": leaf("core.wait", ticks=3)}), behaviours=registry, tick_period=0.01, realtime=True)
+    executor = Executor(
+        toy_spec({"noop": leaf("core.wait", ticks=3)}), behaviours=registry, tick_period=0.01, realtime=True
+    )
     assert isinstance(executor.clock, WallClock)
     result = executor.run_task("noop")
     assert result.status == "SUCCESS" and result.finished - result.started >= 0.02

@@ -198,7 +198,11 @@ def test_the_documented_parallel_difference(host: PluginHost, checker: Path, tmp
     spec = load_spec(tmp_path / "vehicle.yaml")
     from mmframework.btcpp import export_btcpp
 
-    runs = [TraceRecorder(Executor(host.vehicle_for(spec), host.vehicle_for(spec).make_world(None, 0))).run_task("try all_of_two")]
+    runs = [
+        TraceRecorder(Executor(host.vehicle_for(spec), host.vehicle_for(spec).make_world(None, 0))).run_task(
+            "try all_of_two"
+        )
+    ]
     xml = tmp_path / "constructs.xml"
     xml.write_text(export_btcpp(spec, host, spec.operations), encoding="utf-8")
     replayed = replay_on_btcpp(checker, xml, runs, tmp_path)

@@ -50,7 +50,7 @@ def test_the_builder_adds_noise_to_training_commands_only(rami: VehicleSpec) -> 
     plain = rami.model_copy(update={"dataset": rami.dataset.model_copy(update={"augmentation": None})})
     noisy = rami.model_copy(update={"dataset": rami.dataset.model_copy(update={"augmentation": NoiseSpec(share=0.5)})})
     host = make_host()
-    clean_data, noisy_data = build_dataset(host.vehicle_for(host.vehicle_for(plain))), build_dataset(noisy)
+    clean_data, noisy_data = build_dataset(host.vehicle_for(plain)), build_dataset(host.vehicle_for(noisy))
     assert clean_data.test == noisy_data.test  # the test split stays as written
     known = {c.lower() for vs in training_variations(rami).values() for c in vs}
     fresh = [r.command for r in noisy_data.train if r.prompt_type == "classic" and r.command.lower() not in known]

@@ -55,7 +55,9 @@ COMMANDS: list[tuple[str, list[str]]] = [
 def every_event(host: PluginHost, folder: Path) -> list[dict[str, Any]]:
     """Run the session in ``folder`` and return its session log: every kind of ``EVENT_KINDS`` at least once."""
     spec = host.load_vehicle("rami_poc")
-    manager = open_manager(host, "rami_poc", session_dir=folder, planner=ModelPlanner(host.vehicle_for(spec), RuleModel(RULES)))
+    manager = open_manager(
+        host, "rami_poc", session_dir=folder, planner=ModelPlanner(host.vehicle_for(spec), RuleModel(RULES))
+    )
     try:
         for command, answers in COMMANDS:
             manager.operator = ScriptedOperator(answers)
@@ -76,7 +78,11 @@ def every_event(host: PluginHost, folder: Path) -> list[dict[str, Any]]:
         folder / "state.json"
     )
     resumed = open_manager(
-        host, "rami_poc", session_dir=folder, resume=True, planner=ModelPlanner(host.vehicle_for(spec), RuleModel(RULES))
+        host,
+        "rami_poc",
+        session_dir=folder,
+        resume=True,
+        planner=ModelPlanner(host.vehicle_for(spec), RuleModel(RULES)),
     )
     try:
         resumed.run_pending()

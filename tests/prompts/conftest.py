@@ -8,7 +8,8 @@ from typing import Any
 import pytest
 import yaml
 
-from mmframework.spec import VehicleSpec, load_spec
+from mmframework.plugins import make_host
+from mmframework.spec import VehicleSpec
 
 TOY = {
     "vehicle": {"name": "toy", "description": "A toy vehicle for prompt tests."},
@@ -42,11 +43,12 @@ TOY = {
 
 
 def write_spec(folder: Path, **sections: Any) -> VehicleSpec:
-    """Write the toy spec, with ``sections`` replacing top-level keys, and load it."""
+    """Write the toy spec, with ``sections`` replacing top-level keys, and load it as `mmf validate` does."""
     data = {**TOY, **sections}
     path = folder / "toy.yaml"
     path.write_text(yaml.safe_dump(data, sort_keys=False), encoding="utf-8")
-    return load_spec(path)
+    # Through a host: its templates are rendered once at load (catalogue.checks), not by the spec loader.
+    return make_host(entry_points=False).load_vehicle(str(path))
 
 
 @pytest.fixture

@@ -81,7 +81,12 @@ def _host_with_plugin() -> PluginHost:
 
 def test_host_supplies_operations_and_context(toy_spec: VehicleSpec) -> None:
     host = _host_with_plugin()
-    assert available_operations(host.vehicle_for(toy_spec)) == ["find buoy", "pass gate", "skip", "move around red buoy"]
+    assert available_operations(host.vehicle_for(toy_spec)) == [
+        "find buoy",
+        "pass gate",
+        "skip",
+        "move around red buoy",
+    ]
     prompt = build_prompt(host.vehicle_for(toy_spec), {"buoys": 2}, "cross the gate")
     assert prompt.splitlines()[:2] == [
         "Available operations: find buoy, pass gate, skip, move around red buoy",

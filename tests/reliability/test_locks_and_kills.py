@@ -111,9 +111,9 @@ class HoldAfterFirstTask:
 
 host = make_host()
 host.pm.register(HoldAfterFirstTask(), name="hold")
-spec = host.load_vehicle("rami_poc")
+vehicle = host.vehicle("rami_poc")
 model = RuleModel([Rule("gate", "find yellow buoy, find yellow buoy, pass through")])
-manager = open_manager(host, "rami_poc", session_dir=Path({session!r}), planner=ModelPlanner(host.vehicle_for(spec), model))
+manager = open_manager(host, "rami_poc", session_dir=Path({session!r}), planner=ModelPlanner(vehicle, model))
 manager.handle("cross the gate")
 """
 

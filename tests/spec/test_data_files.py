@@ -285,4 +285,4 @@ def test_bundled_specs_hash_and_build_as_their_one_file_form(vehicle: str, tmp_p
     whole = load_spec(one_file)
     assert whole.data.dataset == [] and whole.dataset == split.dataset
     assert spec_hash(whole) == spec_hash(split)
-    assert dataset_hash(build_dataset(host.vehicle_for(host.vehicle_for(whole)))) == dataset_hash(build_dataset(split))
+    assert dataset_hash(build_dataset(host.vehicle_for(whole))) == dataset_hash(build_dataset(host.vehicle_for(split)))

@@ -68,9 +68,7 @@ def mmf_ingest_logs(path: Path, vehicle: str | None) -> IngestResult | None:
 
 
 @mmframework.hookimpl
-def mmf_run_experiment(
-    vehicle: str, out: Path, quick: bool, sessions: int | None, adapter: Path | None
-) -> Path | None:
+def mmf_run_experiment(vehicle: str, out: Path, quick: bool, sessions: int | None, adapter: Path | None) -> Path | None:
     from mmframework.plugins import make_host
 
     from .experiment.harness import run_experiment as run
