@@ -3,7 +3,7 @@
 ``LookupBackend`` implements ``ModelBackend`` without torch: ``train`` memorises the training
 targets by prompt, by command plus context and by command, so the training and evaluation code
 paths (adapter cache, metadata, reports) can be tested in milliseconds. Register it from a test
-plugin through the ``register_model_backends`` hook.
+plugin through the ``mmf_register_model_backends`` hook.
 """
 
 from __future__ import annotations
