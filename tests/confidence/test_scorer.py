@@ -148,7 +148,9 @@ def test_spec_paraphraser_comes_from_the_registry(toy_spec: VehicleSpec, host: P
 def test_model_paraphraser_samples_the_planner(toy_spec: VehicleSpec, host: PluginHost) -> None:
     planner = LookupPlanner(paraphrases={"cross the gate": "go through the gate"})
     spec = toy_spec.model_copy(update={"confidence": toy_spec.confidence.model_copy(update={"paraphraser": "model"})})
-    result = ModelPlanner(host.vehicle_for(spec), planner).plan(MissionMemory(spec), PlanRequest("cross the gate"), score=True)
+    result = ModelPlanner(host.vehicle_for(spec), planner).plan(
+        MissionMemory(spec), PlanRequest("cross the gate"), score=True
+    )
     # one call per variant set, all variants in one batch: OC variants, SRC variants, plan, OC, SRC
     assert len(planner.calls) == 5
     sampled = planner.calls[0]
