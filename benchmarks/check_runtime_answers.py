@@ -51,12 +51,12 @@ def reference_similarities(vectors: Any, commands: list[str]) -> list[float]:
     return [float(min(1.0, max(-1.0, s))) for s in nearest]
 
 
-def evaluate(spec: Any, host: Any, planner: Any, items: Any, novelty: Any) -> dict[str, Any]:
+def evaluate(vehicle: Any, planner: Any, items: Any, novelty: Any) -> dict[str, Any]:
     """``report_to_dict`` of ``mmf evaluate``'s report for ``planner``."""
     from mmframework.evaluation import evaluate_planner
     from mmframework.evaluation.report import report_to_dict
 
-    report = evaluate_planner(spec, planner, items, host=host, source="check", novelty=novelty)
+    report = evaluate_planner(vehicle, planner, items, source="check", novelty=novelty)
     return report_to_dict(report)
 
 
@@ -92,16 +92,16 @@ def main() -> int:
     from mmframework.store import find_adapter, load_planner
     from mmframework.training import apply_overrides, model_novelty, read_metadata, trained_overrides
 
-    host = make_host()
-    spec = host.load_vehicle(args.vehicle)
+    vehicle = make_host().vehicle(args.vehicle)
+    spec = vehicle.spec
     folder = args.adapter or find_adapter(spec)
     if folder is None:
         print(f"no trained model of {spec.vehicle.name}: run `mmf train {spec.vehicle.name}`", file=sys.stderr)
         return 1
-    items, _ = test_items(apply_overrides(spec, trained_overrides(read_metadata(folder))), host)
-    novelty = model_novelty(spec, host, folder)
-    runtime = evaluate(spec, host, load_planner(host.vehicle_for(spec), adapter=folder), items, novelty)
-    reference = evaluate(spec, host, load_reference_planner(folder), items, None)
+    items, _ = test_items(vehicle.with_spec(apply_overrides(spec, trained_overrides(read_metadata(folder)))))
+    novelty = model_novelty(vehicle, folder)
+    runtime = evaluate(vehicle, load_planner(vehicle, adapter=folder), items, novelty)
+    reference = evaluate(vehicle, load_reference_planner(folder), items, None)
     commands = [r["command"] for r in reference["results"]]
     for result, similarity in zip(reference["results"], reference_similarities(novelty.vectors, commands), strict=True):
         result["similarity"] = similarity

@@ -116,11 +116,7 @@ def load_planner(vehicle: Vehicle, *, adapter: Path | None = None, root: Path | 
         )
         raise MmfError(msg)
     backend_name = str(meta.get("backend", spec.model.backend))
-    factory = vehicle.model_backends.get(backend_name)
-    if factory is None:
-        known = ", ".join(sorted(vehicle.model_backends)) or "none"
-        raise MmfError(f"unknown model backend {backend_name!r} (known: {known})")
-    backend: ModelBackend = factory()
+    backend: ModelBackend = vehicle.model_backend(backend_name)()
     try:
         return backend.load(directory)
     except MmfError:

@@ -37,10 +37,10 @@ from mmframework.store import (
 )
 
 if TYPE_CHECKING:
+    from mmframework.catalogue import Vehicle
     from mmframework.confidence.decision import NoveltyLimit
     from mmframework.confidence.novelty import NoveltyIndex
     from mmframework.dataset import Dataset, Record
-    from mmframework.plugins import PluginHost
     from mmframework.spec.models import VehicleSpec
 
 VERSIONED_PACKAGES = ("torch", "transformers", "peft", "mmframework")
@@ -98,13 +98,13 @@ def _given(**values: int | None) -> dict[str, int]:
     return {name: value for name, value in values.items() if value is not None}
 
 
-def train_settings(spec: VehicleSpec, host: PluginHost) -> TrainSettings:
-    """``TrainSettings`` from the spec's ``model`` section.
+def train_settings(vehicle: Vehicle) -> TrainSettings:
+    """``TrainSettings`` from the spec's ``model`` section; the output tags are the vehicle's.
 
     ``frozen_encoder_epochs`` and ``context_oversampling`` keep the backend defaults when the
     spec leaves them null.
     """
-    model = spec.model
+    model = vehicle.spec.model
     training = model.training
     optional = {
         name: getattr(training, name)
@@ -128,7 +128,7 @@ def train_settings(spec: VehicleSpec, host: PluginHost) -> TrainSettings:
         group_by_length=training.group_by_length,
         max_new_tokens=model.generation.max_new_tokens,
         constrained_decoding=model.constrained_decoding,
-        output_tags=output_tags(host.vehicle_for(spec)),
+        output_tags=output_tags(vehicle),
         answer_options=DEFAULT_ANSWER_OPTIONS,
         **optional,
     )
@@ -212,11 +212,12 @@ class TrainPlan:
     refit: dict[str, Any] = field(default_factory=dict)  # the refit's kept epoch and validation count; empty otherwise
 
 
-def backend_for(spec: VehicleSpec, host: PluginHost) -> ModelBackend:
+def backend_for(vehicle: Vehicle) -> ModelBackend:
     """The registered backend named by ``model.backend``, built with ``model.backend_options``."""
     from mmframework.spec.backend_options import check_backend_options
 
-    factory = host.model_backends().get(spec.model.backend)
+    spec = vehicle.spec
+    factory = vehicle.model_backend(spec.model.backend)
     options = spec.model.backend_options
     try:
         check_backend_options(spec.model.backend, options)  # a spec built in code skipped the load's check
@@ -228,8 +229,7 @@ def backend_for(spec: VehicleSpec, host: PluginHost) -> ModelBackend:
 
 
 def train_vehicle(
-    spec: VehicleSpec,
-    host: PluginHost,
+    vehicle: Vehicle,
     *,
     force: bool = False,
     resume: bool = False,
@@ -246,8 +246,7 @@ def train_vehicle(
     ``epochs``, and the last epoch is kept.
 
     Args:
-        spec: Vehicle spec (before overrides).
-        host: Plugin host (backends, extra operations and examples).
+        vehicle: The vehicle (its spec before overrides; its plugins give backends, extra operations and examples).
         force: Train even when a matching model exists.
         resume: Continue an interrupted run of the same spec and dataset.
         progress: Per-step callback ``(step, total, loss, eta_seconds)``.
@@ -268,20 +267,22 @@ def train_vehicle(
     """
     from mmframework.dataset import build_dataset, dataset_hash
 
+    spec = vehicle.spec
     overrides = overrides or TrainOverrides()
     effective = apply_overrides(spec, overrides)
-    data = dataset or build_dataset(host.vehicle_for(effective))
+    trained_vehicle = vehicle.with_spec(effective)
+    data = dataset or build_dataset(trained_vehicle)
     digest = dataset_hash(data)
     target = adapter_dir(effective, digest, root)
     # A second `mmf train` into the same model folder stops here instead of writing beside the first.
     with hold_lock(target.with_name(f".{target.name}.lock"), f"model folder {target}"):
         existing = read_metadata(target)
         if existing is not None and not force:
-            model_novelty(spec, host, target)  # a model trained before novelty existed gets its index now
+            model_novelty(vehicle, target)  # a model trained before novelty existed gets its index now
             if effective.confidence.novelty_limit == "fitted" and not (target / NOVELTY_LIMIT_FILE).is_file():
-                fit_stored_novelty_limit(effective, host, target)
+                fit_stored_novelty_limit(trained_vehicle, target)
             return TrainOutcome(target, False, existing)
-        settings = train_settings(effective, host)
+        settings = train_settings(trained_vehicle)
         records: Sequence[Record] = data.train
         refit: dict[str, Any] = {}
         validation = data.val
@@ -290,7 +291,7 @@ def train_vehicle(
             settings = replace(settings, keep_epoch=settings.epochs)
             records, validation = (*data.train, *data.val), ()
             refit = {"kept_epoch": settings.epochs, "validation_examples": len(data.val)}
-        backend = backend_for(effective, host)
+        backend = backend_for(trained_vehicle)
         train = to_train_examples(records, effective)
         val = to_train_examples(validation, effective)
         if on_start is not None:
@@ -324,7 +325,7 @@ def train_vehicle(
 
         write_novelty_index(target, records)  # before the metadata, which marks the folder complete
         if effective.confidence.novelty_limit == "fitted":
-            fit_stored_novelty_limit(effective, host, target)
+            fit_stored_novelty_limit(trained_vehicle, target)
         write_json_atomic(target / METADATA_FILE, metadata)
         outcome = TrainOutcome(target, True, metadata, result)
         if on_trained is not None:
@@ -358,8 +359,7 @@ __all__ = [
 
 
 def fit_stored_novelty_limit(
-    spec: VehicleSpec,
-    host: PluginHost,
+    vehicle: Vehicle,
     folder: Path,
     *,
     files: Sequence[Path] | None = None,
@@ -368,8 +368,7 @@ def fit_stored_novelty_limit(
     """Fit the thesis scheme's novelty limit of the model in ``folder`` and store it there (``novelty_limit.json``).
 
     Args:
-        spec: The vehicle spec.
-        host: Plugin host (the development sets may name tags of plugins' operations).
+        vehicle: The vehicle (the development sets may name tags of its plugin's operations).
         folder: The model folder, with its novelty index.
         files: Development set files; default every set of ``data.dev_sets``.
         share: Share of their in-domain requests the limit may send to clarification; default
@@ -382,14 +381,15 @@ def fit_stored_novelty_limit(
     from mmframework.dataset import read_test_file
     from mmframework.dataset.devsets import dev_set_file
 
+    spec = vehicle.spec
     chosen = list(files) if files is not None else [dev_set_file(spec, name) for name in spec.data.dev_sets]
     if not chosen:
         msg = f"{spec.vehicle.name} names no development set to fit the novelty limit on (data.dev_sets)"
         raise MmfError(msg)
-    cases = [(c.command, c.expected) for file in chosen for c in read_test_file(file, host.vehicle_for(spec))]
+    cases = [(c.command, c.expected) for file in chosen for c in read_test_file(file, vehicle)]
     fitted = fit_novelty_limit(
         cases,
-        model_novelty(spec, host, folder),
+        model_novelty(vehicle, folder),
         spec.manager.skip_tag,
         spec.confidence.novelty_share if share is None else share,
         fitted_on=[str(f) for f in chosen],
@@ -401,7 +401,7 @@ def fit_stored_novelty_limit(
     return fitted
 
 
-def model_novelty(spec: VehicleSpec, host: PluginHost, folder: Path) -> NoveltyIndex:
+def model_novelty(vehicle: Vehicle, folder: Path) -> NoveltyIndex:
     """The novelty index of the model in ``folder``; a model trained before novelty existed gets it now.
 
     Its training split is rebuilt as the model was trained (the overrides in its metadata), so the index is
@@ -411,8 +411,8 @@ def model_novelty(spec: VehicleSpec, host: PluginHost, folder: Path) -> NoveltyI
     from mmframework.dataset import build_dataset
 
     def training_records() -> list[Record]:
-        trained = apply_overrides(spec, trained_overrides(read_metadata(folder)))
-        data = build_dataset(host.vehicle_for(trained))
+        trained = apply_overrides(vehicle.spec, trained_overrides(read_metadata(folder)))
+        data = build_dataset(vehicle.with_spec(trained))
         refit = trained.model.training.refit_with_validation
         return [*data.train, *data.val] if refit else list(data.train)
 

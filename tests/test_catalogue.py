@@ -185,8 +185,8 @@ def spec_and_host_signatures() -> list[str]:
     return found
 
 
-# The target is 10; the count may only go down (training, evaluation and two CLI helpers are left).
-SIGNATURE_LIMIT = 16
+# The target was 10; training, evaluation and the CLI helpers now take a Vehicle, so none is left.
+SIGNATURE_LIMIT = 0
 
 
 def test_few_functions_take_a_spec_and_a_host() -> None:

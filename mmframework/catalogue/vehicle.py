@@ -9,10 +9,11 @@ a session runs (zeno_ros's missions file), and a vehicle object lives as long as
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Protocol
 
+from mmframework.errors import MmfError
 from mmframework.planner.backend import OutputConstraint, TagSequence
 
 if TYPE_CHECKING:
@@ -97,6 +98,25 @@ class Vehicle:
     def of(cls, spec: VehicleSpec) -> Vehicle:
         """A vehicle outside any host: the spec alone, no plugin operations, context hook or world."""
         return cls(spec)
+
+    def with_spec(self, spec: VehicleSpec) -> Vehicle:
+        """The same vehicle with a changed spec (training overrides, a decision scheme): same owner and hooks.
+
+        Unchecked, as ``PluginHost.vehicle_for``; the change must keep ``vehicle.name``, which picks the owner.
+        """
+        return replace(self, spec=spec)
+
+    def model_backend(self, name: str) -> Callable[..., Any]:
+        """The factory of the model backend ``name``.
+
+        Raises:
+            MmfError: No plugin registers it; the message lists those that are.
+        """
+        factory = self.model_backends.get(name)
+        if factory is None:
+            known = ", ".join(sorted(self.model_backends)) or "none"
+            raise MmfError(f"unknown model backend {name!r} (known: {known})")
+        return factory
 
     @property
     def has_plugins(self) -> bool:

@@ -12,8 +12,7 @@ from mmframework.errors import MmfError
 from .app import app, echo, host
 
 if TYPE_CHECKING:
-    from mmframework.plugins import PluginHost
-    from mmframework.spec.models import VehicleSpec
+    from mmframework.catalogue import Vehicle
 
 
 @app.command("plugins")
@@ -54,25 +53,28 @@ def validate_command(
             raise MmfError(f"{target!r} is neither a spec file nor a vehicle or plugin (vehicles: {known})")
         names = owned
     for name in names:
-        spec = h.load_vehicle(name)
+        vehicle = h.vehicle(name)
+        spec = vehicle.spec
         echo(
-            f"{h.spec_path(name)}: ok ({spec.vehicle.name}: {len(spec.operations)} operations, "
+            f"{vehicle.path}: ok ({spec.vehicle.name}: {len(spec.operations)} operations, "
             f"{len(spec.behavior_trees)} subtrees, {len(spec.memory)} memory fields, "
             f"{len(spec.dataset.plans)} dataset plans)"
         )
-        _validate_link(h, name, spec, link)
+        _validate_link(vehicle, link)
 
 
-def _validate_link(h: PluginHost, name: str, spec: VehicleSpec, given: Path | None) -> None:
+def _validate_link(vehicle: Vehicle, given: Path | None) -> None:
     """The link beside the spec (or ``given``), checked against its messages and the spec."""
     from mmframework.link.check import check_link
     from mmframework.link.spec import LINK_FILE, link_path_for, load_link
 
-    if given is None and not (h.spec_path(name).parent / LINK_FILE).is_file():
+    assert vehicle.path is not None  # a host's vehicle: loaded from its spec file
+    spec = vehicle.spec
+    if given is None and not (vehicle.path.parent / LINK_FILE).is_file():
         return
-    path = link_path_for(h.spec_path(name), given)
+    path = link_path_for(vehicle.path, given)
     link = load_link(path)
-    operations = list(h.vehicle(name).tags())
+    operations = list(vehicle.tags())
     report = check_link(link, operations, [m.name for m in spec.memory], spec.manager.skip_tag)
     echo(f"{path}: ok ({report.summary})")
     for note in report.notes:

@@ -18,9 +18,8 @@ from .app import app, echo, host
 from .progress import StageProgress, TrainingProgress, duration
 
 if TYPE_CHECKING:
+    from mmframework.catalogue import Vehicle
     from mmframework.planner.backend import EpochMetrics
-    from mmframework.plugins import PluginHost
-    from mmframework.spec.models import VehicleSpec
     from mmframework.trained import TrainedModel
     from mmframework.training import TrainPlan
 
@@ -66,8 +65,8 @@ def train_command(
     from mmframework.evaluation.plots import draw_training_curves
     from mmframework.training import TrainOutcome, TrainOverrides, format_params, train_vehicle
 
-    h = host()
-    spec = h.load_vehicle(vehicle)
+    loaded = host().vehicle(vehicle)
+    spec = loaded.spec
     overrides = TrainOverrides(
         epochs=epochs, examples_per_batch=examples_per_batch, dataset_seed=dataset_seed, seed=seed
     )
@@ -96,8 +95,7 @@ def train_command(
 
     try:
         outcome = train_vehicle(
-            spec,
-            h,
+            loaded,
             force=force,
             resume=resume,
             progress=bar,
@@ -143,16 +141,16 @@ def train_command(
     if spec.confidence.decision == "fitted" and not (outcome.adapter_dir / DECISION_FILE).is_file():
         echo("")
         echo("confidence.decision is 'fitted': fitting the decision (mmf calibrate)")
-        _fit_and_report(h, _load_offline(h, spec, outcome.adapter_dir), _spec_dev_set(h, vehicle, spec))
+        _fit_and_report(loaded, _load_offline(loaded, outcome.adapter_dir), _spec_dev_set(loaded))
 
 
-def _load_offline(h: PluginHost, spec: VehicleSpec, adapter: Path | None) -> TrainedModel:
+def _load_offline(vehicle: Vehicle, adapter: Path | None) -> TrainedModel:
     """The trained model as one bundle, for the offline commands: a model trained before novelty existed gets
     its novelty index rebuilt from its training split (``model_novelty``)."""
     from mmframework.trained import load_trained
     from mmframework.training import model_novelty
 
-    return load_trained(h.vehicle_for(spec), adapter=adapter, novelty=lambda folder: model_novelty(spec, h, folder))
+    return load_trained(vehicle, adapter=adapter, novelty=lambda folder: model_novelty(vehicle, folder))
 
 
 def _model_folder(spec: Any, adapter: Path | None) -> Path:
@@ -245,29 +243,30 @@ def evaluate_command(
     if exam_set is not None:
         test_file = _named_exam_set(vehicle, exam_set)
     progress = StageProgress()
-    h = host()
-    spec = with_scheme(h.load_vehicle(vehicle), decision_scheme)
+    loaded = host().vehicle(vehicle)
+    spec = with_scheme(loaded.spec, decision_scheme)
+    schemed = loaded.with_spec(spec)
     # The cases are read (with their bar) before the model loads: a bad line fails in a moment, not after it.
-    cases = read_cases(test_file, spec, h, progress=progress) if test_file is not None else None
-    trained = _load_offline(h, spec, adapter)
+    cases = read_cases(test_file, schemed, progress=progress) if test_file is not None else None
+    trained = _load_offline(schemed, adapter)
     policy = trained.policy
     # Without confidence the novelty of a request matters only to a decision with a novelty limit.
     needs_novelty = not no_confidence or policy.novelty_limit is not None
     meta = read_metadata(trained.folder)
     overrides = trained_overrides(meta)
-    data_spec = apply_overrides(spec, overrides)  # the test split of the dataset the model was trained on
+    # the test split of the dataset the model was trained on
+    data_vehicle = loaded.with_spec(apply_overrides(spec, overrides))
     if cases is not None and test_file is not None:
-        items, source = items_from_cases(data_spec, cases, h, progress=progress), str(test_file)
+        items, source = items_from_cases(data_vehicle, cases, progress=progress), str(test_file)
     else:
-        items, source = test_items(data_spec, h)
+        items, source = test_items(data_vehicle)
     if not items:
         raise MmfError("no test examples to evaluate")
 
     report = evaluate_planner(
-        spec,
+        schemed,
         trained.model,
         items,
-        host=h,
         source=source,
         confidence=not no_confidence,
         constrained=False if unconstrained else None,
@@ -336,22 +335,20 @@ def calibrate_command(
     if novelty_only:
         _fit_novelty_and_report(vehicle, adapter, dev, novel_share)
         return
-    h = host()
-    spec = h.load_vehicle(vehicle)
-    trained = _load_offline(h, spec, adapter)
-    dev = dev or _spec_dev_set(h, vehicle, spec)
+    loaded = host().vehicle(vehicle)
+    trained = _load_offline(loaded, adapter)
+    dev = dev or _spec_dev_set(loaded)
     share = 0.02 if novel_share is None else novel_share
-    _fit_and_report(h, trained, dev, target_error=target_error, novel_share=share, seed=seed)
+    _fit_and_report(loaded, trained, dev, target_error=target_error, novel_share=share, seed=seed)
 
 
 def _fit_novelty_and_report(vehicle: str, adapter: Path | None, dev: Path | None, novel_share: float | None) -> None:
     """Fit the novelty limit on ``dev`` (default: every development set of the spec), store it and say what it does."""
     from mmframework.training import fit_stored_novelty_limit
 
-    h = host()
-    spec = h.load_vehicle(vehicle)
-    folder = _model_folder(spec, adapter)
-    fitted = fit_stored_novelty_limit(spec, h, folder, files=None if dev is None else [dev], share=novel_share)
+    loaded = host().vehicle(vehicle)
+    folder = _model_folder(loaded.spec, adapter)
+    fitted = fit_stored_novelty_limit(loaded, folder, files=None if dev is None else [dev], share=novel_share)
     _say_novelty_limit(fitted)
     from mmframework.confidence.decision import NOVELTY_LIMIT_FILE  # not at import: `mmf --help` skips the spec
 
@@ -368,11 +365,12 @@ def _say_novelty_limit(fitted: Any) -> None:
     )
 
 
-def _spec_dev_set(h: Any, vehicle: str, spec: Any) -> Path | None:
+def _spec_dev_set(vehicle: Vehicle) -> Path | None:
     """The spec's ``confidence.fit_on``: a development set's name, else a file relative to the spec file.
 
     None fits on the validation split.
     """
+    spec = vehicle.spec
     fit_on = spec.confidence.fit_on
     if fit_on is None:
         return None
@@ -380,7 +378,8 @@ def _spec_dev_set(h: Any, vehicle: str, spec: Any) -> Path | None:
         from mmframework.dataset.devsets import dev_set_file
 
         return dev_set_file(spec, fit_on)
-    path: Path = h.spec_path(vehicle).parent / fit_on
+    assert vehicle.path is not None  # a host's vehicle: loaded from its spec file
+    path = vehicle.path.parent / fit_on
     if not path.exists():
         known = ", ".join(spec.data.dev_sets) or "none"
         raise MmfError(
@@ -390,7 +389,7 @@ def _spec_dev_set(h: Any, vehicle: str, spec: Any) -> Path | None:
 
 
 def _fit_and_report(
-    h: PluginHost,
+    vehicle: Vehicle,
     trained: TrainedModel,
     dev: Path | None,
     *,
@@ -405,15 +404,14 @@ def _fit_and_report(
     spec, planner, folder, novelty = trained.spec, trained.model, trained.folder, trained.novelty
     data_spec = apply_overrides(spec, trained_overrides(read_metadata(folder)))
     progress = StageProgress()
-    items, source = fitting_items(data_spec, h, dev_file=dev, progress=progress)
+    items, source = fitting_items(vehicle.with_spec(data_spec), dev_file=dev, progress=progress)
     if not items:
         raise MmfError(f"no examples to fit the decision on in {source}")
 
     fitted = calibrate_planner(
-        spec,
+        vehicle.with_spec(spec),
         planner,
         items,
-        host=h,
         novelty=novelty,
         source=source,
         target_error=target_error,

@@ -15,11 +15,10 @@ from mmframework.evaluation.runner import EvalItem, Progress, evaluate_items, it
 from mmframework.fileio import write_text_atomic
 
 if TYPE_CHECKING:
+    from mmframework.catalogue import Vehicle
     from mmframework.confidence.decision import DecisionPolicy
     from mmframework.confidence.novelty import NoveltyIndex
     from mmframework.planner.backend import PlannerModel
-    from mmframework.plugins import PluginHost
-    from mmframework.spec.models import VehicleSpec
 
 REPORT_JSON = "report.json"
 REPORT_MD = "report.md"
@@ -29,8 +28,7 @@ CALIBRATION_PNG = "calibration.png"
 
 
 def test_items(
-    spec: VehicleSpec,
-    host: PluginHost,
+    vehicle: Vehicle,
     *,
     test_file: Path | None = None,
     dataset_seed: int | None = None,
@@ -39,8 +37,7 @@ def test_items(
     """The examples to evaluate and a description of where they came from.
 
     Args:
-        spec: Vehicle spec (with any training overrides applied).
-        host: Plugin host.
+        vehicle: The vehicle, its spec with any training overrides applied.
         test_file: An external JSONL test file (``evaluation.cases.read_cases``); None uses the built dataset's
             test split.
         dataset_seed: Dataset seed; None uses ``spec.dataset.seed``.
@@ -49,21 +46,20 @@ def test_items(
     if test_file is not None:
         from mmframework.evaluation.cases import read_cases
 
-        cases = read_cases(test_file, spec, host, progress=progress)
-        return items_from_cases(spec, cases, host, progress=progress), str(test_file)
+        cases = read_cases(test_file, vehicle, progress=progress)
+        return items_from_cases(vehicle, cases, progress=progress), str(test_file)
     from mmframework.dataset import build_dataset
 
-    data = build_dataset(host.vehicle_for(spec), seed=dataset_seed)
-    seed = spec.dataset.seed if dataset_seed is None else dataset_seed
-    return items_from_records(spec, data.test, host), f"test split of the built dataset (seed {seed})"
+    data = build_dataset(vehicle, seed=dataset_seed)
+    seed = vehicle.spec.dataset.seed if dataset_seed is None else dataset_seed
+    return items_from_records(vehicle, data.test), f"test split of the built dataset (seed {seed})"
 
 
 def evaluate_planner(
-    spec: VehicleSpec,
+    vehicle: Vehicle,
     planner: PlannerModel,
     items: list[EvalItem],
     *,
-    host: PluginHost,
     source: str,
     confidence: bool = True,
     unconstrained: bool = True,
@@ -81,11 +77,11 @@ def evaluate_planner(
     """
     from mmframework.prompts import output_tags
 
+    spec = vehicle.spec
     results = evaluate_items(
-        spec,
+        vehicle,
         planner,
         items,
-        host=host,
         confidence=confidence,
         unconstrained=unconstrained,
         constrained=constrained,
@@ -108,7 +104,7 @@ def evaluate_planner(
         spec.vehicle.name,
         source,
         results,
-        output_tags(host.vehicle_for(spec)),
+        output_tags(vehicle),
         threshold=spec.confidence.threshold,
         target_error=target_error,
         settings=settings,

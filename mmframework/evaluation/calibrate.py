@@ -16,22 +16,20 @@ from mmframework.evaluation.decisions import is_out_of_domain
 from mmframework.evaluation.metrics import ExampleResult, plan_tags
 
 if TYPE_CHECKING:
+    from mmframework.catalogue import Vehicle
     from mmframework.confidence.decision import FittedDecision
     from mmframework.confidence.novelty import NoveltyIndex
     from mmframework.evaluation.runner import EvalItem, Progress
     from mmframework.planner.backend import PlannerModel
-    from mmframework.plugins import PluginHost
-    from mmframework.spec.models import VehicleSpec
 
 
 def fitting_items(
-    spec: VehicleSpec, host: PluginHost, *, dev_file: Path | None = None, progress: Progress | None = None
+    vehicle: Vehicle, *, dev_file: Path | None = None, progress: Progress | None = None
 ) -> tuple[list[EvalItem], str]:
     """The development cases of ``dev_file``, else the validation split of the built dataset, and where from.
 
     Args:
-        spec: The spec the model was trained from, with its training overrides applied.
-        host: Plugin host.
+        vehicle: The vehicle, its spec the one the model was trained from (training overrides applied).
         dev_file: A JSONL file of cases (``docs/test-file-format.md``); out-of-domain cases expect ``skip``.
         progress: Reading the development file and building its prompts: ``progress(stage, done, total)``.
     """
@@ -40,12 +38,13 @@ def fitting_items(
     if dev_file is not None:
         from mmframework.evaluation.cases import read_cases
 
-        cases = read_cases(dev_file, spec, host, what="development file", progress=progress)
-        return items_from_cases(spec, cases, host, progress=progress), str(dev_file)
+        cases = read_cases(dev_file, vehicle, what="development file", progress=progress)
+        return items_from_cases(vehicle, cases, progress=progress), str(dev_file)
     from mmframework.dataset import build_dataset
 
-    data = build_dataset(host.vehicle_for(spec))
-    return items_from_records(spec, data.val, host), f"validation split of the built dataset (seed {spec.dataset.seed})"
+    data = build_dataset(vehicle)
+    seed = vehicle.spec.dataset.seed
+    return items_from_records(vehicle, data.val), f"validation split of the built dataset (seed {seed})"
 
 
 def fit_examples(results: Sequence[ExampleResult], known_tags: Sequence[str], skip_tag: str) -> list[FitExample]:
@@ -63,11 +62,10 @@ def fit_examples(results: Sequence[ExampleResult], known_tags: Sequence[str], sk
 
 
 def calibrate_planner(
-    spec: VehicleSpec,
+    vehicle: Vehicle,
     planner: PlannerModel,
     items: Sequence[EvalItem],
     *,
-    host: PluginHost,
     novelty: NoveltyIndex,
     source: str,
     target_error: float = DEFAULT_TARGET_ERROR,
@@ -80,17 +78,17 @@ def calibrate_planner(
     from mmframework.prompts import output_tags
 
     results = evaluate_items(
-        spec,
+        vehicle,
         planner,
         items,
-        host=host,
         confidence=True,
         unconstrained=False,
         seed=seed,
         progress=progress,
         novelty=novelty,
     )
-    examples = fit_examples(results, output_tags(host.vehicle_for(spec)), spec.manager.skip_tag)
+    spec = vehicle.spec
+    examples = fit_examples(results, output_tags(vehicle), vehicle.skip_tag)
     in_domain = [
         r.similarity for r in results if r.similarity is not None and not is_out_of_domain(r, spec.manager.skip_tag)
     ]

@@ -18,9 +18,8 @@ from mmframework.fileio import MAX_TEST_LINES, check_line_count, parse_json, rea
 from mmframework.text import MAX_COMMAND, text_problem
 
 if TYPE_CHECKING:
+    from mmframework.catalogue import Vehicle
     from mmframework.dataset import Case
-    from mmframework.plugins import PluginHost
-    from mmframework.spec.models import VehicleSpec
 
 READ_PROGRESS_EVERY = 1000
 """Lines between two updates of the reading bar."""
@@ -30,8 +29,7 @@ Progress = Callable[[str, int, int], None]
 
 def read_cases(
     path: Path,
-    spec: VehicleSpec,
-    host: PluginHost | None = None,
+    vehicle: Vehicle,
     *,
     what: str = "test file",
     progress: Progress | None = None,
@@ -41,8 +39,8 @@ def read_cases(
 
     Args:
         path: The file.
-        spec: The spec the cases are checked against (memory fields, tags).
-        host: The plugin host, whose ``extra_operations`` tags are accepted too.
+        vehicle: The vehicle the cases are checked against (memory fields, tags: its plugin's extra operations
+            too).
         what: What the file is, in messages.
         progress: Called as ``progress("reading", lines_done, lines)`` for a file of ``READ_PROGRESS_EVERY`` lines
             or more.
@@ -55,7 +53,7 @@ def read_cases(
 
     total = check_line_count(path, what, limit=limit, error=DatasetError)
     text = read_input_text(path, what, error=DatasetError)
-    tags = known_tags(host.vehicle_for(spec) if host is not None else spec)
+    tags = known_tags(vehicle)
     cases: list[Case] = []
     # A file read in a blink shows no bar: a bad line's error then stays the one line on stderr.
     shown = progress if total >= READ_PROGRESS_EVERY else None
@@ -66,7 +64,7 @@ def read_cases(
         if line.strip():
             where = f"{path}:{number}"
             data = parse_json(line, str(path), what, line=number, error=DatasetError)
-            case = parse_case(data, spec, where=where, tags=tags)
+            case = parse_case(data, vehicle.spec, where=where, tags=tags)
             _check_operator_text(case, where)
             cases.append(case)
         if shown is not None and (number % READ_PROGRESS_EVERY == 0 or number == total):

@@ -16,12 +16,11 @@ from mmframework.confidence.scorer import ConfidenceRequest, plan_constraint, sc
 from mmframework.evaluation.metrics import ExampleResult
 
 if TYPE_CHECKING:
+    from mmframework.catalogue import Vehicle
     from mmframework.confidence.novelty import NoveltyIndex
     from mmframework.confidence.paraphrase import Paraphraser
     from mmframework.dataset import Case, Record
     from mmframework.planner.backend import OutputConstraint, PlannerModel
-    from mmframework.plugins import PluginHost
-    from mmframework.spec.models import VehicleSpec
 
 Progress = Callable[[str, int, int], None]
 """``(stage, done, total)`` after each batch of work."""
@@ -53,7 +52,7 @@ class EvalItem:
     prompt_for: Callable[[str], str]
 
 
-def items_from_records(spec: VehicleSpec, records: Sequence[Record], host: PluginHost) -> list[EvalItem]:
+def items_from_records(vehicle: Vehicle, records: Sequence[Record]) -> list[EvalItem]:
     """Plan records of a built dataset as items (self-reflection records are left out)."""
     from mmframework.dataset import Case
     from mmframework.prompts import PROMPT_KINDS
@@ -80,31 +79,28 @@ def items_from_records(spec: VehicleSpec, records: Sequence[Record], host: Plugi
                 r.prompt_type,
                 r.command,
                 r.context_dependent,
-                _prompt_for(spec, case, host),
+                _prompt_for(vehicle, case),
             )
         )
     return items
 
 
-def items_from_cases(
-    spec: VehicleSpec, cases: Sequence[Case], host: PluginHost, *, progress: Progress | None = None
-) -> list[EvalItem]:
+def items_from_cases(vehicle: Vehicle, cases: Sequence[Case], *, progress: Progress | None = None) -> list[EvalItem]:
     """External test cases as items; batch and context dependence come from the spec's batch of the plan.
 
     A case that repeats an earlier one (same command, memory, kind and answers) reuses its prompt: a generated
     file of repeated lines builds each prompt once.
 
     Args:
-        spec: Vehicle spec.
+        vehicle: The vehicle.
         cases: The cases.
-        host: Plugin host.
         progress: Called as ``progress("prompts", done, total)`` every ``PROMPT_PROGRESS_EVERY`` cases, for
             ``PROMPT_PROGRESS_EVERY`` cases or more.
     """
     from mmframework.dataset import case_to_prompt
     from mmframework.dataset.batches import plan_batches
 
-    batches = {b.plan: b for b in plan_batches(spec)}
+    batches = {b.plan: b for b in plan_batches(vehicle.spec)}
     built: dict[str, str] = {}
     shown = progress if len(cases) >= PROMPT_PROGRESS_EVERY else None
     if shown is not None:
@@ -114,7 +110,7 @@ def items_from_cases(
         batch = batches.get(tuple(case.expected))
         key = _case_key(case)
         if key not in built:
-            built[key] = case_to_prompt(host.vehicle_for(spec), case)
+            built[key] = case_to_prompt(vehicle, case)
         items.append(
             EvalItem(
                 built[key],
@@ -123,7 +119,7 @@ def items_from_cases(
                 case.prompt_type,
                 case.command,
                 batch.context_dependent if batch else False,
-                _prompt_for(spec, case, host),
+                _prompt_for(vehicle, case),
             )
         )
         if shown is not None and (done % PROMPT_PROGRESS_EVERY == 0 or done == len(cases)):
@@ -138,11 +134,11 @@ def _case_key(case: Case) -> str:
     return json.dumps([*fields, failure, case.repeat], sort_keys=True, default=list)
 
 
-def _prompt_for(spec: VehicleSpec, case: Case, host: PluginHost) -> Callable[[str], str]:
+def _prompt_for(vehicle: Vehicle, case: Case) -> Callable[[str], str]:
     from mmframework.dataset import case_to_prompt
 
     def build(command: str) -> str:
-        return case_to_prompt(host.vehicle_for(spec), dataclasses.replace(case, command=command))
+        return case_to_prompt(vehicle, dataclasses.replace(case, command=command))
 
     return build
 
@@ -170,11 +166,10 @@ def _plans(
 
 
 def evaluate_items(
-    spec: VehicleSpec,
+    vehicle: Vehicle,
     planner: PlannerModel,
     items: Sequence[EvalItem],
     *,
-    host: PluginHost,
     confidence: bool = True,
     unconstrained: bool = True,
     constrained: bool | None = None,
@@ -188,10 +183,9 @@ def evaluate_items(
     """Plan every item and, on request, score its confidence and plan it again with the constraint off.
 
     Args:
-        spec: Vehicle spec.
+        vehicle: The vehicle.
         planner: Loaded planner.
         items: Examples.
-        host: Plugin host.
         confidence: Compute OC, SRC and CS of each plan.
         unconstrained: Also plan with the opposite decoding of the main run, so invented tags can be
             compared with the constraint on and off.
@@ -204,13 +198,14 @@ def evaluate_items(
         novelty: The model's novelty index: each command's similarity to the training commands (each distinct
             command embedded once); None measures none.
     """
-    constraint = plan_constraint(host.vehicle_for(spec), constrained)
+    spec = vehicle.spec
+    constraint = plan_constraint(vehicle, constrained)
     main_constrained = constraint is not None
     n = len(items)
     predicted = _plans(planner, items, constraint, batch_size, "plans", progress)
     other: list[str] | None = None
     if unconstrained:
-        opposite = None if main_constrained else plan_constraint(host.vehicle_for(spec), True)
+        opposite = None if main_constrained else plan_constraint(vehicle, True)
         other = _plans(planner, items, opposite, batch_size, "comparison plans", progress)
     on = predicted if main_constrained else other
     off = other if main_constrained else predicted
@@ -225,7 +220,7 @@ def evaluate_items(
     if confidence and n:
         from mmframework.confidence.paraphrase import make_paraphraser
 
-        chosen = paraphraser or make_paraphraser(host.vehicle_for(spec), planner)
+        chosen = paraphraser or make_paraphraser(vehicle, planner)
         if progress:
             progress("confidence", 0, n)
         for chunk in _chunks(n, confidence_batch):

@@ -29,7 +29,7 @@ from mmframework.training import (
 
 
 def test_train_settings_follow_the_spec(toy_spec: VehicleSpec, host: PluginHost) -> None:
-    settings = train_settings(toy_spec, host)
+    settings = train_settings(host.vehicle_for(toy_spec))
     training = toy_spec.model.training
     assert (settings.epochs, settings.batch_size, settings.learning_rate) == (
         training.epochs,
@@ -113,12 +113,12 @@ def test_format_params() -> None:
 
 
 def test_train_is_a_noop_when_the_model_exists(toy_spec: VehicleSpec, host: PluginHost, tmp_path: Path) -> None:
-    first = train_vehicle(toy_spec, host, root=tmp_path)
+    first = train_vehicle(host.vehicle_for(toy_spec), root=tmp_path)
     assert first.trained and (first.adapter_dir / "metadata.json").is_file()
     assert first.metadata["dataset_hash"] and first.metadata["spec_hash"] == spec_hash(toy_spec)
-    again = train_vehicle(toy_spec, host, root=tmp_path)
+    again = train_vehicle(host.vehicle_for(toy_spec), root=tmp_path)
     assert not again.trained and again.adapter_dir == first.adapter_dir
-    forced = train_vehicle(toy_spec, host, root=tmp_path, force=True)
+    forced = train_vehicle(host.vehicle_for(toy_spec), root=tmp_path, force=True)
     assert forced.trained
 
 
@@ -127,29 +127,29 @@ def test_load_planner_finds_exact_then_overridden_models(
 ) -> None:
     with pytest.raises(MmfError, match=r"no trained model for 'toy_gate'.*run `mmf train toy_gate`"):
         load_planner(host.vehicle_for(toy_spec), root=tmp_path)
-    small = train_vehicle(toy_spec, host, root=tmp_path, overrides=TrainOverrides(epochs=1))
+    small = train_vehicle(host.vehicle_for(toy_spec), root=tmp_path, overrides=TrainOverrides(epochs=1))
     assert find_adapter(toy_spec, tmp_path) == small.adapter_dir
-    exact = train_vehicle(toy_spec, host, root=tmp_path)
+    exact = train_vehicle(host.vehicle_for(toy_spec), root=tmp_path)
     assert find_adapter(toy_spec, tmp_path) == exact.adapter_dir
     assert isinstance(load_planner(host.vehicle_for(toy_spec), root=tmp_path), LookupPlanner)
 
 
 def test_folder_without_metadata_is_not_a_model(toy_spec: VehicleSpec, host: PluginHost, tmp_path: Path) -> None:
-    outcome = train_vehicle(toy_spec, host, root=tmp_path)
+    outcome = train_vehicle(host.vehicle_for(toy_spec), root=tmp_path)
     (outcome.adapter_dir / "metadata.json").unlink()
     assert find_adapter(toy_spec, tmp_path) is None
-    assert train_vehicle(toy_spec, host, root=tmp_path).trained
+    assert train_vehicle(host.vehicle_for(toy_spec), root=tmp_path).trained
 
 
 def test_tuning_confidence_keeps_the_model_but_training_settings_do_not(
     toy_spec: VehicleSpec, host: PluginHost, tmp_path: Path
 ) -> None:
-    first = train_vehicle(toy_spec, host, root=tmp_path)
+    first = train_vehicle(host.vehicle_for(toy_spec), root=tmp_path)
     tuned = toy_spec.model_copy(
         update={"confidence": toy_spec.confidence.model_copy(update={"threshold": 80.0, "oc_temperature": 1.3})}
     )
     assert spec_hash(tuned) == spec_hash(toy_spec)
-    again = train_vehicle(tuned, host, root=tmp_path)
+    again = train_vehicle(host.vehicle_for(tuned), root=tmp_path)
     assert not again.trained and again.adapter_dir == first.adapter_dir
     retuned = with_training(toy_spec, learning_rate=1e-3)
     assert spec_hash(retuned) != spec_hash(toy_spec)
@@ -180,14 +180,14 @@ def test_backend_options_reach_the_backend_and_unknown_ones_are_a_clear_error(
 
     options = {"hide_command_tokens": True, "decoder_layers": 3}
     model = toy_spec.model.model_copy(update={"backend": "minilm-seq2seq", "backend_options": options})
-    backend = backend_for(toy_spec.model_copy(update={"model": model}), host)
+    backend = backend_for(host.vehicle_for(toy_spec.model_copy(update={"model": model})))
     assert backend.hide_command_tokens and backend.decoder["layers"] == 3  # type: ignore[attr-defined]
     assert spec_hash(toy_spec.model_copy(update={"model": model})) != spec_hash(
         toy_spec.model_copy(update={"model": model.model_copy(update={"backend_options": {}})})
     )
     wrong = toy_spec.model.model_copy(update={"backend_options": {"decoder_floors": 3}})
     with pytest.raises(MmfError, match=r"model\.backend_options: lookup does not take \['decoder_floors'\]"):
-        backend_for(toy_spec.model_copy(update={"model": wrong}), host)
+        backend_for(host.vehicle_for(toy_spec.model_copy(update={"model": wrong})))
 
 
 def with_refit(spec: VehicleSpec) -> VehicleSpec:
@@ -200,7 +200,7 @@ def test_refit_trains_once_on_validation_too_and_keeps_the_last_epoch(
     refit_spec = with_refit(toy_spec)
     assert spec_hash(toy_spec) != spec_hash(refit_spec)
     plans: list[TrainPlan] = []
-    refit = train_vehicle(refit_spec, host, root=tmp_path, on_start=plans.append)
+    refit = train_vehicle(host.vehicle_for(refit_spec), root=tmp_path, on_start=plans.append)
     assert refit.trained and len(plans) == 1  # one run: no usual run chooses an epoch first
     epochs = refit_spec.model.training.epochs
     assert plans[0].settings.keep_epoch == epochs == refit.metadata["best_epoch"]
@@ -209,10 +209,10 @@ def test_refit_trains_once_on_validation_too_and_keeps_the_last_epoch(
     # Nothing is held out to validate on: the validation examples train.
     assert refit.metadata["examples"] == {"train": len(data.train) + len(data.val), "val": 0, "test": len(data.test)}
     # The lookup model memorises what it trains on: the refit has seen the validation prompts.
-    usual = train_vehicle(toy_spec, host, root=tmp_path)
-    answers = train_settings(toy_spec, host).answer_options  # the lookup model does not memorise these
+    usual = train_vehicle(host.vehicle_for(toy_spec), root=tmp_path)
+    answers = train_settings(host.vehicle_for(toy_spec)).answer_options  # the lookup model does not memorise these
     val_prompts = {ex.prompt for ex in to_train_examples(data.val, toy_spec) if ex.target not in answers}
     assert val_prompts <= set(load_planner(host.vehicle_for(refit_spec), root=tmp_path).plans)  # type: ignore[attr-defined]
     assert not val_prompts <= set(load_planner(host.vehicle_for(toy_spec), root=tmp_path).plans)  # type: ignore[attr-defined]
     assert usual.adapter_dir != refit.adapter_dir
-    assert not train_vehicle(refit_spec, host, root=tmp_path).trained
+    assert not train_vehicle(host.vehicle_for(refit_spec), root=tmp_path).trained

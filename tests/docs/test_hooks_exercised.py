@@ -87,7 +87,7 @@ def test_register_behaviours_leaf_runs_in_the_executor(host: PluginHost) -> None
 def test_register_model_backends_backend_trains(host: PluginHost, tmp_path: Path) -> None:
     from mmframework.training import train_vehicle
 
-    outcome = train_vehicle(host.load_vehicle("probe_vehicle"), host, root=tmp_path)
+    outcome = train_vehicle(host.vehicle("probe_vehicle"), root=tmp_path)
     assert outcome.trained and calls(host, "backend.train") == [()]
     assert outcome.adapter_dir.parent == tmp_path
 

@@ -110,14 +110,14 @@ def test_each_stage_shows_its_bar_before_its_first_batch_runs() -> None:
     known = [Case("cross the gate", ("pass through",), {"buoys_found": 2}), Case("go up to the surface", ("surface",))]
     planner = LookupPlanner(plans={c.command: ", ".join(c.expected) for c in known})
     cases = known * 50  # 100 items: four plan batches of 32 and 13 confidence batches of 8 per stage
-    items = items_from_cases(spec, cases, host)
+    items = items_from_cases(host.vehicle_for(spec), cases)
     seen: list[tuple[str, int, int]] = []  # (stage, done, generate calls so far)
 
     def progress(stage: str, done: int, total: int) -> None:
         assert total == len(items)
         seen.append((stage, done, len(planner.calls)))
 
-    evaluate_items(spec, planner, items, host=host, batch_size=32, confidence_batch=8, progress=progress)
+    evaluate_items(host.vehicle_for(spec), planner, items, batch_size=32, confidence_batch=8, progress=progress)
     stages = list(dict.fromkeys(stage for stage, _, _ in seen))
     assert stages == ["plans", "comparison plans", "confidence"]
     for stage in stages:

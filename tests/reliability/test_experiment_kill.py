@@ -46,7 +46,7 @@ def _lookup_model(folder: Path, plugins: Path) -> Path:
     spec = host.load_vehicle("zeno_ros")
     data = build_dataset(host.vehicle_for(spec))
     model = folder / "zeno-lookup"
-    LookupBackend().train(to_train_examples(data.train, spec), [], train_settings(spec, host), model)
+    LookupBackend().train(to_train_examples(data.train, spec), [], train_settings(host.vehicle_for(spec)), model)
     meta = {"vehicle": "zeno_ros", "backend": "lookup", "spec_hash": spec_hash(spec), "overrides": {}}
     (model / "metadata.json").write_text(json.dumps(meta))
     return model

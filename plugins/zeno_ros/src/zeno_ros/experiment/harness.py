@@ -93,9 +93,10 @@ def prepare_planner(
     def started(plan: Any) -> None:
         progress(f"training {VEHICLE} ({plan.train_examples} examples) into {plan.adapter_dir}")
 
-    outcome = train_vehicle(spec, host, overrides=overrides, on_start=started, on_trained=draw_training_curves)
+    vehicle = host.vehicle_for(spec)
+    outcome = train_vehicle(vehicle, overrides=overrides, on_start=started, on_trained=draw_training_curves)
     info = model_info(spec, outcome.adapter_dir, outcome.metadata, trained_now=outcome.trained)
-    return load_planner(host.vehicle_for(spec), adapter=outcome.adapter_dir), info, spec, overrides
+    return load_planner(vehicle, adapter=outcome.adapter_dir), info, spec, overrides
 
 
 def test_accuracy(
@@ -105,8 +106,9 @@ def test_accuracy(
     from mmframework.evaluation import evaluate_planner, test_items
     from mmframework.training import apply_overrides
 
-    items, source = test_items(apply_overrides(spec, overrides), host)
-    report = evaluate_planner(spec, model, items, host=host, source=source, confidence=False, unconstrained=False)
+    vehicle = host.vehicle_for(spec)
+    items, source = test_items(vehicle.with_spec(apply_overrides(spec, overrides)))
+    report = evaluate_planner(vehicle, model, items, source=source, confidence=False, unconstrained=False)
     accuracy = report.sequence_accuracy.mean if report.sequence_accuracy is not None else 0.0
     return {
         "examples": report.count,
