@@ -80,9 +80,11 @@ def test_a_resumed_session_inspects_what_the_saved_one_found(host: PluginHost, t
 
 
 def test_another_vehicles_world_is_not_made_here(host: PluginHost) -> None:
-    from hull_inspector.plugin import make_world
+    # The host asks only a vehicle's own plugin for its world: this plugin never sees rami_poc's spec.
+    from hull_inspector.world import HullWorld
 
-    assert make_world(host.load_vehicle("rami_poc"), None, 0) is None
+    assert not isinstance(host.vehicle("rami_poc").make_world(None, 0), HullWorld)
+    assert isinstance(host.vehicle("hull_inspector").make_world(None, 0), HullWorld)
 
 
 def test_the_scene_shows_what_the_transect_found(host: PluginHost) -> None:
