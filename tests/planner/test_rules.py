@@ -195,7 +195,8 @@ def test_a_tag_repeats_no_more_than_max_repeat_times_in_a_row() -> None:
 
 
 def test_plan_constraint_allows_the_longest_run_of_the_spec_plans() -> None:
-    from mmframework.confidence.scorer import longest_tag_run, plan_constraint
+    from mmframework.catalogue import longest_tag_run
+    from mmframework.confidence.scorer import plan_constraint
     from mmframework.plugins import make_host
 
     host = make_host()
