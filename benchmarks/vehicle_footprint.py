@@ -180,15 +180,16 @@ def measure_latency(vehicle: str, requests: int) -> dict[str, tuple[float, float
     from mmframework.store import find_adapter, load_planner
 
     host = make_host()
-    spec = host.load_vehicle(vehicle)
+    loaded = host.vehicle(vehicle)
+    spec = loaded.spec
     folder = find_adapter(spec)
     if folder is None:
         raise SystemExit(f"no trained model of {vehicle}: run `mmf train {vehicle}`")
-    model = load_planner(spec, host, adapter=folder)
-    planner = ModelPlanner(spec, host, model, novelty=stored_novelty_index(folder, vehicle))
-    plan_alone = ModelPlanner(spec, host, model)  # the model's plan, without the novelty signal
+    model = load_planner(loaded, adapter=folder)
+    planner = ModelPlanner(loaded, model, novelty=stored_novelty_index(folder, vehicle))
+    plan_alone = ModelPlanner(loaded, model)  # the model's plan, without the novelty signal
     policy = policy_for(spec, folder)
-    records = [r for r in build_dataset(spec, host=host).test if r.prompt_type == "classic"]
+    records = [r for r in build_dataset(loaded).test if r.prompt_type == "classic"]
     chosen = [records[i % len(records)] for i in range(requests)]
 
     def one(record: object, score: bool, salt: str) -> float:

@@ -6,17 +6,16 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, Protocol
 
-from mmframework.prompts import build_prompt, output_tags
+from mmframework.prompts import build_prompt
 from mmframework.prompts.inputs import Clarification, FailureContext, PromptKind, RepeatAnswer
 
 if TYPE_CHECKING:
+    from mmframework.catalogue import Vehicle
     from mmframework.confidence.decision import Decision
     from mmframework.confidence.novelty import NoveltyIndex
     from mmframework.confidence.paraphrase import Paraphraser
     from mmframework.memory import MissionMemory
     from mmframework.planner.backend import PlannerModel
-    from mmframework.plugins import PluginHost
-    from mmframework.spec.models import VehicleSpec
 
 
 @dataclass(frozen=True)
@@ -97,8 +96,7 @@ class ModelPlanner:
     """A trained ``PlannerModel`` behind the manager: prompt building, decoding constraint, confidence.
 
     Args:
-        spec: the vehicle spec.
-        host: the plugin host (extra operations, context hook, paraphrasers).
+        vehicle: the vehicle (its operations, context hook, paraphrasers).
         model: the loaded planner model.
         paraphraser: command variants for confidence; default the spec's paraphraser.
         seed: paraphrase seed; each call advances it so repeated commands get fresh variants.
@@ -107,8 +105,7 @@ class ModelPlanner:
 
     def __init__(
         self,
-        spec: VehicleSpec,
-        host: PluginHost,
+        vehicle: Vehicle,
         model: PlannerModel,
         *,
         paraphraser: Paraphraser | None = None,
@@ -117,10 +114,10 @@ class ModelPlanner:
     ) -> None:
         from mmframework.confidence.paraphrase import make_paraphraser
 
-        self.spec = spec
-        self.host = host
+        self.vehicle = vehicle
+        self.spec = vehicle.spec
         self.model = model
-        self.paraphraser = paraphraser or make_paraphraser(spec, host, model)
+        self.paraphraser = paraphraser or make_paraphraser(vehicle, model)
         self.seed = seed
         self.novelty = novelty
         self._similarity: dict[str, float] = {}
@@ -135,31 +132,30 @@ class ModelPlanner:
 
     def known_tags(self) -> Sequence[str]:
         # Re-read at every call: a plugin's missions file may have gained a mission.
-        return output_tags(self.spec, self.host)
+        return self.vehicle.tags()
 
     def _prompt(self, memory: MissionMemory, request: PlanRequest, command: str) -> str:
         return build_prompt(
-            self.spec,
+            self.vehicle,
             memory,
             command,
             kind=request.kind,
             clarification=request.clarification,
             failure=request.failure,
             repeat=request.repeat,
-            host=self.host,
         )
 
     def plan(self, memory: MissionMemory, request: PlanRequest, *, score: bool) -> PlanOutcome:
         import time
 
         from mmframework.confidence.paraphrase import normalise_command
-        from mmframework.confidence.scorer import ConfidenceRequest, plan_constraint, score_confidence_batch
+        from mmframework.confidence.scorer import ConfidenceRequest, score_confidence_batch
 
         started = time.perf_counter()
         # Whitespace collapsed at the model boundary: `mmf plan` and a session plan the same text.
         command = normalise_command(request.command)
         prompt = self._prompt(memory, request, command)
-        constraint = plan_constraint(self.spec, self.host)
+        constraint = self.vehicle.constraint()
         known = set(self.known_tags())
         if not score:
             text = self.model.generate([prompt], constraint=constraint, temperature=0.0)[0].strip()
