@@ -13,8 +13,7 @@ import contextlib
 import time
 import uuid
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any, Literal
+from typing import TYPE_CHECKING, Any
 
 import py_trees
 from py_trees.common import Status
@@ -30,6 +29,7 @@ from .clock import MissionClock, SimulatedClock, WallClock
 from .context import LeafContext
 from .errors import TaskError
 from .task_events import LOG_TOPIC, log_event, memory_event, status_event
+from .task_result import TaskResult, TaskStatus
 
 if TYPE_CHECKING:
     from mmframework.catalogue import Vehicle
@@ -37,65 +37,10 @@ if TYPE_CHECKING:
     from mmframework.spec.models import Operation, VehicleSpec
     from mmframework.world import World
 
-TaskStatus = Literal["SUCCESS", "FAILURE", "ABORTED", "UNKNOWN"]
-"""UNKNOWN only over a link: the link gave up on the task and the vehicle did not confirm it dropped it."""
-
 DEFAULT_MAX_TICKS = 10_000
 """Ticks after which a task that still runs is failed (a tree that never finishes is a bug)."""
 
 _PARAM_TYPES: dict[str, tuple[type, ...]] = {"str": (str,), "int": (int,), "float": (int, float), "bool": (bool,)}
-
-
-@dataclass(frozen=True)
-class TaskResult:
-    """What one run of one operation did.
-
-    Attributes:
-        tag: the operation tag, e.g. ``"pass through"``.
-        status: ``SUCCESS``, ``FAILURE`` or ``ABORTED`` (stopped by ``should_stop`` before a tick); over a link,
-            ``UNKNOWN`` when the task may still run on the vehicle (the manager asks before it re-plans).
-        events: status changes, behaviour log lines and memory changes, in the order they happened, stamped
-            with mission time (``MissionEvent.time_ns``); see ``mmframework.bt.task_events`` for the topics.
-        ticks: how many times the tree was ticked.
-        started: mission time of the first tick, in seconds.
-        finished: mission time when the task ended (one tick period after its last tick), in seconds.
-        memory_changes: field to ``(value before the task, value after)`` for each field the task changed.
-        params: the operation parameters the task ran with (defaults merged with the given ones).
-        reason: why the task did not succeed, in a few words (empty on SUCCESS).
-        failed_step: on FAILURE, the node whose failure ended the task: the last leaf that failed in the final
-            tick, else the last node below the root that did (a timeout decorator); None otherwise.
-    """
-
-    tag: str
-    status: TaskStatus
-    events: tuple[MissionEvent, ...]
-    ticks: int
-    started: float
-    finished: float
-    memory_changes: dict[str, tuple[Any, Any]] = field(default_factory=dict)
-    params: dict[str, Any] = field(default_factory=dict)
-    reason: str = ""
-    failed_step: str | None = None
-
-    @property
-    def succeeded(self) -> bool:
-        """True when the task ended in SUCCESS."""
-        return self.status == "SUCCESS"
-
-    def to_dict(self) -> dict[str, Any]:
-        """A JSON-serialisable form, for session logs."""
-        return {
-            "tag": self.tag,
-            "status": self.status,
-            "ticks": self.ticks,
-            "started": self.started,
-            "finished": self.finished,
-            "reason": self.reason,
-            "failed_step": self.failed_step,
-            "params": dict(self.params),
-            "memory_changes": {k: list(v) for k, v in self.memory_changes.items()},
-            "events": [e.to_dict() for e in self.events],
-        }
 
 
 class _TickVisitor(py_trees.visitors.VisitorBase):

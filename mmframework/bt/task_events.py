@@ -14,7 +14,7 @@ from mmframework.logs.levels import level_rank, normalize_level
 from mmframework.logs.mission_events import MissionEvent
 
 if TYPE_CHECKING:
-    from .executor import TaskResult
+    from .task_result import TaskResult
 
 LOG_TOPIC = "/rosout"
 STATUS_TOPIC = "/bt/status"

@@ -11,8 +11,8 @@ import time
 from collections.abc import Callable, Mapping
 from typing import TYPE_CHECKING, Any
 
-from mmframework.bt.executor import TaskResult
 from mmframework.bt.task_events import LOG_TOPIC
+from mmframework.bt.task_result import TaskResult
 from mmframework.logs.levels import Level
 from mmframework.logs.mission_events import MissionEvent
 from mmframework.memory import MissionMemory
