@@ -8,8 +8,9 @@ a session runs (zeno_ros's missions file), and a vehicle object lives as long as
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field, replace
+from functools import cached_property
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Protocol
 
@@ -151,14 +152,22 @@ class Vehicle:
         """The tags the planner may emit: those of ``operations()``, in order."""
         return tuple(op.tag for op in self.operations())
 
-    def constraint(self, constrained: bool | None = None) -> OutputConstraint | None:
+    def constraint(
+        self, constrained: bool | None = None, *, tags: Sequence[str] | None = None
+    ) -> OutputConstraint | None:
         """``TagSequence`` over ``tags()``, or None for free decoding (``model.constrained_decoding``, ``constrained``).
 
-        A tag may follow itself as many times as it does at most in the spec's dataset plans.
+        A tag may follow itself as many times as it does at most in the spec's dataset plans. ``tags``: a
+        snapshot of ``tags()`` the caller took already (one request's prompts and constraint agree).
         """
         if not (self.spec.model.constrained_decoding if constrained is None else constrained):
             return None
-        return TagSequence(self.tags(), max_repeat=longest_tag_run(self.spec))
+        return TagSequence(tuple(self.tags() if tags is None else tags), max_repeat=self._longest_tag_run)
+
+    @cached_property
+    def _longest_tag_run(self) -> int:
+        # The spec is frozen: its dataset plans are read once, not at every command.
+        return longest_tag_run(self.spec)
 
     def render_memory_context(self, memory: MissionMemory, command: str) -> list[str] | None:
         """The plugin's context sentences for ``command``, or None to use the keyword filter."""

@@ -6,7 +6,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, Protocol
 
-from mmframework.prompts import build_prompt
+from mmframework.prompts import prompt_context, render_prompt
 from mmframework.prompts.inputs import Clarification, FailureContext, PromptKind, RepeatAnswer
 
 if TYPE_CHECKING:
@@ -134,10 +134,11 @@ class ModelPlanner:
         # Re-read at every call: a plugin's missions file may have gained a mission.
         return self.vehicle.tags()
 
-    def _prompt(self, memory: MissionMemory, request: PlanRequest, command: str) -> str:
-        return build_prompt(
-            self.vehicle,
-            memory,
+    def _prompt(self, memory: MissionMemory, request: PlanRequest, command: str, tags: Sequence[str]) -> str:
+        return render_prompt(
+            self.spec,
+            tags,
+            prompt_context(self.vehicle, memory, command),
             command,
             kind=request.kind,
             clarification=request.clarification,
@@ -154,38 +155,41 @@ class ModelPlanner:
         started = time.perf_counter()
         # Whitespace collapsed at the model boundary: `mmf plan` and a session plan the same text.
         command = normalise_command(request.command)
-        prompt = self._prompt(memory, request, command)
-        constraint = self.vehicle.constraint()
-        known = set(self.known_tags())
+        # One snapshot of the operations per request (a plugin's missions file may change meanwhile): the
+        # plan's prompt, its variants' prompts, the constraint and the known tags all see the same tags.
+        known_now = self.known_tags()
+        prompt = self._prompt(memory, request, command, known_now)
+        constraint = self.vehicle.constraint(tags=known_now)
+        conf = None
         if not score:
             text = self.model.generate([prompt], constraint=constraint, temperature=0.0)[0].strip()
-            tags = split_plan(text)
-            unknown = tuple(t for t in tags if t not in known)
-            similarity = self.similarity(command)
+        else:
+            self.seed += 1
+            snapshot = memory.as_dict()
+
+            def prompt_for(command: str) -> str:
+                from mmframework.memory import MissionMemory
+
+                return self._prompt(MissionMemory(self.spec, snapshot), request, command, known_now)
+
+            # The plan is decoded in the OC variants' batch when OC plans are greedy: two calls instead of three.
+            (conf,) = score_confidence_batch(
+                self.spec,
+                self.model,
+                [ConfidenceRequest(command, None, prompt_for, prompt)],
+                paraphraser=self.paraphraser,
+                constraint=constraint,
+                seed=self.seed,
+            )
+            text = conf.plan.strip()
+        tags = split_plan(text)
+        known = set(known_now)
+        unknown = tuple(t for t in tags if t not in known)
+        similarity = self.similarity(command)
+        if conf is None:
             return PlanOutcome(
                 prompt, text, tags, unknown, seconds=time.perf_counter() - started, similarity=similarity
             )
-        self.seed += 1
-        snapshot = memory.as_dict()
-
-        def prompt_for(command: str) -> str:
-            from mmframework.memory import MissionMemory
-
-            return self._prompt(MissionMemory(self.spec, snapshot), request, command)
-
-        # The plan is decoded in the OC variants' batch: two generate calls in all instead of three.
-        (conf,) = score_confidence_batch(
-            self.spec,
-            self.model,
-            [ConfidenceRequest(command, None, prompt_for, prompt)],
-            paraphraser=self.paraphraser,
-            constraint=constraint,
-            seed=self.seed,
-        )
-        text = conf.plan.strip()
-        tags = split_plan(text)
-        unknown = tuple(t for t in tags if t not in known)
-        similarity = self.similarity(command)
         return PlanOutcome(
             prompt,
             text,
