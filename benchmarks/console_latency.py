@@ -45,8 +45,8 @@ from pathlib import Path
 from typing import Any
 
 from mmframework.manager.operator import Question
-from mmframework.manager.planning import ModelPlanner
 from mmframework.manager.session import open_manager
+from mmframework.planning import ModelPlanner
 from mmframework.plugins import PluginHost, make_host
 from mmframework.testing.lookup import LookupPlanner
 from mmframework.web.server import Console, open_console

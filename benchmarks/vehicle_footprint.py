@@ -174,8 +174,8 @@ def measure_latency(vehicle: str, requests: int) -> dict[str, tuple[float, float
     from mmframework.confidence.decision import decide, policy_for
     from mmframework.confidence.novelty import stored_novelty_index
     from mmframework.dataset import build_dataset
-    from mmframework.manager.planning import ModelPlanner, PlanRequest
     from mmframework.memory import MissionMemory
+    from mmframework.planning import ModelPlanner, PlanRequest
     from mmframework.plugins import make_host
     from mmframework.store import find_adapter, load_planner
 

@@ -35,7 +35,8 @@ if TYPE_CHECKING:
     from mmframework.dataset.batches import Batch, PlanEntry
     from mmframework.spec.models import DatasetPlan, VehicleSpec
 
-Plan = tuple[str, ...]
+Tags = tuple[str, ...]
+"""A plan's tags, in order (a dictionary key)."""
 DEFAULT_OUT = Path("suggested-examples.yaml")
 RATIO_STEP = 0.2
 RATIO_CAP = 0.6
@@ -61,8 +62,8 @@ class Observation:
     """
 
     command: str
-    predicted: Plan
-    expected: Plan | None
+    predicted: Tags
+    expected: Tags | None
     cs: float | None = None
     prompt_type: str = "classic"
     clarification: str | None = None
@@ -124,7 +125,7 @@ class Suggestions:
     source: str
     findings: list[BatchFindings]
     unplanned: list[Observation]
-    new_plans: dict[Plan, list[Observation]]
+    new_plans: dict[Tags, list[Observation]]
     threshold: float
 
 
@@ -193,7 +194,7 @@ def observations_from_session(events: Iterable[Mapping[str, Any]], threshold: fl
         if not plans:
             continue
         gave_up = any(s.get("kind") == "rephrase" for s in steps)
-        accepted: Plan | None = None if gave_up else _tags(plans[-1].get("tags", []))
+        accepted: Tags | None = None if gave_up else _tags(plans[-1].get("tags", []))
         for step in steps:
             if step.get("kind") != "clarify":
                 continue
@@ -227,9 +228,11 @@ def _dialogues(events: Iterable[Mapping[str, Any]]) -> list[tuple[str, list[Mapp
     return out
 
 
-def _tags(value: Any) -> Plan:
+def _tags(value: Any) -> Tags:
     if isinstance(value, str):
-        return tuple(t.strip() for t in value.split(",") if t.strip())
+        from mmframework.planner.plan import Plan
+
+        return Plan.parse(value).tags
     return tuple(str(t) for t in value)
 
 
@@ -250,7 +253,7 @@ def suggest_examples(
     batches = {b.plan: b for b in plan_batches(spec)}
     findings: dict[str, BatchFindings] = {}
     unplanned: list[Observation] = []
-    new_plans: dict[Plan, list[Observation]] = {}
+    new_plans: dict[Tags, list[Observation]] = {}
     for obs in observations:
         if obs.expected is None:
             unplanned.append(obs)
@@ -295,7 +298,7 @@ def request_group(spec: VehicleSpec, command: str) -> str | None:
 # --------------------------------------------------------------------------- drafting
 
 
-def draft_clarification(spec: VehicleSpec, entry: PlanEntry, wrong: Plan, command: str) -> str:
+def draft_clarification(spec: VehicleSpec, entry: PlanEntry, wrong: Tags, command: str) -> str:
     """A correction in the spec's own words: the deciding memory sentences, or another wording."""
     from mmframework.memory import MissionMemory, join_context
     from mmframework.templating import render_string
@@ -322,10 +325,10 @@ class _EntryDraft:
     """A ``dataset.plans`` entry as the spec has it, plus what the suggestions add."""
 
     entry: DatasetPlan
-    corrections: dict[Plan, list[str]] = field(default_factory=dict)
+    corrections: dict[Tags, list[str]] = field(default_factory=dict)
     ratio: float | None = None
 
-    def add(self, previous: Plan, text: str) -> bool:
+    def add(self, previous: Tags, text: str) -> bool:
         known = {tuple(c.previous): c.clarifications for c in self.entry.corrections}
         texts = self.corrections.setdefault(previous, [])
         if text in texts or text in known.get(previous, []):
@@ -335,7 +338,7 @@ class _EntryDraft:
 
     def as_dict(self) -> dict[str, Any]:
         data = self.entry.model_dump(mode="json", exclude_defaults=True)
-        merged: dict[Plan, list[str]] = {tuple(c.previous): list(c.clarifications) for c in self.entry.corrections}
+        merged: dict[Tags, list[str]] = {tuple(c.previous): list(c.clarifications) for c in self.entry.corrections}
         for previous, texts in self.corrections.items():
             merged.setdefault(previous, []).extend(texts)
         if merged:
@@ -396,7 +399,7 @@ def _finding_block(
 ) -> str:
     draft = _EntryDraft(found.entry.plan)
     errors, unsure = found.errors, found.unsure
-    wrong_plans: dict[Plan, int] = {}
+    wrong_plans: dict[Tags, int] = {}
     for obs in errors:
         wrong_plans[obs.predicted] = wrong_plans.get(obs.predicted, 0) + 1
     added = 0
@@ -434,7 +437,7 @@ def _finding_block(
 
 
 def _new_plan_block(
-    spec: VehicleSpec, plan: Plan, observed: list[Observation], variations: dict[str, list[tuple[str, str]]]
+    spec: VehicleSpec, plan: Tags, observed: list[Observation], variations: dict[str, list[tuple[str, str]]]
 ) -> str:
     slug = re.sub(r"[^a-z0-9]+", "_", "_".join(plan).lower()).strip("_")[:40] or "plan"
     group = request_group(spec, observed[0].command) or f"new_{slug}"

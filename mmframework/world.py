@@ -26,7 +26,6 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any, Protocol, runtime_checkable
 
 if TYPE_CHECKING:
-    from mmframework.bt.clock import MissionClock
     from mmframework.logs.mission_events import BagFormat
 
 
@@ -87,6 +86,15 @@ class ReportsConfigProblem(Protocol):
     @property
     def config_problem(self) -> str | None:
         """The last invalid edit, ignored in favour of the last good configuration; None when all is fine."""
+        ...
+
+
+@runtime_checkable
+class MissionClock(Protocol):
+    """Anything that tells mission time in seconds (``bt.clock`` has the simulated and the wall clock)."""
+
+    def now(self) -> float:
+        """Seconds of mission time."""
         ...
 
 
@@ -202,6 +210,7 @@ __all__ = [
     "ExpandsAliases",
     "HasClock",
     "HasStopMessages",
+    "MissionClock",
     "NumbersQueues",
     "PacedRealtime",
     "Plottable",

@@ -11,9 +11,11 @@ The manager calls::
 
 from __future__ import annotations
 
+from mmframework.world import MissionClock
+
 from .blackboard import MemoryBlackboard, memory_client, memory_key
 from .builder import BehaviourFactory, BehaviourRegistry, behaviour_registry, build_tree, node_name
-from .clock import MissionClock, SimulatedClock, WallClock
+from .clock import SimulatedClock, WallClock
 from .context import MEMORY_NAMESPACE, LeafContext
 from .decorators import MissionTimeout
 from .errors import TaskError, TreeBuildError

@@ -3,16 +3,6 @@
 from __future__ import annotations
 
 import time
-from typing import Protocol, runtime_checkable
-
-
-@runtime_checkable
-class MissionClock(Protocol):
-    """Anything that tells mission time in seconds."""
-
-    def now(self) -> float:
-        """Seconds of mission time."""
-        ...
 
 
 class SimulatedClock:

@@ -21,11 +21,11 @@ from py_trees.common import Status
 from mmframework.catalogue import as_vehicle
 from mmframework.errors import MmfError
 from mmframework.memory import MissionMemory
-from mmframework.world import HasClock, adopt_memory
+from mmframework.world import HasClock, MissionClock, adopt_memory
 
 from .blackboard import MemoryBlackboard
 from .builder import behaviour_registry, build_tree
-from .clock import MissionClock, SimulatedClock, WallClock
+from .clock import SimulatedClock, WallClock
 from .context import LeafContext
 from .errors import TaskError
 from .task_events import LOG_TOPIC, log_event, memory_event, status_event

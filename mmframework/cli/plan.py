@@ -29,8 +29,8 @@ def plan_command(
     """Plan one command with the trained model and say what the manager would decide (execute, clarify, skip)."""
     from mmframework.confidence.decision import decide
     from mmframework.confidence.paraphrase import normalise_command
-    from mmframework.manager.planning import ModelPlanner, PlanRequest
     from mmframework.memory import MissionMemory
+    from mmframework.planning import ModelPlanner, PlanRequest
     from mmframework.text import check_text
     from mmframework.trained import load_trained
 

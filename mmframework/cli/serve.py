@@ -25,7 +25,7 @@ from .session import (
 )
 
 if TYPE_CHECKING:
-    from mmframework.manager.planning import Planner
+    from mmframework.planning import Planner
     from mmframework.plugins import PluginHost
     from mmframework.web.server import Console
 

@@ -16,9 +16,9 @@ if TYPE_CHECKING:
     from mmframework.link.executor import LinkExecutor
     from mmframework.link.ros1.watch import VehicleWatch
     from mmframework.manager.manager import MissionManager
-    from mmframework.manager.planning import Planner
     from mmframework.manager.script import SessionReport, SessionScript
     from mmframework.manager.session import SessionPaths
+    from mmframework.planning import Planner
     from mmframework.plugins import PluginHost
     from mmframework.web.live import LiveFeed
 

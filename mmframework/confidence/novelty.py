@@ -19,7 +19,7 @@ from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 from functools import cached_property, lru_cache
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import Any, Protocol
 
 import numpy as np
 import numpy.typing as npt
@@ -27,9 +27,6 @@ import numpy.typing as npt
 from mmframework.confidence.paraphrase import normalise_command
 from mmframework.errors import MmfError
 from mmframework.fileio import write_bytes_atomic
-
-if TYPE_CHECKING:
-    from mmframework.dataset import Record
 
 Progress = Callable[[str, int, int], None]
 """``(stage, done, total)`` after each batch of embeddings (``evaluation.runner.Progress``)."""
@@ -82,7 +79,17 @@ def embed_commands(commands: Sequence[str], *, progress: Progress | None = None)
     return np.concatenate(out)
 
 
-def training_commands(records: Iterable[Record]) -> list[str]:
+class CommandRecord(Protocol):
+    """What the index reads of a dataset record (``dataset.Record`` has it): its command and prompt type."""
+
+    @property
+    def command(self) -> str: ...
+
+    @property
+    def prompt_type(self) -> str: ...
+
+
+def training_commands(records: Iterable[CommandRecord]) -> list[str]:
     """The distinct commands of the plan records (self-reflection records repeat their plan's command)."""
     seen = dict.fromkeys(
         normalise_command(r.command).lower() for r in records if r.prompt_type != "self_reflection" and r.command
@@ -189,12 +196,12 @@ def stored_novelty_index(directory: Path, vehicle: str) -> NoveltyIndex:
     return found
 
 
-def write_novelty_index(directory: Path, records: Iterable[Record]) -> Path:
+def write_novelty_index(directory: Path, records: Iterable[CommandRecord]) -> Path:
     """Embed the training commands of ``records`` and store them in the model folder (at training time)."""
     return NoveltyIndex.build(training_commands(records)).save(directory)
 
 
-def novelty_index_for(directory: Path, training_records: Callable[[], Iterable[Record]]) -> NoveltyIndex:
+def novelty_index_for(directory: Path, training_records: Callable[[], Iterable[CommandRecord]]) -> NoveltyIndex:
     """The novelty index stored in a model folder, else built from ``training_records()`` and cached there.
 
     Args:

@@ -23,6 +23,7 @@ from mmframework.confidence.scores import (
     self_reflection_certainty,
 )
 from mmframework.planner.backend import DEFAULT_ANSWER_OPTIONS, OneOf, OutputConstraint
+from mmframework.planner.plan import Plan
 
 if TYPE_CHECKING:
     from mmframework.catalogue import Vehicle
@@ -58,17 +59,17 @@ class Confidence:
     cs: float
     beta: float
     threshold: float
-    plan: str
+    plan: Plan
     oc_variants: tuple[str, ...] = ()
-    oc_plans: tuple[str, ...] = ()
+    oc_plans: tuple[Plan, ...] = ()
     src_variants: tuple[str, ...] = ()
     src_answers: tuple[str, ...] = ()
     src_certainties: tuple[float, ...] = ()
     seconds: float = 0.0
 
     def as_dict(self) -> dict[str, Any]:
-        """A JSON-ready dictionary."""
-        return asdict(self)
+        """A JSON-ready dictionary (plans as their text)."""
+        return asdict(self) | {"plan": self.plan.text, "oc_plans": [p.text for p in self.oc_plans]}
 
 
 @dataclass(frozen=True)
@@ -85,14 +86,9 @@ class ConfidenceRequest:
     """
 
     command: str
-    plan: str | None
+    plan: Plan | None
     prompt_for: PromptForCommand
     prompt: str | None = None
-
-
-def plan_constraint(vehicle: Vehicle, constrained: bool | None = None) -> OutputConstraint | None:
-    """The vehicle's decoding constraint (``Vehicle.constraint``): its tags, or None for free decoding."""
-    return vehicle.constraint(constrained)
 
 
 def classic_prompt_for(vehicle: Vehicle, memory: MissionMemory) -> PromptForCommand:
@@ -115,7 +111,7 @@ def reflection_prompt(spec: VehicleSpec, base_prompt: str, plan: str) -> str:
 def _generate_unique(
     planner: PlannerModel, prompts: Sequence[str], constraint: OutputConstraint | None, known: dict[str, str]
 ) -> list[str]:
-    """Greedy outputs of ``prompts`` in one call, decoding each distinct unknown prompt once.
+    """Greedy outputs of ``prompts`` in one call, decoding each distinct prompt not in ``known`` once.
 
     Greedy decoding is deterministic, so a repeated variant (short commands have few paraphrases) or
     a variant equal to the original command needs no second decoding.
@@ -177,13 +173,15 @@ def score_confidence_batch(
             oc_prompts, constraint=constraint, temperature=conf.oc_plan_temperature, seed=seed + 2
         )
     else:
-        known = {r.prompt: r.plan for r in requests if r.prompt is not None and r.plan is not None}
+        known = {r.prompt: r.plan.text for r in requests if r.prompt is not None and r.plan is not None}
         outputs = _generate_unique(planner, [*plan_prompts, *oc_prompts], constraint, known)
         decoded, oc_plans = outputs[: len(plan_prompts)], outputs[len(plan_prompts) :]
-    found = iter(decoded)
+    # Parsed once, where the answers leave the model: OC compares tags, SRC shows the plan's canonical text.
+    found = iter([Plan.parse(text) for text in decoded])
     plans = [r.plan if r.plan is not None else next(found) for r in requests]
+    variant_plans_all = [Plan.parse(text) for text in oc_plans]
     src_prompts = [
-        reflection_prompt(spec, r.prompt_for(v), plan)
+        reflection_prompt(spec, r.prompt_for(v), plan.text)
         for r, plan, vs in zip(requests, plans, src_variants, strict=True)
         for v in vs
     ]
@@ -193,7 +191,7 @@ def score_confidence_batch(
     results = []
     oc_at = src_at = 0
     for plan, ocv, srcv in zip(plans, oc_variants, src_variants, strict=True):
-        variant_plans = tuple(oc_plans[oc_at : oc_at + len(ocv)])
+        variant_plans = tuple(variant_plans_all[oc_at : oc_at + len(ocv)])
         replies = tuple(answers[src_at : src_at + len(srcv)])
         oc_at += len(ocv)
         src_at += len(srcv)
@@ -224,7 +222,7 @@ def score_confidence(
     planner: PlannerModel,
     memory: MissionMemory,
     command: str,
-    plan: str,
+    plan: Plan,
     *,
     seed: int = 0,
     paraphraser: Paraphraser | None = None,
@@ -238,7 +236,7 @@ def score_confidence(
         planner: Loaded planner.
         memory: Mission memory the plan was made with; every variant's context is refiltered from it.
         command: The operator's command.
-        plan: The plan to score (tags joined by ``", "``).
+        plan: The plan to score.
         seed: Paraphraser seed; same seed, same variants.
         paraphraser: Overrides the spec's ``confidence.paraphraser``.
         constrained: Overrides ``model.constrained_decoding``.
@@ -259,7 +257,6 @@ __all__ = [
     "ConfidenceRequest",
     "PromptForCommand",
     "classic_prompt_for",
-    "plan_constraint",
     "reflection_prompt",
     "score_confidence",
     "score_confidence_batch",

@@ -7,6 +7,10 @@ from __future__ import annotations
 
 import re
 from collections.abc import Sequence
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from mmframework.planner.plan import Plan
 
 REFLECTION_VALUES: dict[str, float] = {"1.0": 1.0, "0.5": 0.5, "0.0": 0.0}
 """The three answers a self-reflection prompt allows, and the certainty each stands for."""
@@ -17,13 +21,8 @@ UNPARSEABLE_CERTAINTY = 0.5
 _NUMBER = re.compile(r"^\s*([01](?:\.[05]0*)?|\.5)\s*$")
 
 
-def normalise_plan(plan: str) -> str:
-    """A plan string with runs of whitespace collapsed and the ends stripped (tags are compared exactly)."""
-    return " ".join(plan.split())
-
-
-def observed_consistency(original: str, variant_plans: Sequence[str]) -> float:
-    """Share of variant plans exactly equal to the original plan, in percent (thesis eq. 12-13).
+def observed_consistency(original: Plan, variant_plans: Sequence[Plan]) -> float:
+    """Share of variant plans equal to the original plan (the same tags in order), in percent (thesis eq. 12-13).
 
     Args:
         original: The plan generated for the operator's command.
@@ -34,9 +33,7 @@ def observed_consistency(original: str, variant_plans: Sequence[str]) -> float:
     """
     if not variant_plans:
         return 0.0
-    target = normalise_plan(original)
-    matches = sum(normalise_plan(plan) == target for plan in variant_plans)
-    return 100.0 * matches / len(variant_plans)
+    return 100.0 * sum(plan == original for plan in variant_plans) / len(variant_plans)
 
 
 def parse_reflection(answer: str) -> float:
@@ -86,7 +83,6 @@ __all__ = [
     "REFLECTION_VALUES",
     "UNPARSEABLE_CERTAINTY",
     "confidence_score",
-    "normalise_plan",
     "observed_consistency",
     "parse_reflection",
     "self_reflection_certainty",

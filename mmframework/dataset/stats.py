@@ -7,6 +7,8 @@ from collections.abc import Iterable, Sequence
 from dataclasses import asdict, dataclass
 from typing import Any
 
+from mmframework.planner.plan import Plan
+
 from .batches import Batch
 from .records import SELF_REFLECTION, Record
 
@@ -136,12 +138,6 @@ def _sorted_counts(items: Iterable[str]) -> dict[str, int]:
     return {key: counts[key] for key in sorted(counts)}
 
 
-def plan_label(plan: str) -> str:
-    """A plan as the thesis prints it: ``Plan: 1. find yellow buoy 2. pass through``."""
-    steps = [t for t in plan.split(", ") if t]
-    return "Plan: " + " ".join(f"{i}. {tag}" for i, tag in enumerate(steps, start=1))
-
-
 def format_summary(stats: DatasetStats) -> str:
     """The summary printed by ``mmf build-dataset``, in the thesis's "DATASETS GENERATED" form."""
     filter_state = "on" if stats.filtering else "off"
@@ -156,7 +152,7 @@ def format_summary(stats: DatasetStats) -> str:
         f"- Prompt types: {_counts_text(stats.prompt_types)}",
         "",
         "TRAINING EXAMPLES PER PATTERN",
-        *(f"- {plan_label(plan)}: {count}" for plan, count in stats.patterns.items()),
+        *(f"- {Plan.parse(plan).label()}: {count}" for plan, count in stats.patterns.items()),
         "",
         "SELF-REFLECTION EXAMPLES",
         f"- Total examples: {sum(stats.self_reflection.values())} "

@@ -13,7 +13,7 @@ from typing import TYPE_CHECKING
 
 from mmframework.confidence.fitting import DEFAULT_NOVEL_SHARE, DEFAULT_TARGET_ERROR, FitExample, fit_decision
 from mmframework.evaluation.decisions import is_out_of_domain
-from mmframework.evaluation.metrics import ExampleResult, plan_tags
+from mmframework.evaluation.metrics import ExampleResult
 
 if TYPE_CHECKING:
     from mmframework.catalogue import Vehicle
@@ -52,7 +52,7 @@ def fit_examples(results: Sequence[ExampleResult], known_tags: Sequence[str], sk
     known = set(known_tags)
     examples = []
     for r in results:
-        tags = plan_tags(r.predicted)
+        tags = r.plan.tags
         if r.oc is None or r.src is None or not tags or any(t not in known for t in tags):
             continue
         if all(t == skip_tag for t in tags):

@@ -14,15 +14,15 @@ from typing import Any
 
 from mmframework.confidence.calibration import DEFAULT_THRESHOLDS, auroc
 from mmframework.confidence.decision import Decision, DecisionPolicy, decide
-from mmframework.evaluation.metrics import ExampleResult, plan_tags
+from mmframework.evaluation.metrics import ExampleResult
 
 
 def decide_example(result: ExampleResult, policy: DecisionPolicy, known_tags: Iterable[str]) -> Decision:
     """The decision the manager would take on this example's plan."""
-    tags = plan_tags(result.predicted)
-    known = set(known_tags)
-    unknown = [t for t in tags if t not in known]
-    return decide(tags, unknown, policy, oc=result.oc, src=result.src, similarity=result.similarity)
+    plan = result.plan
+    return decide(
+        plan.tags, plan.unknown(known_tags), policy, oc=result.oc, src=result.src, similarity=result.similarity
+    )
 
 
 def with_decision(result: ExampleResult, policy: DecisionPolicy, known_tags: Iterable[str]) -> ExampleResult:
@@ -35,7 +35,7 @@ def with_decision(result: ExampleResult, policy: DecisionPolicy, known_tags: Ite
 
 def is_out_of_domain(result: ExampleResult, skip_tag: str) -> bool:
     """The expected plan is only the skip tag: the request is one the vehicle cannot serve."""
-    tags = plan_tags(result.target)
+    tags = result.target_plan.tags
     return bool(tags) and all(t == skip_tag for t in tags)
 
 

@@ -10,18 +10,7 @@ from collections import Counter
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 
-from mmframework.planner.backend import TAG_SEPARATOR
-
-
-def plan_tags(plan: str) -> list[str]:
-    """The tags of a plan string (``"a, b"`` -> ``["a", "b"]``), empty parts dropped."""
-    return [t.strip() for t in plan.split(TAG_SEPARATOR.strip()) if t.strip()]
-
-
-def invented_tags(plan: str, known: Iterable[str]) -> list[str]:
-    """Tags of ``plan`` that are not declared operations."""
-    declared = set(known)
-    return [t for t in plan_tags(plan) if t not in declared]
+from mmframework.planner.plan import Plan
 
 
 def token_accuracy(predicted: str, target: str) -> float:
@@ -97,6 +86,16 @@ class ExampleResult:
     decision: str | None = None
     decision_reasons: tuple[str, ...] = ()
     decision_score: float | None = None
+
+    @property
+    def plan(self) -> Plan:
+        """The predicted plan (the record keeps its text, as the report's JSON does)."""
+        return Plan.parse(self.predicted)
+
+    @property
+    def target_plan(self) -> Plan:
+        """The expected plan."""
+        return Plan.parse(self.target)
 
     @property
     def correct(self) -> bool:
@@ -246,7 +245,7 @@ def count_invented(results: Sequence[ExampleResult], known: Iterable[str]) -> In
             return None
         total = 0
         for plan in plans:
-            tags = invented_tags(plan or "", declared)
+            tags = Plan.parse(plan or "").unknown(declared)
             total += len(tags)
             seen.update(tags)
         return total
@@ -270,8 +269,6 @@ __all__ = [
     "confusion",
     "context_split",
     "count_invented",
-    "invented_tags",
-    "plan_tags",
     "prompt_type_split",
     "summary_stats",
     "token_accuracy",

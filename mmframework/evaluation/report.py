@@ -28,6 +28,7 @@ from mmframework.evaluation.metrics import (
     prompt_type_split,
     summary_stats,
 )
+from mmframework.planner.plan import Plan
 
 if TYPE_CHECKING:
     from mmframework.confidence.decision import DecisionPolicy
@@ -140,12 +141,6 @@ def report_to_dict(report: EvaluationReport) -> dict[str, Any]:
     return data
 
 
-def plan_label(plan: str) -> str:
-    """A plan as the thesis prints it: ``Plan: 1. find yellow buoy 2. pass through``."""
-    steps = [t for t in plan.split(", ") if t]
-    return "Plan: " + " ".join(f"{i}. {tag}" for i, tag in enumerate(steps, start=1))
-
-
 def _f(value: float | None, digits: int = 4) -> str:
     return "n/a" if value is None else f"{value:.{digits}f}"
 
@@ -228,9 +223,11 @@ def render_markdown(report: EvaluationReport) -> str:
         "|---:|---|---|---:|---:|---|",
     ]
     for i, b in enumerate(report.batches, start=1):
-        wrong = "; ".join(f"{plan_label(p)} x{c}" for p, c in b.wrong_answers.items()) or "-"
+        wrong = "; ".join(f"{Plan.parse(p).label()} x{c}" for p, c in b.wrong_answers.items()) or "-"
         ctx = " (context)" if b.context_dependent else ""
-        lines.append(f"| {i} | {b.batch_id}{ctx} | {plan_label(b.target)} | {b.count} | {b.accuracy:.2f} | {wrong} |")
+        lines.append(
+            f"| {i} | {b.batch_id}{ctx} | {Plan.parse(b.target).label()} | {b.count} | {b.accuracy:.2f} | {wrong} |"
+        )
     lines += ["", *_confusion_lines(report.confusion)]
     if report.calibration is not None:
         lines += ["", *_calibration_lines(report.calibration)]
@@ -297,4 +294,4 @@ def _calibration_lines(cal: CalibrationReport) -> list[str]:
     return lines
 
 
-__all__ = ["EvaluationReport", "build_report", "plan_label", "render_markdown", "report_to_dict"]
+__all__ = ["EvaluationReport", "build_report", "render_markdown", "report_to_dict"]

@@ -1,7 +1,8 @@
 """Run a planner over test examples: plans (constrained and free), loss, and confidence.
 
-Generation is batched: plans ``batch_size`` prompts per ``generate`` call, and confidence scores
-``confidence_batch`` requests per pair of calls (all their OC plans, then all their SRC answers).
+Plans go through the manager's ``ModelPlanner``: ``batch_size`` prompts per ``generate`` call, or with
+confidence ``confidence_batch`` requests per scoring batch (their plans, all their OC plans, then all their
+SRC answers).
 """
 
 from __future__ import annotations
@@ -12,15 +13,16 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
-from mmframework.confidence.scorer import ConfidenceRequest, plan_constraint, score_confidence_batch
 from mmframework.evaluation.metrics import ExampleResult
+from mmframework.planner.plan import Plan
 
 if TYPE_CHECKING:
     from mmframework.catalogue import Vehicle
     from mmframework.confidence.novelty import NoveltyIndex
     from mmframework.confidence.paraphrase import Paraphraser
     from mmframework.dataset import Case, Record
-    from mmframework.planner.backend import OutputConstraint, PlannerModel
+    from mmframework.planner.backend import PlannerModel
+    from mmframework.planning import ModelPlanner, PlanOutcome, PromptedRequest
 
 Progress = Callable[[str, int, int], None]
 """``(stage, done, total)`` after each batch of work."""
@@ -63,7 +65,7 @@ def items_from_records(vehicle: Vehicle, records: Sequence[Record]) -> list[Eval
             continue
         case = Case(
             command=r.command,
-            expected=tuple(r.target.split(", ")),
+            expected=Plan.parse(r.target).tags,
             memory=dict(r.memory),
             prompt_type=r.prompt_type,
             previous_response=r.previous_response,
@@ -147,21 +149,31 @@ def _chunks(n: int, size: int) -> list[range]:
     return [range(i, min(n, i + size)) for i in range(0, n, size)]
 
 
-def _plans(
-    planner: PlannerModel,
-    items: Sequence[EvalItem],
-    constraint: OutputConstraint | None,
-    batch_size: int,
+def _plan_all(
+    planner: ModelPlanner,
+    requests: Sequence[PromptedRequest],
     stage: str,
     progress: Progress | None,
-) -> list[str]:
-    out: list[str] = []
-    if progress and items:
-        progress(stage, 0, len(items))  # the bar shows from the start, not after the first batch
-    for chunk in _chunks(len(items), batch_size):
-        out += planner.generate([items[i].prompt for i in chunk], constraint=constraint, temperature=0.0)
+    *,
+    size: int,
+    score: bool,
+    constrained: bool | None,
+    seed: int,
+) -> list[PlanOutcome]:
+    """``planner.plan_prompted`` over ``requests``, ``size`` per call, with a bar that shows from the start.
+
+    Every batch has the same paraphrase seed, and the tags of one snapshot: an item's figures do not depend
+    on its place in the set.
+    """
+    out: list[PlanOutcome] = []
+    if progress and requests:
+        progress(stage, 0, len(requests))
+    tags = tuple(planner.known_tags())
+    for chunk in _chunks(len(requests), size):
+        batch = [requests[i] for i in chunk]
+        out += planner.plan_prompted(batch, score=score, tags=tags, constrained=constrained, seed=seed)
         if progress:
-            progress(stage, len(out), len(items))
+            progress(stage, len(out), len(requests))
     return out
 
 
@@ -180,7 +192,7 @@ def evaluate_items(
     progress: Progress | None = None,
     novelty: NoveltyIndex | None = None,
 ) -> list[ExampleResult]:
-    """Plan every item and, on request, score its confidence and plan it again with the constraint off.
+    """Plan every item as the manager would (``ModelPlanner``), and plan it again with the constraint flipped.
 
     Args:
         vehicle: The vehicle.
@@ -191,73 +203,68 @@ def evaluate_items(
             compared with the constraint on and off.
         constrained: Overrides ``model.constrained_decoding`` for the main run.
         paraphraser: Overrides the spec's paraphraser.
-        seed: Paraphraser seed.
+        seed: Paraphraser seed (the same for every batch: an item's figures do not depend on its place).
         batch_size: Prompts per plan ``generate`` call.
-        confidence_batch: Requests per confidence scoring batch.
+        confidence_batch: Requests per confidence scoring batch (their plans are decoded in it).
         progress: Called after each batch.
         novelty: The model's novelty index: each command's similarity to the training commands (each distinct
-            command embedded once); None measures none.
+            command embedded once, before the plans); None measures none.
     """
-    spec = vehicle.spec
-    constraint = plan_constraint(vehicle, constrained)
-    main_constrained = constraint is not None
-    n = len(items)
-    predicted = _plans(planner, items, constraint, batch_size, "plans", progress)
+    from mmframework.planning import ModelPlanner, PromptedRequest
+
+    model_planner = ModelPlanner(vehicle, planner, paraphraser=paraphraser, seed=seed, novelty=novelty)
+    requests = [PromptedRequest(item.command, item.prompt, item.prompt_for) for item in items]
+    if novelty is not None and items:
+        model_planner.measure_similarities([item.command for item in items], progress=progress)
+    main_constrained = vehicle.constraint(constrained) is not None
+    size = confidence_batch if confidence else batch_size
+    planned = _plan_all(
+        model_planner, requests, "plans", progress, size=size, score=confidence, constrained=constrained, seed=seed
+    )
+    predicted = [p.text for p in planned]
     other: list[str] | None = None
     if unconstrained:
-        opposite = None if main_constrained else plan_constraint(vehicle, True)
-        other = _plans(planner, items, opposite, batch_size, "comparison plans", progress)
+        flip = not main_constrained
+        flipped = _plan_all(
+            model_planner,
+            requests,
+            "comparison plans",
+            progress,
+            size=batch_size,
+            score=False,
+            constrained=flip,
+            seed=seed,
+        )
+        other = [p.text for p in flipped]
     on = predicted if main_constrained else other
     off = other if main_constrained else predicted
+    n = len(items)
     losses: list[float | None] = [None] * n
     score = getattr(planner, "score", None)
     if callable(score):
+        # Teacher-forced loss of the target: a measure of the model, not a plan.
         for chunk in _chunks(n, batch_size):
             values = score([items[i].prompt for i in chunk], [items[i].target for i in chunk])
             for i, value in zip(chunk, values, strict=True):
                 losses[i] = float(value)
-    scores: list[tuple[float, float, float] | None] = [None] * n
-    if confidence and n:
-        from mmframework.confidence.paraphrase import make_paraphraser
-
-        chosen = paraphraser or make_paraphraser(vehicle, planner)
-        if progress:
-            progress("confidence", 0, n)
-        for chunk in _chunks(n, confidence_batch):
-            requests = [
-                ConfidenceRequest(items[i].command, predicted[i], items[i].prompt_for, items[i].prompt) for i in chunk
-            ]
-            results = score_confidence_batch(
-                spec, planner, requests, paraphraser=chosen, constraint=constraint, seed=seed
-            )
-            for i, c in zip(chunk, results, strict=True):
-                scores[i] = (c.oc, c.src, c.cs)
-            if progress:
-                progress("confidence", chunk.stop, n)
-    similarities: list[float | None] = [None] * n
-    if novelty is not None and n:
-        similarities = list(novelty.similarity([item.command for item in items], progress=progress))
-    out = []
-    for i, item in enumerate(items):
-        s = scores[i]
-        out.append(
-            ExampleResult(
-                batch_id=item.batch_id,
-                prompt_type=item.prompt_type,
-                command=item.command,
-                context_dependent=item.context_dependent,
-                target=item.target,
-                predicted=predicted[i],
-                constrained_plan=on[i] if on is not None else None,
-                unconstrained_plan=off[i] if off is not None else None,
-                loss=losses[i],
-                oc=s[0] if s else None,
-                src=s[1] if s else None,
-                cs=s[2] if s else None,
-                similarity=similarities[i],
-            )
+    return [
+        ExampleResult(
+            batch_id=item.batch_id,
+            prompt_type=item.prompt_type,
+            command=item.command,
+            context_dependent=item.context_dependent,
+            target=item.target,
+            predicted=predicted[i],
+            constrained_plan=on[i] if on is not None else None,
+            unconstrained_plan=off[i] if off is not None else None,
+            loss=losses[i],
+            oc=planned[i].oc,
+            src=planned[i].src,
+            cs=planned[i].cs,
+            similarity=planned[i].similarity,
         )
-    return out
+        for i, item in enumerate(items)
+    ]
 
 
 __all__ = ["EvalItem", "Progress", "evaluate_items", "items_from_cases", "items_from_records"]

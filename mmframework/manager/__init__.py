@@ -2,9 +2,10 @@
 
 from __future__ import annotations
 
+from mmframework.planning import ModelPlanner, PlanOutcome, PlanRequest
+
 from .manager import CommandOutcome, MissionManager
 from .operator import Operator, Question, ScriptedOperator
-from .planning import ModelPlanner, PlanOutcome, PlanRequest
 
 __all__ = [
     "CommandOutcome",

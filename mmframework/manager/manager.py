@@ -22,12 +22,13 @@ from typing import TYPE_CHECKING, Any
 from mmframework.confidence.decision import Decision, DecisionPolicy, decide, thesis_policy
 from mmframework.errors import MmfError, shorten
 from mmframework.manager_events import EventKind, ManagerEvent
+from mmframework.planner.plan import Plan
+from mmframework.planning import Planner, PlanOutcome, PlanRequest
 from mmframework.prompts.inputs import Clarification, FailureContext, RepeatAnswer
 from mmframework.world import Snapshots, snapshot
 
 from .mission_loop import MissionRuntime
 from .operator import Operator, Question, is_affirmative, is_plain_confirmation
-from .planning import Planner, PlanOutcome, PlanRequest
 from .state import ManagerState, PendingTask
 
 if TYPE_CHECKING:
@@ -433,7 +434,7 @@ class MissionManager:
         request = PlanRequest(command, kind="repeat", repeat=RepeatAnswer(list(planned.tags), answer))
         replanned = self._plan(request, outcome)
         if replanned.unknown_tags:
-            return PlanOutcome(replanned.prompt, "skip", (self.spec.manager.skip_tag,))
+            return PlanOutcome(replanned.prompt, Plan((self.spec.manager.skip_tag,)))
         return replanned
 
     def _run(self, task: PendingTask) -> TaskResult:

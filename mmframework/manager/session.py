@@ -8,10 +8,10 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from mmframework.fileio import FileLock
+from mmframework.planning import ModelPlanner, Planner
 
 from .manager import MissionManager
 from .operator import Operator, ScriptedOperator
-from .planning import ModelPlanner, Planner
 from .session_log import SessionLog
 from .state import ManagerState
 

@@ -21,6 +21,7 @@ from mmframework.planner.backend import (
     TrainSettings,
 )
 from mmframework.planner.errors import ModelNotFoundError
+from mmframework.planner.plan import Plan
 
 __all__ = [
     "DEFAULT_ANSWER_OPTIONS",
@@ -30,6 +31,7 @@ __all__ = [
     "ModelNotFoundError",
     "OneOf",
     "OutputConstraint",
+    "Plan",
     "PlannerModel",
     "ProgressCallback",
     "TagSequence",

@@ -27,6 +27,7 @@ from mmframework.planner.backend import (
     TrainResult,
     TrainSettings,
 )
+from mmframework.planner.plan import Plan
 
 REFLECTION_MARKER = "You previously generated"
 PARAPHRASE_MARKER = "Paraphrase the following command"
@@ -103,8 +104,8 @@ class LookupPlanner:
         plan = self.plans.get(prompt) or self.plans.get(f"{command} | {context}") or self.plans.get(command)
         plan = plan or self.default_plan
         if isinstance(constraint, TagSequence):
-            kept = [t for t in plan.split(", ") if t in constraint.tags]
-            plan = ", ".join(kept) or constraint.tags[-1]
+            kept = [t for t in Plan.parse(plan).tags if t in constraint.tags]
+            plan = Plan(tuple(kept)).text or constraint.tags[-1]
         return plan
 
     def score(self, prompts: Sequence[str], targets: Sequence[str]) -> list[float]:

@@ -8,9 +8,10 @@ from mmframework.confidence.decision import decide, thesis_policy
 from mmframework.confidence.paraphrase import LexicalParaphraser, ModelParaphraser
 from mmframework.confidence.scorer import ConfidenceRequest, score_confidence, score_confidence_batch
 from mmframework.errors import MmfError
-from mmframework.manager.planning import ModelPlanner, PlanRequest
 from mmframework.memory import MissionMemory
 from mmframework.planner.backend import OneOf, TagSequence
+from mmframework.planner.plan import Plan
+from mmframework.planning import ModelPlanner, PlanRequest
 from mmframework.plugins import PluginHost
 from mmframework.prompts import build_prompt
 from mmframework.spec.models import VehicleSpec
@@ -42,7 +43,7 @@ def test_exact_scores(toy_spec: VehicleSpec, host: PluginHost) -> None:
         planner,
         memory,
         "cross the gate",
-        "pass through",
+        Plan.parse("pass through"),
         paraphraser=FixedParaphraser(OC_VARIANTS, SRC_VARIANTS),
         constrained=False,
     )
@@ -52,7 +53,7 @@ def test_exact_scores(toy_spec: VehicleSpec, host: PluginHost) -> None:
     verdict = decide(("pass through",), (), thesis_policy(toy_spec), oc=conf.oc, src=conf.src)
     assert verdict.action == "execute"  # CS 69 clears the toy spec's threshold
     assert conf.src_certainties == (1.0, 1.0, 0.5, 0.0, 0.5)
-    assert conf.oc_plans[-2:] == ("surface", "catch ring")
+    assert [p.text for p in conf.oc_plans[-2:]] == ["surface", "catch ring"]
 
 
 def test_low_cs_asks_for_clarification(toy_spec: VehicleSpec, host: PluginHost) -> None:
@@ -62,7 +63,7 @@ def test_low_cs_asks_for_clarification(toy_spec: VehicleSpec, host: PluginHost) 
         planner,
         MissionMemory(toy_spec),
         "cross the gate",
-        "pass through",
+        Plan.parse("pass through"),
         paraphraser=FixedParaphraser(OC_VARIANTS, SRC_VARIANTS),
     )
     assert (conf.oc, conf.src, conf.cs) == (0.0, 0.0, 0.0)
@@ -118,7 +119,9 @@ def test_batch_scores_many_requests_in_two_calls(toy_spec: VehicleSpec, host: Pl
     def prompt_for(command: str) -> str:
         return build_prompt(host.vehicle_for(toy_spec), memory, command)
 
-    requests = [ConfidenceRequest(c, "skip", prompt_for) for c in ("surface", "catch the ring", "cross the gate")]
+    requests = [
+        ConfidenceRequest(c, Plan.parse("skip"), prompt_for) for c in ("surface", "catch the ring", "cross the gate")
+    ]
     results = score_confidence_batch(
         toy_spec, planner, requests, paraphraser=LexicalParaphraser(toy_spec), constraint=None
     )
@@ -133,7 +136,9 @@ def test_variant_prompts_refilter_the_context(toy_spec: VehicleSpec, host: Plugi
     planner = LookupPlanner()
     memory = MissionMemory(toy_spec, {"buoys_found": 1, "ring_caught": True})
     para = FixedParaphraser(["cross the gate", "catch the ring"], ["surface"])
-    score_confidence(host.vehicle_for(toy_spec), planner, memory, "cross the gate", "pass through", paraphraser=para)
+    score_confidence(
+        host.vehicle_for(toy_spec), planner, memory, "cross the gate", Plan.parse("pass through"), paraphraser=para
+    )
     gate_prompt, ring_prompt = planner.calls[0].prompts
     assert "1 yellow buoys" in gate_prompt and "The ring" not in gate_prompt
     assert "The ring is caught" in ring_prompt
@@ -142,7 +147,7 @@ def test_variant_prompts_refilter_the_context(toy_spec: VehicleSpec, host: Plugi
 def test_spec_paraphraser_comes_from_the_registry(toy_spec: VehicleSpec, host: PluginHost) -> None:
     spec = toy_spec.model_copy(update={"confidence": toy_spec.confidence.model_copy(update={"paraphraser": "nope"})})
     with pytest.raises(MmfError, match=r"unknown paraphraser 'nope' \(known: lexical, model\)"):
-        score_confidence(host.vehicle_for(spec), LookupPlanner(), MissionMemory(spec), "surface", "surface")
+        score_confidence(host.vehicle_for(spec), LookupPlanner(), MissionMemory(spec), "surface", Plan.parse("surface"))
 
 
 def test_model_paraphraser_samples_the_planner(toy_spec: VehicleSpec, host: PluginHost) -> None:
@@ -181,12 +186,12 @@ def test_repeated_variants_are_decoded_once_when_greedy(toy_spec: VehicleSpec, h
     (conf,) = score_confidence_batch(
         toy_spec,
         planner,
-        [ConfidenceRequest("cross the gate", "pass through", prompt_for, prompt)],
+        [ConfidenceRequest("cross the gate", Plan.parse("pass through"), prompt_for, prompt)],
         paraphraser=para,
         constraint=None,
     )
     assert [len(c.prompts) for c in planner.calls] == [1, 1]  # "v1" once; the original prompt reused
-    assert conf.oc_plans == ("pass through", "surface", "surface", "pass through", "surface", "surface", "surface")
+    assert [p.text for p in conf.oc_plans] == ["pass through", *["surface"] * 2, "pass through", *["surface"] * 3]
     assert conf.oc == pytest.approx(200 / 7)
     assert len(conf.src_answers) == 5
 
@@ -205,7 +210,7 @@ def test_sampled_oc_plans_decode_every_variant(toy_spec: VehicleSpec, host: Plug
     (conf,) = score_confidence_batch(
         sampled,
         planner,
-        [ConfidenceRequest("cross the gate", "pass through", prompt_for, prompt_for("cross the gate"))],
+        [ConfidenceRequest("cross the gate", Plan.parse("pass through"), prompt_for, prompt_for("cross the gate"))],
         paraphraser=para,
         constraint=None,
         seed=4,

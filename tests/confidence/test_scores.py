@@ -10,19 +10,23 @@ from mmframework.confidence.scores import (
     parse_reflection,
     self_reflection_certainty,
 )
+from mmframework.planner.plan import Plan
 
 
 def test_observed_consistency_is_the_share_of_equal_plans() -> None:
-    plans = ["pass through"] * 5 + ["find yellow buoy, pass through"] * 2
-    assert observed_consistency("pass through", plans) == pytest.approx(500 / 7)
+    plans = [Plan.parse("pass through")] * 5 + [Plan.parse("find yellow buoy, pass through")] * 2
+    assert observed_consistency(Plan.parse("pass through"), plans) == pytest.approx(500 / 7)
 
 
-def test_observed_consistency_ignores_whitespace_only() -> None:
-    assert observed_consistency("pass through", [" pass  through ", "pass through,"]) == 50.0
+def test_observed_consistency_compares_tags_not_spelling() -> None:
+    # Whitespace and an empty trailing part spell the same plan; another order is another plan.
+    spelt = [Plan.parse(" pass  through "), Plan.parse("pass through,"), Plan.parse("surface,pass through")]
+    assert observed_consistency(Plan.parse("pass through"), spelt) == pytest.approx(200 / 3)
+    assert observed_consistency(Plan.parse("pass through, surface"), spelt) == 0.0
 
 
 def test_observed_consistency_without_variants_is_zero() -> None:
-    assert observed_consistency("surface", []) == 0.0
+    assert observed_consistency(Plan.parse("surface"), []) == 0.0
 
 
 @pytest.mark.parametrize(

@@ -194,9 +194,10 @@ class _StubPlanner:
     """Plans every command as ``ping``, confidently."""
 
     def plan(self, memory: Any, request: Any, *, score: bool) -> Any:
-        from mmframework.manager.planning import PlanOutcome
+        from mmframework.planner.plan import Plan
+        from mmframework.planning import PlanOutcome
 
-        return PlanOutcome("prompt", "ping", ("ping",), cs=90.0)
+        return PlanOutcome("prompt", Plan(("ping",)), cs=90.0)
 
     def known_tags(self) -> list[str]:
         return ["ping", "skip"]

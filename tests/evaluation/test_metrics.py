@@ -10,10 +10,9 @@ from mmframework.evaluation.metrics import (
     confusion,
     context_split,
     count_invented,
-    invented_tags,
-    plan_tags,
     summary_stats,
 )
+from mmframework.planner.plan import Plan
 
 GATE = "find yellow buoy, pass through"
 
@@ -24,10 +23,11 @@ def result(batch: str, target: str, predicted: str, *, ctx: bool = False, free: 
     )
 
 
-def test_plan_tags_and_invented() -> None:
-    assert plan_tags("a, b ,c") == ["a", "b", "c"]
-    assert plan_tags("") == []
-    assert invented_tags("survey, fly away", ["survey"]) == ["fly away"]
+def test_plan_parse_and_unknown_tags() -> None:
+    assert Plan.parse("a, b ,c").tags == ("a", "b", "c")
+    assert Plan.parse(" find   buoy,,surface ").text == "find buoy, surface"
+    assert Plan.parse("").tags == ()
+    assert Plan.parse("survey, fly away").unknown(["survey"]) == ("fly away",)
 
 
 def test_summary_stats() -> None:

@@ -7,7 +7,8 @@ from pathlib import Path
 
 from mmframework.evaluation import write_report
 from mmframework.evaluation.metrics import ExampleResult
-from mmframework.evaluation.report import build_report, plan_label, render_markdown, report_to_dict
+from mmframework.evaluation.report import build_report, render_markdown, report_to_dict
+from mmframework.planner.plan import Plan
 
 TAGS = ["find yellow buoy", "pass through", "surface", "skip"]
 
@@ -37,7 +38,7 @@ def results() -> list[ExampleResult]:
 
 
 def test_plan_label() -> None:
-    assert plan_label("find yellow buoy, pass through") == "Plan: 1. find yellow buoy 2. pass through"
+    assert Plan.parse("find yellow buoy, pass through").label() == "Plan: 1. find yellow buoy 2. pass through"
 
 
 def test_markdown_has_the_thesis_sections() -> None:

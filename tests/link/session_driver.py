@@ -19,9 +19,9 @@ sys.path.insert(0, str(ROOT / "tests" / "manager"))
 
 from rule_model import Rule, RuleModel  # noqa: E402
 
-from mmframework.manager.planning import ModelPlanner  # noqa: E402
 from mmframework.manager.script import load_script, run_script  # noqa: E402
 from mmframework.manager.session import open_manager  # noqa: E402
+from mmframework.planning import ModelPlanner  # noqa: E402
 from mmframework.plugins import make_host  # noqa: E402
 
 RULES = [

@@ -17,10 +17,10 @@ from rule_model import Rule, RuleModel
 
 from mmframework.bt.executor import TaskResult
 from mmframework.manager import ScriptedOperator
-from mmframework.manager.planning import ModelPlanner
 from mmframework.manager.session import open_manager
 from mmframework.manager.session_log import read_session_log
 from mmframework.manager.state import ManagerState, PendingTask
+from mmframework.planning import ModelPlanner
 from mmframework.plugins import PluginHost
 from mmframework.web.live import LinkLiveness
 

@@ -14,11 +14,11 @@ from mmframework.confidence.decision import thesis_policy
 from mmframework.confidence.novelty import NoveltyIndex
 from mmframework.errors import MmfError
 from mmframework.manager import MissionManager, ScriptedOperator
-from mmframework.manager.planning import ModelPlanner
 from mmframework.manager.script import ScriptStep, SessionScript, run_script
 from mmframework.manager.session import open_manager
 from mmframework.manager.session_log import read_session_log
 from mmframework.manager.state import PendingTask
+from mmframework.planning import ModelPlanner
 from mmframework.plugins import PluginHost, make_host
 
 OPENED: list[MissionManager] = []

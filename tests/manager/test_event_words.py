@@ -14,9 +14,9 @@ from rule_model import RuleModel
 from mmframework.confidence.decision import DecisionPolicy, FittedDecision, decide
 from mmframework.manager.chat import CHAT_QUIET, describe, run_chat
 from mmframework.manager.event_words import described_kinds, event_words, plain
-from mmframework.manager.planning import ModelPlanner
 from mmframework.manager.session import open_manager
 from mmframework.manager_events import EVENT_KINDS, ManagerEvent
+from mmframework.planning import ModelPlanner
 from mmframework.plugins import make_host
 
 RAW = re.compile(r"[\[\]{}]")

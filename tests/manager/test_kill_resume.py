@@ -12,9 +12,9 @@ from pathlib import Path
 
 from rule_model import RuleModel
 
-from mmframework.manager.planning import ModelPlanner
 from mmframework.manager.session import open_manager
 from mmframework.manager.session_log import read_session_log
+from mmframework.planning import ModelPlanner
 from mmframework.plugins import make_host
 
 CHILD = """
@@ -23,7 +23,7 @@ sys.path.insert(0, {tests!r})
 import mmframework
 from pathlib import Path
 from rule_model import Rule, RuleModel
-from mmframework.manager.planning import ModelPlanner
+from mmframework.planning import ModelPlanner
 from mmframework.manager.session import open_manager
 from mmframework.plugins import make_host
 

@@ -11,11 +11,11 @@ import pytest
 from rule_model import Rule, RuleModel
 
 from mmframework.manager import MissionManager, ScriptedOperator
-from mmframework.manager.planning import ModelPlanner
 from mmframework.manager.session import open_manager
 from mmframework.manager.session_log import read_session_log
 from mmframework.manager.state import ManagerState
 from mmframework.manager_events import ManagerEvent
+from mmframework.planning import ModelPlanner
 from mmframework.plugins import PluginHost, make_host
 
 GATE_0 = "find yellow buoy, find yellow buoy, pass through"

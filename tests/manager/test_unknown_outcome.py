@@ -18,10 +18,10 @@ from rule_model import Rule, RuleModel
 
 from mmframework.bt.executor import Executor, TaskResult
 from mmframework.manager import MissionManager, ScriptedOperator
-from mmframework.manager.planning import ModelPlanner
 from mmframework.manager.session import open_manager
 from mmframework.manager.session_log import read_session_log
 from mmframework.memory import MissionMemory
+from mmframework.planning import ModelPlanner
 from mmframework.plugins import PluginHost, make_host
 
 GATE_0 = "find yellow buoy, find yellow buoy, pass through"

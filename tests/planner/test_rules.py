@@ -196,13 +196,12 @@ def test_a_tag_repeats_no_more_than_max_repeat_times_in_a_row() -> None:
 
 def test_plan_constraint_allows_the_longest_run_of_the_spec_plans() -> None:
     from mmframework.catalogue import longest_tag_run
-    from mmframework.confidence.scorer import plan_constraint
     from mmframework.plugins import make_host
 
     host = make_host()
     rami = host.load_vehicle("rami_poc")
     assert longest_tag_run(rami) == 2  # find yellow buoy, find yellow buoy, pass through
-    constraint = plan_constraint(host.vehicle_for(rami))
+    constraint = host.vehicle_for(rami).constraint()
     assert isinstance(constraint, TagSequence) and constraint.max_repeat == 2
     vocab = OutputVocab.build(list(constraint.tags))
     trie = vocab.constraint(constraint)

@@ -109,7 +109,7 @@ def test_each_stage_shows_its_bar_before_its_first_batch_runs() -> None:
     host = PluginHost().load(entry_points=False)
     known = [Case("cross the gate", ("pass through",), {"buoys_found": 2}), Case("go up to the surface", ("surface",))]
     planner = LookupPlanner(plans={c.command: ", ".join(c.expected) for c in known})
-    cases = known * 50  # 100 items: four plan batches of 32 and 13 confidence batches of 8 per stage
+    cases = known * 50  # 100 items: 13 scoring batches of 8 (plans with confidence), four comparison batches of 32
     items = items_from_cases(host.vehicle_for(spec), cases)
     seen: list[tuple[str, int, int]] = []  # (stage, done, generate calls so far)
 
@@ -119,7 +119,7 @@ def test_each_stage_shows_its_bar_before_its_first_batch_runs() -> None:
 
     evaluate_items(host.vehicle_for(spec), planner, items, batch_size=32, confidence_batch=8, progress=progress)
     stages = list(dict.fromkeys(stage for stage, _, _ in seen))
-    assert stages == ["plans", "comparison plans", "confidence"]
+    assert stages == ["plans", "comparison plans"]  # the plans are decoded in the confidence batches
     for stage in stages:
         first = next(s for s in seen if s[0] == stage)
         earlier = [s for s in seen if s[0] != stage and seen.index(s) < seen.index(first)]

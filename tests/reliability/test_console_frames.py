@@ -21,9 +21,9 @@ from websockets.exceptions import ConnectionClosed
 from websockets.sync.client import ClientConnection, connect
 
 from mmframework.manager.manager import MissionManager
-from mmframework.manager.planning import ModelPlanner
 from mmframework.manager.session import open_manager
 from mmframework.manager.session_log import read_session_log
+from mmframework.planning import ModelPlanner
 from mmframework.plugins import PluginHost, make_host
 from mmframework.testing.lookup import LookupPlanner
 from mmframework.web.app import MAX_MESSAGE

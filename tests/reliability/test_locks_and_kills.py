@@ -98,7 +98,7 @@ sys.path.insert(0, {tests!r})
 import mmframework
 from pathlib import Path
 from rule_model import Rule, RuleModel
-from mmframework.manager.planning import ModelPlanner
+from mmframework.planning import ModelPlanner
 from mmframework.manager.session import open_manager
 from mmframework.plugins import make_host
 
@@ -142,8 +142,8 @@ def test_second_run_resume_on_a_held_session_is_refused_until_the_holder_dies(
     monkeypatch.syspath_prepend(str(TESTS / "manager"))
     from rule_model import RuleModel
 
-    from mmframework.manager.planning import ModelPlanner
     from mmframework.manager.session import open_manager
+    from mmframework.planning import ModelPlanner
     from mmframework.plugins import make_host
 
     host = make_host()

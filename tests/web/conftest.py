@@ -17,8 +17,8 @@ from typing import Any
 import pytest
 
 from mmframework.manager.manager import MissionManager
-from mmframework.manager.planning import ModelPlanner
 from mmframework.manager.session import open_manager
+from mmframework.planning import ModelPlanner
 from mmframework.plugins import PluginHost, make_host
 from mmframework.testing.components import missing_component
 from mmframework.testing.lookup import LookupPlanner

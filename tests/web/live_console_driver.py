@@ -20,7 +20,7 @@ from session_driver import RULES  # noqa: E402
 
 from mmframework.cli.serve import served_console  # noqa: E402
 from mmframework.cli.session import SessionRequest  # noqa: E402
-from mmframework.manager.planning import ModelPlanner  # noqa: E402
+from mmframework.planning import ModelPlanner  # noqa: E402
 from mmframework.plugins import make_host  # noqa: E402
 
 

@@ -18,7 +18,7 @@ from typing import Any
 import httpx
 import pytest
 
-from mmframework.manager.planning import ModelPlanner
+from mmframework.planning import ModelPlanner
 from mmframework.plugins import make_host
 
 from .conftest import GOAL_AND_GATE, SCREENSHOTS, ServeFactory, zeno_planner

@@ -11,9 +11,9 @@ from pathlib import Path
 import pytest
 
 from mmframework.manager import MissionManager, ScriptedOperator
-from mmframework.manager.planning import ModelPlanner
 from mmframework.manager.session import open_manager
 from mmframework.planner.backend import OneOf, OutputConstraint
+from mmframework.planning import ModelPlanner
 from mmframework.plugins import PluginHost
 
 

@@ -154,8 +154,8 @@ def run_slm_session(
     """
     from mmframework.confidence.decision import policy_for
     from mmframework.confidence.novelty import NoveltyIndex
-    from mmframework.manager.planning import ModelPlanner
     from mmframework.manager.session import open_manager
+    from mmframework.planning import ModelPlanner
 
     from ..world import ZenoWorld
 

@@ -10,7 +10,8 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import TYPE_CHECKING
 
-from mmframework.manager.planning import PlanOutcome, PlanRequest, split_plan
+from mmframework.planner.plan import Plan
+from mmframework.planning import PlanOutcome, PlanRequest
 
 if TYPE_CHECKING:
     from mmframework.memory import MissionMemory
@@ -37,6 +38,5 @@ class TagPlanner:
 
     def plan(self, memory: MissionMemory, request: PlanRequest, *, score: bool) -> PlanOutcome:
         text = self.spec.manager.skip_tag if request.kind in {"failure", "repeat"} else request.command
-        tags = split_plan(text)
-        known = set(self.known_tags())
-        return PlanOutcome(request.command, text, tags, tuple(t for t in tags if t not in known), cs=100.0)
+        plan = Plan.parse(text)
+        return PlanOutcome(request.command, plan, plan.unknown(self.known_tags()), cs=100.0)
