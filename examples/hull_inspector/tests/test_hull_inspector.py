@@ -53,8 +53,8 @@ def test_failures_say_why(host: PluginHost, tags: list[str], scenario: str, reas
 
 
 def test_a_resumed_session_inspects_what_the_saved_one_found(host: PluginHost, tmp_path: Path) -> None:
-    from mmframework.planning import ModelPlanner
     from mmframework.manager.session import open_manager
+    from mmframework.planning import ModelPlanner
     from mmframework.testing.lookup import LookupPlanner
 
     spec = host.load_vehicle("hull_inspector")
