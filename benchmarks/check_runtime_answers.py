@@ -6,10 +6,11 @@ Evaluates the model's test split (as ``mmf evaluate`` does: plans, free plans, c
 with the planner as ``mmf`` loads it for a vehicle (``minilm_planner.load_minilm_planner``: its own BERT
 encoder, LoRA merged by hand, the ``tokenizers`` tokenizer) and with the reference, peft's model merged at
 load (``minilm_seq2seq.load_reference_planner``, the load path before issue 38), whose similarities come
-from transformers' encoder. Lists every example where any figure differs, and the AUROC of CS of both.
+from transformers' encoder. Lists every example whose plans or scores differ, the largest move of the losses and
+similarities (oneDNN's products sum in another order than torch's default: last bits), and the AUROC of CS.
 ``--report`` also compares the run-time answers with a saved ``report.json`` (``mmf evaluate --out``), e.g.
 one written before a change. Exits 1 when a plan or a CS differs, or the AUROC of CS moves by more than
-0.01. Run it on every newly trained default model: the equality is the arithmetic's, not these models'.
+0.01. Run it on every newly trained default model: that the answers hold is these models', not a law.
 """
 
 from __future__ import annotations
@@ -23,6 +24,7 @@ from typing import Any
 ROOT = Path(__file__).resolve().parents[1]
 FIELDS = ("predicted", "constrained_plan", "unconstrained_plan", "oc", "src", "cs", "loss", "similarity")
 ANSWERS = ("predicted", "cs")  # what must not change
+ROUNDING_FIELDS = ("loss", "similarity")  # continuous figures: their moves are summed up, not listed
 AUROC_TOLERANCE = 0.01
 
 
@@ -61,11 +63,17 @@ def evaluate(vehicle: Any, planner: Any, items: Any, novelty: Any) -> dict[str, 
 
 
 def differences(label: str, ours: list[dict[str, Any]], theirs: list[dict[str, Any]]) -> tuple[int, int]:
-    """Print each example whose figures differ; returns (examples differing at all, in a plan or CS)."""
+    """Print each example whose plans or scores differ, and how far the other figures moved.
+
+    Returns (examples differing at all, in a plan or CS). Losses and similarities move in the last bits when
+    the two sides' matrix products sum in another order (oneDNN against torch's default): those are summed up
+    as their largest difference, not listed.
+    """
     if len(ours) != len(theirs):
         print(f"{label}: {len(ours)} results against {len(theirs)}")
         return len(ours), len(ours)
     any_field = answers = 0
+    moved: dict[str, float] = {}
     for i, (a, b) in enumerate(zip(ours, theirs, strict=True)):
         changed = [f for f in FIELDS if a.get(f) != b.get(f)]
         if a.get("command") != b.get("command"):
@@ -73,9 +81,15 @@ def differences(label: str, ours: list[dict[str, Any]], theirs: list[dict[str, A
         if not changed:
             continue
         any_field += 1
+        listed = [f for f in changed if f not in ROUNDING_FIELDS]
+        for f in set(changed) & set(ROUNDING_FIELDS):
+            moved[f] = max(moved.get(f, 0.0), abs((a.get(f) or 0.0) - (b.get(f) or 0.0)))
         answers += any(f in ANSWERS or f == "command" for f in changed)
-        shown = ", ".join(f"{f} {b.get(f)!r} -> {a.get(f)!r}" for f in changed)
-        print(f"{label} #{i} {a.get('command', '')[:60]!r}: {shown}")
+        if listed:
+            shown = ", ".join(f"{f} {b.get(f)!r} -> {a.get(f)!r}" for f in listed)
+            print(f"{label} #{i} {a.get('command', '')[:60]!r}: {shown}")
+    for f, most in sorted(moved.items()):
+        print(f"{label}: {f} moved by at most {most:.2g}")
     return any_field, answers
 
 

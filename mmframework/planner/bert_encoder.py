@@ -1,8 +1,10 @@
 """The MiniLM (BERT) encoder at run time, in plain torch: no transformers or peft import.
 
 Inference only (no dropout, no gradients). Each layer runs the same torch operations, in the same order,
-as ``transformers``' ``BertLayer`` with its ``sdpa`` attention in eval mode, so the hidden states are the
-same numbers (``tests/planner/test_bert_encoder.py`` compares them bit for bit). The module and
+as ``transformers``' ``BertLayer`` with its ``sdpa`` attention in eval mode; with torch's default matrix
+product (``gemm.default_gemm``) the hidden states are the same numbers (``tests/planner/test_bert_encoder.py``
+compares them bit for bit), and with oneDNN's, which the run time uses where it is faster (``gemm``), they agree
+to fp32 rounding. The module and
 parameter names are those of ``BertModel``, so its safetensors load as they are. LoRA is folded into
 the weights once, at load, as peft's ``merge_adapter`` does it (``merge_lora``).
 
@@ -20,6 +22,8 @@ from pathlib import Path
 import torch
 import torch.nn.functional as F
 from torch import nn
+
+from mmframework.planner import gemm
 
 
 @dataclass(frozen=True)
@@ -63,7 +67,7 @@ def _placeholder(*size: int) -> nn.Parameter:
 
 
 class _Linear(nn.Module):
-    """``nn.Linear``'s forward (``F.linear``) without its initialisation."""
+    """``nn.Linear``'s forward without its initialisation; its product is ``gemm.linear``'s (oneDNN where faster)."""
 
     def __init__(self, width_in: int, width_out: int) -> None:
         super().__init__()
@@ -71,7 +75,7 @@ class _Linear(nn.Module):
         self.bias = _placeholder(width_out)
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
-        return F.linear(x, self.weight, self.bias)
+        return gemm.linear(x, self.weight, self.bias)
 
 
 class _LayerNorm(nn.Module):

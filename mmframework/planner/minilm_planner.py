@@ -4,9 +4,11 @@ Training builds it around peft's LoRA encoder (``minilm_seq2seq``). At run time 
 it is built from the model folder without transformers, peft or accelerate: the base MiniLM weights
 memory-mapped from the package, LoRA folded into the layers it adapts (``bert_encoder.merge_lora``, the
 arithmetic of peft's ``merge_adapter``), the decoder loaded as saved, and the tokenizer read by
-``tokenizers`` itself. The same numbers come out as from the peft model merged at load, bit for bit
-(``tests/planner/test_minilm_seq2seq.py``; ``benchmarks/check_runtime_answers.py`` on a trained model),
-without the seconds and the hundreds of MB that importing those libraries costs.
+``tokenizers`` itself. With torch's default matrix products (``gemm.default_gemm``) the same numbers come out
+as from the peft model merged at load, bit for bit (``tests/planner/test_minilm_seq2seq.py``); with oneDNN's,
+which the encoder uses where they are faster (``gemm``), they agree to fp32 rounding and a trained model keeps
+every plan and CS (``benchmarks/check_runtime_answers.py``), without the seconds and the hundreds of MB that
+importing those libraries costs.
 """
 
 from __future__ import annotations

@@ -11,6 +11,7 @@ transformers = pytest.importorskip("transformers")
 
 from mmframework.planner.bert_encoder import BertShape, merge_lora  # noqa: E402
 from mmframework.planner.fast_tokenizer import FastTokenizer  # noqa: E402
+from mmframework.planner.gemm import ONEDNN_MIN_ROWS, default_gemm, linear  # noqa: E402
 from mmframework.planner.minilm_planner import base_encoder, default_encoder_path  # noqa: E402
 from mmframework.planner.minilm_seq2seq import load_encoder  # noqa: E402
 
@@ -49,7 +50,7 @@ def test_the_encoder_gives_transformers_hidden_states_bit_for_bit(folder: Path) 
     tokenizer = FastTokenizer(folder)
     for batch in (TEXTS, TEXTS[:1], [TEXTS[1], TEXTS[1]]):  # padded, unpadded
         enc = tokenizer(batch, padding=True, truncation=True, max_length=128, return_tensors="pt")
-        with torch.inference_mode():
+        with torch.inference_mode(), default_gemm():
             expected = reference(**enc).last_hidden_state
             got = encoder(enc["input_ids"], enc["attention_mask"])
             assert torch.equal(got, expected)
@@ -58,6 +59,29 @@ def test_the_encoder_gives_transformers_hidden_states_bit_for_bit(folder: Path) 
             for layer_ref, layer in zip(reference.encoder.layer, encoder.encoder.layer, strict=True):
                 h_ref, h = layer_ref(h_ref, attention_mask=additive), layer(h, attention_mask=additive)
                 assert torch.equal(h, h_ref)
+
+
+def test_with_onednn_products_the_hidden_states_agree_to_fp32_rounding(folder: Path) -> None:
+    reference = load_encoder(folder).eval()
+    encoder = base_encoder(folder)
+    enc = FastTokenizer(folder)(TEXTS, padding=True, truncation=True, max_length=128, return_tensors="pt")
+    with torch.inference_mode():
+        expected = reference(**enc).last_hidden_state
+        got = encoder(enc["input_ids"], enc["attention_mask"])
+    torch.testing.assert_close(got, expected, rtol=1e-4, atol=1e-4)
+
+
+def test_the_onednn_product_is_the_linear_map() -> None:
+    generator = torch.Generator().manual_seed(0)
+    weight, bias = torch.randn(96, 384, generator=generator), torch.randn(96, generator=generator)
+    for rows in (1, ONEDNN_MIN_ROWS - 1, ONEDNN_MIN_ROWS, 175):
+        x = torch.randn(rows, 384, generator=generator)
+        with torch.inference_mode():
+            got = linear(x, weight, bias)
+        torch.testing.assert_close(got, x @ weight.T + bias, rtol=1e-5, atol=1e-4)
+    x = torch.randn(2, 20, 384, generator=generator, requires_grad=True)
+    linear(x, weight, bias).sum().backward()  # with gradients on it is torch's own product, which has them
+    assert x.grad is not None
 
 
 def test_an_encoder_that_is_no_gelu_bert_is_refused(tmp_path: Path, folder: Path) -> None:

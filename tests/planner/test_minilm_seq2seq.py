@@ -280,22 +280,28 @@ def test_the_run_time_planner_computes_the_peft_models_numbers(
     trained: tuple[TrainResult, Path, list[tuple[int, int]]],
 ) -> None:
     """The run-time load (own BERT, LoRA merged by hand, tokenizers) against peft's merged model, bit for bit."""
+    from mmframework.planner.gemm import default_gemm
     from mmframework.planner.minilm_seq2seq import load_reference_planner
 
     reference = load_reference_planner(trained[1])
     runtime = MiniLMSeq2SeqBackend().load(trained[1])
     assert type(runtime.net.encoder).__name__ == "BertEncoder" and type(reference.net.encoder).__name__ != "BertEncoder"
     prompts = [ex.prompt for ex in VAL] + ["Command: surface", "Current knowledge: 2 buoys found\nCommand: x" * 40]
-    for batch in (prompts, prompts[:1], prompts[-2:]):
-        expected, expected_mask = reference.encode(batch)
-        got, got_mask = runtime.encode(batch)
-        assert torch.equal(got_mask, expected_mask) and torch.equal(got, expected)
-    for constraint in (TagSequence(syn.TAGS), OneOf(["1.0", "0.5", "0.0"]), None):
-        assert runtime.generate(prompts, constraint=constraint) == reference.generate(prompts, constraint=constraint)
-    sampled = {"constraint": TagSequence(syn.TAGS), "temperature": 1.0, "seed": 3}
-    assert runtime.generate(prompts, **sampled) == reference.generate(prompts, **sampled)  # type: ignore[arg-type]
-    targets = [ex.target for ex in VAL] + ["surface", "survey"]
-    assert runtime.score(prompts, targets) == reference.score(prompts, targets)
+    with default_gemm():  # torch's own products: the same numbers as transformers' layers
+        for batch in (prompts, prompts[:1], prompts[-2:]):
+            expected, expected_mask = reference.encode(batch)
+            got, got_mask = runtime.encode(batch)
+            assert torch.equal(got_mask, expected_mask) and torch.equal(got, expected)
+        for constraint in (TagSequence(syn.TAGS), OneOf(["1.0", "0.5", "0.0"]), None):
+            assert runtime.generate(prompts, constraint=constraint) == reference.generate(
+                prompts, constraint=constraint
+            )
+        sampled = {"constraint": TagSequence(syn.TAGS), "temperature": 1.0, "seed": 3}
+        assert runtime.generate(prompts, **sampled) == reference.generate(prompts, **sampled)  # type: ignore[arg-type]
+        targets = [ex.target for ex in VAL] + ["surface", "survey"]
+        assert runtime.score(prompts, targets) == reference.score(prompts, targets)
+    got, _ = runtime.encode(prompts)  # oneDNN's products, as a vehicle runs them: the same states to fp32 rounding
+    torch.testing.assert_close(got, reference.encode(prompts)[0], rtol=1e-4, atol=1e-4)
 
 
 def test_the_lora_merge_is_pefts_and_changes_only_the_adapted_layers(
