@@ -19,7 +19,7 @@ import torch.nn.functional as F
 ONEDNN_MIN_ROWS = 16
 """Rows (tokens x batch) from which oneDNN's product is the faster one (measured: 25 rows 1.2-2x; 1 row 0.8x)."""
 
-_state = {"onednn": torch.backends.mkldnn.is_available() and hasattr(torch.ops.mkldnn, "_linear_pointwise")}
+_state = {"onednn": bool(torch.backends.mkldnn.is_available()) and hasattr(torch.ops.mkldnn, "_linear_pointwise")}  # type: ignore[no-untyped-call]
 
 
 def linear(x: torch.Tensor, weight: torch.Tensor, bias: torch.Tensor | None) -> torch.Tensor:

@@ -52,7 +52,7 @@ class DecoderLayer(nn.Module):
 
     def memory_kv(self, memory: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         """Cross-attention keys and values of the encoder states."""
-        k, v = _linear(self.cross_kv, memory).chunk(2, dim=-1)
+        k, v = self.cross_kv(memory).chunk(2, dim=-1)
         return _heads(k, self.heads), _heads(v, self.heads)
 
     def forward(
@@ -62,36 +62,19 @@ class DecoderLayer(nn.Module):
         memory_mask: torch.Tensor,
         cache: tuple[torch.Tensor, torch.Tensor] | None = None,
     ) -> tuple[torch.Tensor, tuple[torch.Tensor, torch.Tensor]]:
-        """One layer; with ``cache`` ``x`` holds only the newest positions.
-
-        The submodules' functions are called directly (``F.linear`` for ``self.self_qkv(...)``): the same
-        arithmetic, without a module call's overhead, which is most of a one-token decoding step.
-        """
+        """One layer; with ``cache`` ``x`` holds only the newest positions."""
         p = self.p if self.training else 0.0
-        q, k, v = (_heads(t, self.heads) for t in _linear(self.self_qkv, _norm(self.norms[0], x)).chunk(3, -1))
+        q, k, v = (_heads(t, self.heads) for t in self.self_qkv(self.norms[0](x)).chunk(3, -1))
         if cache is not None:
             k, v = torch.cat([cache[0], k], dim=2), torch.cat([cache[1], v], dim=2)
         causal = cache is None and x.shape[1] > 1
         att = F.scaled_dot_product_attention(q, k, v, dropout_p=p, is_causal=causal)
-        x = x + F.dropout(_linear(self.self_out, _merge(att)), p, self.training)
-        q = _heads(_linear(self.cross_q, _norm(self.norms[1], x)), self.heads)
+        x = x + self.drop(self.self_out(_merge(att)))
+        q = _heads(self.cross_q(self.norms[1](x)), self.heads)
         att = F.scaled_dot_product_attention(q, memory_kv[0], memory_kv[1], attn_mask=memory_mask, dropout_p=p)
-        x = x + F.dropout(_linear(self.cross_out, _merge(att)), p, self.training)
-        up, _, _, down = self.ff
-        hidden = F.dropout(F.gelu(_linear(up, _norm(self.norms[2], x))), p, self.training)
-        x = x + F.dropout(_linear(down, hidden), p, self.training)
+        x = x + self.drop(self.cross_out(_merge(att)))
+        x = x + self.drop(self.ff(self.norms[2](x)))
         return x, (k, v)
-
-
-def _linear(layer: nn.Module, x: torch.Tensor) -> torch.Tensor:
-    """``layer(x)`` of an ``nn.Linear``, as its forward computes it."""
-    return F.linear(x, layer.weight, layer.bias)
-
-
-def _norm(layer: nn.Module, x: torch.Tensor) -> torch.Tensor:
-    """``layer(x)`` of an ``nn.LayerNorm``, as its forward computes it."""
-    assert isinstance(layer, nn.LayerNorm)
-    return F.layer_norm(x, layer.normalized_shape, layer.weight, layer.bias, layer.eps)
 
 
 class PlannerNet(nn.Module):
@@ -181,11 +164,11 @@ class PlannerNet(nn.Module):
     def _embed(self, ids: torch.Tensor, start: int) -> torch.Tensor:
         positions = torch.arange(start, start + ids.shape[1], device=ids.device)
         scale = math.sqrt(self.embed.embedding_dim)
-        out: torch.Tensor = F.embedding(ids, self.embed.weight) * scale + F.embedding(positions, self.pos.weight)
+        out: torch.Tensor = self.embed(ids) * scale + self.pos(positions)
         return out
 
     def _logits(self, h: torch.Tensor) -> torch.Tensor:
-        logits: torch.Tensor = _norm(self.norm, h) @ self.embed.weight.T  # tied output layer
+        logits: torch.Tensor = self.norm(h) @ self.embed.weight.T  # tied output layer
         return logits
 
     def memory_kv(self, memory: torch.Tensor) -> list[tuple[torch.Tensor, torch.Tensor]]:
