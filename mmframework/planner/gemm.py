@@ -4,8 +4,8 @@ torch's default fp32 GEMM on x86 is oneMKL's, which picks its kernels by CPU ven
 AVX-512 it runs its generic path (about 180 GFLOPS on two cores for a 175x384x1536 product), while oneDNN,
 shipped in the same torch and dispatching on the instruction set, runs AVX-512 (about 440 GFLOPS). Both are
 fp32; the sums are taken in another order, so results differ in the last bits (``benchmarks/
-check_runtime_answers.py`` checks that every plan and CS of a trained model stays the same). A one-row
-product (a decoding step) is faster through MKL, so short inputs keep it.
+check_runtime_answers.py`` checks that every plan and CS of a trained model stays the same). A product of a
+few rows (a one-command decoding step) is faster through MKL, so short inputs keep it.
 """
 
 from __future__ import annotations
@@ -16,8 +16,9 @@ from collections.abc import Iterator
 import torch
 import torch.nn.functional as F
 
-ONEDNN_MIN_ROWS = 16
-"""Rows (tokens x batch) from which oneDNN's product is the faster one (measured: 25 rows 1.2-2x; 1 row 0.8x)."""
+ONEDNN_MIN_ROWS = 5
+"""Rows (tokens x batch) from which oneDNN's product is the faster one (measured: 25 rows 1.2-2x, 5 to 7 rows of a
+decoding step 1.1-1.8x; 1 to 3 rows 0.4-1x)."""
 
 _state = {"onednn": bool(torch.backends.mkldnn.is_available()) and hasattr(torch.ops.mkldnn, "_linear_pointwise")}  # type: ignore[no-untyped-call]
 

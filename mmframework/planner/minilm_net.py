@@ -12,6 +12,7 @@ import torch
 import torch.nn.functional as F
 from torch import nn
 
+from mmframework.planner import gemm
 from mmframework.planner.bert_encoder import BertEncoder
 
 REQUEST_LOGIT_SCALE = 10.0  # cosine-style logits: unit-length summaries times this
@@ -49,10 +50,11 @@ class DecoderLayer(nn.Module):
         self.norms = nn.ModuleList(nn.LayerNorm(width) for _ in range(3))
         self.drop = nn.Dropout(dropout)
         self.p = dropout
+        self.fast_products = False  # the run-time load turns it on (``PlannerNet.use_fast_products``)
 
     def memory_kv(self, memory: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         """Cross-attention keys and values of the encoder states."""
-        k, v = self.cross_kv(memory).chunk(2, dim=-1)
+        k, v = self._project(self.cross_kv, memory).chunk(2, dim=-1)
         return _heads(k, self.heads), _heads(v, self.heads)
 
     def forward(
@@ -64,17 +66,32 @@ class DecoderLayer(nn.Module):
     ) -> tuple[torch.Tensor, tuple[torch.Tensor, torch.Tensor]]:
         """One layer; with ``cache`` ``x`` holds only the newest positions."""
         p = self.p if self.training else 0.0
-        q, k, v = (_heads(t, self.heads) for t in self.self_qkv(self.norms[0](x)).chunk(3, -1))
+        q, k, v = (_heads(t, self.heads) for t in self._project(self.self_qkv, self.norms[0](x)).chunk(3, -1))
         if cache is not None:
             k, v = torch.cat([cache[0], k], dim=2), torch.cat([cache[1], v], dim=2)
         causal = cache is None and x.shape[1] > 1
         att = F.scaled_dot_product_attention(q, k, v, dropout_p=p, is_causal=causal)
-        x = x + self.drop(self.self_out(_merge(att)))
-        q = _heads(self.cross_q(self.norms[1](x)), self.heads)
+        x = x + self.drop(self._project(self.self_out, _merge(att)))
+        q = _heads(self._project(self.cross_q, self.norms[1](x)), self.heads)
         att = F.scaled_dot_product_attention(q, memory_kv[0], memory_kv[1], attn_mask=memory_mask, dropout_p=p)
-        x = x + self.drop(self.cross_out(_merge(att)))
-        x = x + self.drop(self.ff(self.norms[2](x)))
+        x = x + self.drop(self._project(self.cross_out, _merge(att)))
+        x = x + self.drop(self._feed_forward(self.norms[2](x)))
         return x, (k, v)
+
+    def _project(self, layer: nn.Linear, x: torch.Tensor) -> torch.Tensor:
+        """``layer(x)``; with ``fast_products`` through ``gemm.linear`` (oneDNN from a few rows, at run time)."""
+        if self.fast_products:
+            return gemm.linear(x, layer.weight, layer.bias)
+        out: torch.Tensor = layer(x)
+        return out
+
+    def _feed_forward(self, x: torch.Tensor) -> torch.Tensor:
+        if not self.fast_products:
+            out: torch.Tensor = self.ff(x)
+            return out
+        up, act, drop, down = self.ff
+        assert isinstance(up, nn.Linear) and isinstance(down, nn.Linear)
+        return self._project(down, drop(act(self._project(up, x))))
 
 
 class PlannerNet(nn.Module):
@@ -129,6 +146,11 @@ class PlannerNet(nn.Module):
         self.max_len = max_len
         nn.init.normal_(self.embed.weight, std=hidden**-0.5)
         nn.init.normal_(self.pos.weight, std=0.02)
+
+    def use_fast_products(self) -> None:
+        """Run the decoder's products through ``gemm.linear`` (the run-time load; training keeps torch's own)."""
+        for layer in self._decoder_layers():
+            layer.fast_products = True
 
     def _bert(self) -> Any:
         """The BERT model: the encoder itself at run time, inside peft's wrapper in training."""

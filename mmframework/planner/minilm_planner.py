@@ -362,6 +362,7 @@ def load_minilm_planner(directory: Path) -> MiniLMPlanner:
         raise ModelNotFoundError(msg)
     net.eval()
     net.requires_grad_(False)
+    net.use_fast_products()
     tokenizer_folder = directory / TOKENIZER_FOLDER
     return MiniLMPlanner(
         net,

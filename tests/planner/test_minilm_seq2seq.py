@@ -300,8 +300,11 @@ def test_the_run_time_planner_computes_the_peft_models_numbers(
         assert runtime.generate(prompts, **sampled) == reference.generate(prompts, **sampled)  # type: ignore[arg-type]
         targets = [ex.target for ex in VAL] + ["surface", "survey"]
         assert runtime.score(prompts, targets) == reference.score(prompts, targets)
-    got, _ = runtime.encode(prompts)  # oneDNN's products, as a vehicle runs them: the same states to fp32 rounding
+    # oneDNN's products, as a vehicle runs them (encoder and decoder): the same numbers to fp32 rounding
+    got, _ = runtime.encode(prompts)
     torch.testing.assert_close(got, reference.encode(prompts)[0], rtol=1e-4, atol=1e-4)
+    assert all(layer.fast_products for layer in runtime.net.layers)
+    assert runtime.score(prompts, targets) == pytest.approx(reference.score(prompts, targets), rel=1e-4, abs=1e-6)
 
 
 def test_the_lora_merge_is_pefts_and_changes_only_the_adapted_layers(
