@@ -29,8 +29,12 @@ def linear(x: torch.Tensor, weight: torch.Tensor, bias: torch.Tensor | None) -> 
     Inference only: oneDNN's product has no gradient, so with gradients on it is torch's default.
     """
     if _state["onednn"] and not torch.is_grad_enabled() and x.numel() >= ONEDNN_MIN_ROWS * x.shape[-1]:
-        out: torch.Tensor = torch.ops.mkldnn._linear_pointwise(x, weight, bias, "none", [], "")
-        return out
+        try:
+            out: torch.Tensor = torch.ops.mkldnn._linear_pointwise(x, weight, bias, "none", [], "")
+            return out
+        except RuntimeError:
+            # A build whose oneDNN lacks the kernel for this CPU or dtype: torch's default from now on.
+            _state["onednn"] = False
     return F.linear(x, weight, bias)
 
 

@@ -11,6 +11,7 @@ transformers = pytest.importorskip("transformers")
 
 from mmframework.planner.bert_encoder import BertShape, merge_lora  # noqa: E402
 from mmframework.planner.fast_tokenizer import FastTokenizer  # noqa: E402
+from mmframework.planner import gemm  # noqa: E402
 from mmframework.planner.gemm import ONEDNN_MIN_ROWS, default_gemm, linear  # noqa: E402
 from mmframework.planner.minilm_planner import base_encoder, default_encoder_path  # noqa: E402
 from mmframework.planner.minilm_seq2seq import load_encoder  # noqa: E402
@@ -71,7 +72,8 @@ def test_with_onednn_products_the_hidden_states_agree_to_fp32_rounding(folder: P
     torch.testing.assert_close(got, expected, rtol=1e-4, atol=1e-4)
 
 
-def test_the_onednn_product_is_the_linear_map() -> None:
+def test_the_onednn_product_is_the_linear_map(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setitem(gemm._state, "onednn", gemm._state["onednn"])  # a refused dtype turns it off: restored after
     generator = torch.Generator().manual_seed(0)
     weight, bias = torch.randn(96, 384, generator=generator), torch.randn(96, generator=generator)
     for rows in (1, ONEDNN_MIN_ROWS - 1, ONEDNN_MIN_ROWS, 175):
@@ -79,6 +81,9 @@ def test_the_onednn_product_is_the_linear_map() -> None:
         with torch.inference_mode():
             got = linear(x, weight, bias)
         torch.testing.assert_close(got, x @ weight.T + bias, rtol=1e-5, atol=1e-4)
+    with torch.inference_mode():  # a dtype oneDNN's product does not take: torch's default answers
+        doubles = torch.randn(ONEDNN_MIN_ROWS, 8, dtype=torch.float64, generator=generator)
+        torch.testing.assert_close(linear(doubles, torch.eye(8, dtype=torch.float64), None), doubles)
     x = torch.randn(2, 20, 384, generator=generator, requires_grad=True)
     linear(x, weight, bias).sum().backward()  # with gradients on it is torch's own product, which has them
     assert x.grad is not None
