@@ -9,9 +9,9 @@ import pytest
 torch = pytest.importorskip("torch")
 transformers = pytest.importorskip("transformers")
 
+from mmframework.planner import gemm  # noqa: E402
 from mmframework.planner.bert_encoder import BertShape, merge_lora  # noqa: E402
 from mmframework.planner.fast_tokenizer import FastTokenizer  # noqa: E402
-from mmframework.planner import gemm  # noqa: E402
 from mmframework.planner.gemm import ONEDNN_MIN_ROWS, default_gemm, linear  # noqa: E402
 from mmframework.planner.minilm_planner import base_encoder, default_encoder_path  # noqa: E402
 from mmframework.planner.minilm_seq2seq import load_encoder  # noqa: E402
