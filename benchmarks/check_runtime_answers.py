@@ -9,8 +9,9 @@ load (``minilm_seq2seq.load_reference_planner``, the load path before issue 38),
 from transformers' encoder. Lists every example whose plans or scores differ, the largest move of the losses and
 similarities (oneDNN's products sum in another order than torch's default: last bits), and the AUROC of CS.
 ``--report`` also compares the run-time answers with a saved ``report.json`` (``mmf evaluate --out``), e.g.
-one written before a change. Exits 1 when a plan or a CS differs, or the AUROC of CS moves by more than
-0.01. Run it on every newly trained default model: that the answers hold is these models', not a law.
+one written before a change. Exits 1 when a plan, a CS or (against a report) a decision differs, a loss
+or similarity moves by more than 1e-4, or the AUROC of CS moves by more than 0.01. Run it on every newly
+trained default model: that the answers hold is these models', not a law.
 """
 
 from __future__ import annotations
@@ -22,9 +23,9 @@ from pathlib import Path
 from typing import Any
 
 ROOT = Path(__file__).resolve().parents[1]
-FIELDS = ("predicted", "constrained_plan", "unconstrained_plan", "oc", "src", "cs", "loss", "similarity")
-ANSWERS = ("predicted", "cs")  # what must not change
-ROUNDING_FIELDS = ("loss", "similarity")  # continuous figures: their moves are summed up, not listed
+FIELDS = ("predicted", "constrained_plan", "unconstrained_plan", "oc", "src", "cs", "decision", "loss", "similarity")
+ANSWERS = ("predicted", "cs", "decision")  # what must not change
+ROUNDING = {"loss": 1e-4, "similarity": 1e-4}  # continuous figures: summed up as their largest move; fail above these
 AUROC_TOLERANCE = 0.01
 
 
@@ -53,21 +54,23 @@ def reference_similarities(vectors: Any, commands: list[str]) -> list[float]:
     return [float(min(1.0, max(-1.0, s))) for s in nearest]
 
 
-def evaluate(vehicle: Any, planner: Any, items: Any, novelty: Any) -> dict[str, Any]:
-    """``report_to_dict`` of ``mmf evaluate``'s report for ``planner``."""
+def evaluate(vehicle: Any, planner: Any, items: Any, novelty: Any, policy: Any = None) -> dict[str, Any]:
+    """``report_to_dict`` of ``mmf evaluate``'s report for ``planner`` (decisions too, with ``policy``)."""
     from mmframework.evaluation import evaluate_planner
     from mmframework.evaluation.report import report_to_dict
 
-    report = evaluate_planner(vehicle, planner, items, source="check", novelty=novelty)
+    report = evaluate_planner(vehicle, planner, items, source="check", novelty=novelty, policy=policy)
     return report_to_dict(report)
 
 
-def differences(label: str, ours: list[dict[str, Any]], theirs: list[dict[str, Any]]) -> tuple[int, int]:
-    """Print each example whose plans or scores differ, and how far the other figures moved.
+def differences(
+    label: str, ours: list[dict[str, Any]], theirs: list[dict[str, Any]], fields: tuple[str, ...] = FIELDS
+) -> tuple[int, int]:
+    """Print each example whose plans, scores or decision differ, and how far the losses and similarities moved.
 
-    Returns (examples differing at all, in a plan or CS). Losses and similarities move in the last bits when
-    the two sides' matrix products sum in another order (oneDNN against torch's default): those are summed up
-    as their largest difference, not listed.
+    Returns (examples differing at all, in a plan, CS or decision, or in a loss or similarity beyond ``ROUNDING``).
+    Losses and similarities move in the last bits when the two sides' matrix products sum in another order
+    (oneDNN against torch's default): those are summed up as their largest difference, not listed.
     """
     if len(ours) != len(theirs):
         print(f"{label}: {len(ours)} results against {len(theirs)}")
@@ -75,16 +78,19 @@ def differences(label: str, ours: list[dict[str, Any]], theirs: list[dict[str, A
     any_field = answers = 0
     moved: dict[str, float] = {}
     for i, (a, b) in enumerate(zip(ours, theirs, strict=True)):
-        changed = [f for f in FIELDS if a.get(f) != b.get(f)]
+        changed = [f for f in fields if a.get(f) != b.get(f)]
         if a.get("command") != b.get("command"):
             changed.insert(0, "command")
         if not changed:
             continue
         any_field += 1
-        listed = [f for f in changed if f not in ROUNDING_FIELDS]
-        for f in set(changed) & set(ROUNDING_FIELDS):
-            moved[f] = max(moved.get(f, 0.0), abs((a.get(f) or 0.0) - (b.get(f) or 0.0)))
-        answers += any(f in ANSWERS or f == "command" for f in changed)
+        listed = [f for f in changed if f not in ROUNDING]
+        beyond = False
+        for f in set(changed) & set(ROUNDING):
+            move = abs((a.get(f) or 0.0) - (b.get(f) or 0.0))
+            moved[f] = max(moved.get(f, 0.0), move)
+            beyond |= move > ROUNDING[f]
+        answers += beyond or any(f in ANSWERS or f == "command" for f in changed)
         if listed:
             shown = ", ".join(f"{f} {b.get(f)!r} -> {a.get(f)!r}" for f in listed)
             print(f"{label} #{i} {a.get('command', '')[:60]!r}: {shown}")
@@ -100,6 +106,7 @@ def main() -> int:
     parser.add_argument("--report", type=Path, help="a saved report.json to compare the run-time answers with")
     args = parser.parse_args()
 
+    from mmframework.confidence.decision import policy_for
     from mmframework.evaluation import test_items
     from mmframework.planner.minilm_seq2seq import load_reference_planner
     from mmframework.plugins import make_host
@@ -114,23 +121,24 @@ def main() -> int:
         return 1
     items, _ = test_items(vehicle.with_spec(apply_overrides(spec, trained_overrides(read_metadata(folder)))))
     novelty = model_novelty(vehicle, folder)
-    runtime = evaluate(vehicle, load_planner(vehicle, adapter=folder), items, novelty)
-    reference = evaluate(vehicle, load_reference_planner(folder), items, None)
+    runtime = evaluate(vehicle, load_planner(vehicle, adapter=folder), items, novelty, policy_for(spec, folder))
+    reference = evaluate(vehicle, load_reference_planner(folder), items, None)  # decided without its similarities
     commands = [r["command"] for r in reference["results"]]
     for result, similarity in zip(reference["results"], reference_similarities(novelty.vectors, commands), strict=True):
         result["similarity"] = similarity
 
     print(f"{spec.vehicle.name}: {folder}, {len(items)} test examples")
     failed = False
-    compared = [("reference", reference)]
-    if args.report is not None:
-        compared.append((str(args.report), json.loads(args.report.read_text())))
-    for label, other in compared:
-        any_field, answers = differences(label, runtime["results"], other["results"])
+    no_decision = tuple(f for f in FIELDS if f != "decision")
+    compared = [("reference", reference, no_decision)]
+    if args.report is not None:  # a report of `mmf evaluate`: decided as the run time decides
+        compared.append((str(args.report), json.loads(args.report.read_text()), FIELDS))
+    for label, other, fields in compared:
+        any_field, answers = differences(label, runtime["results"], other["results"], fields)
         ours, theirs = runtime["calibration"]["auroc"]["cs"], other["calibration"]["auroc"]["cs"]
         moved = abs((ours or 0.0) - (theirs or 0.0))
         print(
-            f"against {label}: {any_field} examples differ in any figure, {answers} in a plan or CS; "
+            f"against {label}: {any_field} examples differ in any figure, {answers} in a plan, CS or decision; "
             f"AUROC of CS {theirs} -> {ours} (moved {moved:.4f})"
         )
         failed |= answers > 0 or moved > AUROC_TOLERANCE

@@ -30,6 +30,7 @@ import yaml
 
 from mmframework.errors import MmfError
 from mmframework.fileio import check_input, parse_json, read_input_text
+from mmframework.planner.plan import Plan
 
 if TYPE_CHECKING:
     from mmframework.dataset.batches import Batch, PlanEntry
@@ -230,8 +231,6 @@ def _dialogues(events: Iterable[Mapping[str, Any]]) -> list[tuple[str, list[Mapp
 
 def _tags(value: Any) -> Tags:
     if isinstance(value, str):
-        from mmframework.planner.plan import Plan
-
         return Plan.parse(value).tags
     return tuple(str(t) for t in value)
 

@@ -99,8 +99,8 @@ class ExampleResult:
 
     @property
     def correct(self) -> bool:
-        """The prediction is exactly the target (sequence accuracy 1)."""
-        return self.predicted == self.target
+        """The predicted plan is the target plan, tag for tag (sequence accuracy 1)."""
+        return self.plan == self.target_plan
 
     @property
     def token_accuracy(self) -> float:
@@ -177,10 +177,11 @@ class Confusion:
 
 def confusion(results: Sequence[ExampleResult]) -> Confusion:
     """The confusion table of expected vs predicted plans."""
-    expected = list(dict.fromkeys(r.target for r in results))
-    predicted = list(dict.fromkeys([*expected, *(r.predicted for r in results)]))
-    predicted = [p for p in predicted if any(r.predicted == p for r in results)]
-    counts = Counter((r.target, r.predicted) for r in results)
+    pairs = [(r.target_plan.text, r.plan.text) for r in results]  # plans as their canonical text
+    expected = list(dict.fromkeys(e for e, _ in pairs))
+    seen = {p for _, p in pairs}
+    predicted = [p for p in dict.fromkeys([*expected, *(p for _, p in pairs)]) if p in seen]
+    counts = Counter(pairs)
     return Confusion(expected, predicted, dict(counts))
 
 
@@ -254,7 +255,7 @@ def count_invented(results: Sequence[ExampleResult], known: Iterable[str]) -> In
     unconstrained = count([r.unconstrained_plan for r in results])
     accuracy = None
     if unconstrained is not None:
-        accuracy = sum(r.unconstrained_plan == r.target for r in results) / len(results)
+        accuracy = sum(Plan.parse(r.unconstrained_plan or "") == r.target_plan for r in results) / len(results)
     return InventedTags(constrained, unconstrained, dict(seen.most_common()), accuracy)
 
 

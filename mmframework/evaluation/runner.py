@@ -116,7 +116,7 @@ def items_from_cases(vehicle: Vehicle, cases: Sequence[Case], *, progress: Progr
         items.append(
             EvalItem(
                 built[key],
-                ", ".join(case.expected),
+                Plan(tuple(case.expected)).text,
                 batch.id if batch else "extra",
                 case.prompt_type,
                 case.command,
@@ -204,7 +204,8 @@ def evaluate_items(
         constrained: Overrides ``model.constrained_decoding`` for the main run.
         paraphraser: Overrides the spec's paraphraser.
         seed: Paraphraser seed (the same for every batch: an item's figures do not depend on its place).
-        batch_size: Prompts per plan ``generate`` call.
+        batch_size: Prompts per ``generate`` call of the comparison plans, of the main plans when unscored, and
+            of the losses.
         confidence_batch: Requests per confidence scoring batch (their plans are decoded in it).
         progress: Called after each batch.
         novelty: The model's novelty index: each command's similarity to the training commands (each distinct

@@ -116,7 +116,7 @@ class _Tokens:
 
     def label_ids(self, target: str, tags: Sequence[str]) -> list[int]:
         """Label ids; plans of declared tags use exactly the trie's tokenisation."""
-        parts = target.split(", ")
+        parts = target.split(", ")  # a training target as the dataset writes it (``Plan.text``), not a model's answer
         if tags and all(p in tags for p in parts):
             ids: list[int] = []
             for i, part in enumerate(parts):

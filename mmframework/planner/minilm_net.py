@@ -78,19 +78,19 @@ class DecoderLayer(nn.Module):
         x = x + self.drop(self._feed_forward(self.norms[2](x)))
         return x, (k, v)
 
-    def _project(self, layer: nn.Linear, x: torch.Tensor) -> torch.Tensor:
+    def _project(self, layer: nn.Module, x: torch.Tensor) -> torch.Tensor:
         """``layer(x)``; with ``fast_products`` through ``gemm.linear`` (oneDNN from a few rows, at run time)."""
         if self.fast_products:
-            return gemm.linear(x, layer.weight, layer.bias)
+            return gemm.linear(x, layer.weight, layer.bias)  # type: ignore[arg-type]  # an nn.Linear's tensors
         out: torch.Tensor = layer(x)
         return out
 
     def _feed_forward(self, x: torch.Tensor) -> torch.Tensor:
+        """``self.ff(x)``, its two products through ``_project``."""
         if not self.fast_products:
             out: torch.Tensor = self.ff(x)
             return out
         up, act, drop, down = self.ff
-        assert isinstance(up, nn.Linear) and isinstance(down, nn.Linear)
         return self._project(down, drop(act(self._project(up, x))))
 
 

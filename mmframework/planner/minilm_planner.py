@@ -6,9 +6,9 @@ memory-mapped from the package, LoRA folded into the layers it adapts (``bert_en
 arithmetic of peft's ``merge_adapter``), the decoder loaded as saved, and the tokenizer read by
 ``tokenizers`` itself. With torch's default matrix products (``gemm.default_gemm``) the same numbers come out
 as from the peft model merged at load, bit for bit (``tests/planner/test_minilm_seq2seq.py``); with oneDNN's,
-which the encoder uses where they are faster (``gemm``), they agree to fp32 rounding and a trained model keeps
-every plan and CS (``benchmarks/check_runtime_answers.py``), without the seconds and the hundreds of MB that
-importing those libraries costs.
+which the encoder and the decoder use where they are faster (``gemm``), they agree to fp32 rounding and a
+trained model keeps every plan and CS (``benchmarks/check_runtime_answers.py``). All without the seconds and
+the hundreds of MB that importing those libraries costs.
 """
 
 from __future__ import annotations

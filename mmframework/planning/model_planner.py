@@ -29,7 +29,7 @@ Progress = Callable[[str, int, int], None]
 
 
 class ModelPlanner:
-    """A trained ``PlannerModel`` behind the manager: prompt building, decoding constraint, confidence.
+    """A trained ``PlannerModel`` as the manager and the evaluation plan with it: prompts, constraint, confidence.
 
     Args:
         vehicle: the vehicle (its operations, context hook, paraphrasers).
@@ -49,15 +49,22 @@ class ModelPlanner:
         seed: int = 0,
         novelty: NoveltyIndex | None = None,
     ) -> None:
-        from mmframework.confidence.paraphrase import make_paraphraser
-
         self.vehicle = vehicle
         self.spec = vehicle.spec
         self.model = model
-        self.paraphraser = paraphraser or make_paraphraser(vehicle, model)
+        self._paraphraser = paraphraser
         self.seed = seed
         self.novelty = novelty
         self._similarity: dict[str, float] = {}
+
+    @property
+    def paraphraser(self) -> Paraphraser:
+        """The paraphraser given, else the spec's, made at the first scored plan (an unscored run needs none)."""
+        if self._paraphraser is None:
+            from mmframework.confidence.paraphrase import make_paraphraser
+
+            self._paraphraser = make_paraphraser(self.vehicle, self.model)
+        return self._paraphraser
 
     def similarity(self, command: str) -> float | None:
         """Similarity of ``command`` to the training commands (each command embedded once)."""
@@ -169,6 +176,7 @@ def _outcome(
     seconds: float,
     similarity: float | None,
 ) -> PlanOutcome:
+    """The outcome of one request, with its scores when it was scored."""
     if conf is None:
         return PlanOutcome(request.prompt, plan, unknown, seconds=seconds, similarity=similarity)
     return PlanOutcome(

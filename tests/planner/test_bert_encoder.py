@@ -12,7 +12,7 @@ transformers = pytest.importorskip("transformers")
 from mmframework.planner import gemm  # noqa: E402
 from mmframework.planner.bert_encoder import BertShape, merge_lora  # noqa: E402
 from mmframework.planner.fast_tokenizer import FastTokenizer  # noqa: E402
-from mmframework.planner.gemm import ONEDNN_MIN_ROWS, default_gemm, linear  # noqa: E402
+from mmframework.planner.gemm import ONEDNN_MIN_ROWS, default_gemm, linear, padded_rows  # noqa: E402
 from mmframework.planner.minilm_planner import base_encoder, default_encoder_path  # noqa: E402
 from mmframework.planner.minilm_seq2seq import load_encoder  # noqa: E402
 
@@ -72,21 +72,55 @@ def test_with_onednn_products_the_hidden_states_agree_to_fp32_rounding(folder: P
     torch.testing.assert_close(got, expected, rtol=1e-4, atol=1e-4)
 
 
+def _counting(monkeypatch: pytest.MonkeyPatch) -> list[tuple[int, ...]]:
+    """The input shapes of every oneDNN product from now on (skips where this torch has none)."""
+    if gemm._onednn_product is None:
+        pytest.skip("this torch has no oneDNN product (or MMF_ONEDNN=0)")
+    product, shapes = gemm._onednn_product, []
+
+    def count(x: torch.Tensor, *args: object) -> torch.Tensor:
+        shapes.append(tuple(x.shape))
+        return product(x, *args)
+
+    monkeypatch.setattr(gemm, "_onednn_product", count)
+    return shapes
+
+
 def test_the_onednn_product_is_the_linear_map(monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.setitem(gemm._state, "onednn", gemm._state["onednn"])  # a refused dtype turns it off: restored after
+    monkeypatch.setattr(gemm, "_refused", set())  # the float64 case below is remembered: forgotten after
+    shapes = _counting(monkeypatch)
     generator = torch.Generator().manual_seed(0)
     weight, bias = torch.randn(96, 384, generator=generator), torch.randn(96, generator=generator)
-    for rows in (1, ONEDNN_MIN_ROWS - 1, ONEDNN_MIN_ROWS, 175):
-        x = torch.randn(rows, 384, generator=generator)
+    for size in ((1, 384), (ONEDNN_MIN_ROWS - 1, 384), (ONEDNN_MIN_ROWS, 384), (175, 384), (3, 37, 384)):
+        x = torch.randn(*size, generator=generator)
         with torch.inference_mode():
             got = linear(x, weight, bias)
         torch.testing.assert_close(got, x @ weight.T + bias, rtol=1e-5, atol=1e-4)
+    assert shapes == [(8, 384), (192, 384), (128, 384)]  # from 5 rows, padded to few row counts
     with torch.inference_mode():  # a dtype oneDNN's product does not take: torch's default answers
         doubles = torch.randn(ONEDNN_MIN_ROWS, 8, dtype=torch.float64, generator=generator)
         torch.testing.assert_close(linear(doubles, torch.eye(8, dtype=torch.float64), None), doubles)
     x = torch.randn(2, 20, 384, generator=generator, requires_grad=True)
     linear(x, weight, bias).sum().backward()  # with gradients on it is torch's own product, which has them
     assert x.grad is not None
+    with torch.inference_mode(), default_gemm():
+        linear(torch.randn(50, 384), weight, bias)
+    assert len(shapes) == 3 + 1  # the refused float64 call was tried once; default_gemm used none
+
+
+def test_onednn_sees_a_bounded_number_of_row_counts() -> None:
+    # oneDNN keeps memory for every shape it sees: a session's prompts of every length must not grow the manager.
+    counts = {padded_rows(rows) for rows in range(ONEDNN_MIN_ROWS, 3329)}  # up to 13 prompts of 256 tokens
+    assert len(counts) <= 16 + 3328 // 32
+    assert all(0 <= padded_rows(r) - r < (4 if r < 64 else 32) for r in range(ONEDNN_MIN_ROWS, 3329))
+
+
+def test_the_encoders_products_go_through_onednn(monkeypatch: pytest.MonkeyPatch, folder: Path) -> None:
+    shapes = _counting(monkeypatch)
+    enc = FastTokenizer(folder)(TEXTS[:2], padding=True, truncation=True, max_length=128, return_tensors="pt")
+    with torch.inference_mode():
+        base_encoder(folder)(enc["input_ids"], enc["attention_mask"])
+    assert len(shapes) == 6 * 6  # six products in each of the six layers
 
 
 def test_an_encoder_that_is_no_gelu_bert_is_refused(tmp_path: Path, folder: Path) -> None:

@@ -12,6 +12,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from mmframework.planner.plan import Plan
+
 from .operator import TaskOperator
 from .resources import ResourceSampler, ResourceUsage
 
@@ -212,7 +214,7 @@ def run_slm_session(
             if not success:
                 failed = [t.tag for t in outcome.tasks if t.status != "SUCCESS"]
                 plan_b_ok = all(
-                    tuple(r.plan.split(", ")) == tasks.plan_b.get(tag, ())
+                    Plan.parse(r.plan).tags == tasks.plan_b.get(tag, ())
                     for r, tag in zip(replans, failed, strict=False)
                 )
                 blame = "both" if plan_ok and plan_b_ok and failed else "slm"
