@@ -9,6 +9,7 @@ import statistics
 from collections import Counter
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
+from functools import cached_property
 
 from mmframework.planner.plan import Plan
 
@@ -87,12 +88,12 @@ class ExampleResult:
     decision_reasons: tuple[str, ...] = ()
     decision_score: float | None = None
 
-    @property
+    @cached_property
     def plan(self) -> Plan:
         """The predicted plan (the record keeps its text, as the report's JSON does)."""
         return Plan.parse(self.predicted)
 
-    @property
+    @cached_property
     def target_plan(self) -> Plan:
         """The expected plan."""
         return Plan.parse(self.target)

@@ -8,7 +8,7 @@ cases spell, several requests per ``generate`` call.
 from __future__ import annotations
 
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from dataclasses import replace
 from typing import TYPE_CHECKING
 
@@ -18,14 +18,11 @@ from mmframework.prompts import prompt_context, render_prompt
 
 if TYPE_CHECKING:
     from mmframework.catalogue import Vehicle
-    from mmframework.confidence.novelty import NoveltyIndex
+    from mmframework.confidence.novelty import NoveltyIndex, Progress
     from mmframework.confidence.paraphrase import Paraphraser
     from mmframework.confidence.scorer import Confidence
     from mmframework.memory import MissionMemory
     from mmframework.planner.backend import PlannerModel
-
-Progress = Callable[[str, int, int], None]
-"""``(stage, done, total)``, as the evaluation's progress bars take it."""
 
 
 class ModelPlanner:

@@ -15,6 +15,7 @@ from mmframework.planner.fast_tokenizer import FastTokenizer  # noqa: E402
 from mmframework.planner.gemm import ONEDNN_MIN_ROWS, default_gemm, linear, padded_rows  # noqa: E402
 from mmframework.planner.minilm_planner import base_encoder, default_encoder_path  # noqa: E402
 from mmframework.planner.minilm_seq2seq import load_encoder  # noqa: E402
+from mmframework.testing.components import missing_component  # noqa: E402
 
 TEXTS = [
     "surface now",
@@ -75,7 +76,9 @@ def test_with_onednn_products_the_hidden_states_agree_to_fp32_rounding(folder: P
 def _counting(monkeypatch: pytest.MonkeyPatch) -> list[tuple[int, ...]]:
     """The input shapes of every oneDNN product from now on (skips where this torch has none)."""
     if gemm._onednn_product is None:
-        pytest.skip("this torch has no oneDNN product (or MMF_ONEDNN=0)")
+        missing_component(
+            "this torch has no oneDNN product, or MMF_ONEDNN=0 is set", install="the torch==2.13.0 CPU wheel has it"
+        )
     product, shapes = gemm._onednn_product, []
 
     def count(x: torch.Tensor, *args: object) -> torch.Tensor:
