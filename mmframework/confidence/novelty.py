@@ -19,7 +19,7 @@ from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 from functools import cached_property, lru_cache
 from pathlib import Path
-from typing import Any, Protocol
+from typing import TYPE_CHECKING, Any, Protocol
 
 import numpy as np
 import numpy.typing as npt
@@ -27,6 +27,9 @@ import numpy.typing as npt
 from mmframework.confidence.paraphrase import normalise_command
 from mmframework.errors import MmfError
 from mmframework.fileio import write_bytes_atomic
+
+if TYPE_CHECKING:
+    import torch
 
 Progress = Callable[[str, int, int], None]
 """``(stage, done, total)`` after each batch of embeddings (``evaluation.runner.Progress``)."""
@@ -126,15 +129,21 @@ class NoveltyIndex:
             return [0.0] * len(commands)
         keys = [normalise_command(c) for c in commands]
         distinct = list(dict.fromkeys(keys))
-        queries = embed_commands(distinct, progress=progress)
-        nearest = (queries @ self._widened_transpose).max(axis=1)
-        by_key = {key: float(min(1.0, max(-1.0, s))) for key, s in zip(distinct, nearest, strict=True)}
+        import torch
+
+        queries = torch.from_numpy(embed_commands(distinct, progress=progress))
+        # torch's product, not numpy's: OpenBLAS, numpy's BLAS, leaves a worker thread spinning for a while after
+        # each product, which took a core from torch's threads (the planner's next products ran 2-4x slower).
+        nearest = (queries @ self._widened_transpose).amax(dim=1).tolist()
+        by_key = {key: min(1.0, max(-1.0, s)) for key, s in zip(distinct, nearest, strict=True)}
         return [by_key[key] for key in keys]
 
     @cached_property
-    def _widened_transpose(self) -> npt.NDArray[np.float32]:
+    def _widened_transpose(self) -> torch.Tensor:
         # Widened once, not at every command: a few MB kept instead of milliseconds spent per request.
-        return self.vectors.T.astype(np.float32)
+        import torch
+
+        return torch.from_numpy(self.vectors.T.astype(np.float32))
 
     def save(self, directory: Path) -> Path:
         """Write ``novelty.npz`` (float16: a few hundred kB for thousands of commands) atomically."""
