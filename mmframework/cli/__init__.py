@@ -3,6 +3,7 @@ happen inside the command functions, so `mmf --help` never loads torch."""
 
 from __future__ import annotations
 
+import os
 import sys
 
 # typer vendors its own click (from 0.26.0, the floor in pyproject.toml): catch typer's Abort/Exit and its
@@ -34,8 +35,20 @@ from .progress import close_bars
 MESSAGE_LIMIT = 4000
 
 
+def keep_cores_for_torch() -> None:
+    """One OpenBLAS thread for numpy, unless the environment sets its own number.
+
+    OpenBLAS, numpy's BLAS, leaves its worker threads spinning for a while after each product. On a vehicle's two
+    cores such a thread took one from torch's threads, and the manager's decision ran 1.5x longer (issue 38).
+    `mmf` itself no longer calls numpy's products at run time, but a plugin's world or behaviours may. OpenBLAS
+    reads the variable when numpy is first imported, which `mmf` does only inside a command.
+    """
+    os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
+
 def main(argv: list[str] | None = None) -> int:
     """Run `mmf`; any error becomes one line on stderr and exit code 1 (``--traceback`` shows the trace)."""
+    keep_cores_for_torch()
     args = sys.argv[1:] if argv is None else argv
     for number, argument in enumerate(args, start=1):
         # Text enters here: an undecodable byte would fail much later, in a tokenizer or a file write.
