@@ -33,17 +33,20 @@ from .app import OPTIONS, app
 from .progress import close_bars
 
 MESSAGE_LIMIT = 4000
+BLAS_THREADS = "OPENBLAS_NUM_THREADS"
 
 
 def keep_cores_for_torch() -> None:
-    """One OpenBLAS thread for numpy, unless the environment sets its own number.
+    """One OpenBLAS thread for numpy, unless the environment sets a number of its own.
 
-    OpenBLAS, numpy's BLAS, leaves its worker threads spinning for a while after each product. On a vehicle's two
-    cores such a thread took one from torch's threads, and the manager's decision ran 1.5x longer (issue 38).
-    `mmf` itself no longer calls numpy's products at run time, but a plugin's world or behaviours may. OpenBLAS
-    reads the variable when numpy is first imported, which `mmf` does only inside a command.
+    OpenBLAS, numpy's BLAS, keeps its worker threads spinning for a while after each product. On a vehicle's two
+    cores such a thread takes one from torch's threads, and the manager's decision runs about 1.5 times longer
+    (``docs/benchmarks.md``). `mmf` takes no numpy product at run time, but a plugin's world or behaviours may.
+    OpenBLAS reads the variable when numpy is first imported, which `mmf` does only inside a command. An empty
+    value or 0, which OpenBLAS reads as "every core", counts as unset.
     """
-    os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+    if os.environ.get(BLAS_THREADS, "").strip() in ("", "0"):
+        os.environ[BLAS_THREADS] = "1"
 
 
 def main(argv: list[str] | None = None) -> int:

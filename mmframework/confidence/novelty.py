@@ -8,7 +8,7 @@ the signal comparable between backends.
 
 The training commands' embeddings are stored in the model folder (``novelty.npz``) when the model is
 trained; a folder without the file (a model trained before it existed) gets it computed from its
-dataset on first use and cached there. Torch and transformers are imported only to embed.
+dataset on first use and cached there. Torch is imported only inside the functions that embed and compare.
 """
 
 from __future__ import annotations
@@ -132,8 +132,7 @@ class NoveltyIndex:
         import torch
 
         queries = torch.from_numpy(embed_commands(distinct, progress=progress))
-        # torch's product, not numpy's: OpenBLAS, numpy's BLAS, leaves a worker thread spinning for a while after
-        # each product, which took a core from torch's threads (the planner's next products ran 2-4x slower).
+        # torch's product, not numpy's: OpenBLAS's spinning workers take a core from torch's (cli.keep_cores_for_torch).
         nearest = (queries @ self._widened_transpose).amax(dim=1).tolist()
         by_key = {key: min(1.0, max(-1.0, s)) for key, s in zip(distinct, nearest, strict=True)}
         return [by_key[key] for key in keys]

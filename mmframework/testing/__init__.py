@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 from collections.abc import Iterator
 
 import pytest
@@ -25,3 +26,14 @@ def _clear_py_trees_blackboard() -> Iterator[None]:
         return
     py_trees.blackboard.Blackboard.enable_activity_stream(maximum_size=0)
     py_trees.blackboard.Blackboard.clear()
+
+
+@pytest.fixture(autouse=True)
+def _restore_blas_threads() -> Iterator[None]:
+    """``mmf``'s ``main`` sets ``OPENBLAS_NUM_THREADS``; put it back so no test's environment depends on the order."""
+    before = os.environ.get("OPENBLAS_NUM_THREADS")
+    yield
+    if before is None:
+        os.environ.pop("OPENBLAS_NUM_THREADS", None)
+    else:
+        os.environ["OPENBLAS_NUM_THREADS"] = before

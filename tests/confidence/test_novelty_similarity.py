@@ -2,20 +2,20 @@
 
 from __future__ import annotations
 
+from pathlib import Path
 from typing import Any, ClassVar
 
+import numpy as np
 import pytest
 
-np = pytest.importorskip("numpy")
-
-from mmframework.confidence.novelty import NoveltyIndex, embed_commands  # noqa: E402
+from mmframework.confidence.novelty import NoveltyIndex, embed_commands
 
 TRAINING = ["cross the gate", "surface now", "find the yellow buoy", "open the valve"]
 NEW = ["go through the gate", "come up to the surface", "what is the weather like"]
 
 
-class _ProductRecorder(np.ndarray):  # type: ignore[type-arg]
-    """Vectors that record every numpy ufunc applied to them (``@`` is ``np.matmul``)."""
+class _ProductRecorder(np.ndarray):
+    """Vectors that record the numpy ufuncs applied to them: ``@`` is ``np.matmul`` (``np.dot`` is no ufunc)."""
 
     calls: ClassVar[list[str]] = []
 
@@ -37,10 +37,19 @@ def test_similarity_is_the_cosine_of_the_nearest_training_command() -> None:
 
 
 def test_similarity_runs_no_numpy_product_on_the_stored_vectors() -> None:
-    # numpy's OpenBLAS leaves a worker thread spinning after a product, which took a core from the planner's
-    # products (benchmarks/vehicle_footprint.py: a decision 105 -> 60 ms on RAMI without it).
+    # OpenBLAS's spinning workers would take a core from the planner's torch threads (cli.keep_cores_for_torch).
     vectors = NoveltyIndex.build(TRAINING).vectors.view(_ProductRecorder)
     _ProductRecorder.calls.clear()
     similarities = NoveltyIndex(vectors).similarity(NEW)
-    assert "matmul" not in _ProductRecorder.calls and "dot" not in _ProductRecorder.calls
+    assert "matmul" not in _ProductRecorder.calls
     assert len(similarities) == len(NEW)
+
+
+def test_the_stored_index_gives_the_similarities_of_the_one_just_built(tmp_path: Path) -> None:
+    # The manager reads the float16 vectors memory-mapped (the second load): widened, they give the same neighbours.
+    built = NoveltyIndex.build(TRAINING)
+    built.save(tmp_path)
+    NoveltyIndex.load(tmp_path)  # reads the archive and writes the file the next load maps
+    mapped = NoveltyIndex.load(tmp_path)
+    assert mapped is not None and isinstance(mapped.vectors, np.memmap)
+    assert mapped.similarity(NEW) == pytest.approx(built.similarity(NEW), abs=2e-3)
