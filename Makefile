@@ -53,7 +53,7 @@ lint: setup
 	$(BIN)/ruff format --check .
 
 typecheck: setup
-	$(BIN)/mypy mmframework plugins/rami_poc/src plugins/zeno_ros/src
+	$(BIN)/mypy mmframework plugins/rami_poc/src plugins/zeno_ros/src benchmarks
 
 schemas: setup
 	$(BIN)/mmf schema

@@ -40,7 +40,8 @@ def reference_similarities(vectors: Any, commands: list[str]) -> list[float]:
 
     folder = default_encoder_path()
     tokenizer = AutoTokenizer.from_pretrained(str(folder), local_files_only=True)
-    encoder = load_encoder(folder).eval()
+    encoder = load_encoder(folder)
+    encoder.eval()  # type: ignore[no-untyped-call]  # transformers' BertModel.eval is untyped
     out = []
     with torch.inference_mode():
         for start in range(0, len(commands), 64):

@@ -41,10 +41,10 @@ def fit_logistic_regression(x: torch.Tensor, y: torch.Tensor, classes: int) -> t
     def closure() -> torch.Tensor:
         optimiser.zero_grad()
         loss = torch.nn.functional.cross_entropy(scores(x, weights, bias), y) + 1e-4 * (weights**2).sum()
-        loss.backward()
+        loss.backward()  # type: ignore[no-untyped-call]
         return loss
 
-    optimiser.step(closure)  # type: ignore[arg-type]
+    optimiser.step(closure)  # type: ignore[no-untyped-call]
     return weights.detach(), bias.detach()
 
 

@@ -71,7 +71,8 @@ def main() -> int:
         stop_process(server)
     finally:
         graph.stop_all()
-    return summarise(trials, time.monotonic() - began, args.out, "goals begun")
+    code: int = summarise(trials, time.monotonic() - began, args.out, "goals begun")
+    return code
 
 
 if __name__ == "__main__":

@@ -58,7 +58,8 @@ def main() -> int:
         bench.close()
     finally:
         graph.stop_all()
-    return summarise(trials, time.monotonic() - began, args.out, "missions run")
+    code: int = summarise(trials, time.monotonic() - began, args.out, "missions run")
+    return code
 
 
 if __name__ == "__main__":

@@ -15,6 +15,8 @@ import statistics
 import sys
 import time
 
+from zeno_ros.world import ZenoWorld
+
 from mmframework.bt.executor import Executor
 from mmframework.memory import MissionMemory
 from mmframework.plugins import make_host
@@ -37,6 +39,7 @@ def run_once() -> tuple[float, float, list[str]]:
     outcomes: list[str] = []
     for sequence in SEQUENCES:
         world = host.vehicle_for(spec).make_world(None, 0)
+        assert isinstance(world, ZenoWorld)  # the plugin's own world: its mission expansion and simulator
         executor = Executor(host.vehicle_for(run_spec), world=world, memory=MissionMemory(run_spec))
         started = time.perf_counter()
         for tag in world.expand(sequence):
