@@ -215,8 +215,7 @@ def evaluate_items(
 
     model_planner = ModelPlanner(vehicle, planner, paraphraser=paraphraser, seed=seed, novelty=novelty)
     requests = [PromptedRequest(item.command, item.prompt, item.prompt_for) for item in items]
-    if novelty is not None and items:
-        model_planner.measure_similarities([item.command for item in items], progress=progress)
+    model_planner.measure_similarities([item.command for item in items], progress=progress)
     main_constrained = vehicle.constraint(constrained) is not None
     size = confidence_batch if confidence else batch_size
     planned = _plan_all(

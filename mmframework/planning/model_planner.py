@@ -144,17 +144,16 @@ class ModelPlanner:
             if seed is None:
                 self.seed += 1
                 seed = self.seed
-            confidences = list(
-                score_confidence_batch(
-                    self.spec,
-                    self.model,
-                    [ConfidenceRequest(r.command, None, r.prompt_for, r.prompt) for r in requests],
-                    paraphraser=self.paraphraser,
-                    constraint=constraint,
-                    seed=seed,
-                )
+            scored = score_confidence_batch(
+                self.spec,
+                self.model,
+                [ConfidenceRequest(r.command, None, r.prompt_for, r.prompt) for r in requests],
+                paraphraser=self.paraphraser,
+                constraint=constraint,
+                seed=seed,
             )
-            plans = [c.plan for c in confidences if c is not None]
+            confidences = list(scored)
+            plans = [c.plan for c in scored]
         else:
             texts = self.model.generate([r.prompt for r in requests], constraint=constraint, temperature=0.0)
             plans = [Plan.parse(text) for text in texts]
